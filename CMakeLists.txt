@@ -1,0 +1,29 @@
+cmake_minimum_required(VERSION 3.22)
+# C is enabled because PCL's VTK config on Debian 12 needs MPI::MPI_C.
+project(strata VERSION 0.1.0 LANGUAGES C CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STRATA_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(STRATA_BUILD_APPS "Build the strata command-line program" ON)
+option(STRATA_BUILD_BENCH "Build the benchmarks (need liboctomap-dev)" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(StrataTarget)
+include(StrataDependencies)
+
+add_subdirectory(data)
+add_subdirectory(mapping)
+
+if(STRATA_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+if(STRATA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STRATA_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

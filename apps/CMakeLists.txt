@@ -1,0 +1,8 @@
+add_executable(strata
+  main.cpp
+  map_build.cpp
+  map_info.cpp
+  map_export.cpp
+)
+target_link_libraries(strata PRIVATE strata::mapping strata::data CLI11::CLI11 nlohmann_json::nlohmann_json)
+strata_configure_target(strata)

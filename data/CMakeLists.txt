@@ -1,0 +1,11 @@
+strata_add_module(data
+  SOURCES
+    src/atomic_file.cpp
+    src/parse_error.cpp
+    src/trajectory.cpp
+    src/threedtk_reader.cpp
+    src/pcd_io.cpp
+    src/analytic_scene.cpp
+    src/tilt_scan_pattern.cpp
+  PUBLIC_DEPS Eigen3::Eigen
+)

@@ -1,0 +1,15 @@
+strata_add_module(mapping
+  SOURCES
+    src/mls_params.cpp
+    src/cell_update.cpp
+    src/tile.cpp
+    src/mls_map.cpp
+    src/insert_scan.cpp
+    src/raycast.cpp
+    src/neighbours.cpp
+    src/map_stats.cpp
+    src/map_file.cpp
+    src/map_export.cpp
+  PUBLIC_DEPS strata::data Eigen3::Eigen
+  PRIVATE_DEPS ZLIB::ZLIB PNG::PNG
+)

@@ -1,0 +1,34 @@
+#pragma once
+/// @file Neighbour relation across levels: how multi-level terrain stays apart.
+
+#include <strata/mapping/cell_index.hpp>
+#include <strata/mapping/mls_map.hpp>
+
+#include <array>
+#include <optional>
+
+namespace strata::mapping {
+
+/// A patch by its cell and its index within the cell.
+struct PatchRef {
+  CellIndex cell;
+  int index = 0;
+  bool operator==(const PatchRef& o) const { return cell == o.cell && index == o.index; }
+};
+
+/// The 8 cell offsets in the order neighbours8 reports them (counter-clockwise from +x).
+inline constexpr std::array<std::array<int, 2>, 8> kNeighbourOffsets{
+    {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}};
+
+/// The neighbour of patch `p` in cell `other`: its patch whose top is closest to p's top, if
+/// within params().max_neighbour_dz; otherwise none. The deck of a bridge is therefore not a
+/// neighbour of the road beneath it.
+std::optional<int> neighbour_in(const MlsMap& map, const Patch& p, CellIndex other);
+
+/// Neighbours of `ref` in the 8 surrounding cells, in kNeighbourOffsets order.
+std::array<std::optional<PatchRef>, 8> neighbours8(const MlsMap& map, PatchRef ref);
+
+/// How many of the 8 neighbours exist.
+int neighbour_count(const MlsMap& map, PatchRef ref);
+
+}  // namespace strata::mapping

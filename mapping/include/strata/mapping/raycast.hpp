@@ -1,0 +1,51 @@
+#pragma once
+/// @file Ray casting through the MLS map: first patch hit and unknown cells crossed.
+
+#include <strata/mapping/cell_index.hpp>
+#include <strata/mapping/mls_map.hpp>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace strata::mapping {
+
+struct RaycastParams {
+  double max_range = 30.0;             ///< [m]
+  double horizontal_thickness = 0.05;  ///< A horizontal patch is a slab this thick under its top [m].
+  /// Walk to the hit or max range counting unknown cells. Off, the walk also ends as soon as no
+  /// patch can be hit any more (above the highest top going up, past the map going away).
+  bool count_unknown = true;
+};
+
+/// Empty when usable, otherwise a one-line description of the first bad value.
+std::string validate(const RaycastParams& params);
+
+struct RayHit {
+  CellIndex cell;
+  int patch = 0;          ///< Index of the patch in its cell (sorted by height).
+  double distance = 0.0;  ///< Along the ray from the origin [m].
+};
+
+struct RaycastResult {
+  std::optional<RayHit> hit;        ///< First patch the ray meets within max_range.
+  std::uint32_t unknown_cells = 0;  ///< Cells holding no patch that the ray crossed before it.
+  std::uint32_t cells_visited = 0;  ///< Cells the walk stepped through (work done).
+};
+
+/// Casts a ray from `origin` [m] along `direction` (any length > 0) through the map.
+///
+/// Amanatides-Woo traversal of the 2D cells under the ray; in each cell the height interval the
+/// ray covers there is tested against the patches' spans [mean - depth, mean] (horizontal ones as
+/// slabs of `horizontal_thickness`), so a ray that passes under a bridge deck does not hit it.
+/// Unknown cells beyond the map's tiles are counted without being visited. Cells whose ray
+/// interval is a single point (exact corner crossings) may be counted as either neighbour.
+/// @param unknown if not null, receives every unknown cell crossed (the walk then visits them).
+/// @throws std::invalid_argument on a non-finite origin, a zero direction or bad params.
+RaycastResult raycast(const MlsMap& map, const Eigen::Vector3d& origin,
+                      const Eigen::Vector3d& direction, const RaycastParams& params = {},
+                      std::vector<CellIndex>* unknown = nullptr);
+
+}  // namespace strata::mapping

@@ -1,0 +1,40 @@
+#include <strata/mapping/neighbours.hpp>
+
+#include <cmath>
+
+namespace strata::mapping {
+
+std::optional<int> neighbour_in(const MlsMap& map, const Patch& p, CellIndex other) {
+  const PatchRange candidates = map.patches(other);
+  const float limit = static_cast<float>(map.params().max_neighbour_dz);
+  std::optional<int> best;
+  float best_dz = limit;
+  for (int i = 0; i < candidates.size(); ++i) {
+    const float dz = std::abs(candidates[i].mean - p.mean);
+    if (dz <= best_dz) {
+      best_dz = dz;
+      best = i;
+    }
+  }
+  return best;
+}
+
+std::array<std::optional<PatchRef>, 8> neighbours8(const MlsMap& map, PatchRef ref) {
+  std::array<std::optional<PatchRef>, 8> out;
+  const PatchRange own = map.patches(ref.cell);
+  if (ref.index < 0 || ref.index >= own.size()) return out;
+  const Patch& p = own[ref.index];
+  for (std::size_t k = 0; k < kNeighbourOffsets.size(); ++k) {
+    const CellIndex c{ref.cell.x + kNeighbourOffsets[k][0], ref.cell.y + kNeighbourOffsets[k][1]};
+    if (const auto i = neighbour_in(map, p, c)) out[k] = PatchRef{c, *i};
+  }
+  return out;
+}
+
+int neighbour_count(const MlsMap& map, PatchRef ref) {
+  int n = 0;
+  for (const auto& nb : neighbours8(map, ref)) n += nb.has_value();
+  return n;
+}
+
+}  // namespace strata::mapping

@@ -1,0 +1,21 @@
+include(GoogleTest)
+# Real third-party data lives beside the repository; STRATA_DATA_DIR overrides at run time.
+set(STRATA_DEFAULT_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data")
+
+# strata_add_test_suite(<module> SOURCES ... DEPS ...): one executable per module.
+function(strata_add_test_suite module)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${module}_tests ${ARG_SOURCES})
+  target_link_libraries(${module}_tests PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${module}_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  target_compile_definitions(${module}_tests PRIVATE
+    STRATA_DEFAULT_DATA_DIR="${STRATA_DEFAULT_DATA_DIR}")
+  strata_configure_target(${module}_tests)
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60)
+endfunction()
+
+add_subdirectory(data)
+add_subdirectory(mapping)
+if(STRATA_BUILD_APPS)
+  add_subdirectory(apps)
+endif()

@@ -1,0 +1,5 @@
+# The strata program as a user runs it: one-line errors, non-zero exits, files that load.
+add_test(NAME cli.end_to_end
+  COMMAND ${CMAKE_COMMAND} -E env STRATA=$<TARGET_FILE:strata>
+          STRATA_DATA_DIR_DEFAULT=${STRATA_DEFAULT_DATA_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_test.sh)

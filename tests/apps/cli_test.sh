@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# End-to-end checks of the strata program. Prints "N passed, M failed" and exits non-zero on any
+# failure.
+set -u
+: "${STRATA:?set STRATA to the strata binary}"
+data="${STRATA_DATA_DIR:-${STRATA_DATA_DIR_DEFAULT:-}}"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0 failed=0
+
+check() {  # check NAME EXPECTED_RC COMMAND... : the command's exit code and a one-line stderr
+  local name=$1 want=$2; shift 2
+  "$@" >"$work/out" 2>"$work/err"
+  local rc=$? lines
+  lines=$(wc -l <"$work/err")
+  if { [ "$want" = 0 ] && [ $rc -eq 0 ]; } || { [ "$want" != 0 ] && [ $rc -ne 0 ] && [ "$lines" -eq 1 ]; }; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL: $name (exit $rc, stderr $lines lines)"; cat "$work/err"
+  fi
+}
+
+check "help" 0 "$STRATA" --help
+check "map build help" 0 "$STRATA" map build --help
+check "unknown subcommand" 1 "$STRATA" frobnicate
+check "unknown flag" 1 "$STRATA" map build --synthetic --out "$work/x.mls" --bogus
+check "missing source" 1 "$STRATA" map build --out "$work/x.mls"
+check "missing folder" 1 "$STRATA" map build --3dtk "$work/nowhere" --out "$work/x.mls"
+check "missing map" 1 "$STRATA" map info "$work/nowhere.mls"
+check "bad resolution" 1 "$STRATA" map build --synthetic --resolution -1 --out "$work/x.mls"
+check "synthetic build" 0 "$STRATA" map build --synthetic --out "$work/s.mls"
+check "info" 0 "$STRATA" map info "$work/s.mls"
+if grep -q '^patches: [1-9][0-9]*$' "$work/out"; then passed=$((passed + 1)); else
+  failed=$((failed + 1)); echo "FAIL: info prints a 'patches: N' line"; fi
+check "info json" 0 "$STRATA" map info --json "$work/s.mls"
+check "export" 0 "$STRATA" map export "$work/s.mls" --ply "$work/s.ply" --png "$work/s.png"
+check "export needs an output" 1 "$STRATA" map export "$work/s.mls"
+head -c 5000 "$work/s.mls" >"$work/t.mls"
+check "truncated map" 1 "$STRATA" map info "$work/t.mls"
+if grep -q "t.mls" "$work/err"; then passed=$((passed + 1)); else
+  failed=$((failed + 1)); echo "FAIL: the error names the truncated file"; fi
+printf 'not a map at all' >"$work/junk.mls"
+check "junk map" 1 "$STRATA" map info "$work/junk.mls"
+
+if [ -n "$data" ] && [ -d "$data/3dtk_dat_three_scans" ]; then
+  check "3dtk build" 0 "$STRATA" map build --3dtk "$data/3dtk_dat_three_scans" --out "$work/m.mls"
+  check "3dtk info" 0 "$STRATA" map info "$work/m.mls"
+  mkdir -p "$work/bad3d" && printf '1 2 3\n4 5 six\n' >"$work/bad3d/scan000.3d" && printf '0 0 0\n0 0 0\n' >"$work/bad3d/scan000.pose"
+  check "malformed 3dtk" 1 "$STRATA" map build --3dtk "$work/bad3d" --out "$work/b.mls"
+  if grep -q "scan000.3d:2:" "$work/err"; then passed=$((passed + 1)); else
+    failed=$((failed + 1)); echo "FAIL: the 3dtk error names file and line"; fi
+else
+  echo "skipped: 3DTK checks (no 3dtk_dat_three_scans under '$data')"
+fi
+
+echo "cli: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]

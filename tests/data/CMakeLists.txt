@@ -1,0 +1,9 @@
+strata_add_test_suite(data
+  SOURCES
+    trajectory_test.cpp
+    threedtk_reader_test.cpp
+    pcd_io_test.cpp
+    analytic_scene_test.cpp
+    atomic_file_test.cpp
+  DEPS strata::data
+)

@@ -1,0 +1,95 @@
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/pcd_io.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "test_support.hpp"
+
+namespace strata::data {
+namespace {
+
+std::vector<Eigen::Vector3f> random_points(int n) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<float> u(-50.f, 50.f);
+  std::vector<Eigen::Vector3f> pts;
+  for (int i = 0; i < n; ++i) pts.emplace_back(u(rng), u(rng), u(rng));
+  return pts;
+}
+
+class PcdRoundTrip : public ::testing::TestWithParam<PcdEncoding> {};
+
+TEST_P(PcdRoundTrip, PointsAndViewpointSurvive) {
+  const auto pts = random_points(1000);
+  Eigen::Isometry3d vp = Eigen::Translation3d(1, 2, 3) *
+                         Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  const std::string path = (test::temp_dir("pcd") / "c.pcd").string();
+  write_pcd(path, pts, GetParam(), vp);
+  const PcdCloud c = read_pcd(path);
+  ASSERT_EQ(c.points.size(), pts.size());
+  for (std::size_t i = 0; i < pts.size(); ++i) EXPECT_EQ(c.points[i], pts[i]);
+  EXPECT_TRUE(c.viewpoint.isApprox(vp, 1e-12));
+}
+
+INSTANTIATE_TEST_SUITE_P(Encodings, PcdRoundTrip,
+                         ::testing::Values(PcdEncoding::ascii, PcdEncoding::binary));
+
+TEST(Pcd, AsciiWithExtraFieldsAndNan) {
+  const std::string path = (test::temp_dir("pcd") / "a.pcd").string();
+  write_file_atomically(path,
+                        "VERSION 0.7\nFIELDS intensity x y z\nSIZE 4 4 4 4\nTYPE F F F F\n"
+                        "COUNT 1 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n"
+                        "5 1 2 3\n6 nan nan nan\n");
+  const PcdCloud c = read_pcd(path);
+  ASSERT_EQ(c.points.size(), 2u);
+  EXPECT_EQ(c.points[0], Eigen::Vector3f(1, 2, 3));
+  EXPECT_TRUE(std::isnan(c.points[1].x()));
+}
+
+TEST(Pcd, MalformedFilesGiveOneLineWithPlace) {
+  const auto dir = test::temp_dir("pcd");
+  const std::string path = (dir / "bad.pcd").string();
+  const std::string header =
+      "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 3\nHEIGHT 1\n"
+      "POINTS 3\n";
+  write_file_atomically(path, header + "DATA binary\n" + std::string(20, '\0'));  // needs 36
+  try {
+    read_pcd(path);
+    FAIL();
+  } catch (const ParseError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("bad.pcd: at byte"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos);
+  }
+  write_file_atomically(path, header + "DATA ascii\n1 2 3\n4 5\n7 8 9\n");
+  try {
+    read_pcd(path);
+    FAIL();
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.pcd:11:"), std::string::npos) << e.what();
+  }
+  write_file_atomically(path, "FIELDS a b\nSIZE 4 4\nTYPE F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2\n");
+  EXPECT_THROW(read_pcd(path), ParseError);  // no x field
+  write_file_atomically(path, "hello world\n");
+  EXPECT_THROW(read_pcd(path), ParseError);
+  write_file_atomically(path, header + "DATA zip\n");
+  EXPECT_THROW(read_pcd(path), ParseError);
+}
+
+TEST(PcdRealData, ReadsBinaryAndAsciiFilesOfOtherTools) {
+  const auto fast = test::shared_data("fast_gicp_scan_pair");
+  const auto pcl = test::shared_data("pcl_registration_pairs");
+  if (!fast || !pcl) GTEST_SKIP() << test::missing_data_message("fast_gicp_scan_pair");
+  // SOURCE.md: binary x y z intensity, target 69,088 points, source 69,792.
+  EXPECT_EQ(read_pcd(*fast + "/251370668.pcd").points.size(), 69088u);
+  EXPECT_EQ(read_pcd(*fast + "/251371071.pcd").points.size(), 69792u);
+  const PcdCloud bunny = read_pcd(*pcl + "/bun0.pcd");
+  EXPECT_EQ(bunny.points.size(), 397u);
+  EXPECT_NEAR(bunny.points[0].x(), 0.0054215998f, 1e-9f);
+}
+
+}  // namespace
+}  // namespace strata::data

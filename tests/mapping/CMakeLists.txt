@@ -1,0 +1,11 @@
+strata_add_test_suite(mapping
+  SOURCES
+    cell_update_test.cpp
+    insert_scan_test.cpp
+    raycast_test.cpp
+    neighbours_test.cpp
+    map_file_test.cpp
+    map_export_test.cpp
+    threedtk_map_test.cpp
+  DEPS strata::mapping strata::data
+)

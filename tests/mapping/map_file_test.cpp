@@ -1,0 +1,104 @@
+#include <strata/data/analytic_scene.hpp>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/tilt_scan_pattern.hpp>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/map_file.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+
+#include "test_support.hpp"
+
+namespace strata::mapping {
+namespace {
+
+class MapFile : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.translation() = Eigen::Vector3d(0.3, -0.2, 0.6);
+    const auto dirs = data::tilt_scan_directions(data::TiltScanPattern{});
+    insert_scan(map_, data::simulate_scan(data::demo_room_scene(), pose, dirs, 30.0, 0.01, 3));
+    ASSERT_GT(map_.patch_count(), 1000u);
+    dir_ = strata::test::temp_dir("mls");
+    path_ = (dir_ / "room.mls").string();
+    save_map(path_, map_);
+  }
+
+  std::string load_error(const std::string& bytes) {
+    const std::string p = (dir_ / "broken.mls").string();
+    data::write_file_atomically(p, bytes);
+    try {
+      load_map(p);
+    } catch (const data::ParseError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("broken.mls"), std::string::npos) << m;
+      EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+      return m;
+    }
+    ADD_FAILURE() << "a broken map loaded";
+    return {};
+  }
+
+  MlsMap map_;
+  std::filesystem::path dir_;
+  std::string path_;
+};
+
+TEST_F(MapFile, RoundTripGivesAnIdenticalMap) {
+  const MlsMap back = load_map(path_);
+  EXPECT_EQ(back, map_);
+  EXPECT_EQ(encode_map(back), encode_map(map_));
+  EXPECT_EQ(back.height_bounds(), map_.height_bounds());
+}
+
+TEST_F(MapFile, EmptyMapRoundTrips) {
+  MlsParams p;
+  p.resolution = 0.05;
+  p.tile_size = 32;
+  const MlsMap empty(p);
+  const std::string path = (dir_ / "empty.mls").string();
+  save_map(path, empty);
+  const MlsMap back = load_map(path);
+  EXPECT_EQ(back, empty);
+  EXPECT_EQ(back.tile_size(), 32);
+}
+
+TEST_F(MapFile, TruncatedFilesFailWithAClearMessage) {
+  const std::string bytes = data::read_file(path_);
+  for (std::size_t keep : {std::size_t{0}, std::size_t{10}, std::size_t{64}, bytes.size() / 2,
+                           bytes.size() - 1}) {
+    const std::string m = load_error(bytes.substr(0, keep));
+    EXPECT_TRUE(m.find("truncated") != std::string::npos) << m;
+  }
+}
+
+TEST_F(MapFile, EveryFlippedBitIsCaught) {
+  const std::string bytes = data::read_file(path_);
+  for (std::size_t at = 0; at < bytes.size(); at += bytes.size() / 97 + 1) {
+    std::string broken = bytes;
+    broken[at] = static_cast<char>(broken[at] ^ 0x10);
+    load_error(broken);
+  }
+}
+
+TEST_F(MapFile, WrongVersionAndMagicAreNamed) {
+  std::string bytes = data::read_file(path_);
+  std::string v2 = bytes;
+  const std::uint32_t two = 2;
+  std::memcpy(&v2[8], &two, 4);
+  EXPECT_NE(load_error(v2).find("version 2"), std::string::npos);
+  std::string other = bytes;
+  other[0] = 'X';
+  EXPECT_NE(load_error(other).find("magic"), std::string::npos);
+}
+
+TEST_F(MapFile, MissingFileIsAnError) {
+  EXPECT_THROW(load_map((dir_ / "none.mls").string()), std::runtime_error);
+  EXPECT_THROW(save_map("/nonexistent_folder_strata/m.mls", map_), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace strata::mapping

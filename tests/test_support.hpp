@@ -1,0 +1,41 @@
+#pragma once
+// Shared helpers of the test suites: where the third-party data is, and small assertions.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace strata::test {
+
+/// Folder `name` under the shared data directory (STRATA_DATA_DIR, else the path CMake compiled
+/// in), or nullopt when it is absent; tests then skip with a message naming where they looked.
+inline std::optional<std::string> shared_data(const std::string& name) {
+  const char* env = std::getenv("STRATA_DATA_DIR");
+  const std::string root = env && *env ? env : STRATA_DEFAULT_DATA_DIR;
+  const std::filesystem::path p = std::filesystem::path(root) / name;
+  if (!std::filesystem::is_directory(p)) return std::nullopt;
+  return p.string();
+}
+
+inline std::string missing_data_message(const std::string& name) {
+  const char* env = std::getenv("STRATA_DATA_DIR");
+  return "shared data folder '" + name + "' not found under " +
+         std::string(env && *env ? env : STRATA_DEFAULT_DATA_DIR) +
+         " (set STRATA_DATA_DIR to run this test)";
+}
+
+/// A fresh, empty temporary folder for one test.
+inline std::filesystem::path temp_dir(const std::string& name) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::filesystem::path p = std::filesystem::temp_directory_path() /
+                                  ("strata_test_" + name + "_" + info->test_suite_name() + "_" +
+                                   info->name());
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+}  // namespace strata::test
