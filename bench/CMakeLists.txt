@@ -1,0 +1,7 @@
+# Benchmarks: separate executables, side by side with the peers (OctoMap here).
+add_executable(mapping_bench mapping_bench.cpp bench_timer.hpp)
+target_link_libraries(mapping_bench PRIVATE strata::mapping strata::data strata_octomap
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(mapping_bench PRIVATE
+  STRATA_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+strata_configure_target(mapping_bench)

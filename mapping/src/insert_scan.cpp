@@ -11,30 +11,60 @@
 namespace strata::mapping {
 namespace {
 
-// One point ready for its cell: a dense key (touched-tile id, local cell), height and variance.
+// One point ready for its cell. The sort key holds the dense cell key (touched-tile id, local
+// cell) above a 21-bit quantised height, so that one radix sort groups points by cell and orders
+// each cell's points from the lowest up; an insertion sort on the exact (z, var) then settles ties
+// within a quantum (about 1e-5 of the scan's height range) in O(n).
 struct CellPoint {
-  std::uint32_t key;
+  std::uint64_t key;
   float z;
   float var;
 };
 
-// LSD radix sort on the key, `bits` significant bits, 11 bits a pass. Stable, O(n) a pass.
+constexpr int kHeightBits = 21;
+
+std::uint32_t cell_of(const CellPoint& p) { return static_cast<std::uint32_t>(p.key >> kHeightBits); }
+
+// LSD radix sort on the low `bits` bits of the key, 11 bits a pass. All digit histograms are
+// counted in one read; passes whose digit is the same for every point are skipped.
 void radix_sort(std::vector<CellPoint>& v, std::vector<CellPoint>& tmp, int bits) {
   constexpr int kDigit = 11;
   constexpr std::uint32_t kBuckets = 1u << kDigit;
+  const int passes = (bits + kDigit - 1) / kDigit;
+  std::vector<std::uint32_t> count(static_cast<std::size_t>(passes) * kBuckets, 0);
+  for (const CellPoint& p : v) {
+    for (int k = 0; k < passes; ++k) {
+      ++count[static_cast<std::size_t>(k) * kBuckets + ((p.key >> (k * kDigit)) & (kBuckets - 1))];
+    }
+  }
   tmp.resize(v.size());
-  std::array<std::uint32_t, kBuckets> count{};
-  for (int shift = 0; shift < bits; shift += kDigit) {
-    count.fill(0);
-    for (const CellPoint& p : v) ++count[(p.key >> shift) & (kBuckets - 1)];
+  for (int k = 0; k < passes; ++k) {
+    std::uint32_t* c = &count[static_cast<std::size_t>(k) * kBuckets];
+    if (*std::max_element(c, c + kBuckets) == v.size()) continue;  // one digit value: no-op
     std::uint32_t sum = 0;
-    for (std::uint32_t& c : count) {
-      const std::uint32_t n = c;
-      c = sum;
+    for (std::uint32_t b = 0; b < kBuckets; ++b) {
+      const std::uint32_t n = c[b];
+      c[b] = sum;
       sum += n;
     }
-    for (const CellPoint& p : v) tmp[count[(p.key >> shift) & (kBuckets - 1)]++] = p;
+    const int shift = k * kDigit;
+    for (const CellPoint& p : v) tmp[c[(p.key >> shift) & (kBuckets - 1)]++] = p;
     v.swap(tmp);
+  }
+}
+
+// Exact order of a cell's points; ties broken by variance so that equal sets of points give
+// bit-identical patches whatever their order.
+bool lower(const CellPoint& a, const CellPoint& b) {
+  return a.z < b.z || (a.z == b.z && a.var < b.var);
+}
+
+void insertion_sort(CellPoint* first, CellPoint* last) {
+  for (CellPoint* i = first + 1; i < last; ++i) {
+    const CellPoint v = *i;
+    CellPoint* j = i;
+    for (; j > first && lower(v, *(j - 1)); --j) *j = *(j - 1);
+    *j = v;
   }
 }
 
@@ -89,6 +119,7 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
   points.reserve(scan.points.size());
   std::vector<TileIndex> touched_tiles;
   std::unordered_map<std::uint64_t, std::uint32_t> tile_ids;
+  float z_min = INFINITY, z_max = -INFINITY;
   std::uint64_t last_key = 0;
   bool have_last = false;  // every key value is a valid tile, (-1, -1) is all ones
   std::uint32_t last_id = 0;
@@ -123,17 +154,24 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
     }
     const std::uint32_t local = static_cast<std::uint32_t>(((cy & mask) << log2) | (cx & mask));
     points.push_back({(last_id << (2 * log2)) | local, w.z(), var_range + var_angle * r2});
+    z_min = std::min(z_min, w.z());
+    z_max = std::max(z_max, w.z());
   }
   if (touched_tiles.size() >= (std::size_t{1} << (32 - 2 * log2))) {
     throw std::invalid_argument("insert_scan: scan spans too many tiles (" +
                                 std::to_string(touched_tiles.size()) + ")");
   }
 
-  // Pass 2: group by cell (radix sort on the dense key), lowest point first within a cell.
-  int bits = 2 * log2;
-  while ((std::size_t{1} << (bits - 2 * log2)) < touched_tiles.size()) ++bits;
+  // Pass 2: group by cell, lowest point first within a cell.
+  const float z_scale = static_cast<float>((1u << kHeightBits) - 1) / std::max(z_max - z_min, 1e-6f);
+  for (CellPoint& p : points) {
+    const auto zq = static_cast<std::uint64_t>((p.z - z_min) * z_scale);
+    p.key = (p.key << kHeightBits) | std::min<std::uint64_t>(zq, (1u << kHeightBits) - 1);
+  }
+  int cell_bits = 2 * log2;
+  while ((std::size_t{1} << (cell_bits - 2 * log2)) < touched_tiles.size()) ++cell_bits;
   std::vector<CellPoint> tmp;
-  radix_sort(points, tmp, bits);
+  radix_sort(points, tmp, cell_bits + kHeightBits);
 
   std::vector<Tile*> tiles(touched_tiles.size());
   for (std::size_t i = 0; i < touched_tiles.size(); ++i) tiles[i] = &map.tile(touched_tiles[i]);
@@ -144,15 +182,10 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
   cell.reserve(16);
   float min_h = INFINITY, max_h = -INFINITY;
   for (std::size_t begin = 0; begin < points.size();) {
-    const std::uint32_t key = points[begin].key;
+    const std::uint32_t key = cell_of(points[begin]);
     std::size_t end = begin + 1;
-    while (end < points.size() && points[end].key == key) ++end;
-    // Ties broken by variance, so that equal sets of points give bit-identical patches.
-    auto by_height = [](const CellPoint& a, const CellPoint& b) {
-      return a.z < b.z || (a.z == b.z && a.var < b.var);
-    };
-    std::sort(points.begin() + static_cast<std::ptrdiff_t>(begin),
-              points.begin() + static_cast<std::ptrdiff_t>(end), by_height);
+    while (end < points.size() && cell_of(points[end]) == key) ++end;
+    insertion_sort(points.data() + begin, points.data() + end);
 
     Tile& tile = *tiles[key >> (2 * log2)];
     const int local = static_cast<int>(key & ((1u << (2 * log2)) - 1));

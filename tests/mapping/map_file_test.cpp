@@ -57,13 +57,13 @@ TEST_F(MapFile, RoundTripGivesAnIdenticalMap) {
 TEST_F(MapFile, EmptyMapRoundTrips) {
   MlsParams p;
   p.resolution = 0.05;
-  p.tile_size = 32;
+  p.tile_size = 128;
   const MlsMap empty(p);
   const std::string path = (dir_ / "empty.mls").string();
   save_map(path, empty);
   const MlsMap back = load_map(path);
   EXPECT_EQ(back, empty);
-  EXPECT_EQ(back.tile_size(), 32);
+  EXPECT_EQ(back.tile_size(), 128);
 }
 
 TEST_F(MapFile, TruncatedFilesFailWithAClearMessage) {

@@ -7,7 +7,7 @@ namespace strata::mapping {
 
 struct MlsParams {
   double resolution = 0.10;          ///< Cell side [m].
-  int tile_size = 64;                ///< Cells per tile side; a power of two in [8, 1024].
+  int tile_size = 32;                ///< Cells per tile side; a power of two in [8, 1024].
   double gap = 0.30;                 ///< Two surfaces closer than this are one [m].
   double vertical_threshold = 0.10;  ///< A patch deeper than this is vertical [m].
   double max_neighbour_dz = 0.50;    ///< Largest height difference of neighbouring patches [m].
