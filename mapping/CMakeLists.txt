@@ -7,9 +7,11 @@ strata_add_module(mapping
     src/insert_scan.cpp
     src/raycast.cpp
     src/neighbours.cpp
+    src/patch_index.cpp
+    src/traversability.cpp
     src/map_stats.cpp
     src/map_file.cpp
     src/map_export.cpp
   PUBLIC_DEPS strata::data Eigen3::Eigen
-  PRIVATE_DEPS ZLIB::ZLIB PNG::PNG
+  PRIVATE_DEPS ZLIB::ZLIB PNG::PNG Threads::Threads
 )

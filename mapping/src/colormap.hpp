@@ -26,4 +26,13 @@ inline Rgb height_colour(double v, double lo, double hi) {
   return c;
 }
 
+/// Red (0) through yellow (0.5) to green (1).
+inline Rgb traversability_colour(double t) {
+  const double s = std::clamp(t, 0.0, 1.0);
+  const double r = s < 0.5 ? 1.0 : 2.0 * (1.0 - s);
+  const double g = s < 0.5 ? 2.0 * s : 1.0;
+  return {static_cast<std::uint8_t>(std::lround(220 * r)), static_cast<std::uint8_t>(std::lround(200 * g)),
+          static_cast<std::uint8_t>(40)};
+}
+
 }  // namespace strata::mapping::detail

@@ -5,6 +5,7 @@
 #include <png.h>
 
 #include <array>
+#include <functional>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -87,31 +88,33 @@ void export_ply(const MlsMap& map, const std::string& path, const PlyExportParam
   data::write_file_atomically(path, out);
 }
 
-void export_height_png(const MlsMap& map, const std::string& path) {
+namespace {
+
+// One RGBA pixel per cell over the map's bounds (north up), coloured by `colour` of each cell.
+void export_raster(const MlsMap& map, const std::string& path, const char* what,
+                   const std::function<bool(CellIndex, PatchRange, detail::Rgb&)>& colour) {
   const MapStats stats = compute_stats(map);
-  if (stats.patches == 0) throw std::invalid_argument("export_height_png: the map is empty");
+  if (stats.patches == 0) throw std::invalid_argument(std::string(what) + ": the map is empty");
   const double r = map.resolution();
   const CellIndex lo = map.cell_at(stats.min.x() + 0.5 * r, stats.min.y() + 0.5 * r);
   const CellIndex hi = map.cell_at(stats.max.x() - 0.5 * r, stats.max.y() - 0.5 * r);
   const int width = hi.x - lo.x + 1, height = hi.y - lo.y + 1;
   constexpr int kMaxSide = 16384;
   if (width > kMaxSide || height > kMaxSide) {
-    throw std::invalid_argument("export_height_png: map is " + std::to_string(width) + " x " +
+    throw std::invalid_argument(std::string(what) + ": map is " + std::to_string(width) + " x " +
                                 std::to_string(height) + " cells, more than " +
                                 std::to_string(kMaxSide) + " a side");
   }
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4, 0);
+  const auto w = static_cast<std::size_t>(width);
+  std::vector<std::uint8_t> rgba(w * static_cast<std::size_t>(height) * 4, 0);
   map.for_each_cell([&](CellIndex c, PatchRange patches) {
-    const Patch& top = patches[patches.size() - 1];
-    detail::Rgb colour = detail::height_colour(top.mean, stats.min.z(), stats.max.z());
-    if (top.is_vertical()) {
-      for (auto& v : colour) v = static_cast<std::uint8_t>(v / 2);
-    }
+    detail::Rgb rgb;
+    if (!colour(c, patches, rgb)) return;
     const std::size_t row = static_cast<std::size_t>(hi.y - c.y);  // north up
-    std::uint8_t* px = &rgba[(row * static_cast<std::size_t>(width) + static_cast<std::size_t>(c.x - lo.x)) * 4];
-    px[0] = colour[0];
-    px[1] = colour[1];
-    px[2] = colour[2];
+    std::uint8_t* px = &rgba[(row * w + static_cast<std::size_t>(c.x - lo.x)) * 4];
+    px[0] = rgb[0];
+    px[1] = rgb[1];
+    px[2] = rgb[2];
     px[3] = 255;
   });
 
@@ -120,23 +123,46 @@ void export_height_png(const MlsMap& map, const std::string& path) {
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
     png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("export_height_png: cannot initialise libpng");
+    throw std::runtime_error(std::string(what) + ": cannot initialise libpng");
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("export_height_png: libpng failed encoding " + path);
+    throw std::runtime_error(std::string(what) + ": libpng failed encoding " + path);
   }
   png_set_write_fn(png, &encoded, png_write_to_string, nullptr);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
                PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
                PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
-  for (int y = 0; y < height; ++y) {
-    png_write_row(png, &rgba[static_cast<std::size_t>(y) * static_cast<std::size_t>(width) * 4]);
-  }
+  for (int y = 0; y < height; ++y) png_write_row(png, &rgba[static_cast<std::size_t>(y) * w * 4]);
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   data::write_file_atomically(path, encoded);
+}
+
+}  // namespace
+
+void export_height_png(const MlsMap& map, const std::string& path) {
+  const MapStats stats = compute_stats(map);
+  export_raster(map, path, "export_height_png", [&](CellIndex, PatchRange patches, detail::Rgb& rgb) {
+    const Patch& top = patches[patches.size() - 1];
+    rgb = detail::height_colour(top.mean, stats.min.z(), stats.max.z());
+    if (top.is_vertical()) {
+      for (auto& v : rgb) v = static_cast<std::uint8_t>(v / 2);
+    }
+    return true;
+  });
+}
+
+void export_traversability_png(const MlsMap& map, const TraversabilityMap& layer,
+                               const std::string& path) {
+  export_raster(map, path, "export_traversability_png",
+                [&](CellIndex c, PatchRange patches, detail::Rgb& rgb) {
+                  const auto t = layer.value({c, patches.size() - 1});
+                  if (!t) return false;
+                  rgb = detail::traversability_colour(*t);
+                  return true;
+                });
 }
 
 }  // namespace strata::mapping

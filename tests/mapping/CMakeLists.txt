@@ -6,6 +6,7 @@ strata_add_test_suite(mapping
     neighbours_test.cpp
     map_file_test.cpp
     map_export_test.cpp
+    traversability_test.cpp
     threedtk_map_test.cpp
   DEPS strata::mapping strata::data
 )

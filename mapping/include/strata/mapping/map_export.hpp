@@ -2,6 +2,7 @@
 /// @file Exports of the MLS map for viewers: PLY meshes (CloudCompare, MeshLab) and PNG rasters.
 
 #include <strata/mapping/mls_map.hpp>
+#include <strata/mapping/traversability.hpp>
 
 #include <string>
 
@@ -20,5 +21,11 @@ void export_ply(const MlsMap& map, const std::string& path, const PlyExportParam
 /// height in colour, vertical structures darker, unknown cells transparent. Atomic.
 /// @throws std::invalid_argument when the map is empty or wider than 16384 cells.
 void export_height_png(const MlsMap& map, const std::string& path);
+
+/// Writes a top-down PNG of the traversability of each cell's highest patch: red (0) through
+/// yellow to green (1), unknown cells transparent. Atomic.
+/// @throws std::invalid_argument when the map is empty or wider than 16384 cells.
+void export_traversability_png(const MlsMap& map, const TraversabilityMap& layer,
+                               const std::string& path);
 
 }  // namespace strata::mapping

@@ -1,0 +1,31 @@
+#pragma once
+// Internal: split [0, n) over the hardware threads. Each index is processed exactly once, so a
+// body that writes only its own outputs gives the same result as a serial loop.
+
+#include <algorithm>
+#include <cstddef>
+#include <thread>
+#include <vector>
+
+namespace strata::mapping::detail {
+
+template <typename Fn>
+void parallel_for(std::size_t n, Fn&& fn) {
+  const std::size_t threads =
+      std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), (n + 4095) / 4096);
+  if (threads <= 1) {
+    for (std::size_t i = 0; i < n; ++i) fn(i);
+    return;
+  }
+  std::vector<std::thread> pool;
+  const std::size_t chunk = (n + threads - 1) / threads;
+  for (std::size_t t = 0; t < threads; ++t) {
+    const std::size_t begin = t * chunk, end = std::min(n, begin + chunk);
+    pool.emplace_back([&fn, begin, end] {
+      for (std::size_t i = begin; i < end; ++i) fn(i);
+    });
+  }
+  for (auto& th : pool) th.join();
+}
+
+}  // namespace strata::mapping::detail

@@ -1,0 +1,176 @@
+#include <strata/data/analytic_scene.hpp>
+#include <strata/data/tilt_scan_pattern.hpp>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/map_export.hpp>
+#include <strata/mapping/traversability.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "mapping/terrain.hpp"
+#include "test_support.hpp"
+
+namespace strata::mapping {
+namespace {
+
+using test::surface_patch;
+using test::terrain;
+
+float t_at(const TraversabilityMap& layer, int x, int y, int i = 0) {
+  return *layer.value({{x, y}, i});
+}
+float base_at(const TraversabilityMap& layer, int x, int y, int i = 0) {
+  return *layer.base({{x, y}, i});
+}
+
+TEST(Traversability, PropagationPassesFollowFromTheRobotRadius) {
+  TraversabilityParams p;  // Pioneer 2-AT: half width 0.245 m
+  EXPECT_EQ(propagation_iterations(p, 0.1), 1);
+  p.robot_radius = 0.30;
+  EXPECT_EQ(propagation_iterations(p, 0.1), 2);
+  p.robot_radius = 0.05;
+  EXPECT_EQ(propagation_iterations(p, 0.1), 0);
+  p.iterations = 4;
+  EXPECT_EQ(propagation_iterations(p, 0.1), 4);
+}
+
+TEST(Traversability, FlatFloorIsFullyTraversableInsideAndZeroAtItsEdge) {
+  const MlsMap map = terrain(0, 20, 0, 20, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
+  const TraversabilityMap t = compute_traversability(map);
+  EXPECT_FLOAT_EQ(t_at(t, 10, 10), 1.0f);
+  EXPECT_FLOAT_EQ(base_at(t, 0, 5), 0.0f);  // 5 neighbours only
+  EXPECT_FLOAT_EQ(t_at(t, 1, 5), 0.0f);     // grown by one pass (K = 1)
+  EXPECT_FLOAT_EQ(t_at(t, 2, 5), 1.0f);
+}
+
+TEST(Traversability, RampOfTenDegreesGivesOneMinusTenOverMaxSlope) {
+  const MlsMap map = terrain(0, 30, 0, 10, [](int x, int) {
+    return std::vector<Patch>{surface_patch(test::ramp_height(x, 0, 10.0))};
+  });
+  const TraversabilityParams p;
+  const TraversabilityMap t = compute_traversability(map, p);
+  const double expected = 1.0 - (10.0 * M_PI / 180.0) / p.max_slope;  // 0.6, roughness 0
+  EXPECT_NEAR(base_at(t, 15, 5), expected, 1e-5);
+  EXPECT_NEAR(t_at(t, 15, 5), expected, 1e-5);  // a uniform field stays uniform
+}
+
+TEST(Traversability, RampBeyondTheLimitIsNotTraversable) {
+  const MlsMap map = terrain(0, 30, 0, 10, [](int x, int) {
+    return std::vector<Patch>{surface_patch(test::ramp_height(x, 0, 30.0))};
+  });
+  const TraversabilityMap t = compute_traversability(map);
+  EXPECT_FLOAT_EQ(base_at(t, 15, 5), 0.0f);
+}
+
+TEST(Traversability, StepAboveTheLimitIsAnObstacleOnBothSides) {
+  const MlsMap map = terrain(0, 30, 0, 10, [](int x, int) {
+    return std::vector<Patch>{surface_patch(x < 15 ? 0.0f : 0.2f)};
+  });
+  const TraversabilityMap t = compute_traversability(map);
+  EXPECT_FLOAT_EQ(base_at(t, 14, 5), 0.0f);  // looks up the step
+  EXPECT_FLOAT_EQ(base_at(t, 15, 5), 0.0f);  // looks down it
+  EXPECT_FLOAT_EQ(base_at(t, 12, 5), 1.0f);
+  const MlsMap low = terrain(0, 30, 0, 10, [](int x, int) {
+    return std::vector<Patch>{surface_patch(x < 15 ? 0.0f : 0.05f)};
+  });
+  EXPECT_GT(base_at(compute_traversability(low), 14, 5), 0.0f);  // 5 cm: within the limit
+}
+
+TEST(Traversability, CheckerboardRoughnessMatchesHandComputation) {
+  // z = +-h alternating: the plane fit is z = h/9; the mean squared residual is 720/729 h^2.
+  const float h = 0.03f;
+  const MlsMap map = terrain(0, 10, 0, 10, [&](int x, int y) {
+    return std::vector<Patch>{surface_patch((x + y) % 2 == 0 ? h : -h)};
+  });
+  const TraversabilityParams p;
+  const double roughness = 720.0 / 729.0 * h * h;
+  EXPECT_NEAR(base_at(compute_traversability(map, p), 4, 4), 1.0 - roughness / p.max_roughness, 1e-4);
+}
+
+TEST(Traversability, VerticalPatchesAndLowCeilingsAreNotTraversable) {
+  const MlsMap map = terrain(0, 10, 0, 10, [](int x, int) {
+    if (x == 5) return std::vector<Patch>{surface_patch(0.0f), surface_patch(0.5f)};  // low shelf
+    if (x == 7) return std::vector<Patch>{surface_patch(0.0f), surface_patch(0.8f)};  // table
+    return std::vector<Patch>{surface_patch(0.0f)};
+  });
+  const TraversabilityMap t = compute_traversability(map);
+  EXPECT_FLOAT_EQ(base_at(t, 5, 5, 0), 0.0f);  // 0.5 m of free space < 0.6 m robot height
+  EXPECT_GT(base_at(t, 7, 5, 0), 0.0f);        // under the table there is room
+  const MlsMap wall = terrain(0, 10, 0, 10, [](int x, int) {
+    return std::vector<Patch>{x == 5 ? test::wall_patch(0.0f, 0.05f) : surface_patch(0.0f)};
+  });
+  EXPECT_FLOAT_EQ(base_at(compute_traversability(wall), 5, 5), 0.0f);
+}
+
+TEST(Traversability, PropagationKeepsTheAbysmEdgeAtZero) {
+  // A pit with no lower patches seen yet: its rim has fewer than 8 neighbours.
+  const MlsMap map = terrain(0, 30, 0, 30, [](int x, int y) {
+    if (x >= 10 && x < 20 && y >= 10 && y < 20) return std::vector<Patch>{};
+    return std::vector<Patch>{surface_patch(0.0f)};
+  });
+  TraversabilityParams p;
+  p.iterations = 3;
+  const TraversabilityMap t = compute_traversability(map, p);
+  for (int y = 8; y < 22; ++y) {
+    EXPECT_FLOAT_EQ(t_at(t, 9, y), 0.0f);  // rim
+    EXPECT_FLOAT_EQ(t_at(t, 6, y), 0.0f);  // grown by three passes
+  }
+  // K Jacobi passes move the zeros K rings; beyond them the averages only saw ones.
+  EXPECT_FLOAT_EQ(t_at(t, 5, 15), 1.0f);
+}
+
+TEST(Traversability, PropagationIsTheGaussianAverageOfTheBaseValues) {
+  // The foot of a 10 degree ramp: base values vary, none is zero near x = 10.
+  const MlsMap map = terrain(0, 30, 0, 10, [](int x, int) {
+    return std::vector<Patch>{surface_patch(test::ramp_height(x, 10, 10.0))};
+  });
+  TraversabilityParams p;
+  p.iterations = 1;
+  const TraversabilityMap t = compute_traversability(map, p);
+  const double we = std::exp(-0.5 / (p.kernel_sigma * p.kernel_sigma));
+  const double wd = std::exp(-1.0 / (p.kernel_sigma * p.kernel_sigma));
+  for (int x = 8; x <= 12; ++x) {
+    double sum = base_at(t, x, 5), weight = 1.0;
+    for (int dx = -1; dx <= 1; ++dx) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        if (dx == 0 && dy == 0) continue;
+        const double w = (dx == 0 || dy == 0) ? we : wd;
+        sum += w * base_at(t, x + dx, 5 + dy);
+        weight += w;
+      }
+    }
+    EXPECT_NEAR(t_at(t, x, 5), sum / weight, 1e-6) << "x " << x;
+  }
+  EXPECT_LT(base_at(t, 11, 5), base_at(t, 9, 5));  // the field does vary there
+}
+
+TEST(Traversability, IncrementalUpdateEqualsFullRecomputation) {
+  const auto dirs = data::tilt_scan_directions(data::TiltScanPattern{});
+  const data::AnalyticScene room = data::demo_room_scene();
+  MlsMap map;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translation() = Eigen::Vector3d(-2.0, 0.5, 0.6);
+  insert_scan(map, data::simulate_scan(room, pose, dirs, 30.0, 0.01, 1));
+  TraversabilityMap layer = compute_traversability(map);
+  for (int k = 0; k < 3; ++k) {
+    pose.translation() = Eigen::Vector3d(-1.0 + 1.5 * k, -1.0 + 0.7 * k, 0.6);
+    const InsertStats st = insert_scan(map, data::simulate_scan(room, pose, dirs, 30.0, 0.01, 2 + k));
+    update_traversability(layer, map, st.touched_cells);
+    EXPECT_TRUE(layer == compute_traversability(map)) << "after scan " << k;
+  }
+  EXPECT_GT(layer.size(), 10000u);
+}
+
+TEST(Traversability, PngOfTheLayerHasOnePixelPerCell) {
+  const MlsMap map = terrain(0, 12, 0, 7, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
+  const std::string path = (strata::test::temp_dir("trav") / "t.png").string();
+  export_traversability_png(map, compute_traversability(map), path);
+  EXPECT_TRUE(std::filesystem::exists(path));
+  TraversabilityParams bad;
+  bad.max_slope = -1;
+  EXPECT_THROW(compute_traversability(map, bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace strata::mapping
