@@ -27,3 +27,15 @@ if(STRATA_BUILD_BENCH)
     target_link_libraries(strata_octomap INTERFACE ${OCTOMAP_LIBRARIES})
   endif()
 endif()
+
+# robot/ (issue 3): urdfdom for the URDF model; urdfdom 3.0 exports per-library targets without
+# one umbrella, and the Gazebo sensor block is read with the TinyXML that urdfdom itself links.
+find_package(urdfdom CONFIG REQUIRED)
+find_library(STRATA_TINYXML_LIBRARY tinyxml REQUIRED)
+find_path(STRATA_TINYXML_INCLUDE_DIR tinyxml.h REQUIRED)
+if(NOT TARGET strata_urdfdom)
+  add_library(strata_urdfdom INTERFACE IMPORTED)
+  target_include_directories(strata_urdfdom SYSTEM INTERFACE ${urdfdom_INCLUDE_DIRS}
+    ${STRATA_TINYXML_INCLUDE_DIR})
+  target_link_libraries(strata_urdfdom INTERFACE urdfdom::urdfdom_model ${STRATA_TINYXML_LIBRARY})
+endif()

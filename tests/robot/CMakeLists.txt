@@ -1,0 +1,7 @@
+strata_add_test_suite(robot
+  SOURCES
+    robot_model_test.cpp
+    scan_pattern_test.cpp
+  DEPS strata::robot strata::data
+)
+target_compile_definitions(robot_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
