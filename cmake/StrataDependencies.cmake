@@ -9,6 +9,7 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(Ceres 2 REQUIRED)
 
 if(STRATA_BUILD_APPS)
   find_package(CLI11 CONFIG REQUIRED)

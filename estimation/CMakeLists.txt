@@ -1,0 +1,22 @@
+# Estimation: pose graph (g2o I/O, Ceres solver, SE-Sync objective) and quality reports.
+# Registration (PCL) and Monte Carlo localization join this target later.
+strata_add_module(estimation
+  SOURCES
+    src/pose_graph/pose_graph.cpp
+    src/pose_graph/g2o_io.cpp
+    src/pose_graph/graph_components.cpp
+    src/pose_graph/se_sync_objective.cpp
+    src/pose_graph/chordal_initialization.cpp
+    src/pose_graph/edge_residuals.cpp
+    src/pose_graph/cost_functions.cpp
+    src/pose_graph/ceres_graph.cpp
+    src/pose_graph/pose_graph_solver.cpp
+    src/pose_graph/position_uncertainty.cpp
+    src/report/trajectory_error.cpp
+    src/report/pose_graph_report.cpp
+    src/report/report_json.cpp
+    src/report/report_html.cpp
+    src/report/svg_plots.cpp
+  PUBLIC_DEPS strata::data Eigen3::Eigen
+  PRIVATE_DEPS Ceres::ceres
+)
