@@ -11,6 +11,15 @@ find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Ceres 2 REQUIRED)
 
+# planning/: OMPL 1.5 gives variables; wrap them once. Only its own include folder goes in:
+# OMPL_INCLUDE_DIRS also lists /usr/include, which as a SYSTEM folder breaks #include_next.
+find_package(ompl REQUIRED)
+if(NOT TARGET strata_ompl)
+  add_library(strata_ompl INTERFACE IMPORTED)
+  target_include_directories(strata_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
+  target_link_libraries(strata_ompl INTERFACE ${OMPL_LIBRARIES})
+endif()
+
 if(STRATA_BUILD_APPS)
   find_package(CLI11 CONFIG REQUIRED)
   find_package(nlohmann_json 3 CONFIG REQUIRED)
@@ -40,3 +49,10 @@ if(NOT TARGET strata_urdfdom)
     ${STRATA_TINYXML_INCLUDE_DIR})
   target_link_libraries(strata_urdfdom INTERFACE urdfdom::urdfdom_model ${STRATA_TINYXML_LIBRARY})
 endif()
+
+# robot/sim (issue 3): SDFormat worlds, one Embree scene, meshes through assimp; Embree's config
+# finds TBB, which the simulator also uses to cast lines in parallel.
+find_package(sdformat12 CONFIG REQUIRED)
+find_package(embree 3 CONFIG REQUIRED)
+find_package(assimp CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)

@@ -1,0 +1,28 @@
+#pragma once
+/// @file Exact travel costs to every patch: the deterministic value iteration of the paper,
+/// computed as Dijkstra's algorithm. The oracle of the planning tests.
+
+#include <strata/planning/patch_graph.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace strata::planning {
+
+struct DijkstraResult {
+  static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
+  std::uint32_t source = 0;
+  std::vector<double> cost;             ///< Cheapest cost from the source; kUnreachable if none.
+  std::vector<std::int32_t> parent;     ///< Previous node on the cheapest path; -1 at the source.
+
+  bool reachable(std::uint32_t node) const { return cost[node] < kUnreachable; }
+};
+
+/// Costs from `source` to all nodes. @throws std::out_of_range on a source outside the graph.
+DijkstraResult dijkstra(const PatchGraph& graph, std::uint32_t source);
+
+/// Nodes from the source to `goal`, both included; empty when the goal is unreachable.
+std::vector<std::uint32_t> extract_path(const DijkstraResult& result, std::uint32_t goal);
+
+}  // namespace strata::planning

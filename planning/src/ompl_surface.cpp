@@ -1,0 +1,136 @@
+#include "ompl_surface.hpp"
+
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/base/spaces/SE2StateSpace.h>
+
+#include <cmath>
+
+namespace strata::planning::detail {
+namespace {
+
+const ob::SE2StateSpace::StateType* se2(const ob::State* s) {
+  return s->as<ob::CompoundState>()->as<ob::SE2StateSpace::StateType>(0);
+}
+double z_of(const ob::State* s) {
+  return s->as<ob::CompoundState>()->as<ob::RealVectorStateSpace::StateType>(1)->values[0];
+}
+
+}  // namespace
+
+SurfaceState read_state(const ob::State* s) {
+  const auto* p = se2(s);
+  return {p->getX(), p->getY(), p->getYaw(), z_of(s)};
+}
+
+void write_state(ob::State* s, const SurfaceState& v) {
+  auto* cs = s->as<ob::CompoundState>();
+  auto* p = cs->as<ob::SE2StateSpace::StateType>(0);
+  p->setXY(v.x, v.y);
+  p->setYaw(v.yaw);
+  cs->as<ob::RealVectorStateSpace::StateType>(1)->values[0] = v.z;
+}
+
+ob::StateSpacePtr make_surface_space(const mapping::MlsMap& map, double margin) {
+  auto plane = std::make_shared<ob::SE2StateSpace>();
+  plane->setSubspaceWeight(1, 0.0);  // turning on the spot is free: distance is the xy distance
+  const auto bounds = map.tile_bounds();
+  const auto heights = map.height_bounds();
+  ob::RealVectorBounds xy(2);
+  const double s = map.tile_size() * map.resolution();
+  xy.setLow(0, (bounds ? bounds->min.x * s : 0.0) - margin);
+  xy.setHigh(0, (bounds ? (bounds->max.x + 1) * s : 1.0) + margin);
+  xy.setLow(1, (bounds ? bounds->min.y * s : 0.0) - margin);
+  xy.setHigh(1, (bounds ? (bounds->max.y + 1) * s : 1.0) + margin);
+  plane->setBounds(xy);
+  auto level = std::make_shared<ob::RealVectorStateSpace>(1);
+  level->setBounds((heights ? heights->first : 0.0) - margin, (heights ? heights->second : 0.0) + margin);
+  auto space = std::make_shared<ob::CompoundStateSpace>();
+  space->addSubspace(plane, 1.0);
+  space->addSubspace(level, 1.0);
+  space->lock();
+  return space;
+}
+
+TraversableSampler::TraversableSampler(const ob::StateSpace* space,
+                                       const std::shared_ptr<const SamplingSet>* set, std::uint32_t seed)
+    : ob::StateSampler(space), set_(set) {
+  rng_.setLocalSeed(seed);
+}
+
+void TraversableSampler::sampleUniform(ob::State* state) {
+  const SamplingSet& set = **set_;
+  if (set.traversable.empty()) {
+    space_->allocDefaultStateSampler()->sampleUniform(state);
+    return;
+  }
+  const auto k = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(set.traversable.size()) - 1));
+  const Eigen::Vector3f& c = set.graph->centre[set.traversable[k]];
+  const double h = 0.5 * set.graph->resolution * 0.999;
+  write_state(state, {c.x() + rng_.uniformReal(-h, h), c.y() + rng_.uniformReal(-h, h),
+                      rng_.uniformReal(-M_PI, M_PI), c.z()});
+}
+
+void TraversableSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
+  const SurfaceState n = read_state(near);
+  write_state(state, {n.x + rng_.uniformReal(-distance, distance),
+                      n.y + rng_.uniformReal(-distance, distance), rng_.uniformReal(-M_PI, M_PI), n.z});
+}
+
+void TraversableSampler::sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) {
+  const SurfaceState m = read_state(mean);
+  write_state(state, {m.x + rng_.gaussian(0.0, std_dev), m.y + rng_.gaussian(0.0, std_dev),
+                      rng_.uniformReal(-M_PI, M_PI), m.z});
+}
+
+bool SurfaceValidityChecker::isValid(const ob::State* state) const {
+  const SurfaceState s = read_state(state);
+  const auto ref = patch_near(surface_, s.x, s.y, s.z);
+  return ref && traversability(surface_, *ref) > 0.0f &&
+         footprint_clear(surface_, *ref, s.x, s.y, s.yaw);
+}
+
+bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
+  const SurfaceState a = read_state(s1), b = read_state(s2);
+  const auto from = patch_near(surface_, a.x, a.y, a.z);
+  const auto to = patch_near(surface_, b.x, b.y, b.z);
+  if (!from || !to) return false;
+  const WalkResult w = walk_segment(surface_, *from, {a.x, a.y}, {b.x, b.y}, a.yaw, b.yaw, true);
+  return w.valid && w.end == *to;
+}
+
+bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
+                                         std::pair<ob::State*, double>& last_valid) const {
+  if (checkMotion(s1, s2)) return true;
+  // Walk back in halves to a prefix that is valid (enough for the planners' extend steps).
+  double f = 0.5;
+  ob::State* probe = si_->allocState();
+  for (int i = 0; i < 8; ++i, f *= 0.5) {
+    si_->getStateSpace()->interpolate(s1, s2, f, probe);
+    if (checkMotion(s1, probe)) break;
+  }
+  if (last_valid.first) si_->copyState(last_valid.first, probe);
+  last_valid.second = f < 0.005 ? 0.0 : f;
+  si_->freeState(probe);
+  return false;
+}
+
+StepCostObjective::StepCostObjective(const ob::SpaceInformationPtr& si, const Surface& surface)
+    : ob::OptimizationObjective(si), surface_(surface) {
+  description_ = "MLS step cost (paper eq. 1)";
+}
+
+ob::Cost StepCostObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+  const SurfaceState a = read_state(s1), b = read_state(s2);
+  const double straight = std::hypot(b.x - a.x, b.y - a.y);
+  const auto from = patch_near(surface_, a.x, a.y, a.z);
+  if (!from) return ob::Cost(kBrokenMotion + straight);
+  const WalkResult w = walk_segment(surface_, *from, {a.x, a.y}, {b.x, b.y}, a.yaw, b.yaw, false);
+  return ob::Cost(w.valid ? w.cost : kBrokenMotion + straight);
+}
+
+ob::Cost StepCostObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const {
+  const SurfaceState a = read_state(s1), b = read_state(s2);
+  return ob::Cost(std::hypot(b.x - a.x, b.y - a.y));
+}
+
+}  // namespace strata::planning::detail

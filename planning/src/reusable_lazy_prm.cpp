@@ -1,0 +1,37 @@
+#include "reusable_lazy_prm.hpp"
+
+#include <ompl/base/OptimizationObjective.h>
+
+#include <boost/graph/adjacency_list.hpp>
+
+namespace strata::planning::detail {
+
+void ReusableLazyPrmStar::grow(const ompl::base::PlannerTerminationCondition& ptc) {
+  if (!sampler_) sampler_ = si_->allocStateSampler();
+  ompl::base::State* work = si_->allocState();
+  while (!ptc) {
+    sampler_->sampleUniform(work);
+    addMilestone(si_->cloneState(work));  // lazily: checked when a query's path uses it
+  }
+  si_->freeState(work);
+}
+
+std::size_t ReusableLazyPrmStar::invalidate(
+    const std::function<bool(const ompl::base::State*)>& vertex_affected,
+    const std::function<bool(const ompl::base::State*, const ompl::base::State*)>& edge_affected) {
+  for (const Vertex v : boost::make_iterator_range(boost::vertices(g_))) {
+    if (vertex_affected(stateProperty_[v])) vertexValidityProperty_[v] = VALIDITY_UNKNOWN;
+  }
+  std::size_t touched = 0;
+  for (const Edge e : boost::make_iterator_range(boost::edges(g_))) {
+    const ompl::base::State* a = stateProperty_[boost::source(e, g_)];
+    const ompl::base::State* b = stateProperty_[boost::target(e, g_)];
+    if (!edge_affected(a, b)) continue;
+    edgeValidityProperty_[e] = VALIDITY_UNKNOWN;
+    if (opt_) weightProperty_[e] = opt_->motionCost(a, b);
+    ++touched;
+  }
+  return touched;
+}
+
+}  // namespace strata::planning::detail

@@ -1,0 +1,140 @@
+#include <strata/planning/surface_walk.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace strata::planning {
+
+std::optional<mapping::PatchRef> patch_near(const Surface& s, double x, double y, double z) {
+  const mapping::CellIndex c = s.map->cell_at(x, y);
+  const mapping::PatchRange patches = s.map->patches(c);
+  std::optional<mapping::PatchRef> best;
+  double best_dz = s.level_tolerance;
+  for (int i = 0; i < patches.size(); ++i) {
+    const double dz = std::abs(patches[i].mean - z);
+    if (dz <= best_dz) {
+      best_dz = dz;
+      best = mapping::PatchRef{c, i};
+    }
+  }
+  return best;
+}
+
+float traversability(const Surface& s, const mapping::PatchRef& ref) {
+  const auto t = s.traversability->value(ref);
+  return t ? *t : 0.0f;
+}
+
+bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x, double y, double yaw) {
+  const mapping::MlsMap& map = *s.map;
+  const mapping::Patch& base = map.patches(centre.cell)[centre.index];
+  const double c = std::cos(yaw), sn = std::sin(yaw);
+  const double hl = 0.5 * s.footprint.length, hw = 0.5 * s.footprint.width;
+  const double reach = std::hypot(hl, hw);
+  const double slope = std::tan(s.footprint.max_slope);
+  const mapping::CellIndex lo = map.cell_at(x - reach, y - reach), hi = map.cell_at(x + reach, y + reach);
+  for (int cy = lo.y; cy <= hi.y; ++cy) {
+    for (int cx = lo.x; cx <= hi.x; ++cx) {
+      const Eigen::Vector2d p = map.cell_center({cx, cy});
+      const double dx = p.x() - x, dy = p.y() - y;
+      const double along = c * dx + sn * dy, across = -sn * dx + c * dy;
+      if (std::abs(along) > hl || std::abs(across) > hw) continue;
+      const mapping::PatchRange patches = map.patches({cx, cy});
+      int best = -1;
+      float best_dz = static_cast<float>(s.level_tolerance);
+      for (int i = 0; i < patches.size(); ++i) {
+        const float dz = std::abs(patches[i].mean - base.mean);
+        if (dz <= best_dz) {
+          best_dz = dz;
+          best = i;
+        }
+      }
+      if (best < 0) return false;  // unknown ground or a drop under the robot
+      const mapping::Patch& q = patches[best];
+      if (q.is_vertical()) return false;
+      if (best + 1 < patches.size() &&
+          patches[best + 1].bottom() - q.mean < static_cast<float>(s.footprint.robot_height)) {
+        return false;
+      }
+      if (best_dz > s.cost.max_step + std::hypot(dx, dy) * slope) return false;
+    }
+  }
+  return true;
+}
+
+WalkResult walk_segment(const Surface& s, const mapping::PatchRef& start, const Eigen::Vector2d& from,
+                        const Eigen::Vector2d& to, double yaw_from, double yaw_to,
+                        bool check_footprint) {
+  const mapping::MlsMap& map = *s.map;
+  WalkResult w;
+  w.end = start;
+  const mapping::CellIndex a = map.cell_at(from.x(), from.y()), b = map.cell_at(to.x(), to.y());
+  if (a != start.cell) {
+    w.reason = "the start position is not on the start patch's cell";
+    return w;
+  }
+  const int n = std::max(std::abs(b.x - a.x), std::abs(b.y - a.y));
+  const double dyaw = std::remainder(yaw_to - yaw_from, 2.0 * M_PI);
+  mapping::PatchRef cur = start;
+  float cur_top = map.patches(cur.cell)[cur.index].mean;
+  Eigen::Vector2d prev = from;
+  const float max_step = static_cast<float>(s.cost.max_step);
+  for (int k = 1; k <= n; ++k) {
+    const double f = static_cast<double>(k) / n;
+    const Eigen::Vector2d p = from + f * (to - from);
+    const mapping::CellIndex c = k == n ? b : map.cell_at(p.x(), p.y());
+    if (std::max(std::abs(c.x - cur.cell.x), std::abs(c.y - cur.cell.y)) > 1) {
+      w.reason = "the walk skipped a cell";  // cannot happen in exact arithmetic
+      return w;
+    }
+    float step_dz = 0.0f;
+    if (c != cur.cell) {
+      const mapping::PatchRange patches = map.patches(c);
+      int best = -1;
+      float best_dz = max_step;
+      for (int i = 0; i < patches.size(); ++i) {
+        const float dz = std::abs(patches[i].mean - cur_top);
+        if (dz <= best_dz) {
+          best_dz = dz;
+          best = i;
+        }
+      }
+      if (best < 0) {
+        w.reason = "no patch within the step limit at cell (" + std::to_string(c.x) + ", " +
+                   std::to_string(c.y) + ")";
+        return w;
+      }
+      const mapping::PatchRef next{c, best};
+      const float t = traversability(s, next);
+      if (t <= 0.0f) {
+        w.reason = "non-traversable patch at cell (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+        return w;
+      }
+      step_dz = patches[best].mean - cur_top;
+      const double d = std::sqrt((p - prev).squaredNorm() + static_cast<double>(step_dz) * step_dz);
+      w.length += d;
+      w.cost += step_cost(d, t, s.cost.penalty_weight);
+      cur = next;
+      cur_top = patches[best].mean;
+      ++w.steps;
+    } else {
+      const double d = (p - prev).norm();
+      w.length += d;
+      w.cost += d;
+    }
+    prev = p;
+    if (check_footprint && !footprint_clear(s, cur, p.x(), p.y(), yaw_from + f * dyaw)) {
+      w.reason = "the footprint does not fit at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+      return w;
+    }
+  }
+  if (n == 0) {
+    w.length = (to - from).norm();
+    w.cost = w.length;
+  }
+  w.end = cur;
+  w.valid = true;
+  return w;
+}
+
+}  // namespace strata::planning

@@ -1,0 +1,186 @@
+// OMPL on the analytic terrains: valid paths within 10 % of the Dijkstra optimum, and a status
+// on every result.
+
+#include <strata/mapping/traversability.hpp>
+
+#include <gtest/gtest.h>
+
+#include "planning/analytic_maps.hpp"
+
+namespace strata::planning {
+namespace {
+
+using namespace test;
+
+std::vector<mapping::Patch> floor0(int, int) { return {surface_patch(0.0f)}; }
+
+PlannerParams quick(PlannerType type = PlannerType::lazyprmstar) {
+  PlannerParams p;
+  p.type = type;
+  p.time_limit = 2.0;
+  return p;
+}
+
+TEST(Planner, FlatFloorWithEachPlanner) {
+  const Scene s(terrain(0, 40, 0, 40, floor0));
+  for (PlannerType type : {PlannerType::lazyprmstar, PlannerType::prmstar, PlannerType::rrtstar}) {
+    MlsPlanner planner(s.map, s.layer, quick(type));
+    const PlanResult r = planner.plan(at(5, 5), at(34, 30));
+    SCOPED_TRACE(to_string(type));
+    EXPECT_NEAR(r.dijkstra_cost, octile(29, 25), 1e-5);
+    expect_valid_and_near_optimal(s, planner, r);
+  }
+}
+
+TEST(Planner, RampWithinTheLimit) {
+  const Scene s(terrain(0, 80, 0, 30, [](int x, int) {
+    const float z = x < 20 ? 0.0f : mapping::test::ramp_height(std::min(x, 60), 20, 10.0);
+    return std::vector<mapping::Patch>{surface_patch(z)};
+  }));
+  MlsPlanner planner(s.map, s.layer, quick());
+  const double top = mapping::test::ramp_height(60, 20, 10.0);
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(75, 15, top)));
+}
+
+TEST(Planner, UnreachableGoalIsNoPathNeverApproximate) {
+  const Scene s(terrain(0, 80, 0, 30, [](int x, int) {
+    const float z = x < 20 ? 0.0f : mapping::test::ramp_height(std::min(x, 40), 20, 30.0);
+    return std::vector<mapping::Patch>{surface_patch(z)};
+  }));
+  MlsPlanner planner(s.map, s.layer, quick());
+  const double top = mapping::test::ramp_height(40, 20, 30.0);
+  const PlanResult r = planner.plan(at(5, 15), at(60, 15, top));
+  EXPECT_EQ(r.status, PlanStatus::no_path) << r.message;
+  EXPECT_TRUE(r.waypoints.empty());
+  // On the steep ramp itself the goal is not traversable.
+  EXPECT_EQ(planner.plan(at(5, 15), at(30, 15, mapping::test::ramp_height(30, 20, 30.0))).status,
+            PlanStatus::invalid_goal);
+}
+
+TEST(Planner, InvalidStartGoalAndPositionsOffTheMap) {
+  const Scene s(terrain(0, 40, 0, 40, floor0));
+  MlsPlanner planner(s.map, s.layer, quick());
+  EXPECT_EQ(planner.plan(at(0, 20), at(20, 20)).status, PlanStatus::invalid_start);  // the edge
+  EXPECT_EQ(planner.plan(at(20, 20), at(39, 39)).status, PlanStatus::invalid_goal);
+  EXPECT_THROW(planner.plan(at(100, 20), at(20, 20)), std::invalid_argument);
+  EXPECT_THROW(planner.plan(at(20, 20), at(20, 20, 5.0)), std::invalid_argument);  // no level there
+}
+
+TEST(Planner, AroundAnAbysmAndAPlatform) {
+  const Scene s(terrain(0, 60, 0, 40, [](int x, int y) {
+    if (x >= 25 && x < 35 && y >= 15 && y < 25) return std::vector<mapping::Patch>{};  // pit
+    const bool up = x >= 40 && x < 45 && y >= 5 && y < 30;
+    return std::vector<mapping::Patch>{surface_patch(up ? 0.3f : 0.0f)};
+  }));
+  MlsPlanner planner(s.map, s.layer, quick());
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(55, 20)));
+}
+
+// A wall across the map (x = 30) with a door of `door` cells centred on y = 20.
+Scene door_scene(int door) {
+  const int lo = 20 - door / 2;
+  return Scene(terrain(0, 60, 0, 40, [=](int x, int y) {
+    if (x == 30 && (y < lo || y >= lo + door)) return std::vector<mapping::Patch>{wall_patch(0.0f, 2.0f)};
+    return std::vector<mapping::Patch>{surface_patch(0.0f)};
+  }));
+}
+
+TEST(Planner, DoorExactlyOneRobotWidePasses) {
+  const Scene s = door_scene(5);  // 0.50 m; the Pioneer 2-AT is 0.49 m wide
+  EXPECT_GT(s.t(30, 20), 0.0f);
+  EXPECT_NEAR(s.dijkstra_cost(at(10, 20), at(50, 20)), octile(40, 0), 1e-5);
+  PlannerParams p = quick();
+  p.time_limit = 5.0;
+  MlsPlanner planner(s.map, s.layer, p);
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(50, 20)));
+}
+
+TEST(Planner, DoorSlightlyTooNarrowIsNoPath) {
+  const Scene s = door_scene(4);  // 0.40 m
+  for (int y = 15; y < 25; ++y) EXPECT_FLOAT_EQ(s.t(30, y), 0.0f);
+  MlsPlanner planner(s.map, s.layer, quick());
+  EXPECT_EQ(planner.plan(at(10, 20), at(50, 20)).status, PlanStatus::no_path);
+}
+
+// Road at z = 0 everywhere; a bridge along x over y in [10, 20): a 10 degree ramp up from x = 14
+// (it reaches the deck's height just before x = 60), a deck at kDeck over x in [60, 90) with the
+// road passing beneath it, and a ramp down to x = 136.
+constexpr float kDeck = 0.8f;
+float bridge_height(int x) {
+  if (x < 14 || x >= 136) return 0.0f;
+  if (x < 60) return std::min(kDeck, mapping::test::ramp_height(x, 14, 10.0));
+  if (x < 90) return kDeck;
+  return std::min(kDeck, mapping::test::ramp_height(136 - x, 0, 10.0));
+}
+Scene bridge_scene() {
+  return Scene(terrain(0, 150, 0, 30, [](int x, int y) {
+    if (y < 10 || y >= 20 || x < 14 || x >= 136) return std::vector<mapping::Patch>{surface_patch(0.0f)};
+    if (x >= 60 && x < 90) return std::vector<mapping::Patch>{surface_patch(0.0f), surface_patch(kDeck)};
+    return std::vector<mapping::Patch>{surface_patch(bridge_height(x))};
+  }));
+}
+
+TEST(Planner, FromUnderTheBridgeToItsDeckGoesByTheRamp) {
+  const Scene s = bridge_scene();
+  EXPECT_GT(s.t(75, 15, 0), 0.0f);  // the passage under the deck has room
+  EXPECT_GT(s.t(75, 15, 1), 0.0f);  // the deck
+  const Eigen::Vector3d under = at(75, 15, 0.0), deck = at(75, 15, kDeck);
+  const double cost = s.dijkstra_cost(under, deck);
+  ASSERT_TRUE(std::isfinite(cost));
+  EXPECT_GT(cost, 2 * (75 - 45) * kRes);  // out from under the deck and back up the ramp
+  PlannerParams p = quick();
+  p.time_limit = 5.0;
+  MlsPlanner planner(s.map, s.layer, p);
+  const PlanResult r = planner.plan(under, deck);
+  expect_valid_and_near_optimal(s, planner, r);
+  bool on_ramp = false;
+  for (const auto& w : r.waypoints) on_ramp |= w.z() > 0.05 && w.z() < kDeck - 0.05;
+  // Waypoints may sit only at the ramp's ends; then the walk between them climbs it.
+  if (!on_ramp) {
+    for (std::size_t i = 0; i + 1 < r.waypoints.size(); ++i) {
+      on_ramp |= std::abs(r.waypoints[i].z() - r.waypoints[i + 1].z()) > 0.3;
+    }
+  }
+  EXPECT_TRUE(on_ramp);
+}
+
+TEST(Planner, TwoLevelsThroughTheRampAndUnderTheDeck) {
+  const Scene s = bridge_scene();
+  MlsPlanner planner(s.map, s.layer, quick());
+  // Along the road beneath the deck, across the bridge's line, without climbing it.
+  const PlanResult under = planner.plan(at(75, 2), at(75, 27));
+  expect_valid_and_near_optimal(s, planner, under);
+  for (const auto& w : under.waypoints) EXPECT_LT(w.z(), 0.05);
+  // From the road near one end onto the deck (the roadmap of the first query is reused).
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(80, 15, kDeck)));
+}
+
+TEST(Planner, RoadmapSurvivesAMapChangeAndTheOldPathIsRevalidated) {
+  mapping::MlsMap map = terrain(0, 60, 0, 40, floor0);
+  mapping::TraversabilityMap layer = mapping::compute_traversability(map);
+  MlsPlanner planner(map, layer, quick());
+  planner.build_roadmap(0.3);
+  const std::size_t vertices = planner.roadmap_vertices();
+  EXPECT_GT(vertices, 50u);
+  const PlanResult first = planner.plan(at(5, 20), at(55, 20));
+  ASSERT_EQ(first.status, PlanStatus::exact);
+  // A wall appears across the straight line, leaving a gap at the top.
+  std::vector<mapping::CellIndex> touched;
+  for (int y = 0; y < 32; ++y) {
+    const mapping::Patch w = wall_patch(0.0f, 1.0f);
+    map.set_patches({30, y}, &w, 1);
+    touched.push_back({30, y});
+  }
+  mapping::update_traversability(layer, map, touched);
+  planner.map_changed(touched);
+  EXPECT_FALSE(planner.check_path(first.waypoints).valid);
+  EXPECT_GE(planner.roadmap_vertices(), vertices);  // kept, not rebuilt
+  const Scene truth(map);
+  const PlanResult second = planner.plan(at(5, 20), at(55, 20));
+  expect_valid_and_near_optimal(truth, planner, second);
+  EXPECT_DOUBLE_EQ(second.dijkstra_cost, truth.dijkstra_cost(at(5, 20), at(55, 20)));
+  EXPECT_GT(second.cost, first.cost + 0.5);  // the detour to the gap
+}
+
+}  // namespace
+}  // namespace strata::planning
