@@ -10,3 +10,4 @@ strata_add_module(robot
   PUBLIC_DEPS strata::data Eigen3::Eigen
   PRIVATE_DEPS strata_urdfdom
 )
+add_subdirectory(sim)

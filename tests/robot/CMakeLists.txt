@@ -2,6 +2,9 @@ strata_add_test_suite(robot
   SOURCES
     robot_model_test.cpp
     scan_pattern_test.cpp
-  DEPS strata::robot strata::data
+    world_test.cpp
+    lidar_test.cpp
+    simulated_robot_test.cpp
+  DEPS strata::robot strata::sim strata::mapping strata::data
 )
 target_compile_definitions(robot_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

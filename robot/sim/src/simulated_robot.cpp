@@ -1,0 +1,231 @@
+#include <strata/robot/scan_pattern.hpp>
+#include <strata/sim/simulated_robot.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace strata::sim {
+namespace {
+
+double wrap_angle(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+std::string at(double x, double y) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.2f, %.2f)", x, y);
+  return buf;
+}
+
+}  // namespace
+
+std::string validate(const SimRobotParams& p) {
+  if (!(p.speed > 0.0)) return "speed must be > 0 m/s";
+  if (!(p.turn_rate > 0.0)) return "turn_rate must be > 0 rad/s";
+  if (!(p.step > 0.0)) return "step must be > 0 m";
+  if (!(p.step_limit > 0.0)) return "step_limit must be > 0 m";
+  if (!(p.max_slope > 0.0 && p.max_slope < M_PI / 2)) return "max_slope must be in (0, pi/2) rad";
+  if (!(p.wall_slope > 0.0 && p.wall_slope <= M_PI / 2)) return "wall_slope must be in (0, pi/2] rad";
+  if (!(p.goal_tolerance >= 0.0)) return "goal_tolerance must be >= 0 m";
+  if (!(p.odometry.translation >= 0.0) || !(p.odometry.yaw_per_metre >= 0.0) ||
+      !(p.odometry.yaw_per_turn >= 0.0)) {
+    return "odometry noise must be >= 0";
+  }
+  return {};
+}
+
+SimulatedRobot::SimulatedRobot(const RayCaster& world, robot::RobotModel model, double x, double y,
+                               double yaw, const SimRobotParams& params, double z_from)
+    : world_(&world), model_(std::move(model)), params_(params), rng_(params.seed) {
+  const std::string err = validate(params_);
+  if (!err.empty()) throw std::invalid_argument("SimulatedRobot: " + err);
+  const Eigen::AlignedBox3d& b = world.bounds();
+  if (std::isnan(z_from)) {
+    // The lowest upward-facing surface under the base: the floor of a room with a ceiling, the
+    // road under a bridge. Without one the robot is off the world (caught below).
+    const Eigen::Vector3f down(0.0f, 0.0f, -1.0f);
+    const Eigen::Vector3f top(static_cast<float>(x), static_cast<float>(y), static_cast<float>(b.max().z() + 1.0));
+    z_from = b.max().z() + 1.0;
+    float t = 0.0f;
+    while (const auto hit = world.cast(top, down, t, static_cast<float>(b.sizes().z() + 2.0))) {
+      if (!hit->from_inside(down)) z_from = top.z() - hit->distance + params_.step_limit + 0.01;
+      t = hit->distance + 1e-4f;
+    }
+  }
+  const double depth = z_from - b.min().z() + 1.0;
+  const std::vector<double> starts(model_.ground_contacts().size(), z_from);
+  const TerrainQuery q = rest_on_terrain(world, model_, x, y, yaw, starts, depth);
+  if (!q.pose) {
+    throw std::invalid_argument("SimulatedRobot: robot at " + at(x, y) +
+                                (q.inside_geometry ? " is inside geometry: " : " is off the world: ") +
+                                q.problem);
+  }
+  const auto [lo, hi] = std::minmax_element(q.pose->contact_heights.begin(), q.pose->contact_heights.end());
+  if (*hi - *lo > params_.step_limit + (model_.body().max - model_.body().min).head<2>().norm() *
+                                            std::tan(params_.max_slope)) {
+    throw std::invalid_argument("SimulatedRobot: robot at " + at(x, y) +
+                                " does not stand on one surface (ground heights under it range from " +
+                                std::to_string(*lo) + " to " + std::to_string(*hi) + " m)");
+  }
+  pose_ = *q.pose;
+  // Looking up from the base: a face seen from behind means the base is inside a solid.
+  const Eigen::Vector3f up(0.0f, 0.0f, 1.0f);
+  const auto above = world.cast(pose_.T_world_base.translation().cast<float>(), up, 0.0f,
+                                static_cast<float>(b.sizes().z() + 2.0));
+  if (above && above->from_inside(up)) {
+    throw std::invalid_argument("SimulatedRobot: robot at " + at(x, y) + " is inside geometry '" +
+                                world.object_name(above->object) + "'");
+  }
+  if (const auto hit = body_collision(pose_.T_world_base, 0.0)) {
+    throw std::invalid_argument("SimulatedRobot: robot at " + at(x, y) + " overlaps geometry '" + *hit + "'");
+  }
+  true_yaw_ = yaw;
+  true_x_ = x;
+  true_y_ = y;
+  T_world_odom_ = Eigen::Translation3d(pose_.T_world_base.translation()) *
+                  Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
+}
+
+Eigen::Isometry3d SimulatedRobot::odometry() const {
+  // x, y and yaw integrate the commands; height, roll and pitch are measured (an IMU and the
+  // wheel geometry), so they come from the true pose relative to the start.
+  const Eigen::Matrix3d R_tilt =
+      Eigen::AngleAxisd(-true_yaw_, Eigen::Vector3d::UnitZ()).toRotationMatrix() * pose_.T_world_base.linear();
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = Eigen::AngleAxisd(odom_yaw_, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_tilt;
+  T.translation() = Eigen::Vector3d(odom_x_, odom_y_,
+                                    pose_.T_world_base.translation().z() - T_world_odom_.translation().z());
+  return T;
+}
+
+std::vector<double> SimulatedRobot::contact_starts() const {
+  std::vector<double> z = pose_.contact_heights;
+  for (double& h : z) h += params_.step_limit + 0.01;
+  return z;
+}
+
+std::optional<std::string> SimulatedRobot::body_collision(const Eigen::Isometry3d& T, double distance) const {
+  const robot::BodyBox& body = model_.body();
+  const double z_lo = model_.ground_z() + params_.step_limit + 0.01, z_hi = body.max.z();
+  const float cos_wall = static_cast<float>(std::cos(params_.wall_slope));
+  struct Probe { Eigen::Vector3d dir; double reach; };
+  std::vector<Probe> probes{{Eigen::Vector3d::UnitX(), body.max.x() + distance}};
+  if (distance == 0.0) {
+    probes.push_back({-Eigen::Vector3d::UnitX(), -body.min.x()});
+    probes.push_back({Eigen::Vector3d::UnitY(), body.max.y()});
+    probes.push_back({-Eigen::Vector3d::UnitY(), -body.min.y()});
+  }
+  for (const Probe& p : probes) {
+    const Eigen::Vector3f dir = (T.linear() * p.dir).cast<float>();
+    for (int iz = 0; iz < 3; ++iz) {
+      const double z = z_lo + (z_hi - z_lo) * iz / 2.0;
+      for (int k = 0; k < 5; ++k) {
+        // Spread the probes across the body face perpendicular to the probe direction.
+        const double f = -1.0 + 0.5 * k;  // -1 .. 1
+        Eigen::Vector3d o(0.0, 0.0, z);
+        if (p.dir.x() != 0.0) o.y() = 0.5 * (body.min.y() + body.max.y()) + 0.49 * f * (body.max.y() - body.min.y());
+        else o.x() = 0.5 * (body.min.x() + body.max.x()) + 0.49 * f * (body.max.x() - body.min.x());
+        const Eigen::Vector3f origin = (T * o).cast<float>();
+        const auto hit = world_->cast(origin, dir, 0.0f, static_cast<float>(p.reach));
+        if (hit && (hit->from_inside(dir) || std::abs(hit->normal.z()) < cos_wall)) {
+          return world_->object_name(hit->object);
+        }
+      }
+    }
+  }
+  return std::nullopt;
+}
+
+robot::RobotScan SimulatedRobot::take_scan(const data::TiltScanPattern& pattern) {
+  const std::vector<robot::LineCommand> lines =
+      robot::scan_lines(robot::scan_pattern_for(model_.laser(), pattern), model_);
+  LidarParams lp = params_.lidar;
+  lp.seed = params_.lidar.seed * 1000003u + scans_++;
+  robot::RobotScan out;
+  out.scan = simulate_scan(*world_, model_, lines, pose_.T_world_base, lp);
+  time_ += static_cast<double>(lines.size()) / model_.laser().update_rate;
+  out.T_odom_base = odometry();
+  out.T_base_sensor = model_.T_base_sensor();
+  out.scan.T_world_sensor = out.T_odom_base * out.T_base_sensor;
+  out.scan.stamp = time_;
+  return out;
+}
+
+robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal) {
+  robot::FollowResult r;
+  const Eigen::Vector2d delta = goal - Eigen::Vector2d(odom_x_, odom_y_);
+  const double length = delta.norm();
+  auto finish = [&](robot::StopReason reason, double travelled, std::string detail) {
+    r.reason = reason;
+    r.distance = travelled;
+    r.progress = length > 0.0 ? std::min(1.0, travelled / length) : 1.0;
+    r.T_odom_base = odometry();
+    r.detail = std::move(detail);
+    return r;
+  };
+  if (length <= params_.goal_tolerance) return finish(robot::StopReason::reached, 0.0, "already there");
+
+  // Drift of this segment (OdometryNoise).
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double e_dist = params_.odometry.translation * normal(rng_);
+  const double e_yaw_rate = params_.odometry.yaw_per_metre * normal(rng_);
+  const double e_turn = params_.odometry.yaw_per_turn * normal(rng_);
+
+  // Turn in place.
+  const double turn = wrap_angle(std::atan2(delta.y(), delta.x()) - odom_yaw_);
+  if (std::abs(turn) > 1e-12) {
+    const double new_true_yaw = wrap_angle(true_yaw_ + turn * (1.0 + e_turn));
+    const TerrainQuery q = rest_on_terrain(*world_, model_, true_x_, true_y_, new_true_yaw,
+                                           contact_starts(), 2.0 * params_.step_limit + 0.02);
+    if (!q.pose) {
+      return finish(q.inside_geometry ? robot::StopReason::collision : robot::StopReason::fall, 0.0,
+                    "turning: " + q.problem);
+    }
+    if (const auto hit = body_collision(q.pose->T_world_base, 0.0)) {
+      return finish(robot::StopReason::collision, 0.0, "turning: body meets '" + *hit + "'");
+    }
+    pose_ = *q.pose;
+    true_yaw_ = new_true_yaw;
+    odom_yaw_ = wrap_angle(odom_yaw_ + turn);
+    time_ += std::abs(turn) / params_.turn_rate;
+  }
+
+  double travelled = 0.0;
+  while (travelled < length - params_.goal_tolerance) {
+    const double ds = std::min(params_.step, length - travelled);
+    const double ds_true = ds * (1.0 + e_dist);
+    const double yaw_next = wrap_angle(true_yaw_ + e_yaw_rate * ds_true);
+    if (const auto hit = body_collision(pose_.T_world_base, ds_true)) {
+      return finish(robot::StopReason::collision, travelled, "body meets '" + *hit + "'");
+    }
+    // Along the ground: the horizontal advance shrinks with the pitch.
+    const double horizontal = pose_.T_world_base.linear().col(0).head<2>().norm();
+    const double nx = true_x_ + ds_true * horizontal * std::cos(yaw_next);
+    const double ny = true_y_ + ds_true * horizontal * std::sin(yaw_next);
+    const TerrainQuery q = rest_on_terrain(*world_, model_, nx, ny, yaw_next, contact_starts(),
+                                           2.0 * params_.step_limit + 0.02);
+    if (!q.pose) {
+      if (q.inside_geometry) {
+        return finish(robot::StopReason::collision, travelled, "edge higher than the step limit: " + q.problem);
+      }
+      return finish(robot::StopReason::fall, travelled,
+                    "drop of more than " + std::to_string(params_.step_limit) + " m: " + q.problem);
+    }
+    if (q.pose->slope > params_.max_slope) {
+      char buf[96];
+      std::snprintf(buf, sizeof buf, "ground at %s slopes %.1f deg (limit %.1f deg)",
+                    at(nx, ny).c_str(), q.pose->slope * 180.0 / M_PI, params_.max_slope * 180.0 / M_PI);
+      return finish(robot::StopReason::too_steep, travelled, buf);
+    }
+    pose_ = *q.pose;
+    true_yaw_ = yaw_next;
+    true_x_ = nx;
+    true_y_ = ny;
+    odom_x_ += ds * horizontal * std::cos(odom_yaw_);
+    odom_y_ += ds * horizontal * std::sin(odom_yaw_);
+    travelled += ds;
+    time_ += ds / params_.speed;
+  }
+  return finish(robot::StopReason::reached, travelled, "");
+}
+
+}  // namespace strata::sim

@@ -1,0 +1,167 @@
+#include <strata/sim/simulated_robot.hpp>
+#include <strata/sim/world.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "robot/robot_fixtures.hpp"
+#include "robot/sim_worlds.hpp"
+#include "test_support.hpp"
+
+namespace strata::sim {
+namespace {
+
+robot::RobotModel pioneer() { return robot::load_robot_model(test::pioneer_urdf()); }
+
+SimRobotParams exact_params() {
+  SimRobotParams p;
+  p.odometry.translation = 0.0;
+  p.odometry.yaw_per_metre = 0.0;
+  return p;
+}
+
+// Nose-up angle of the base's x axis [rad].
+double pitch_up(const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d x = T.linear().col(0);
+  return std::atan2(x.z(), x.head<2>().norm());
+}
+
+// Flat ground (top z = 0) from x = -5 to 3, then a ramp of `angle` rising along +x.
+std::string ramp_world(const std::filesystem::path& dir, double angle) {
+  const double len = 6.0, t = 0.2;
+  const Eigen::Vector3d along(std::cos(angle), 0, std::sin(angle)), up(-std::sin(angle), 0, std::cos(angle));
+  const Eigen::Vector3d c = Eigen::Vector3d(3, 0, 0) + 0.5 * len * along - 0.5 * t * up;
+  return test::write_world(dir, "ramp.sdf",
+                           test::aabb_model("ground", -5, -3, -0.2, 3, 3, 0) +
+                               test::model_xml("ramp", test::pose_xml(c.x(), c.y(), c.z(), 0, -angle, 0),
+                                               test::box_xml(len, 4, t)));
+}
+
+TEST(SimulatedRobot, PitchOnARampEqualsTheRamp) {
+  const auto dir = test::temp_dir("simrobot");
+  const double angle = 12.0 * M_PI / 180.0;
+  const RayCaster rc(load_world(ramp_world(dir, angle)));
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
+  EXPECT_NEAR(pitch_up(r.true_pose_for_evaluation()), 0.0, 1e-6);
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.11, 1e-4);  // wheel radius
+  const robot::FollowResult res = r.follow_segment({5.5, 0});
+  EXPECT_EQ(res.reason, robot::StopReason::reached) << res.detail;
+  EXPECT_NEAR(pitch_up(r.true_pose_for_evaluation()), angle, 1e-4);
+  EXPECT_NEAR(pitch_up(r.odometry()), angle, 1e-4);  // the IMU part of odometry
+  // On the ramp the ground under the base rises by tan(angle) per metre.
+  const Eigen::Vector3d p = r.true_pose_for_evaluation().translation();
+  EXPECT_NEAR(p.z(), (p.x() - 3.0) * std::tan(angle) + 0.11 / std::cos(angle), 0.01);
+}
+
+TEST(SimulatedRobot, TooSteepSlopeStopsTheRobot) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(ramp_world(dir, 35.0 * M_PI / 180.0)));
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
+  const robot::FollowResult res = r.follow_segment({6, 0});
+  EXPECT_EQ(res.reason, robot::StopReason::too_steep) << res.detail;
+  EXPECT_GT(res.distance, 2.5);
+  EXPECT_LT(res.distance, 3.5);
+}
+
+TEST(SimulatedRobot, DrivingIntoAnAbysmIsAFall) {
+  const auto dir = test::temp_dir("simrobot");
+  // Ground with a 2 m deep pit at x in [3, 6].
+  const std::string world = test::write_world(
+      dir, "pit.sdf",
+      test::aabb_model("ground_a", -5, -3, -2.2, 3, 3, 0) + test::aabb_model("ground_b", 6, -3, -2.2, 10, 3, 0) +
+          test::aabb_model("pit_floor", 3, -3, -2.2, 6, 3, -2.0));
+  const RayCaster rc(load_world(world));
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
+  const robot::FollowResult res = r.follow_segment({8, 0});
+  EXPECT_EQ(res.reason, robot::StopReason::fall) << res.detail;
+  // The front wheels (0.134 m ahead of the base) reach the edge at x = 3.
+  EXPECT_NEAR(res.distance, 3.0 - 0.134, 0.06);
+  EXPECT_LT(res.progress, 0.4);
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.11, 1e-4);  // stopped at the edge
+}
+
+TEST(SimulatedRobot, DrivingIntoAWallIsACollision) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(test::write_world(dir, "room.sdf", test::box_room_models())));
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
+  const robot::FollowResult res = r.follow_segment({0, 5});  // north wall at y = 2
+  EXPECT_EQ(res.reason, robot::StopReason::collision) << res.detail;
+  EXPECT_NE(res.detail.find("wall_north"), std::string::npos) << res.detail;
+  // The body's side reaches the wall: its half length (0.25 m) short of y = 2.
+  EXPECT_NEAR(res.distance, 2.0 - 0.25, 0.06);
+  EXPECT_EQ(r.follow_segment({0, 0}).reason, robot::StopReason::reached);
+}
+
+TEST(SimulatedRobot, BadPlacementsFailClearly) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(test::write_world(
+      dir, "w.sdf", test::aabb_model("ground", -5, -5, -0.2, 5, 5, 0) + test::aabb_model("pillar", 2, 2, 0, 3, 3, 3))));
+  try {
+    SimulatedRobot(rc, pioneer(), 20, 0, 0);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("off the world"), std::string::npos) << e.what();
+  }
+  try {
+    SimulatedRobot(rc, pioneer(), 2.5, 2.5, 0, {}, 1.0);  // below the pillar's top, inside it
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("inside geometry"), std::string::npos) << e.what();
+  }
+  try {
+    SimulatedRobot(rc, pioneer(), 1.85, 2.5, 0);  // the body overlaps the pillar
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("pillar"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SimulatedRobot, OdometryDriftMatchesTheConfiguredNoise) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(test::write_world(dir, "flat.sdf", test::aabb_model("ground", -10, -10, -0.2, 10, 10, 0))));
+  const double d = 4.0;
+  const int runs = 200;
+  SimRobotParams p;  // defaults: 2 % of distance, 1 degree of yaw per metre
+  p.step = 0.2;
+  double s_dist = 0, s_dist2 = 0, s_yaw = 0, s_yaw2 = 0;
+  for (int i = 0; i < runs; ++i) {
+    p.seed = 1000 + static_cast<std::uint64_t>(i);
+    SimulatedRobot r(rc, pioneer(), -2, 0, 0, p);
+    ASSERT_EQ(r.follow_segment({d, 0}).reason, robot::StopReason::reached);
+    const Eigen::Isometry3d T_true = r.T_world_odom_for_evaluation().inverse() * r.true_pose_for_evaluation();
+    const Eigen::Isometry3d T_odom = r.odometry();
+    EXPECT_NEAR(T_odom.translation().x(), d, 1e-9);  // odometry believes it arrived
+    const double e_dist = T_true.translation().head<2>().norm() - d;
+    const double e_yaw = std::atan2(T_true.linear()(1, 0), T_true.linear()(0, 0));
+    s_dist += e_dist; s_dist2 += e_dist * e_dist;
+    s_yaw += e_yaw; s_yaw2 += e_yaw * e_yaw;
+  }
+  const double sd_dist = std::sqrt(s_dist2 / runs - (s_dist / runs) * (s_dist / runs));
+  const double sd_yaw = std::sqrt(s_yaw2 / runs - (s_yaw / runs) * (s_yaw / runs));
+  // Standard deviations of 200 draws are within 20 % (4 standard errors) of the truth.
+  EXPECT_NEAR(sd_dist, 0.02 * d, 0.2 * 0.02 * d);
+  EXPECT_NEAR(sd_yaw, M_PI / 180 * d, 0.2 * M_PI / 180 * d);
+  EXPECT_LT(std::abs(s_dist / runs), 4 * 0.02 * d / std::sqrt(runs));
+
+  // Without noise, odometry and truth agree.
+  SimulatedRobot exact(rc, pioneer(), -2, 0, 0, exact_params());
+  exact.follow_segment({d, 1});
+  const Eigen::Isometry3d T_true = exact.T_world_odom_for_evaluation().inverse() * exact.true_pose_for_evaluation();
+  EXPECT_LT((T_true.translation() - exact.odometry().translation()).norm(), 1e-6);
+}
+
+TEST(SimulatedRobot, ScanIsPosedByOdometryAndTakesTime) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(test::write_world(dir, "room.sdf", test::box_room_models())));
+  SimulatedRobot r(rc, pioneer(), 0.5, 0, 0);
+  r.follow_segment({0.5, 0.5});
+  const robot::RobotScan s = r.take_scan({});
+  EXPECT_GT(s.scan.points.size(), 58000u);
+  EXPECT_TRUE(s.scan.T_world_sensor.isApprox(r.odometry() * r.model().T_base_sensor()));
+  EXPECT_NEAR(s.scan.stamp, r.time(), 1e-12);
+  EXPECT_GT(r.time(), 324.0 / 75.0);  // 324 lines at 75 Hz plus the drive
+}
+
+}  // namespace
+}  // namespace strata::sim
