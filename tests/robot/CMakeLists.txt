@@ -5,6 +5,7 @@ strata_add_test_suite(robot
     world_test.cpp
     lidar_test.cpp
     simulated_robot_test.cpp
+    ground_truth_test.cpp
   DEPS strata::robot strata::sim strata::mapping strata::data
 )
 target_compile_definitions(robot_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -16,7 +16,7 @@ struct Interval {
   float bottom, top;  // world z [m]
 };
 
-constexpr float kHitStep = 1e-4f;  // continue a ray just past each hit [m]
+constexpr float kHitStep = 1e-4f;  // solids closer than this touch [m]
 
 // Solids along the vertical line at (x, y), unioned, sorted from the top down.
 std::vector<Interval> solids_at(const RayCaster& world, float x, float y, float z_top, float length) {
@@ -25,16 +25,12 @@ std::vector<Interval> solids_at(const RayCaster& world, float x, float y, float 
   struct Open { unsigned object; float top; };
   std::vector<Open> open;
   std::vector<Interval> out;
-  float t = 0.0f;
-  for (int guard = 0; guard < 1000; ++guard) {
-    const auto hit = world.cast(origin, down, t, length);
-    if (!hit) break;
-    const float z = z_top - hit->distance;
-    t = hit->distance + kHitStep;
-    if (std::abs(hit->normal.z()) < 1e-6f) continue;  // grazing a vertical face
-    const auto it = std::find_if(open.begin(), open.end(), [&](const Open& o) { return o.object == hit->object; });
-    if (!hit->from_inside(down)) {
-      if (it == open.end()) open.push_back({hit->object, z});
+  for (const RayHit& hit : world.cast_all(origin, down, 0.0f, length)) {
+    const float z = z_top - hit.distance;
+    if (std::abs(hit.normal.z()) < 1e-6f) continue;  // grazing a vertical face
+    const auto it = std::find_if(open.begin(), open.end(), [&](const Open& o) { return o.object == hit.object; });
+    if (!hit.from_inside(down)) {
+      if (it == open.end()) open.push_back({hit.object, z});
     } else if (it != open.end()) {
       out.push_back({z, it->top});
       open.erase(it);
@@ -109,8 +105,9 @@ mapping::MlsMap ground_truth_map(const RayCaster& world, const GroundTruthParams
         for (std::size_t g = 0; g < groups.size(); ++g) lo[g] = hi[g] = groups[g].top;
         for (int i = 0; i < n && n > 1; ++i) {
           for (int j = 0; j < n; ++j) {
-            // Sample points spread across the cell, just inside its edges.
-            const double fx = -0.45 + 0.9 * i / (n - 1), fy = -0.45 + 0.9 * j / (n - 1);
+            // Sample points spread across the cell and just beyond its edges, so that a face
+            // lying on a cell boundary (a wall on the grid) shows in the cells on both sides.
+            const double fx = -0.55 + 1.1 * i / (n - 1), fy = -0.55 + 1.1 * j / (n - 1);
             for (const Interval& s : solids_at(world, static_cast<float>(centre.x() + fx * res),
                                                static_cast<float>(centre.y() + fy * res), z_top, length)) {
               for (std::size_t g = 0; g < groups.size(); ++g) {

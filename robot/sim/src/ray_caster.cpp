@@ -2,12 +2,31 @@
 
 #include <embree3/rtcore.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
 
 namespace strata::sim {
+namespace {
+
+// The intersect context of cast_all: Embree calls the filter for every candidate hit; recording it
+// and rejecting it makes traversal go on to the end of the ray.
+struct CollectContext {
+  RTCIntersectContext base;  // first member: Embree passes a pointer to it
+  std::vector<std::pair<float, std::pair<unsigned, unsigned>>>* hits;
+};
+
+void collect_hit(const RTCFilterFunctionNArguments* args) {
+  if (args->valid[0] == 0) return;
+  const auto* ctx = reinterpret_cast<const CollectContext*>(args->context);
+  ctx->hits->push_back({RTCRayN_tfar(args->ray, args->N, 0),
+                        {RTCHitN_geomID(args->hit, args->N, 0), RTCHitN_primID(args->hit, args->N, 0)}});
+  args->valid[0] = 0;
+}
+
+}  // namespace
 
 struct RayCaster::Impl {
   RTCDevice device = nullptr;
@@ -36,7 +55,7 @@ RayCaster::RayCaster(const World& world) : impl_(std::make_unique<Impl>()) {
   if (!impl_->device) throw std::runtime_error("RayCaster: Embree device creation failed");
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
-  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST);
+  rtcSetSceneFlags(impl_->scene, RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_CONTEXT_FILTER_FUNCTION);
   for (const WorldObject& o : world.objects) {
     const TriangleMesh& m = o.mesh;
     RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
@@ -89,6 +108,33 @@ std::optional<RayHit> RayCaster::cast(const Eigen::Vector3f& o, const Eigen::Vec
   rtcIntersect1(impl_->scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   return RayHit{rh.ray.tfar, impl_->face_normal(rh.hit.geomID, rh.hit.primID), rh.hit.geomID};
+}
+
+std::vector<RayHit> RayCaster::cast_all(const Eigen::Vector3f& o, const Eigen::Vector3f& d,
+                                        float t_min, float t_max) const {
+  std::vector<std::pair<float, std::pair<unsigned, unsigned>>> raw;
+  CollectContext ctx;
+  rtcInitIntersectContext(&ctx.base);
+  ctx.base.filter = collect_hit;
+  ctx.hits = &raw;
+  RTCRayHit rh;
+  rh.ray.org_x = o.x(); rh.ray.org_y = o.y(); rh.ray.org_z = o.z();
+  rh.ray.dir_x = d.x(); rh.ray.dir_y = d.y(); rh.ray.dir_z = d.z();
+  rh.ray.tnear = t_min;
+  rh.ray.tfar = t_max;
+  rh.ray.time = 0.0f;
+  rh.ray.mask = 0xFFFFFFFFu;
+  rh.ray.id = 0;
+  rh.ray.flags = 0;
+  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  rtcIntersect1(impl_->scene, &ctx.base, &rh);
+  std::sort(raw.begin(), raw.end());
+  raw.erase(std::unique(raw.begin(), raw.end()), raw.end());
+  std::vector<RayHit> hits;
+  hits.reserve(raw.size());
+  for (const auto& [t, id] : raw) hits.push_back({t, impl_->face_normal(id.first, id.second), id.first});
+  return hits;
 }
 
 void RayCaster::cast_fan(const Eigen::Vector3f& o, const Eigen::Vector3f* dirs, std::size_t n,

@@ -24,7 +24,8 @@ std::string validate(const GroundTruthParams& params);
 /// The MLS map a perfect sensor would build. Per cell, a vertical ray at the centre finds every
 /// solid along it (entry through an upward face, exit through a downward one; an open surface
 /// is a solid of zero thickness); solids closer than `gap` form one surface group, and each
-/// group becomes one patch. Further rays across the cell (samples_per_side^2) find the tops of
+/// group becomes one patch. Further rays across the cell and 5 % beyond its edges
+/// (samples_per_side^2) find the tops of
 /// the surfaces within each group's span: when they spread over more than vertical_threshold
 /// the cell holds a vertical structure there and the patch is vertical (mean = highest top,
 /// depth = spread, e.g. a wall from its top down to the floor); otherwise it is horizontal at

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace strata::sim {
 
@@ -35,6 +36,11 @@ class RayCaster {
   /// [t_min, t_max] [m], or nullopt.
   std::optional<RayHit> cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
                              float t_min, float t_max) const;
+
+  /// Every surface along the ray with distance in [t_min, t_max], nearest first, coincident
+  /// faces included (where two solids touch, both faces are reported).
+  std::vector<RayHit> cast_all(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
+                               float t_min, float t_max) const;
 
   /// Distances along `n` unit directions from one origin (a laser line) into `distances`
   /// [m]; +inf where nothing lies within [t_min, t_max]. Casts in packets of 8.
