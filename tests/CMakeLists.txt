@@ -16,6 +16,7 @@ endfunction()
 
 add_subdirectory(data)
 add_subdirectory(mapping)
+add_subdirectory(estimation)
 add_subdirectory(planning)
 add_subdirectory(robot)
 if(STRATA_BUILD_APPS)

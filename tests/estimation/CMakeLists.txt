@@ -1,0 +1,10 @@
+strata_add_test_suite(estimation
+  SOURCES
+    g2o_io_test.cpp
+    edge_residuals_test.cpp
+    pose_graph_solver_test.cpp
+    trajectory_error_test.cpp
+    report_test.cpp
+    se_sync_benchmarks_test.cpp
+  DEPS strata::estimation strata::data
+)
