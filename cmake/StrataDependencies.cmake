@@ -56,3 +56,6 @@ find_package(sdformat12 CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(assimp CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
+
+# data/ scan logs (issue 3): sensor.yaml.
+find_package(yaml-cpp CONFIG REQUIRED)

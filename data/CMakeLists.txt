@@ -7,5 +7,7 @@ strata_add_module(data
     src/pcd_io.cpp
     src/analytic_scene.cpp
     src/tilt_scan_pattern.cpp
+    src/scan_log.cpp
   PUBLIC_DEPS Eigen3::Eigen
+  PRIVATE_DEPS yaml-cpp
 )

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <functional>
+#include <unordered_set>
 #include <cstring>
 #include <stdexcept>
 #include <vector>
@@ -155,9 +156,15 @@ void export_height_png(const MlsMap& map, const std::string& path) {
 }
 
 void export_traversability_png(const MlsMap& map, const TraversabilityMap& layer,
-                               const std::string& path) {
+                               const std::string& path, const std::vector<CellIndex>& highlight) {
+  std::unordered_set<std::uint64_t> marked;
+  for (const CellIndex c : highlight) marked.insert(tile_key({c.x, c.y}));
   export_raster(map, path, "export_traversability_png",
                 [&](CellIndex c, PatchRange patches, detail::Rgb& rgb) {
+                  if (marked.count(tile_key({c.x, c.y}))) {
+                    rgb = {30, 60, 255};
+                    return true;
+                  }
                   const auto t = layer.value({c, patches.size() - 1});
                   if (!t) return false;
                   rgb = detail::traversability_colour(*t);

@@ -63,7 +63,8 @@ PatchIndex build_patch_index(const MlsMap& map, std::vector<TileIndex> tiles) {
         const TileIndex t{ti.x + dx, ti.y + dy};
         around[dy + 1][dx + 1] = map.find_tile(t);
         const auto it = index.tile_slot.find(tile_key(t));
-        around_slot[dy + 1][dx + 1] = it == index.tile_slot.end() ? -1 : it->second;
+        around_slot[dy + 1][dx + 1] =
+            it == index.tile_slot.end() ? std::int64_t{-1} : static_cast<std::int64_t>(it->second);
       }
     }
     for (int ly = 0; ly < size; ++ly) {

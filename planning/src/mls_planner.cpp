@@ -244,7 +244,7 @@ double MlsPlanner::dijkstra_cost(const Eigen::Vector3d& start, const Eigen::Vect
   const auto sn = graph.node(*s, impl_->map.tile_log2());
   const auto gn = graph.node(*g, impl_->map.tile_log2());
   if (!sn || !gn) return DijkstraResult::kUnreachable;
-  return dijkstra(graph, *sn).cost[*gn];
+  return astar(graph, *sn, *gn).cost;
 }
 
 PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
@@ -263,6 +263,8 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   const std::uint32_t sn = *graph.node(sref, m.map.tile_log2());
   const std::uint32_t gn = *graph.node(gref, m.map.tile_log2());
   if (graph.traversability[sn] <= 0.0f) return done(PlanStatus::invalid_start, "the start patch is not traversable");
+  // The exact optimum, and with it an exact answer to "is there a path at all".
+  r.dijkstra_cost = astar(graph, sn, gn).cost;
   if (graph.traversability[gn] <= 0.0f) return done(PlanStatus::invalid_goal, "the goal patch is not traversable");
   const double heading = std::atan2(goal.y() - start.y(), goal.x() - start.x());
   const auto syaw = m.fitting_yaw(sref, start.x(), start.y(), heading);
@@ -270,8 +272,6 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   const auto gyaw = m.fitting_yaw(gref, goal.x(), goal.y(), heading);
   if (!gyaw) return done(PlanStatus::invalid_goal, "the robot's footprint does not fit at the goal");
 
-  // The exact optimum, and with it an exact answer to "is there a path at all".
-  r.dijkstra_cost = dijkstra(graph, sn).cost[gn];
   if (!(r.dijkstra_cost < DijkstraResult::kUnreachable)) {
     return done(PlanStatus::no_path, "the goal is not reachable from the start over traversable patches");
   }

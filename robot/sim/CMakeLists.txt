@@ -8,6 +8,7 @@ strata_add_module(sim
     src/terrain.cpp
     src/simulated_robot.cpp
     src/ground_truth.cpp
+    src/scan_drive.cpp
   PUBLIC_DEPS strata::robot strata::mapping strata::data Eigen3::Eigen
   PRIVATE_DEPS sdformat12::sdformat12 embree assimp::assimp TBB::tbb
 )

@@ -43,6 +43,20 @@ if grep -q "t.mls" "$work/err"; then passed=$((passed + 1)); else
 printf 'not a map at all' >"$work/junk.mls"
 check "junk map" 1 "$STRATA" map info "$work/junk.mls"
 
+check "traversability export" 0 "$STRATA" map export "$work/s.mls" --traversability "$work/t.png"
+check "plan" 0 "$STRATA" plan --map "$work/s.mls" --from 1,0 --to -1,-2 --out "$work/plan"
+if grep -q '^dijkstra [0-9.]*$' "$work/out" && grep -q '"status": "exact"' "$work/plan/path.json" &&
+   [ -s "$work/plan/path.png" ]; then passed=$((passed + 1)); else
+  failed=$((failed + 1)); echo "FAIL: plan prints the dijkstra optimum and writes an exact path.json and path.png"; fi
+check "plan off the map" 1 "$STRATA" plan --map "$work/s.mls" --from 9,0 --to -1,-2 --out "$work/plan"
+if grep -q "nearest traversable patch" "$work/err"; then passed=$((passed + 1)); else
+  failed=$((failed + 1)); echo "FAIL: the off-map error names the nearest traversable patch"; fi
+check "plan bad position" 1 "$STRATA" plan --map "$work/s.mls" --from 1,x --to -1,-2 --out "$work/plan"
+"$STRATA" plan --map "$work/s.mls" --from 1,0 --to 3,0 --out "$work/plan" >"$work/out" 2>&1
+rc=$?
+if [ $rc -eq 3 ] && grep -q '"status": "no path"' "$work/plan/path.json"; then passed=$((passed + 1)); else
+  failed=$((failed + 1)); echo "FAIL: an unreachable goal exits 3 with status 'no path' (exit $rc)"; cat "$work/out"; fi
+
 if [ -n "$data" ] && [ -d "$data/3dtk_dat_three_scans" ]; then
   check "3dtk build" 0 "$STRATA" map build --3dtk "$data/3dtk_dat_three_scans" --out "$work/m.mls"
   check "3dtk info" 0 "$STRATA" map info "$work/m.mls"

@@ -162,6 +162,26 @@ TEST(Traversability, IncrementalUpdateEqualsFullRecomputation) {
   EXPECT_GT(layer.size(), 10000u);
 }
 
+TEST(Traversability, IncrementalUpdateOfASmallChangeInALargeMap) {
+  // 6 x 6 tiles; the change touches a few cells of one tile, so most tiles are not indexed.
+  MlsMap map = terrain(0, 192, 0, 192, [](int x, int y) {
+    return std::vector<Patch>{surface_patch(0.02f * std::sin(0.1f * x) * std::cos(0.13f * y))};
+  });
+  TraversabilityMap layer = compute_traversability(map);
+  std::vector<CellIndex> touched;
+  for (int x = 95; x < 99; ++x) {
+    for (int y = 62; y < 66; ++y) {
+      const Patch box = test::wall_patch(0.0f, 0.4f);
+      map.set_patches({x, y}, &box, 1);
+      touched.push_back({x, y});
+    }
+  }
+  update_traversability(layer, map, touched);
+  EXPECT_TRUE(layer == compute_traversability(map));
+  EXPECT_FLOAT_EQ(t_at(layer, 93, 64), 0.0f);  // next to the new box, grown
+  EXPECT_GT(t_at(layer, 90, 64), 0.0f);
+}
+
 TEST(Traversability, PngOfTheLayerHasOnePixelPerCell) {
   const MlsMap map = terrain(0, 12, 0, 7, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
   const std::string path = (strata::test::temp_dir("trav") / "t.png").string();

@@ -83,6 +83,31 @@ TEST(Dijkstra, SmallStepAndRoughBandCostWhatTheirStraightCrossingCosts) {
   EXPECT_LT(s.t(50, 15), 0.9f);  // the ridges are rough: t_r = 1 - (8/9 h^2) / max_roughness
 }
 
+TEST(AStar, GivesDijkstrasCostWithLessWork) {
+  const Scene s(terrain(0, 80, 0, 60, [](int x, int y) {
+    const bool up = (x % 20 >= 8 && x % 20 < 12) && y > 5 && y < 50;
+    return std::vector<mapping::Patch>{surface_patch(up ? 0.3f : 0.05f * std::sin(0.2f * x))};
+  }));
+  const std::uint32_t source = s.node(at(3, 30));
+  const DijkstraResult all = dijkstra(s.graph, source);
+  std::size_t reachable = 0;
+  for (std::uint32_t goal = 0; goal < s.graph.nodes(); goal += 97) {
+    const AStarResult r = astar(s.graph, source, goal);
+    if (!all.reachable(goal)) {
+      EXPECT_FALSE(std::isfinite(r.cost));
+      EXPECT_TRUE(r.path.empty());
+      continue;
+    }
+    EXPECT_NEAR(r.cost, all.cost[goal], 1e-9 * (1.0 + all.cost[goal])) << "goal " << goal;
+    ++reachable;
+    ASSERT_FALSE(r.path.empty());
+    EXPECT_EQ(r.path.front(), source);
+    EXPECT_EQ(r.path.back(), goal);
+  }
+  EXPECT_GT(reachable, 20u);
+  EXPECT_LT(astar(s.graph, source, s.node(at(15, 30))).expanded, s.graph.nodes() / 4);
+}
+
 TEST(Dijkstra, AroundAnAbysm) {
   // A pit whose floor is not seen: its rim has fewer than 8 neighbours, so the blocked region is
   // the pit grown by two cells, as for the platform.

@@ -6,6 +6,7 @@ strata_add_test_suite(robot
     lidar_test.cpp
     simulated_robot_test.cpp
     ground_truth_test.cpp
+    scan_log_test.cpp
   DEPS strata::robot strata::sim strata::mapping strata::data
 )
 target_compile_definitions(robot_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

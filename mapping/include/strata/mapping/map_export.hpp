@@ -5,6 +5,7 @@
 #include <strata/mapping/traversability.hpp>
 
 #include <string>
+#include <vector>
 
 namespace strata::mapping {
 
@@ -23,9 +24,10 @@ void export_ply(const MlsMap& map, const std::string& path, const PlyExportParam
 void export_height_png(const MlsMap& map, const std::string& path);
 
 /// Writes a top-down PNG of the traversability of each cell's highest patch: red (0) through
-/// yellow to green (1), unknown cells transparent. Atomic.
+/// yellow to green (1), unknown cells transparent; `highlight` cells (a path) in blue. Atomic.
 /// @throws std::invalid_argument when the map is empty or wider than 16384 cells.
 void export_traversability_png(const MlsMap& map, const TraversabilityMap& layer,
-                               const std::string& path);
+                               const std::string& path,
+                               const std::vector<CellIndex>& highlight = {});
 
 }  // namespace strata::mapping

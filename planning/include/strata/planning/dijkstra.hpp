@@ -22,6 +22,19 @@ struct DijkstraResult {
 /// Costs from `source` to all nodes. @throws std::out_of_range on a source outside the graph.
 DijkstraResult dijkstra(const PatchGraph& graph, std::uint32_t source);
 
+/// The cheapest path between two nodes only.
+struct AStarResult {
+  double cost = DijkstraResult::kUnreachable;  ///< Exactly Dijkstra's cost to the goal.
+  std::vector<std::uint32_t> path;             ///< Source to goal; empty when unreachable.
+  std::size_t expanded = 0;                    ///< Nodes settled (work done).
+};
+
+/// A* with the straight-line distance as heuristic (admissible: a step costs at least its
+/// length), so the cost is exactly Dijkstra's while far fewer nodes are settled for most goals.
+/// An unreachable goal settles the whole component of the source.
+/// @throws std::out_of_range on nodes outside the graph.
+AStarResult astar(const PatchGraph& graph, std::uint32_t source, std::uint32_t goal);
+
 /// Nodes from the source to `goal`, both included; empty when the goal is unreachable.
 std::vector<std::uint32_t> extract_path(const DijkstraResult& result, std::uint32_t goal);
 
