@@ -4,6 +4,8 @@ add_executable(strata
   map_info.cpp
   map_export.cpp
   report.cpp
+  plan.cpp
+  parse_position.hpp
 )
-target_link_libraries(strata PRIVATE strata::mapping strata::estimation strata::data CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(strata PRIVATE strata::mapping strata::planning strata::estimation strata::data CLI11::CLI11 nlohmann_json::nlohmann_json)
 strata_configure_target(strata)

@@ -10,5 +10,9 @@ void add_map_build(CLI::App& map);
 void add_map_info(CLI::App& map);
 void add_map_export(CLI::App& map);
 void add_report(CLI::App& app);
+void add_plan(CLI::App& app);
+
+/// Exit code a command asks for when it ran but its answer is negative (e.g. plan: no path).
+int& exit_code();
 
 }  // namespace strata::apps

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   strata::apps::add_map_info(*map);
   strata::apps::add_map_export(*map);
   strata::apps::add_report(app);
+  strata::apps::add_plan(app);
 
   try {
     app.parse(argc, argv);
@@ -33,5 +34,10 @@ int main(int argc, char** argv) {
     std::cerr << "strata: error: " << e.what() << "\n";
     return 1;
   }
-  return 0;
+  return strata::apps::exit_code();
+}
+
+int& strata::apps::exit_code() {
+  static int code = 0;
+  return code;
 }
