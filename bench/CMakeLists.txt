@@ -10,3 +10,9 @@ add_executable(planning_bench planning_bench.cpp bench_timer.hpp)
 target_link_libraries(planning_bench PRIVATE strata::planning strata::mapping strata::data
   nlohmann_json::nlohmann_json)
 strata_configure_target(planning_bench)
+
+add_executable(pose_graph_bench pose_graph_bench.cpp)
+target_link_libraries(pose_graph_bench PRIVATE strata::estimation strata::data nlohmann_json::nlohmann_json)
+target_compile_definitions(pose_graph_bench PRIVATE
+  STRATA_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+strata_configure_target(pose_graph_bench)

@@ -90,6 +90,11 @@ PoseGraphSolveResult optimize_pose_graph(const PoseGraph& graph,
   result.message = summary.message;
   result.iterations = static_cast<int>(summary.iterations.size()) - 1;  // [0] is the start
   result.cost_after_initialization = summary.initial_cost;
+  for (const ceres::IterationSummary& it : summary.iterations) {
+    if (it.step_is_successful || it.iteration == 0) {
+      result.trace.push_back({it.cost, result.initialization_seconds + it.cumulative_time_in_seconds});
+    }
+  }
   switch (summary.termination_type) {
     case ceres::CONVERGENCE:
       result.status = SolveStatus::converged;

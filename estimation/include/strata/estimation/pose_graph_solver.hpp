@@ -4,6 +4,7 @@
 #include <strata/estimation/pose_graph.hpp>
 
 #include <string>
+#include <vector>
 
 namespace strata::estimation {
 
@@ -55,6 +56,12 @@ enum class SolveStatus {
 /// "converged", "max_iterations", "failed".
 const char* to_string(SolveStatus status);
 
+/// The state after one solver iteration.
+struct SolveIteration {
+  double cost = 0.0;     ///< Cost after the iteration [1].
+  double seconds = 0.0;  ///< Wall time since the call started, initialization included [s].
+};
+
 struct PoseGraphSolveResult {
   SolveStatus status = SolveStatus::failed;
   std::string message;     ///< Ceres' termination message.
@@ -65,6 +72,7 @@ struct PoseGraphSolveResult {
   double cost_final = 0.0;                ///< Cost at the returned poses.
   double initialization_seconds = 0.0;    ///< Wall time of chordal_initialization() [s].
   double solve_seconds = 0.0;  ///< Wall time of the whole call, initialization included [s].
+  std::vector<SolveIteration> trace;  ///< [0] where the solver started, then per successful step.
 };
 
 /// Minimises the chosen cost over all poses with Levenberg-Marquardt and a sparse Cholesky

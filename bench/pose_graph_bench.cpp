@@ -1,0 +1,132 @@
+// Pose-graph benchmark: solve time to the optimum on the SE-Sync benchmark graphs, with the
+// SE-Sync objective F reached against the published optimum. Prints a table and writes JSON.
+// Usage: pose_graph_bench [--data DIR] [--repeat N] [--threads N] [--all] [--json FILE]
+
+#include <strata/data/atomic_file.hpp>
+#include <strata/estimation/g2o_io.hpp>
+#include <strata/estimation/pose_graph_solver.hpp>
+#include <strata/estimation/se_sync_objective.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace strata;
+using estimation::CostModel;
+
+struct Graph {
+  const char* file;
+  double published_F;  // Rosen et al., IJRR 2019, Tables 1 and 2
+};
+
+struct Run {
+  estimation::PoseGraphSolveResult result;
+  double F = 0.0;
+  double seconds_to_half_percent = -1.0;  // first iterate with F <= 1.005 f*, chordal only
+};
+
+Run solve(const estimation::PoseGraph& g, CostModel model, int threads, double published) {
+  estimation::PoseGraphSolveParams p;
+  p.cost = model;
+  p.num_threads = threads;
+  Run run{estimation::optimize_pose_graph(g, p), 0.0, -1.0};
+  run.F = estimation::se_sync_objective(run.result.graph);
+  if (model == CostModel::chordal) {  // the chordal cost is F / 2 at every iterate
+    for (const auto& it : run.result.trace) {
+      if (2.0 * it.cost <= 1.005 * published) {
+        run.seconds_to_half_percent = it.seconds;
+        break;
+      }
+    }
+  }
+  return run;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string data_dir = std::getenv("STRATA_DATA_DIR") ? std::getenv("STRATA_DATA_DIR")
+                                                        : STRATA_DEFAULT_DATA_DIR;
+  std::string json_path = "pose_graph_bench.json";
+  int repeat = 3, threads = 1;
+  bool all = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--data" && i + 1 < argc) {
+      data_dir = argv[++i];
+    } else if (a == "--repeat" && i + 1 < argc) {
+      repeat = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--threads" && i + 1 < argc) {
+      threads = std::max(1, std::atoi(argv[++i]));
+    } else if (a == "--all") {
+      all = true;
+    } else if (a == "--json" && i + 1 < argc) {
+      json_path = argv[++i];
+    } else {
+      std::cerr << "pose_graph_bench: unknown argument '" << a
+                << "' (usage: pose_graph_bench [--data DIR] [--repeat N] [--threads N] [--all] [--json FILE])\n";
+      return 2;
+    }
+  }
+  const std::string dir = data_dir + "/se_sync_pose_graphs";
+  if (!std::filesystem::is_directory(dir)) {
+    std::cerr << "pose_graph_bench: no pose graphs at " << dir << " (set STRATA_DATA_DIR)\n";
+    return 1;
+  }
+  std::vector<Graph> graphs = {{"sphere2500.g2o", 1.687e3}, {"torus3D.g2o", 2.423e4}};
+  if (all) graphs.insert(graphs.end(), {{"parking-garage.g2o", 1.263e0}, {"intel.g2o", 5.235e1}});
+
+  nlohmann::json report;
+  report["repeat"] = repeat;
+  report["threads"] = threads;
+  report["runs"] = nlohmann::json::array();
+  std::printf("strata pose-graph benchmark (Ceres LM, SPARSE_NORMAL_CHOLESKY/CHOLMOD, %d thread(s), best of %d)\n\n",
+              threads, repeat);
+  std::printf("%-20s %-12s %8s %8s %9s %6s %12s %12s %8s %10s\n", "graph", "model", "init s", "total s",
+              "median s", "iters", "F reached", "F published", "gap %", "to 0.5% s");
+  for (const Graph& gr : graphs) {
+    const estimation::PoseGraph g = estimation::read_g2o(dir + "/" + gr.file);
+    for (CostModel model : {CostModel::chordal, CostModel::mahalanobis}) {
+      std::vector<Run> runs;
+      for (int k = 0; k < repeat; ++k) runs.push_back(solve(g, model, threads, gr.published_F));
+      std::sort(runs.begin(), runs.end(),
+                [](const Run& a, const Run& b) { return a.result.solve_seconds < b.result.solve_seconds; });
+      const Run& best = runs.front();
+      const double median = runs[runs.size() / 2].result.solve_seconds;
+      const double gap = 100.0 * (best.F - gr.published_F) / gr.published_F;
+      std::printf("%-20s %-12s %8.3f %8.3f %9.3f %6d %12.6g %12.4g %8.3f %10s\n", gr.file,
+                  estimation::to_string(model), best.result.initialization_seconds, best.result.solve_seconds,
+                  median, best.result.iterations, best.F, gr.published_F, gap,
+                  best.seconds_to_half_percent >= 0 ? std::to_string(best.seconds_to_half_percent).substr(0, 6).c_str() : "-");
+      report["runs"].push_back({{"graph", gr.file},
+                                {"nodes", g.nodes.size()},
+                                {"edges", g.edges.size()},
+                                {"model", estimation::to_string(model)},
+                                {"status", estimation::to_string(best.result.status)},
+                                {"iterations", best.result.iterations},
+                                {"initialization_seconds", best.result.initialization_seconds},
+                                {"solve_seconds_best", best.result.solve_seconds},
+                                {"solve_seconds_median", median},
+                                {"seconds_to_within_0.5_percent", best.seconds_to_half_percent},
+                                {"cost_final", best.result.cost_final},
+                                {"se_sync_objective", best.F},
+                                {"published_optimum", gr.published_F},
+                                {"gap_percent", gap}});
+    }
+  }
+  std::printf("\ntotal s: chordal initialization + Levenberg-Marquardt to the default tolerance "
+              "(relative cost change 1e-5);\nto 0.5%% s: wall time until an iterate's F is within 0.5%% of "
+              "the published optimum (chordal model).\nThe mahalanobis model optimises a different cost, so its F "
+              "stays above the published optimum.\n");
+  strata::data::write_file_atomically(json_path, report.dump(2) + "\n");
+  std::printf("\nwrote %s\n", json_path.c_str());
+  return 0;
+}
