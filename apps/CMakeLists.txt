@@ -4,8 +4,10 @@ add_executable(strata
   map_info.cpp
   map_export.cpp
   report.cpp
+  robot_info.cpp
+  sim.cpp
   plan.cpp
   parse_position.hpp
 )
-target_link_libraries(strata PRIVATE strata::mapping strata::planning strata::estimation strata::data CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(strata PRIVATE strata::mapping strata::planning strata::estimation strata::data strata::robot strata::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 strata_configure_target(strata)

@@ -10,6 +10,8 @@ void add_map_build(CLI::App& map);
 void add_map_info(CLI::App& map);
 void add_map_export(CLI::App& map);
 void add_report(CLI::App& app);
+void add_robot(CLI::App& app);
+void add_sim(CLI::App& app);
 void add_plan(CLI::App& app);
 
 /// Exit code a command asks for when it ran but its answer is negative (e.g. plan: no path).

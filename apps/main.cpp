@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
   strata::apps::add_map_info(*map);
   strata::apps::add_map_export(*map);
   strata::apps::add_report(app);
+  strata::apps::add_robot(app);
+  strata::apps::add_sim(app);
   strata::apps::add_plan(app);
 
   try {
