@@ -1,13 +1,12 @@
 // strata report: judge a pose graph (optionally optimised) and write report.json + report.html.
 
-#include <strata/data/trajectory.hpp>
-#include <strata/estimation/g2o_io.hpp>
-#include <strata/estimation/pose_graph_report.hpp>
-
 #include <cstdio>
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <strata/data/trajectory.hpp>
+#include <strata/estimation/g2o_io.hpp>
+#include <strata/estimation/pose_graph_report.hpp>
 #include <string>
 #include <vector>
 
@@ -43,21 +42,23 @@ void run_report(const ReportOptions& o) {
   std::optional<std::vector<Eigen::Isometry3d>> truth;
   if (!o.ground_truth.empty()) {
     truth.emplace();
-    for (const data::StampedPose& p : data::read_tum(o.ground_truth).poses) truth->push_back(p.T_world_body());
+    for (const data::StampedPose& p : data::read_tum(o.ground_truth).poses)
+      truth->push_back(p.T_world_body());
     if (truth->size() != graph.nodes.size()) {
-      throw std::invalid_argument(o.ground_truth + " has " + std::to_string(truth->size()) + " poses but " +
-                                  o.graph + " has " + std::to_string(graph.nodes.size()) +
-                                  " nodes; pose i is compared with node i");
+      throw std::invalid_argument(
+          o.ground_truth + " has " + std::to_string(truth->size()) + " poses but " + o.graph +
+          " has " + std::to_string(graph.nodes.size()) + " nodes; pose i is compared with node i");
     }
   }
   const estimation::PoseGraphReport r = estimation::make_report(graph, params, truth);
   estimation::write_report(o.out, r);
 
-  std::printf("nodes: %zu, edges: %zu (odometry %zu, loop closures %zu), components: %zu\n", r.nodes,
-              r.edges, r.edges_by_kind[0], r.edges_by_kind[2], r.components);
+  std::printf("nodes: %zu, edges: %zu (odometry %zu, loop closures %zu), components: %zu\n",
+              r.nodes, r.edges, r.edges_by_kind[0], r.edges_by_kind[2], r.components);
   if (r.status) {
-    std::printf("solve (%s): %s after %d iterations in %.3f s\n", estimation::to_string(r.cost_model),
-                estimation::to_string(*r.status), r.iterations, r.solve_seconds);
+    std::printf("solve (%s): %s after %d iterations in %.3f s\n",
+                estimation::to_string(r.cost_model), estimation::to_string(*r.status), r.iterations,
+                r.solve_seconds);
   }
   std::printf("cost (%s): initial %.6g, final %.6g\n", estimation::to_string(r.cost_model),
               r.cost_initial, r.cost_final);
@@ -81,12 +82,16 @@ void add_report(CLI::App& app) {
   CLI::App* cmd = app.add_subcommand("report", "Judge a pose graph: report.json and report.html");
   cmd->add_option("--graph", o->graph, "Pose graph (.g2o)")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--optimize", o->optimize, "Optimise the graph before judging it");
-  cmd->add_option("--cost", o->cost, "Cost model: mahalanobis or chordal (SE-Sync's F)")->capture_default_str();
-  cmd->add_option("--loop-loss", o->loop_loss, "Robust loss on loop closures: none, huber or cauchy")
+  cmd->add_option("--cost", o->cost, "Cost model: mahalanobis or chordal (SE-Sync's F)")
       ->capture_default_str();
-  cmd->add_option("--ground-truth", o->ground_truth, "TUM trajectory, pose i for node i (nodes by id)")
+  cmd->add_option("--loop-loss", o->loop_loss,
+                  "Robust loss on loop closures: none, huber or cauchy")
+      ->capture_default_str();
+  cmd->add_option("--ground-truth", o->ground_truth,
+                  "TUM trajectory, pose i for node i (nodes by id)")
       ->check(CLI::ExistingFile);
-  cmd->add_flag("--align", o->align, "Umeyama SE(3)-align the estimate to the ground truth before the APE");
+  cmd->add_flag("--align", o->align,
+                "Umeyama SE(3)-align the estimate to the ground truth before the APE");
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->callback([o] { run_report(*o); });
 }

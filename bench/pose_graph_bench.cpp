@@ -2,18 +2,16 @@
 // SE-Sync objective F reached against the published optimum. Prints a table and writes JSON.
 // Usage: pose_graph_bench [--data DIR] [--repeat N] [--threads N] [--all] [--json FILE]
 
-#include <strata/data/atomic_file.hpp>
-#include <strata/estimation/g2o_io.hpp>
-#include <strata/estimation/pose_graph_solver.hpp>
-#include <strata/estimation/se_sync_objective.hpp>
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <strata/data/atomic_file.hpp>
+#include <strata/estimation/g2o_io.hpp>
+#include <strata/estimation/pose_graph_solver.hpp>
+#include <strata/estimation/se_sync_objective.hpp>
 #include <string>
 #include <vector>
 
@@ -53,8 +51,8 @@ Run solve(const estimation::PoseGraph& g, CostModel model, int threads, double p
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string data_dir = std::getenv("STRATA_DATA_DIR") ? std::getenv("STRATA_DATA_DIR")
-                                                        : STRATA_DEFAULT_DATA_DIR;
+  std::string data_dir =
+      std::getenv("STRATA_DATA_DIR") ? std::getenv("STRATA_DATA_DIR") : STRATA_DEFAULT_DATA_DIR;
   std::string json_path = "pose_graph_bench.json";
   int repeat = 3, threads = 1;
   bool all = false;
@@ -72,7 +70,8 @@ int main(int argc, char** argv) {
       json_path = argv[++i];
     } else {
       std::cerr << "pose_graph_bench: unknown argument '" << a
-                << "' (usage: pose_graph_bench [--data DIR] [--repeat N] [--threads N] [--all] [--json FILE])\n";
+                << "' (usage: pose_graph_bench [--data DIR] [--repeat N] [--threads N] [--all] "
+                   "[--json FILE])\n";
       return 2;
     }
   }
@@ -88,24 +87,30 @@ int main(int argc, char** argv) {
   report["repeat"] = repeat;
   report["threads"] = threads;
   report["runs"] = nlohmann::json::array();
-  std::printf("strata pose-graph benchmark (Ceres LM, SPARSE_NORMAL_CHOLESKY/CHOLMOD, %d thread(s), best of %d)\n\n",
-              threads, repeat);
-  std::printf("%-20s %-12s %8s %8s %9s %6s %12s %12s %8s %10s\n", "graph", "model", "init s", "total s",
-              "median s", "iters", "F reached", "F published", "gap %", "to 0.5% s");
+  std::printf(
+      "strata pose-graph benchmark (Ceres LM, SPARSE_NORMAL_CHOLESKY/CHOLMOD, %d thread(s), best "
+      "of %d)\n\n",
+      threads, repeat);
+  std::printf("%-20s %-12s %8s %8s %9s %6s %12s %12s %8s %10s\n", "graph", "model", "init s",
+              "total s", "median s", "iters", "F reached", "F published", "gap %", "to 0.5% s");
   for (const Graph& gr : graphs) {
     const estimation::PoseGraph g = estimation::read_g2o(dir + "/" + gr.file);
     for (CostModel model : {CostModel::chordal, CostModel::mahalanobis}) {
       std::vector<Run> runs;
       for (int k = 0; k < repeat; ++k) runs.push_back(solve(g, model, threads, gr.published_F));
-      std::sort(runs.begin(), runs.end(),
-                [](const Run& a, const Run& b) { return a.result.solve_seconds < b.result.solve_seconds; });
+      std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) {
+        return a.result.solve_seconds < b.result.solve_seconds;
+      });
       const Run& best = runs.front();
       const double median = runs[runs.size() / 2].result.solve_seconds;
       const double gap = 100.0 * (best.F - gr.published_F) / gr.published_F;
       std::printf("%-20s %-12s %8.3f %8.3f %9.3f %6d %12.6g %12.4g %8.3f %10s\n", gr.file,
-                  estimation::to_string(model), best.result.initialization_seconds, best.result.solve_seconds,
-                  median, best.result.iterations, best.F, gr.published_F, gap,
-                  best.seconds_to_half_percent >= 0 ? std::to_string(best.seconds_to_half_percent).substr(0, 6).c_str() : "-");
+                  estimation::to_string(model), best.result.initialization_seconds,
+                  best.result.solve_seconds, median, best.result.iterations, best.F, gr.published_F,
+                  gap,
+                  best.seconds_to_half_percent >= 0
+                      ? std::to_string(best.seconds_to_half_percent).substr(0, 6).c_str()
+                      : "-");
       report["runs"].push_back({{"graph", gr.file},
                                 {"nodes", g.nodes.size()},
                                 {"edges", g.edges.size()},
@@ -122,10 +127,12 @@ int main(int argc, char** argv) {
                                 {"gap_percent", gap}});
     }
   }
-  std::printf("\ntotal s: chordal initialization + Levenberg-Marquardt to the default tolerance "
-              "(relative cost change 1e-5);\nto 0.5%% s: wall time until an iterate's F is within 0.5%% of "
-              "the published optimum (chordal model).\nThe mahalanobis model optimises a different cost, so its F "
-              "stays above the published optimum.\n");
+  std::printf(
+      "\ntotal s: chordal initialization + Levenberg-Marquardt to the default tolerance "
+      "(relative cost change 1e-5);\nto 0.5%% s: wall time until an iterate's F is within 0.5%% of "
+      "the published optimum (chordal model).\nThe mahalanobis model optimises a different cost, "
+      "so its F "
+      "stays above the published optimum.\n");
   strata::data::write_file_atomically(json_path, report.dump(2) + "\n");
   std::printf("\nwrote %s\n", json_path.c_str());
   return 0;

@@ -1,9 +1,8 @@
-#include <strata/estimation/edge_residuals.hpp>
-#include <strata/estimation/se_sync_objective.hpp>
-
 #include <gtest/gtest.h>
 
 #include <random>
+#include <strata/estimation/edge_residuals.hpp>
+#include <strata/estimation/se_sync_objective.hpp>
 
 #include "estimation/synthetic_graphs.hpp"
 
@@ -14,7 +13,8 @@ Eigen::Isometry3d retract(const Eigen::Isometry3d& T, const Eigen::Matrix<double
   Eigen::Isometry3d out = T;  // the documented tangent convention: (dt, w), R <- Exp(w) R
   out.translation() += d.head<3>();
   const Eigen::Vector3d w = d.tail<3>();
-  if (w.norm() > 0) out.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * T.linear();
+  if (w.norm() > 0)
+    out.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * T.linear();
   return out;
 }
 
@@ -30,9 +30,13 @@ TEST(EdgeResiduals, Chordal3dJacobiansMatchCentralDifferences) {
       Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
       d(k) = h;
       const Eigen::Matrix<double, 12, 1> di =
-          (chordal_residual_3d(T_ij, w, retract(T_i, d), T_j).r - chordal_residual_3d(T_ij, w, retract(T_i, -d), T_j).r) / (2 * h);
+          (chordal_residual_3d(T_ij, w, retract(T_i, d), T_j).r -
+           chordal_residual_3d(T_ij, w, retract(T_i, -d), T_j).r) /
+          (2 * h);
       const Eigen::Matrix<double, 12, 1> dj =
-          (chordal_residual_3d(T_ij, w, T_i, retract(T_j, d)).r - chordal_residual_3d(T_ij, w, T_i, retract(T_j, -d)).r) / (2 * h);
+          (chordal_residual_3d(T_ij, w, T_i, retract(T_j, d)).r -
+           chordal_residual_3d(T_ij, w, T_i, retract(T_j, -d)).r) /
+          (2 * h);
       EXPECT_LT((di - c.J_i.col(k)).norm(), 1e-7) << "J_i column " << k;
       EXPECT_LT((dj - c.J_j.col(k)).norm(), 1e-7) << "J_j column " << k;
     }
@@ -46,8 +50,12 @@ TEST(EdgeResiduals, Chordal2dJacobiansMatchCentralDifferences) {
   const double h = 1e-6;
   for (int k = 0; k < 3; ++k) {
     const Eigen::Vector3d d = h * Eigen::Vector3d::Unit(k);
-    const Eigen::Matrix<double, 6, 1> di = (chordal_residual_2d(z, w, x_i + d, x_j).r - chordal_residual_2d(z, w, x_i - d, x_j).r) / (2 * h);
-    const Eigen::Matrix<double, 6, 1> dj = (chordal_residual_2d(z, w, x_i, x_j + d).r - chordal_residual_2d(z, w, x_i, x_j - d).r) / (2 * h);
+    const Eigen::Matrix<double, 6, 1> di =
+        (chordal_residual_2d(z, w, x_i + d, x_j).r - chordal_residual_2d(z, w, x_i - d, x_j).r) /
+        (2 * h);
+    const Eigen::Matrix<double, 6, 1> dj =
+        (chordal_residual_2d(z, w, x_i, x_j + d).r - chordal_residual_2d(z, w, x_i, x_j - d).r) /
+        (2 * h);
     EXPECT_LT((di - c.J_i.col(k)).norm(), 1e-7);
     EXPECT_LT((dj - c.J_j.col(k)).norm(), 1e-7);
   }
@@ -59,7 +67,8 @@ TEST(EdgeResiduals, ChordalResidualSquaredIsTheSeSyncTerm) {
   e.T_from_to = test::random_step(3, rng);
   const Eigen::Isometry3d T_i = test::random_step(3, rng), T_j = test::random_step(3, rng);
   const SeSyncWeights w{1.5, 4.0};
-  EXPECT_NEAR(chordal_residual_3d(e.T_from_to, w, T_i, T_j).r.squaredNorm(), se_sync_edge_term(e, w, T_i, T_j), 1e-12);
+  EXPECT_NEAR(chordal_residual_3d(e.T_from_to, w, T_i, T_j).r.squaredNorm(),
+              se_sync_edge_term(e, w, T_i, T_j), 1e-12);
   EXPECT_LT(chordal_residual_3d(e.T_from_to, w, T_i, T_i * e.T_from_to).r.norm(), 1e-12);
 }
 
@@ -83,7 +92,8 @@ TEST(EdgeResiduals, MahalanobisErrorOfKnownDiscrepancies) {
   const Eigen::Isometry3d T_ij = planar_pose(1.0, 0.0, 0.0);
   const double a = 0.3;
   const Eigen::Isometry3d T_j = planar_pose(1.0, 0.0, a);
-  const Eigen::Matrix<double, 6, 1> e = mahalanobis_error_3d(T_ij, Eigen::Isometry3d::Identity(), T_j);
+  const Eigen::Matrix<double, 6, 1> e =
+      mahalanobis_error_3d(T_ij, Eigen::Isometry3d::Identity(), T_j);
   EXPECT_LT(e.head<3>().norm(), 1e-12);
   EXPECT_NEAR(std::abs(e(5)), 2 * std::sin(a / 2), 1e-12);
   // A translation offset d of T_j, seen from a node rotated by 90 degrees.

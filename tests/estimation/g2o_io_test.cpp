@@ -1,11 +1,10 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/estimation/g2o_io.hpp>
-
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/estimation/g2o_io.hpp>
 
 #include "estimation/synthetic_graphs.hpp"
 #include "test_support.hpp"
@@ -19,13 +18,16 @@ void expect_same_graph(const PoseGraph& a, const PoseGraph& b) {
   ASSERT_EQ(a.edges.size(), b.edges.size());
   for (std::size_t i = 0; i < a.nodes.size(); ++i) {
     EXPECT_EQ(a.nodes[i].id, b.nodes[i].id);
-    EXPECT_LT((a.nodes[i].T_world_node.matrix() - b.nodes[i].T_world_node.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT(
+        (a.nodes[i].T_world_node.matrix() - b.nodes[i].T_world_node.matrix()).cwiseAbs().maxCoeff(),
+        1e-12);
   }
   for (std::size_t k = 0; k < a.edges.size(); ++k) {
     EXPECT_EQ(a.edges[k].from, b.edges[k].from);
     EXPECT_EQ(a.edges[k].to, b.edges[k].to);
     EXPECT_EQ(a.edges[k].kind, b.edges[k].kind);
-    EXPECT_LT((a.edges[k].T_from_to.matrix() - b.edges[k].T_from_to.matrix()).cwiseAbs().maxCoeff(), 1e-12);
+    EXPECT_LT((a.edges[k].T_from_to.matrix() - b.edges[k].T_from_to.matrix()).cwiseAbs().maxCoeff(),
+              1e-12);
     EXPECT_EQ(a.edges[k].information, b.edges[k].information);
   }
 }
@@ -50,7 +52,8 @@ std::string parse_error_of(const std::string& text) {
 TEST(G2oIo, RoundTrip3dAnd2d) {
   for (int dim : {2, 3}) {
     test::SyntheticGraph s = test::make_graph(dim, 30, 8, 0.1, 0.05);
-    s.graph.edges[3].information(0, 1) = s.graph.edges[3].information(1, 0) = 3.25;  // off-diagonal kept
+    s.graph.edges[3].information(0, 1) = s.graph.edges[3].information(1, 0) =
+        3.25;  // off-diagonal kept
     const std::string path = (test::temp_dir("g2o") / "graph.g2o").string();
     write_g2o(path, s.graph);
     expect_same_graph(s.graph, read_g2o(path));
@@ -74,16 +77,31 @@ TEST(G2oIo, ReadsUpperTriangularInformationRowMajor) {
 TEST(G2oIo, MalformedLinesFailNamingFileAndLine) {
   const std::string v = "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nVERTEX_SE3:QUAT 1 1 0 0 0 0 0 1\n";
   const std::string info = " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n";
-  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 1 1 2\n").find("bad.g2o:3:"), std::string::npos);
-  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 0 1 1 0 zero 0 0 0 1" + info).find("bad.g2o:3: not a number"), std::string::npos);
-  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 0 1 1 0 nan 0 0 0 1" + info).find("bad.g2o:3: non-finite"), std::string::npos);
-  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 0 7 1 0 0 0 0 0 1" + info).find("bad.g2o:3: edge to missing vertex 7"), std::string::npos);
-  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 2" + info).find("bad.g2o:3: quaternion"), std::string::npos);
-  EXPECT_NE(parse_error_of(v + "VERTEX_SE3:QUAT 1 0 0 0 0 0 0 1\n").find("bad.g2o:3: duplicate vertex 1"), std::string::npos);
-  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 1 1 1 0 0 0 0 0 1" + info).find("bad.g2o:3:"), std::string::npos);
-  EXPECT_NE(parse_error_of(v + "VERTEX_XY 2 0 0\n").find("bad.g2o:3: unsupported record"), std::string::npos);
-  EXPECT_NE(parse_error_of(v + "VERTEX_SE2 2 0 0 0\n").find("bad.g2o:3: 2D and 3D"), std::string::npos);
-  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 1 -1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n")
+  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 1 1 2\n").find("bad.g2o:3:"),
+            std::string::npos);
+  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 0 1 1 0 zero 0 0 0 1" + info)
+                .find("bad.g2o:3: not a number"),
+            std::string::npos);
+  EXPECT_NE(
+      parse_error_of(v + "EDGE_SE3:QUAT 0 1 1 0 nan 0 0 0 1" + info).find("bad.g2o:3: non-finite"),
+      std::string::npos);
+  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 0 7 1 0 0 0 0 0 1" + info)
+                .find("bad.g2o:3: edge to missing vertex 7"),
+            std::string::npos);
+  EXPECT_NE(
+      parse_error_of(v + "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 2" + info).find("bad.g2o:3: quaternion"),
+      std::string::npos);
+  EXPECT_NE(
+      parse_error_of(v + "VERTEX_SE3:QUAT 1 0 0 0 0 0 0 1\n").find("bad.g2o:3: duplicate vertex 1"),
+      std::string::npos);
+  EXPECT_NE(parse_error_of(v + "EDGE_SE3:QUAT 1 1 1 0 0 0 0 0 1" + info).find("bad.g2o:3:"),
+            std::string::npos);
+  EXPECT_NE(parse_error_of(v + "VERTEX_XY 2 0 0\n").find("bad.g2o:3: unsupported record"),
+            std::string::npos);
+  EXPECT_NE(parse_error_of(v + "VERTEX_SE2 2 0 0 0\n").find("bad.g2o:3: 2D and 3D"),
+            std::string::npos);
+  EXPECT_NE(parse_error_of(
+                v + "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 1 -1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n")
                 .find("bad.g2o:3: information matrix is not positive definite"),
             std::string::npos);
   EXPECT_NE(parse_error_of("# empty\n").find("no vertices and no edges"), std::string::npos);
@@ -112,7 +130,8 @@ TEST(G2oIo, CorruptLineInARealGraphIsNamed) {
   if (!dir) GTEST_SKIP() << test::missing_data_message("se_sync_pose_graphs");
   std::istringstream in(data::read_file(*dir + "/smallGrid3D.g2o"));
   std::string text, line;
-  for (int n = 1; std::getline(in, line); ++n) text += (n == 200 ? line.substr(0, line.size() / 2) + " x" : line) + "\n";
+  for (int n = 1; std::getline(in, line); ++n)
+    text += (n == 200 ? line.substr(0, line.size() / 2) + " x" : line) + "\n";
   const std::string msg = parse_error_of(text);
   EXPECT_NE(msg.find("bad.g2o:200:"), std::string::npos) << msg;
 }

@@ -1,9 +1,9 @@
+#include <gtest/gtest.h>
+
 #include <strata/estimation/chordal_initialization.hpp>
 #include <strata/estimation/graph_components.hpp>
 #include <strata/estimation/pose_graph_solver.hpp>
 #include <strata/estimation/se_sync_objective.hpp>
-
-#include <gtest/gtest.h>
 
 #include "estimation/synthetic_graphs.hpp"
 
@@ -28,26 +28,30 @@ TEST_P(SolverOnExactGraph, RecoversTheTruthFromPerturbedPoses) {
   for (std::size_t i = 0; i < s.truth.size(); ++i) {
     test::expect_pose_near(r.graph.nodes[i].T_world_node, s.truth[i], 1e-6, 1e-6);
   }
-  EXPECT_TRUE(r.graph.nodes[0].T_world_node.isApprox(s.graph.nodes[0].T_world_node, 0.0));  // the gauge
+  EXPECT_TRUE(
+      r.graph.nodes[0].T_world_node.isApprox(s.graph.nodes[0].T_world_node, 0.0));  // the gauge
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, SolverOnExactGraph,
                          ::testing::Combine(::testing::Values(2, 3),
-                                            ::testing::Values(CostModel::mahalanobis, CostModel::chordal)));
+                                            ::testing::Values(CostModel::mahalanobis,
+                                                              CostModel::chordal)));
 
 TEST(ChordalInitialization, IsExactOnNoiselessMeasurements) {
   for (int dim : {2, 3}) {
     // Rotations far from the truth: the relaxation needs no initial guess.
     const test::SyntheticGraph s = test::make_graph(dim, 50, 15, 5.0, 2.0);
     const std::vector<Eigen::Isometry3d> poses = chordal_initialization(s.graph);
-    for (std::size_t i = 0; i < poses.size(); ++i) test::expect_pose_near(poses[i], s.truth[i], 1e-9, 1e-8);
+    for (std::size_t i = 0; i < poses.size(); ++i)
+      test::expect_pose_near(poses[i], s.truth[i], 1e-9, 1e-8);
   }
 }
 
 TEST(ChordalInitialization, LowersTheObjectiveOnNoisyMeasurements) {
   test::SyntheticGraph s = test::make_graph(3, 80, 30, 1.0, 0.5);
   std::mt19937 rng(11);
-  for (PoseGraphEdge& e : s.graph.edges) e.T_from_to = test::perturb(e.T_from_to, 3, 0.05, 0.02, rng);
+  for (PoseGraphEdge& e : s.graph.edges)
+    e.T_from_to = test::perturb(e.T_from_to, 3, 0.05, 0.02, rng);
   PoseGraph init = s.graph;
   const std::vector<Eigen::Isometry3d> poses = chordal_initialization(s.graph);
   for (std::size_t i = 0; i < poses.size(); ++i) init.nodes[i].T_world_node = poses[i];
@@ -65,7 +69,8 @@ TEST(PoseGraphSolver, HuberOnLoopClosuresResistsAWrongClosure) {
     const PoseGraphSolveResult r = optimize_pose_graph(s.graph, p);
     double e = 0.0;
     for (std::size_t i = 0; i < s.truth.size(); ++i) {
-      e = std::max(e, (r.graph.nodes[i].T_world_node.translation() - s.truth[i].translation()).norm());
+      e = std::max(e,
+                   (r.graph.nodes[i].T_world_node.translation() - s.truth[i].translation()).norm());
     }
     return e;
   };

@@ -1,10 +1,9 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/estimation/pose_graph_report.hpp>
-
 #include <gtest/gtest.h>
 
 #include <regex>
 #include <set>
+#include <strata/data/atomic_file.hpp>
+#include <strata/estimation/pose_graph_report.hpp>
 
 #include "estimation/synthetic_graphs.hpp"
 #include "test_support.hpp"
@@ -15,7 +14,8 @@ namespace {
 std::set<std::string> top_level_keys(const std::string& json) {
   std::set<std::string> keys;
   const std::regex key("\n  \"([a-z0-9_]+)\":");  // the writer puts top-level keys at two spaces
-  for (auto it = std::sregex_iterator(json.begin(), json.end(), key); it != std::sregex_iterator(); ++it) {
+  for (auto it = std::sregex_iterator(json.begin(), json.end(), key); it != std::sregex_iterator();
+       ++it) {
     keys.insert((*it)[1]);
   }
   return keys;
@@ -40,18 +40,21 @@ TEST(PoseGraphReport, OptimisedReportWithGroundTruth) {
   EXPECT_LT(r.ground_truth_error->ape.rmse, 1e-6);
   ASSERT_EQ(r.uncertainty.size(), 10u);
   EXPECT_EQ(r.uncertainty.front().sigma_position, 0.0);  // the gauge node
-  EXPECT_GT(r.uncertainty.back().sigma_position, r.uncertainty[1].sigma_position);  // grows along the walk
+  EXPECT_GT(r.uncertainty.back().sigma_position,
+            r.uncertainty[1].sigma_position);  // grows along the walk
 
   const std::string json = report_json(r);
-  const std::set<std::string> want = {"nodes", "edges", "components", "cost_initial", "cost_final",
-                                      "se_sync_objective", "iterations", "solve_seconds",
-                                      "chi2_fraction_above_95", "worst_edges", "ape_rmse_m", "rpe_rmse_m"};
+  const std::set<std::string> want = {"nodes",        "edges",         "components",
+                                      "cost_initial", "cost_final",    "se_sync_objective",
+                                      "iterations",   "solve_seconds", "chi2_fraction_above_95",
+                                      "worst_edges",  "ape_rmse_m",    "rpe_rmse_m"};
   EXPECT_EQ(top_level_keys(json), want);
   const std::string html = report_html(r);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
-  EXPECT_GE(std::count(html.begin(), html.end(), '<') , 100);
+  EXPECT_GE(std::count(html.begin(), html.end(), '<'), 100);
   EXPECT_NE(html.find("<svg"), std::string::npos);
-  EXPECT_EQ(std::regex_replace(html, std::regex("http://www.w3.org/2000/svg"), "").find("http"), std::string::npos)
+  EXPECT_EQ(std::regex_replace(html, std::regex("http://www.w3.org/2000/svg"), "").find("http"),
+            std::string::npos)
       << "the page must open offline";
 }
 

@@ -1,12 +1,12 @@
 // The SE-Sync benchmark graphs (../shared/data/se_sync_pose_graphs): the chordal model reaches
 // the published optima of F; the mahalanobis model reaches its own optimum from the file.
 
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
 #include <strata/estimation/g2o_io.hpp>
 #include <strata/estimation/pose_graph_solver.hpp>
 #include <strata/estimation/se_sync_objective.hpp>
-
-#include <Eigen/Eigenvalues>
-#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 
@@ -98,10 +98,12 @@ double certificate_min_eigenvalue(const PoseGraph& g) {
   const Eigen::MatrixXd XM = X * M;
   Eigen::MatrixXd S = M;
   for (int i = 0; i < n; ++i) {
-    const Eigen::Matrix3d P = X.block(0, n + d * i, d, d).transpose() * XM.block(0, n + d * i, d, d);
+    const Eigen::Matrix3d P =
+        X.block(0, n + d * i, d, d).transpose() * XM.block(0, n + d * i, d, d);
     S.block(n + d * i, n + d * i, d, d) -= 0.5 * (P + P.transpose());
   }
-  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S, Eigen::EigenvaluesOnly).eigenvalues()(0) /
+  return Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S, Eigen::EigenvaluesOnly)
+             .eigenvalues()(0) /
          M.diagonal().maxCoeff();
 }
 

@@ -2,11 +2,10 @@
 // Pose graphs with known truth for the estimation tests: a random walk with loop closures whose
 // measurements are exact (or noisy with a fixed seed), in 2D or 3D.
 
-#include <strata/estimation/pose_graph.hpp>
-
 #include <gtest/gtest.h>
 
 #include <random>
+#include <strata/estimation/pose_graph.hpp>
 #include <vector>
 
 namespace strata::test {
@@ -18,7 +17,8 @@ struct SyntheticGraph {
 
 inline Eigen::Isometry3d random_step(int dimension, std::mt19937& rng) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  if (dimension == 2) return estimation::planar_pose(1.0 + 0.3 * u(rng), 0.3 * u(rng), 0.5 * u(rng));
+  if (dimension == 2)
+    return estimation::planar_pose(1.0 + 0.3 * u(rng), 0.3 * u(rng), 0.5 * u(rng));
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(0.4 * u(rng), Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized())
                    .toRotationMatrix();
@@ -31,11 +31,13 @@ inline Eigen::Isometry3d perturb(const Eigen::Isometry3d& T, int dimension, doub
   std::normal_distribution<double> n(0.0, 1.0);
   if (dimension == 2) {
     const Eigen::Vector3d x(T.translation().x(), T.translation().y(), estimation::yaw_of(T));
-    return estimation::planar_pose(x.x() + sigma_t * n(rng), x.y() + sigma_t * n(rng), x.z() + sigma_r * n(rng));
+    return estimation::planar_pose(x.x() + sigma_t * n(rng), x.y() + sigma_t * n(rng),
+                                   x.z() + sigma_r * n(rng));
   }
   const Eigen::Vector3d w(sigma_r * n(rng), sigma_r * n(rng), sigma_r * n(rng));
   Eigen::Isometry3d out = T;
-  if (w.norm() > 0) out.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * T.linear();
+  if (w.norm() > 0)
+    out.linear() = Eigen::AngleAxisd(w.norm(), w.normalized()).toRotationMatrix() * T.linear();
   out.translation() += Eigen::Vector3d(sigma_t * n(rng), sigma_t * n(rng), sigma_t * n(rng));
   return out;
 }
@@ -74,7 +76,8 @@ inline SyntheticGraph make_graph(int dimension, int n, int loops, double pose_si
     ++k;
   }
   for (int i = 0; i < n; ++i) {
-    const Eigen::Isometry3d P = i == 0 ? s.truth[0] : perturb(s.truth[i], dimension, pose_sigma_t, pose_sigma_r, rng);
+    const Eigen::Isometry3d P =
+        i == 0 ? s.truth[0] : perturb(s.truth[i], dimension, pose_sigma_t, pose_sigma_r, rng);
     s.graph.nodes.push_back({i, P});
   }
   return s;

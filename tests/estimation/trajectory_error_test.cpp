@@ -1,6 +1,6 @@
-#include <strata/estimation/trajectory_error.hpp>
-
 #include <gtest/gtest.h>
+
+#include <strata/estimation/trajectory_error.hpp>
 
 #include "estimation/synthetic_graphs.hpp"
 
@@ -52,7 +52,8 @@ TEST(TrajectoryError, ApeOfAKnownOffsetAndItsAlignment) {
 TEST(TrajectoryError, RpeSeesAOneStepJump) {
   const test::SyntheticGraph s = test::make_graph(2, 10, 0, 0.0, 0.0);
   std::vector<Eigen::Isometry3d> estimate = s.truth;
-  for (std::size_t i = 5; i < estimate.size(); ++i) estimate[i].translation() += Eigen::Vector3d(0.0, 0.0, 0.2);
+  for (std::size_t i = 5; i < estimate.size(); ++i)
+    estimate[i].translation() += Eigen::Vector3d(0.0, 0.0, 0.2);
   const TrajectoryError e = trajectory_error(estimate, s.truth);
   EXPECT_NEAR(e.rpe.max, 0.2, 1e-12);
   EXPECT_EQ(e.rpe.count, 9u);

@@ -1,8 +1,9 @@
+#include "ceres_graph.hpp"
+
 #include <strata/estimation/edge_residuals.hpp>
 #include <strata/estimation/graph_components.hpp>
 #include <strata/estimation/se_sync_objective.hpp>
 
-#include "ceres_graph.hpp"
 #include "cost_functions.hpp"
 
 namespace strata::estimation::detail {
@@ -66,8 +67,8 @@ CeresGraph::CeresGraph(const PoseGraph& graph, CostModel cost, RobustLoss loss, 
   }
   if (!loss_used) delete loop_loss;  // the problem owns it only once a block uses it
   // Blocks of isolated nodes were never added: add them so that every node has its blocks.
-  ceres::Manifold* quaternion = is3d ? static_cast<ceres::Manifold*>(new ceres::EigenQuaternionManifold)
-                                     : new AngleManifold;
+  ceres::Manifold* quaternion =
+      is3d ? static_cast<ceres::Manifold*>(new ceres::EigenQuaternionManifold) : new AngleManifold;
   for (std::size_t i = 0; i < graph.nodes.size(); ++i) {
     problem_.AddParameterBlock(rotation(i), is3d ? 4 : 1, quaternion);
     problem_.AddParameterBlock(translation(i), is3d ? 3 : 2);

@@ -1,11 +1,10 @@
 #pragma once
 // Internal: a pose graph as a Ceres problem, shared by the solver and the covariance.
 
-#include <strata/estimation/pose_graph.hpp>
-#include <strata/estimation/pose_graph_solver.hpp>
-
 #include <ceres/ceres.h>
 
+#include <strata/estimation/pose_graph.hpp>
+#include <strata/estimation/pose_graph_solver.hpp>
 #include <vector>
 
 namespace strata::estimation::detail {
@@ -17,8 +16,12 @@ class CeresGraph {
   CeresGraph(const PoseGraph& graph, CostModel cost, RobustLoss loss, double loss_scale);
 
   ceres::Problem& problem() { return problem_; }
-  double* rotation(std::size_t node) { return &values_[stride_ * node + (dimension_ == 3 ? 0 : 2)]; }
-  double* translation(std::size_t node) { return &values_[stride_ * node + (dimension_ == 3 ? 4 : 0)]; }
+  double* rotation(std::size_t node) {
+    return &values_[stride_ * node + (dimension_ == 3 ? 0 : 2)];
+  }
+  double* translation(std::size_t node) {
+    return &values_[stride_ * node + (dimension_ == 3 ? 4 : 0)];
+  }
   const std::vector<bool>& fixed() const { return fixed_; }
 
   /// Sets the parameter blocks from poses / copies them back into the graph's nodes.

@@ -1,10 +1,9 @@
-#include <strata/estimation/chordal_initialization.hpp>
-#include <strata/estimation/graph_components.hpp>
-#include <strata/estimation/se_sync_objective.hpp>
-
 #include <Eigen/SVD>
 #include <Eigen/SparseCholesky>
 #include <stdexcept>
+#include <strata/estimation/chordal_initialization.hpp>
+#include <strata/estimation/graph_components.hpp>
+#include <strata/estimation/se_sync_objective.hpp>
 
 namespace strata::estimation {
 namespace {

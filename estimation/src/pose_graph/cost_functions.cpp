@@ -1,8 +1,8 @@
-#include <strata/estimation/edge_residuals.hpp>
+#include "cost_functions.hpp"
 
 #include <Eigen/Cholesky>
+#include <strata/estimation/edge_residuals.hpp>
 
-#include "cost_functions.hpp"
 #include "residual_functors.hpp"
 
 namespace strata::estimation::detail {
@@ -80,9 +80,11 @@ bool ChordalCost3d::Evaluate(double const* const* parameters, double* residuals,
   if (jacobians == nullptr) return true;
   using Jq = Eigen::Matrix<double, 12, 4, Eigen::RowMajor>;
   using Jt = Eigen::Matrix<double, 12, 3, Eigen::RowMajor>;
-  if (jacobians[0]) assign<Jq>(jacobians[0], c.J_i.rightCols<3>() * rotation_vector_by_quaternion(parameters[0]));
+  if (jacobians[0])
+    assign<Jq>(jacobians[0], c.J_i.rightCols<3>() * rotation_vector_by_quaternion(parameters[0]));
   if (jacobians[1]) assign<Jt>(jacobians[1], c.J_i.leftCols<3>());
-  if (jacobians[2]) assign<Jq>(jacobians[2], c.J_j.rightCols<3>() * rotation_vector_by_quaternion(parameters[2]));
+  if (jacobians[2])
+    assign<Jq>(jacobians[2], c.J_j.rightCols<3>() * rotation_vector_by_quaternion(parameters[2]));
   if (jacobians[3]) assign<Jt>(jacobians[3], c.J_j.leftCols<3>());
   return true;
 }

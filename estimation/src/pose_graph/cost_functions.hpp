@@ -1,10 +1,10 @@
 #pragma once
 // Internal: Ceres cost functions and the angle manifold of the pose-graph solver.
 
+#include <ceres/ceres.h>
+
 #include <strata/estimation/pose_graph.hpp>
 #include <strata/estimation/se_sync_objective.hpp>
-
-#include <ceres/ceres.h>
 
 namespace strata::estimation::detail {
 

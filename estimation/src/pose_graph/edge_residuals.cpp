@@ -90,8 +90,8 @@ Eigen::Matrix<double, 6, 1> g2o_error(const PoseGraph& graph, const PoseGraphEdg
   const Eigen::Isometry3d& T_j = graph.nodes[edge.to].T_world_node;
   Eigen::Matrix<double, 6, 1> e = Eigen::Matrix<double, 6, 1>::Zero();
   if (graph.dimension == 2) {
-    e.head<3>() = mahalanobis_error_2d(planar_vector(edge.T_from_to), planar_vector(T_i),
-                                       planar_vector(T_j));
+    e.head<3>() =
+        mahalanobis_error_2d(planar_vector(edge.T_from_to), planar_vector(T_i), planar_vector(T_j));
     return e;
   }
   const Eigen::Isometry3d delta = edge.T_from_to.inverse() * (T_i.inverse() * T_j);

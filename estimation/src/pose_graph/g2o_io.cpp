@@ -1,8 +1,3 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/estimation/g2o_io.hpp>
-#include <strata/estimation/graph_components.hpp>
-
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <charconv>
@@ -12,6 +7,10 @@
 #include <map>
 #include <ostream>
 #include <stdexcept>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/estimation/g2o_io.hpp>
+#include <strata/estimation/graph_components.hpp>
 #include <string_view>
 #include <system_error>
 #include <vector>
@@ -92,7 +91,7 @@ void expect_count(const LineParser& p, const std::vector<std::string_view>& t, s
 
 // The information matrix from its upper-triangular entries, row-major, as g2o writes it.
 Eigen::Matrix<double, 6, 6> upper_triangular(const std::vector<double>& v, std::size_t first,
-                                              int n) {
+                                             int n) {
   Eigen::Matrix<double, 6, 6> m = Eigen::Matrix<double, 6, 6>::Zero();
   std::size_t k = first;
   for (int r = 0; r < n; ++r) {
@@ -128,7 +127,8 @@ void parse_line(const std::vector<std::string_view>& t, const LineParser& p, int
   raw.line = line_no;
   raw.from_id = p.id(t[1]);
   raw.to_id = p.id(t[2]);
-  if (raw.from_id == raw.to_id) p.fail("edge connects vertex " + std::to_string(raw.from_id) + " to itself");
+  if (raw.from_id == raw.to_id)
+    p.fail("edge connects vertex " + std::to_string(raw.from_id) + " to itself");
   const std::vector<double> v = p.numbers(t, 3);
   if (dim == 3) {
     raw.edge.T_from_to.linear() = p.quaternion(v[3], v[4], v[5], v[6]).toRotationMatrix();
@@ -141,8 +141,9 @@ void parse_line(const std::vector<std::string_view>& t, const LineParser& p, int
   const int n = dim == 3 ? 6 : 3;
   const Eigen::LLT<Eigen::MatrixXd> llt(raw.edge.information.topLeftCorner(n, n));
   if (llt.info() != Eigen::Success) p.fail("information matrix is not positive definite");
-  raw.edge.kind = std::abs(static_cast<long>(raw.to_id) - raw.from_id) == 1 ? EdgeKind::odometry
-                                                                             : EdgeKind::loop_closure;
+  raw.edge.kind = std::abs(static_cast<long>(raw.to_id) - raw.from_id) == 1
+                      ? EdgeKind::odometry
+                      : EdgeKind::loop_closure;
   edges.push_back(raw);
 }
 
@@ -164,7 +165,8 @@ PoseGraph read_g2o(const std::string& path) {
     if (tokens.empty() || tokens[0].front() == '#') continue;
     parse_line(tokens, LineParser(path, line_no), dimension, vertices, edges, line_no);
   }
-  if (edges.empty() && vertices.empty()) throw ParseError::in_file(path, "no vertices and no edges");
+  if (edges.empty() && vertices.empty())
+    throw ParseError::in_file(path, "no vertices and no edges");
 
   PoseGraph graph;
   graph.dimension = dimension;
@@ -228,7 +230,8 @@ void write_g2o(const std::string& path, const PoseGraph& graph) {
         write_pose3(out, n.T_world_node);
       } else {
         const Eigen::Vector3d& t = n.T_world_node.translation();
-        out << "VERTEX_SE2 " << n.id << ' ' << t.x() << ' ' << t.y() << ' ' << yaw_of(n.T_world_node);
+        out << "VERTEX_SE2 " << n.id << ' ' << t.x() << ' ' << t.y() << ' '
+            << yaw_of(n.T_world_node);
       }
       out << '\n';
     }
@@ -240,7 +243,8 @@ void write_g2o(const std::string& path, const PoseGraph& graph) {
         write_pose3(out, e.T_from_to);
       } else {
         const Eigen::Vector3d& t = e.T_from_to.translation();
-        out << "EDGE_SE2 " << a << ' ' << b << ' ' << t.x() << ' ' << t.y() << ' ' << yaw_of(e.T_from_to);
+        out << "EDGE_SE2 " << a << ' ' << b << ' ' << t.x() << ' ' << t.y() << ' '
+            << yaw_of(e.T_from_to);
       }
       write_upper_triangular(out, e.information, is3d ? 6 : 3);
       out << '\n';

@@ -1,8 +1,7 @@
-#include <strata/estimation/graph_components.hpp>
-
 #include <numeric>
 #include <queue>
 #include <stdexcept>
+#include <strata/estimation/graph_components.hpp>
 
 namespace strata::estimation {
 namespace {

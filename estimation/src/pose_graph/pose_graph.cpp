@@ -1,7 +1,6 @@
-#include <strata/estimation/pose_graph.hpp>
-
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <strata/estimation/pose_graph.hpp>
 
 namespace strata::estimation {
 
@@ -55,7 +54,8 @@ std::string validate(const PoseGraph& graph) {
     if (e.from >= graph.nodes.size() || e.to >= graph.nodes.size()) {
       return name + " refers to a node index out of range";
     }
-    if (e.from == e.to) return name + " connects node " + std::to_string(graph.nodes[e.from].id) + " to itself";
+    if (e.from == e.to)
+      return name + " connects node " + std::to_string(graph.nodes[e.from].id) + " to itself";
     if (!e.T_from_to.matrix().allFinite()) return name + " has a non-finite measurement";
     if (!is_spd(e.information.topLeftCorner(dof, dof))) {
       return name + " has an information matrix that is not symmetric positive definite";

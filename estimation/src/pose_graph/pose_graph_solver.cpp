@@ -1,9 +1,8 @@
-#include <strata/estimation/chordal_initialization.hpp>
-#include <strata/estimation/pose_graph_solver.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <strata/estimation/chordal_initialization.hpp>
+#include <strata/estimation/pose_graph_solver.hpp>
 
 #include "ceres_graph.hpp"
 
@@ -35,7 +34,8 @@ std::string validate(const PoseGraphSolveParams& p) {
   if (!(p.loss_scale > 0.0) || !std::isfinite(p.loss_scale)) {
     return "loss_scale must be finite and > 0, got " + std::to_string(p.loss_scale);
   }
-  if (p.max_iterations < 0) return "max_iterations must be >= 0, got " + std::to_string(p.max_iterations);
+  if (p.max_iterations < 0)
+    return "max_iterations must be >= 0, got " + std::to_string(p.max_iterations);
   if (!(p.function_tolerance >= 0.0)) return "function_tolerance must be >= 0";
   if (!(p.gradient_tolerance >= 0.0)) return "gradient_tolerance must be >= 0";
   if (!(p.parameter_tolerance >= 0.0)) return "parameter_tolerance must be >= 0";
@@ -92,7 +92,8 @@ PoseGraphSolveResult optimize_pose_graph(const PoseGraph& graph,
   result.cost_after_initialization = summary.initial_cost;
   for (const ceres::IterationSummary& it : summary.iterations) {
     if (it.step_is_successful || it.iteration == 0) {
-      result.trace.push_back({it.cost, result.initialization_seconds + it.cumulative_time_in_seconds});
+      result.trace.push_back(
+          {it.cost, result.initialization_seconds + it.cumulative_time_in_seconds});
     }
   }
   switch (summary.termination_type) {

@@ -1,8 +1,7 @@
-#include <strata/estimation/position_uncertainty.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <strata/estimation/position_uncertainty.hpp>
 #include <utility>
 
 #include "ceres_graph.hpp"
@@ -10,7 +9,8 @@
 namespace strata::estimation {
 
 std::string validate(const PositionUncertaintyParams& params) {
-  if (params.max_nodes < 1) return "max_nodes must be >= 1, got " + std::to_string(params.max_nodes);
+  if (params.max_nodes < 1)
+    return "max_nodes must be >= 1, got " + std::to_string(params.max_nodes);
   return {};
 }
 

@@ -1,7 +1,6 @@
-#include <strata/estimation/se_sync_objective.hpp>
-
 #include <Eigen/LU>
 #include <stdexcept>
+#include <strata/estimation/se_sync_objective.hpp>
 
 namespace strata::estimation {
 
@@ -25,7 +24,8 @@ double se_sync_edge_term(const PoseGraphEdge& edge, const SeSyncWeights& w,
                          const Eigen::Isometry3d& T_i, const Eigen::Isometry3d& T_j) {
   const Eigen::Matrix3d& R_i = T_i.linear();
   const Eigen::Matrix3d dR = T_j.linear() - R_i * edge.T_from_to.linear();
-  const Eigen::Vector3d dt = T_j.translation() - T_i.translation() - R_i * edge.T_from_to.translation();
+  const Eigen::Vector3d dt =
+      T_j.translation() - T_i.translation() - R_i * edge.T_from_to.translation();
   return w.kappa * dR.squaredNorm() + w.tau * dt.squaredNorm();
 }
 

@@ -1,20 +1,20 @@
+#include <algorithm>
+#include <filesystem>
+#include <numeric>
+#include <stdexcept>
 #include <strata/data/atomic_file.hpp>
 #include <strata/estimation/edge_residuals.hpp>
 #include <strata/estimation/graph_components.hpp>
 #include <strata/estimation/pose_graph_report.hpp>
 #include <strata/estimation/se_sync_objective.hpp>
 
-#include <algorithm>
-#include <filesystem>
-#include <numeric>
-#include <stdexcept>
-
 namespace strata::estimation {
 
 std::string validate(const PoseGraphReportParams& params) {
   if (std::string err = validate(params.solve); !err.empty()) return "solve: " + err;
   if (std::string err = validate(params.uncertainty); !err.empty()) return "uncertainty: " + err;
-  if (params.worst_edges < 0) return "worst_edges must be >= 0, got " + std::to_string(params.worst_edges);
+  if (params.worst_edges < 0)
+    return "worst_edges must be >= 0, got " + std::to_string(params.worst_edges);
   return {};
 }
 
@@ -31,11 +31,14 @@ double chi2_quantile(int dof, double p) {
 
 PoseGraphReport make_report(const PoseGraph& graph, const PoseGraphReportParams& params,
                             const std::optional<std::vector<Eigen::Isometry3d>>& ground_truth) {
-  if (std::string err = validate(graph); !err.empty()) throw std::invalid_argument("make_report: " + err);
-  if (std::string err = validate(params); !err.empty()) throw std::invalid_argument("make_report: " + err);
+  if (std::string err = validate(graph); !err.empty())
+    throw std::invalid_argument("make_report: " + err);
+  if (std::string err = validate(params); !err.empty())
+    throw std::invalid_argument("make_report: " + err);
   if (ground_truth && ground_truth->size() != graph.nodes.size()) {
-    throw std::invalid_argument("make_report: the ground truth has " + std::to_string(ground_truth->size()) +
-                                " poses, the graph " + std::to_string(graph.nodes.size()) + " nodes");
+    throw std::invalid_argument("make_report: the ground truth has " +
+                                std::to_string(ground_truth->size()) + " poses, the graph " +
+                                std::to_string(graph.nodes.size()) + " nodes");
   }
   PoseGraphReport r;
   r.dimension = graph.dimension;

@@ -1,10 +1,9 @@
 // report.json, written by hand: the library has no JSON dependency and the file is small.
 
-#include <strata/estimation/pose_graph_report.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <strata/estimation/pose_graph_report.hpp>
 
 namespace strata::estimation {
 namespace {

@@ -1,9 +1,9 @@
+#include "svg_plots.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
-
-#include "svg_plots.hpp"
 
 namespace strata::estimation::detail {
 namespace {
@@ -18,12 +18,14 @@ std::string fmt(double v, const char* f = "%.1f") {
 
 // A viridis-like ramp through five stops, t in [0, 1].
 std::string colour(double t) {
-  static const double stops[5][3] = {{68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
+  static const double stops[5][3] = {
+      {68, 1, 84}, {59, 82, 139}, {33, 145, 140}, {94, 201, 98}, {253, 231, 37}};
   t = std::clamp(std::isfinite(t) ? t : 0.0, 0.0, 1.0) * 4.0;
   const int i = std::min(3, static_cast<int>(t));
   const double f = t - i;
   char buf[16];
-  std::snprintf(buf, sizeof buf, "#%02x%02x%02x", static_cast<int>(stops[i][0] + f * (stops[i + 1][0] - stops[i][0])),
+  std::snprintf(buf, sizeof buf, "#%02x%02x%02x",
+                static_cast<int>(stops[i][0] + f * (stops[i + 1][0] - stops[i][0])),
                 static_cast<int>(stops[i][1] + f * (stops[i + 1][1] - stops[i][1])),
                 static_cast<int>(stops[i][2] + f * (stops[i + 1][2] - stops[i][2])));
   return buf;
@@ -47,11 +49,20 @@ std::string html_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
     switch (c) {
-      case '&': o += "&amp;"; break;
-      case '<': o += "&lt;"; break;
-      case '>': o += "&gt;"; break;
-      case '"': o += "&quot;"; break;
-      default: o += c;
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
     }
   }
   return o;
@@ -77,18 +88,20 @@ std::string svg_trajectory(const std::vector<Eigen::Vector2d>& xy, const std::ve
   for (double v : value) vmax = std::max(vmax, std::isfinite(v) ? v : 0.0);
   o << "<g stroke=\"#999\" stroke-opacity=\"0.25\" stroke-width=\"0.5\">\n";
   for (const auto& [a, b] : extra_edges) {
-    o << "<line x1=\"" << X(xy[a]) << "\" y1=\"" << Y(xy[a]) << "\" x2=\"" << X(xy[b]) << "\" y2=\"" << Y(xy[b]) << "\"/>\n";
+    o << "<line x1=\"" << X(xy[a]) << "\" y1=\"" << Y(xy[a]) << "\" x2=\"" << X(xy[b]) << "\" y2=\""
+      << Y(xy[b]) << "\"/>\n";
   }
   o << "</g>\n<g stroke-width=\"1.5\" stroke-linecap=\"round\">\n";
   for (std::size_t i = 0; i + 1 < xy.size(); ++i) {
     const double v = 0.5 * (value[i] + value[i + 1]);
-    o << "<line x1=\"" << X(xy[i]) << "\" y1=\"" << Y(xy[i]) << "\" x2=\"" << X(xy[i + 1]) << "\" y2=\""
-      << Y(xy[i + 1]) << "\" stroke=\"" << colour(vmax > 0 ? v / vmax : 0.0) << "\"/>\n";
+    o << "<line x1=\"" << X(xy[i]) << "\" y1=\"" << Y(xy[i]) << "\" x2=\"" << X(xy[i + 1])
+      << "\" y2=\"" << Y(xy[i + 1]) << "\" stroke=\"" << colour(vmax > 0 ? v / vmax : 0.0)
+      << "\"/>\n";
   }
   o << "</g>\n";
   for (int k = 0; k < 20; ++k) {  // colour bar
-    o << "<rect x=\"" << size + 10 << "\" y=\"" << fmt(30.0 + (19 - k) * 20.0) << "\" width=\"16\" height=\"20\" fill=\""
-      << colour(k / 19.0) << "\"/>\n";
+    o << "<rect x=\"" << size + 10 << "\" y=\"" << fmt(30.0 + (19 - k) * 20.0)
+      << "\" width=\"16\" height=\"20\" fill=\"" << colour(k / 19.0) << "\"/>\n";
   }
   o << "<text x=\"" << size + 30 << "\" y=\"40\">" << fmt(vmax, "%.3g") << "</text>\n";
   o << "<text x=\"" << size + 30 << "\" y=\"430\">0</text>\n";
@@ -104,16 +117,19 @@ std::string svg_chi2_histogram(const std::vector<double>& chi2, int dof, double 
   const int bins = 40;
   const double top = 2.0 * q99;  // everything above goes into the last bin
   std::vector<double> count(bins, 0.0);
-  for (double c : chi2) count[std::min(bins - 1, static_cast<int>(std::max(0.0, c) / top * bins))] += 1.0;
+  for (double c : chi2)
+    count[std::min(bins - 1, static_cast<int>(std::max(0.0, c) / top * bins))] += 1.0;
   const double bw = top / bins, n = static_cast<double>(chi2.size());
   double cmax = 1.0;
-  for (int b = 0; b < bins; ++b) cmax = std::max({cmax, count[b], n * bw * chi2_pdf((b + 0.5) * bw, dof)});
+  for (int b = 0; b < bins; ++b)
+    cmax = std::max({cmax, count[b], n * bw * chi2_pdf((b + 0.5) * bw, dof)});
   const double pw = kW - 2 * kMargin, ph = kH - 2 * kMargin;
   auto X = [&](double x) { return kMargin + x / top * pw; };
   auto Y = [&](double c) { return kH - kMargin - c / cmax * ph; };
   for (int b = 0; b < bins; ++b) {
-    o << "<rect x=\"" << fmt(X(b * bw)) << "\" y=\"" << fmt(Y(count[b])) << "\" width=\"" << fmt(pw / bins - 1)
-      << "\" height=\"" << fmt(kH - kMargin - Y(count[b])) << "\" fill=\"#3b528b\"/>\n";
+    o << "<rect x=\"" << fmt(X(b * bw)) << "\" y=\"" << fmt(Y(count[b])) << "\" width=\""
+      << fmt(pw / bins - 1) << "\" height=\"" << fmt(kH - kMargin - Y(count[b]))
+      << "\" fill=\"#3b528b\"/>\n";
   }
   o << "<polyline fill=\"none\" stroke=\"#e66101\" stroke-width=\"2\" points=\"";
   for (int k = 0; k <= 200; ++k) {
@@ -122,18 +138,21 @@ std::string svg_chi2_histogram(const std::vector<double>& chi2, int dof, double 
   }
   o << "\"/>\n";
   for (const auto& [q, name] : {std::pair<double, const char*>{q95, "95%"}, {q99, "99%"}}) {
-    o << "<line x1=\"" << fmt(X(q)) << "\" x2=\"" << fmt(X(q)) << "\" y1=\"" << kMargin << "\" y2=\"" << kH - kMargin
-      << "\" stroke=\"#d7191c\" stroke-dasharray=\"4 3\"/><text x=\"" << fmt(X(q) + 3) << "\" y=\"" << kMargin + 10
-      << "\">" << name << "</text>\n";
+    o << "<line x1=\"" << fmt(X(q)) << "\" x2=\"" << fmt(X(q)) << "\" y1=\"" << kMargin
+      << "\" y2=\"" << kH - kMargin << "\" stroke=\"#d7191c\" stroke-dasharray=\"4 3\"/><text x=\""
+      << fmt(X(q) + 3) << "\" y=\"" << kMargin + 10 << "\">" << name << "</text>\n";
   }
-  o << "<line x1=\"" << kMargin << "\" y1=\"" << kH - kMargin << "\" x2=\"" << kW - kMargin << "\" y2=\"" << kH - kMargin
-    << "\" stroke=\"black\"/>\n";
+  o << "<line x1=\"" << kMargin << "\" y1=\"" << kH - kMargin << "\" x2=\"" << kW - kMargin
+    << "\" y2=\"" << kH - kMargin << "\" stroke=\"black\"/>\n";
   for (int k = 0; k <= 4; ++k) {
-    o << "<text x=\"" << fmt(X(top * k / 4) - 8) << "\" y=\"" << kH - kMargin + 15 << "\">" << fmt(top * k / 4, "%.3g") << "</text>\n";
+    o << "<text x=\"" << fmt(X(top * k / 4) - 8) << "\" y=\"" << kH - kMargin + 15 << "\">"
+      << fmt(top * k / 4, "%.3g") << "</text>\n";
   }
   o << "<text x=\"" << kMargin << "\" y=\"" << kH - 10 << "\">chi-square per edge (" << dof
-    << " dof; last bin: all above " << fmt(top, "%.3g") << "); bars: edges, line: expected</text>\n";
-  o << "<text x=\"4\" y=\"" << kMargin - 8 << "\">edges per bin (max " << fmt(cmax, "%.0f") << ")</text>\n</svg>\n";
+    << " dof; last bin: all above " << fmt(top, "%.3g")
+    << "); bars: edges, line: expected</text>\n";
+  o << "<text x=\"4\" y=\"" << kMargin - 8 << "\">edges per bin (max " << fmt(cmax, "%.0f")
+    << ")</text>\n</svg>\n";
   return o.str();
 }
 
@@ -149,11 +168,11 @@ std::string svg_line_plot(const std::vector<double>& x, const std::vector<double
   for (std::size_t i = 0; i < x.size(); ++i) {
     o << fmt(kMargin + x[i] / xmax * pw) << ',' << fmt(kH - kMargin - y[i] / ymax * ph) << ' ';
   }
-  o << "\"/>\n<path d=\"M" << kMargin << ' ' << kMargin << " V" << kH - kMargin << " H" << kW - kMargin
-    << "\" fill=\"none\" stroke=\"black\"/>\n";
+  o << "\"/>\n<path d=\"M" << kMargin << ' ' << kMargin << " V" << kH - kMargin << " H"
+    << kW - kMargin << "\" fill=\"none\" stroke=\"black\"/>\n";
   o << "<text x=\"" << kMargin << "\" y=\"" << kH - 10 << "\">" << html_escape(x_label) << " (0 to "
-    << fmt(xmax, "%.0f") << ")</text>\n<text x=\"4\" y=\"" << kMargin - 8 << "\">" << html_escape(y_label)
-    << " (0 to " << fmt(ymax, "%.3g") << ")</text>\n</svg>\n";
+    << fmt(xmax, "%.0f") << ")</text>\n<text x=\"4\" y=\"" << kMargin - 8 << "\">"
+    << html_escape(y_label) << " (0 to " << fmt(ymax, "%.3g") << ")</text>\n</svg>\n";
   return o.str();
 }
 

@@ -1,10 +1,9 @@
-#include <strata/estimation/trajectory_error.hpp>
-
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <strata/estimation/trajectory_error.hpp>
 #include <string>
 
 namespace strata::estimation {
@@ -26,7 +25,8 @@ ErrorStats error_stats(std::vector<double> values) {
   std::nth_element(values.begin(), values.begin() + static_cast<long>(mid), values.end());
   s.median = values[mid];
   if (values.size() % 2 == 0) {
-    s.median = 0.5 * (s.median + *std::max_element(values.begin(), values.begin() + static_cast<long>(mid)));
+    s.median = 0.5 * (s.median +
+                      *std::max_element(values.begin(), values.begin() + static_cast<long>(mid)));
   }
   return s;
 }
@@ -34,12 +34,15 @@ ErrorStats error_stats(std::vector<double> values) {
 Eigen::Isometry3d umeyama_alignment(const std::vector<Eigen::Vector3d>& source,
                                     const std::vector<Eigen::Vector3d>& target) {
   if (source.size() != target.size() || source.size() < 3) {
-    throw std::invalid_argument("umeyama_alignment: need two equally long sets of >= 3 points, got " +
-                                std::to_string(source.size()) + " and " + std::to_string(target.size()));
+    throw std::invalid_argument(
+        "umeyama_alignment: need two equally long sets of >= 3 points, got " +
+        std::to_string(source.size()) + " and " + std::to_string(target.size()));
   }
   const double n = static_cast<double>(source.size());
-  const Eigen::Vector3d mu_s = std::accumulate(source.begin(), source.end(), Eigen::Vector3d::Zero().eval()) / n;
-  const Eigen::Vector3d mu_t = std::accumulate(target.begin(), target.end(), Eigen::Vector3d::Zero().eval()) / n;
+  const Eigen::Vector3d mu_s =
+      std::accumulate(source.begin(), source.end(), Eigen::Vector3d::Zero().eval()) / n;
+  const Eigen::Vector3d mu_t =
+      std::accumulate(target.begin(), target.end(), Eigen::Vector3d::Zero().eval()) / n;
   Eigen::Matrix3d sigma = Eigen::Matrix3d::Zero();  // eq. 38: cross-covariance of target and source
   for (std::size_t i = 0; i < source.size(); ++i) {
     sigma += (target[i] - mu_t) * (source[i] - mu_s).transpose();
@@ -58,8 +61,9 @@ TrajectoryError trajectory_error(const std::vector<Eigen::Isometry3d>& estimate,
                                  const std::vector<Eigen::Isometry3d>& reference,
                                  const TrajectoryErrorParams& params) {
   if (estimate.size() != reference.size() || estimate.empty()) {
-    throw std::invalid_argument("trajectory_error: the estimate has " + std::to_string(estimate.size()) +
-                                " poses and the reference " + std::to_string(reference.size()) +
+    throw std::invalid_argument("trajectory_error: the estimate has " +
+                                std::to_string(estimate.size()) + " poses and the reference " +
+                                std::to_string(reference.size()) +
                                 "; they must be equal and non-zero");
   }
   TrajectoryError out;

@@ -2,7 +2,6 @@
 /// @file Chordal initialization: rotations from a linear relaxation, then the best translations.
 
 #include <strata/estimation/pose_graph.hpp>
-
 #include <vector>
 
 namespace strata::estimation {

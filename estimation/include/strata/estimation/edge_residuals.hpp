@@ -4,10 +4,9 @@
 /// Tangent convention of the Jacobians: a 3D pose (R, t) moves as R <- Exp(w) R, t <- t + dt with
 /// the tangent ordered (dt, w); a 2D pose (x, y, theta) moves additively.
 
+#include <Eigen/Core>
 #include <strata/estimation/pose_graph.hpp>
 #include <strata/estimation/se_sync_objective.hpp>
-
-#include <Eigen/Core>
 
 namespace strata::estimation {
 
@@ -51,8 +50,8 @@ Eigen::Vector3d mahalanobis_error_2d(const Eigen::Vector3d& z_ij, const Eigen::V
 
 /// The edge's error in g2o's own convention, the one its information matrix belongs to:
 /// 3D [t; vec(q)] of D = T_ij^-1 T_i^-1 T_j with q taken with w >= 0 (vec(q) is about half the
-/// rotation vector), as g2o's EdgeSE3 computes it; 2D as mahalanobis_error_2d(). Its chi-square statistic is
-/// e^T Omega e with pose_dof() degrees of freedom.
+/// rotation vector), as g2o's EdgeSE3 computes it; 2D as mahalanobis_error_2d(). Its chi-square
+/// statistic is e^T Omega e with pose_dof() degrees of freedom.
 Eigen::Matrix<double, 6, 1> g2o_error(const PoseGraph& graph, const PoseGraphEdge& edge);
 
 /// e^T Omega e of g2o_error() at the graph's poses.

@@ -2,7 +2,6 @@
 /// @file Reading and writing pose graphs in the g2o text format.
 
 #include <strata/estimation/pose_graph.hpp>
-
 #include <string>
 
 namespace strata::estimation {

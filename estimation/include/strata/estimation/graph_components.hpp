@@ -1,9 +1,8 @@
 #pragma once
 /// @file Connected components of a pose graph, and an initial guess from a spanning tree.
 
-#include <strata/estimation/pose_graph.hpp>
-
 #include <cstddef>
+#include <strata/estimation/pose_graph.hpp>
 #include <vector>
 
 namespace strata::estimation {

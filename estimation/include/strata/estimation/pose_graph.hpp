@@ -18,7 +18,7 @@ const char* to_string(EdgeKind kind);
 
 /// One pose of the graph.
 struct PoseGraphNode {
-  int id = 0;                                                  ///< The id in files (g2o vertex id).
+  int id = 0;  ///< The id in files (g2o vertex id).
   Eigen::Isometry3d T_world_node = Eigen::Isometry3d::Identity();  ///< Estimate of the pose.
 };
 

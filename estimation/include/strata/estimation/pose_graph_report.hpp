@@ -1,13 +1,12 @@
 #pragma once
 /// @file The pose-graph quality report: what a user needs to judge a graph and its solution.
 
+#include <array>
+#include <optional>
 #include <strata/estimation/pose_graph.hpp>
 #include <strata/estimation/pose_graph_solver.hpp>
 #include <strata/estimation/position_uncertainty.hpp>
 #include <strata/estimation/trajectory_error.hpp>
-
-#include <array>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,10 +52,10 @@ struct PoseGraphReport {
   int chi2_dof = 6;                        ///< Degrees of freedom per edge (3 in 2D).
   double chi2_quantile_95 = 0.0;           ///< The chi-square 95% quantile for chi2_dof.
   double chi2_quantile_99 = 0.0;
-  std::vector<double> edge_chi2;           ///< Per edge, at the reported poses.
-  double chi2_fraction_above_95 = 0.0;     ///< Share of edges above the 95% quantile [0, 1].
+  std::vector<double> edge_chi2;        ///< Per edge, at the reported poses.
+  double chi2_fraction_above_95 = 0.0;  ///< Share of edges above the 95% quantile [0, 1].
   double chi2_fraction_above_99 = 0.0;
-  std::vector<EdgeChi2> worst_edges;       ///< Decreasing chi2.
+  std::vector<EdgeChi2> worst_edges;  ///< Decreasing chi2.
   std::vector<NodeUncertainty> uncertainty;
   std::optional<TrajectoryError> ground_truth_error;
   PoseGraph graph;  ///< The reported poses (optimised if asked for).

@@ -2,7 +2,6 @@
 /// @file Pose-graph optimisation with Ceres: two cost models, chordal initialization, a gauge.
 
 #include <strata/estimation/pose_graph.hpp>
-
 #include <string>
 #include <vector>
 
@@ -31,14 +30,15 @@ struct PoseGraphSolveParams {
   /// Start from chordal_initialization() instead of the graph's poses.
   bool chordal_initialization = true;
   RobustLoss loop_closure_loss = RobustLoss::none;  ///< On EdgeKind::loop_closure edges.
-  double loss_scale = 3.0;  ///< Where the loss bends: residual norm in standard deviations [1].
-  int max_iterations = 100;            ///< Levenberg-Marquardt iterations at most.
+  double loss_scale = 3.0;   ///< Where the loss bends: residual norm in standard deviations [1].
+  int max_iterations = 100;  ///< Levenberg-Marquardt iterations at most.
   /// Stop when an iteration changes the cost by less than this, relatively [1]. The chordal
   /// cost converges linearly near its optimum (Gauss-Newton underestimates the step there), and
   /// 1e-5 leaves F within 5e-5 of its optimum on the SE-Sync benchmarks at half the iterations
   /// of 1e-6.
   double function_tolerance = 1e-5;
-  double gradient_tolerance = 1e-12;   ///< Stop when the max-norm gradient is smaller, relatively [1].
+  double gradient_tolerance =
+      1e-12;  ///< Stop when the max-norm gradient is smaller, relatively [1].
   double parameter_tolerance = 1e-10;  ///< Stop when the step is smaller, relatively [1].
   int num_threads = 1;                 ///< Threads for residual and Jacobian evaluation.
 };
@@ -64,14 +64,14 @@ struct SolveIteration {
 
 struct PoseGraphSolveResult {
   SolveStatus status = SolveStatus::failed;
-  std::string message;     ///< Ceres' termination message.
-  PoseGraph graph;         ///< The input graph with the optimised poses.
-  int iterations = 0;      ///< Levenberg-Marquardt iterations (successful and not).
-  double cost_initial = 0.0;              ///< Cost at the input poses (model and loss of params).
-  double cost_after_initialization = 0.0; ///< Cost where the solver started.
-  double cost_final = 0.0;                ///< Cost at the returned poses.
-  double initialization_seconds = 0.0;    ///< Wall time of chordal_initialization() [s].
-  double solve_seconds = 0.0;  ///< Wall time of the whole call, initialization included [s].
+  std::string message;                     ///< Ceres' termination message.
+  PoseGraph graph;                         ///< The input graph with the optimised poses.
+  int iterations = 0;                      ///< Levenberg-Marquardt iterations (successful and not).
+  double cost_initial = 0.0;               ///< Cost at the input poses (model and loss of params).
+  double cost_after_initialization = 0.0;  ///< Cost where the solver started.
+  double cost_final = 0.0;                 ///< Cost at the returned poses.
+  double initialization_seconds = 0.0;     ///< Wall time of chordal_initialization() [s].
+  double solve_seconds = 0.0;         ///< Wall time of the whole call, initialization included [s].
   std::vector<SolveIteration> trace;  ///< [0] where the solver started, then per successful step.
 };
 

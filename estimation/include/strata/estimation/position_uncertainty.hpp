@@ -1,9 +1,8 @@
 #pragma once
 /// @file Marginal position uncertainty of the nodes of a pose graph.
 
-#include <strata/estimation/pose_graph.hpp>
-
 #include <cstddef>
+#include <strata/estimation/pose_graph.hpp>
 #include <string>
 #include <vector>
 
@@ -19,8 +18,8 @@ struct PositionUncertaintyParams {
 std::string validate(const PositionUncertaintyParams& params);
 
 struct NodeUncertainty {
-  std::size_t node = 0;        ///< Index into PoseGraph::nodes.
-  double sigma_position = 0.0; ///< sqrt(trace(Sigma_tt)) of the node's position [m].
+  std::size_t node = 0;         ///< Index into PoseGraph::nodes.
+  double sigma_position = 0.0;  ///< sqrt(trace(Sigma_tt)) of the node's position [m].
 };
 
 /// The marginal covariance Sigma_tt of each sampled node's position under the mahalanobis model

@@ -2,7 +2,6 @@
 /// @file The SE-Sync objective F, so that results compare with the published optima.
 
 #include <strata/estimation/pose_graph.hpp>
-
 #include <vector>
 
 namespace strata::estimation {

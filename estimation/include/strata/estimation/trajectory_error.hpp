@@ -37,9 +37,9 @@ struct TrajectoryErrorParams {
 /// ||t(P_ref_i^-1 T P_est_i)||, RPE_i = ||t((Q_i^-1 Q_i+1)^-1 (P_i^-1 P_i+1))|| over consecutive
 /// poses (delta = 1 pose), Q the reference and P the estimate.
 struct TrajectoryError {
-  ErrorStats ape;                    ///< [m]
-  ErrorStats rpe;                    ///< [m]
-  std::vector<double> ape_per_pose;  ///< [m], one per pose.
+  ErrorStats ape;                                                          ///< [m]
+  ErrorStats rpe;                                                          ///< [m]
+  std::vector<double> ape_per_pose;                                        ///< [m], one per pose.
   Eigen::Isometry3d T_reference_estimate = Eigen::Isometry3d::Identity();  ///< Alignment used.
 };
 
