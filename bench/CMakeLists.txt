@@ -16,3 +16,9 @@ target_link_libraries(pose_graph_bench PRIVATE strata::estimation strata::data n
 target_compile_definitions(pose_graph_bench PRIVATE
   STRATA_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 strata_configure_target(pose_graph_bench)
+
+add_executable(sim_bench sim_bench.cpp bench_timer.hpp)
+target_link_libraries(sim_bench PRIVATE strata::sim strata::robot strata::mapping strata::data
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(sim_bench PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+strata_configure_target(sim_bench)
