@@ -23,15 +23,26 @@ data::AnalyticScene box_room_truth() {
   return s;
 }
 
-TEST(Lidar, BoxRoomRangesAreTruthPlusSensorNoise) {
+// Both robots: the shipped Pioneer and the mast robot of another shape (base_footprint root,
+// continuous pan, tilt about -y, 271-beam laser with 2 cm noise and a sensor pose offset).
+class LidarRobots : public ::testing::TestWithParam<bool> {
+ protected:
+  robot::RobotModel model() const {
+    return GetParam() ? robot::load_robot_model(test::pioneer_urdf())
+                      : robot::parse_robot_model(test::mast_robot_urdf(), "mast_bot.urdf");
+  }
+};
+
+TEST_P(LidarRobots, BoxRoomRangesAreTruthPlusSensorNoise) {
   const auto dir = test::temp_dir("lidar");
   const RayCaster rc(load_world(test::write_world(dir, "room.sdf", test::box_room_models())));
-  const robot::RobotModel m = robot::load_robot_model(test::pioneer_urdf());
+  const robot::RobotModel m = model();
+  const double sigma = m.laser().noise_stddev;
   const auto lines = robot::scan_lines(robot::scan_pattern_for(m.laser()), m);
   Eigen::Isometry3d T_world_base(Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()));
-  T_world_base.translation() << 0.5, -0.4, 0.11;
+  T_world_base.translation() << 0.5, -0.4, -m.ground_z();
   const std::vector<float> ranges = simulate_ranges(rc, m, lines, T_world_base);
-  ASSERT_EQ(ranges.size(), 58644u);
+  ASSERT_EQ(ranges.size(), lines.size() * static_cast<std::size_t>(m.laser().samples));
 
   const data::AnalyticScene truth = box_room_truth();
   const std::vector<Eigen::Vector3f> beams = robot::beam_directions(m.laser());
@@ -52,9 +63,9 @@ TEST(Lidar, BoxRoomRangesAreTruthPlusSensorNoise) {
   }
   const double mean = sum / static_cast<double>(n);
   const double sd = std::sqrt(sum2 / static_cast<double>(n) - mean * mean);
-  EXPECT_LT(std::abs(mean), 0.0005);
-  EXPECT_NEAR(sd, 0.01, 0.0005);
-  EXPECT_LT(worst, 0.06);  // 6 sigma
+  EXPECT_LT(std::abs(mean), 0.05 * sigma);
+  EXPECT_NEAR(sd, sigma, 0.05 * sigma);
+  EXPECT_LT(worst, 6.0 * sigma);
 
   // Without noise the ranges match the truth to float precision.
   LidarParams exact;
@@ -70,6 +81,9 @@ TEST(Lidar, BoxRoomRangesAreTruthPlusSensorNoise) {
   serial.parallel = false;
   EXPECT_EQ(simulate_ranges(rc, m, lines, T_world_base, serial), ranges);
 }
+
+INSTANTIATE_TEST_SUITE_P(BothRobots, LidarRobots, ::testing::Values(true, false),
+                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "pioneer" : "mast_bot"; });
 
 TEST(Lidar, ScanPointsLieOnTheRoomSurfaces) {
   const auto dir = test::temp_dir("lidar");
