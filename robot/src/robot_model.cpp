@@ -62,19 +62,28 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
   if (links_.empty()) throw std::invalid_argument(where + "no links");
   const std::string err = validate(laser_);
   if (!err.empty()) throw std::invalid_argument(where + err);
-  auto link_index = [&](const std::string& n) -> std::size_t {
-    for (std::size_t i = 0; i < links_.size(); ++i) if (links_[i].name == n) return i;
-    throw std::invalid_argument(where + "no link named '" + n + "'");
-  };
-  auto joint_index = [&](const std::string& n) -> std::size_t {
-    for (std::size_t i = 0; i < joints_.size(); ++i) if (joints_[i].name == n) return i;
-    throw std::invalid_argument(where + "no joint named '" + n + "'");
-  };
+  check_structure(where);
+  find_pan_tilt(where);
+  compute_geometry(where);
+}
+
+std::size_t RobotModel::link_index(const std::string& n, const std::string& where) const {
+  for (std::size_t i = 0; i < links_.size(); ++i) if (links_[i].name == n) return i;
+  throw std::invalid_argument(where + "no link named '" + n + "'");
+}
+
+std::size_t RobotModel::joint_index(const std::string& n, const std::string& where) const {
+  for (std::size_t i = 0; i < joints_.size(); ++i) if (joints_[i].name == n) return i;
+  throw std::invalid_argument(where + "no joint named '" + n + "'");
+}
+
+// Every name resolves, there is one root, and the laser link hangs off it by a chain of joints.
+void RobotModel::check_structure(const std::string& where) {
   for (const Joint& j : joints_) {
-    link_index(j.parent_link);
-    link_index(j.child_link);
+    link_index(j.parent_link, where);
+    link_index(j.child_link, where);
   }
-  for (const Link& l : links_) if (!l.parent_joint.empty()) joint_index(l.parent_joint);
+  for (const Link& l : links_) if (!l.parent_joint.empty()) joint_index(l.parent_joint, where);
   std::size_t roots = 0;
   for (std::size_t i = 0; i < links_.size(); ++i) {
     if (links_[i].parent_joint.empty()) { root_ = i; ++roots; }
@@ -82,20 +91,22 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
   if (roots != 1) throw std::invalid_argument(where + "expected one root link, found " + std::to_string(roots));
 
   // The chain from the laser link up to the root, then reversed.
-  const std::size_t laser_link = link_index(laser_.link);
+  const std::size_t laser_link = link_index(laser_.link, where);
   for (std::size_t l = laser_link; !links_[l].parent_joint.empty();) {
-    const std::size_t j = joint_index(links_[l].parent_joint);
+    const std::size_t j = joint_index(links_[l].parent_joint, where);
     chain_.push_back(j);
-    l = link_index(joints_[j].parent_link);
+    l = link_index(joints_[j].parent_link, where);
     if (chain_.size() > links_.size()) throw std::invalid_argument(where + "kinematic loop");
   }
   std::reverse(chain_.begin(), chain_.end());
 
-  // Pan and tilt: the movable joints of the chain, told apart by their axes in the base frame.
+}
+
+// Pan and tilt: the movable joints of the chain, told apart by their axes in the base frame.
+void RobotModel::find_pan_tilt(const std::string& where) {
   std::vector<std::size_t> movable;
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   int pans = 0, tilts = 0;
-  std::string kinds;
   for (std::size_t j : chain_) {
     T = T * joints_[j].T_parent_joint;
     if (!joints_[j].movable()) continue;
@@ -119,7 +130,10 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
                                 " tilt); need exactly one pan (vertical axis) and one tilt (horizontal axis)");
   }
 
-  // Body box, ground contact and contact points at the zero configuration.
+}
+
+// Body box, ground contact and contact points at the zero configuration.
+void RobotModel::compute_geometry(const std::string& where) {
   body_.min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   body_.max = -body_.min;
   struct Extent { Eigen::Vector3d lo, hi, centre; };

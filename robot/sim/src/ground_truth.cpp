@@ -73,6 +73,73 @@ std::string validate(const GroundTruthParams& p) {
   return {};
 }
 
+namespace {
+
+// What every cell computation needs.
+struct CellContext {
+  const RayCaster& world;
+  const GroundTruthParams& params;
+  float z_top, length;  // ray start height and length [m]
+};
+
+// Patches of the cell centred at `centre`, sorted by height (see ground_truth_map).
+std::vector<mapping::Patch> cell_patches(const CellContext& ctx, const Eigen::Vector2d& centre) {
+  const GroundTruthParams& p = ctx.params;
+  const float gap = static_cast<float>(p.map.gap);
+  const float vthr = static_cast<float>(p.map.vertical_threshold);
+  const double res = p.map.resolution;
+  const int n = p.samples_per_side;
+  const std::vector<Interval> groups =
+      group(solids_at(ctx.world, static_cast<float>(centre.x()), static_cast<float>(centre.y()), ctx.z_top, ctx.length), gap);
+  std::vector<mapping::Patch> patches;
+  if (groups.empty()) return patches;
+  // Span of the surface tops that the sample rays find within each group.
+  std::vector<float> lo(groups.size()), hi(groups.size());
+  for (std::size_t g = 0; g < groups.size(); ++g) lo[g] = hi[g] = groups[g].top;
+  for (int i = 0; i < n && n > 1; ++i) {
+    for (int j = 0; j < n; ++j) {
+      // Sample points spread across the cell and just beyond its edges, so that a face lying on
+      // a cell boundary (a wall on the grid) shows in the cells on both sides.
+      const double fx = -0.55 + 1.1 * i / (n - 1), fy = -0.55 + 1.1 * j / (n - 1);
+      for (const Interval& s : solids_at(ctx.world, static_cast<float>(centre.x() + fx * res),
+                                         static_cast<float>(centre.y() + fy * res), ctx.z_top, ctx.length)) {
+        for (std::size_t g = 0; g < groups.size(); ++g) {
+          if (s.top <= groups[g].top + gap && s.top >= groups[g].bottom - gap) {
+            lo[g] = std::min(lo[g], s.top);
+            hi[g] = std::max(hi[g], s.top);
+            break;
+          }
+        }
+      }
+    }
+  }
+  for (std::size_t g = groups.size(); g-- > 0;) {  // bottom-up: sorted by height
+    mapping::Patch patch;
+    patch.variance = p.variance;
+    patch.count = 1;
+    if (hi[g] - lo[g] > vthr) {
+      patch.mean = hi[g];
+      patch.depth = hi[g] - lo[g];
+      patch.set_vertical(true);
+    } else {
+      patch.mean = groups[g].top;
+    }
+    if (!patches.empty() && patch.bottom() - patches.back().mean < gap) {
+      // A vertical patch reached down to the group below: the two are one surface.
+      const float bottom = std::min(patches.back().bottom(), patch.bottom());
+      patches.back().mean = std::max(patches.back().mean, patch.mean);
+      patches.back().depth = patches.back().mean - bottom;
+      patches.back().set_vertical(patches.back().depth > vthr);
+      continue;
+    }
+    patches.push_back(patch);
+  }
+  if (patches.size() > 255) patches.resize(255);
+  return patches;
+}
+
+}  // namespace
+
 mapping::MlsMap ground_truth_map(const RayCaster& world, const GroundTruthParams& p) {
   const std::string err = validate(p);
   if (!err.empty()) throw std::invalid_argument("ground_truth_map: " + err);
@@ -82,67 +149,17 @@ mapping::MlsMap ground_truth_map(const RayCaster& world, const GroundTruthParams
   const Eigen::AlignedBox2d region = p.region ? *p.region : Eigen::AlignedBox2d(b.min().head<2>(), b.max().head<2>());
   const mapping::CellIndex c0 = map.cell_at(region.min().x(), region.min().y());
   const mapping::CellIndex c1 = map.cell_at(region.max().x(), region.max().y());
-  const float z_top = static_cast<float>(b.max().z() + 1.0);
-  const float length = static_cast<float>(b.max().z() - b.min().z() + 2.0);
-  const float gap = static_cast<float>(p.map.gap);
-  const float vthr = static_cast<float>(p.map.vertical_threshold);
-  const double res = p.map.resolution;
-  const int n = p.samples_per_side;
-
+  const CellContext ctx{world, p, static_cast<float>(b.max().z() + 1.0),
+                        static_cast<float>(b.max().z() - b.min().z() + 2.0)};
   const int rows = c1.y - c0.y + 1, cols = c1.x - c0.x + 1;
+  // Rows in parallel into per-cell lists; the map itself is filled serially (not thread-safe).
   std::vector<std::vector<std::vector<mapping::Patch>>> cells(static_cast<std::size_t>(rows));
   tbb::parallel_for(tbb::blocked_range<int>(0, rows), [&](const tbb::blocked_range<int>& r) {
     for (int row = r.begin(); row != r.end(); ++row) {
       auto& out = cells[static_cast<std::size_t>(row)];
       out.resize(static_cast<std::size_t>(cols));
       for (int col = 0; col < cols; ++col) {
-        const mapping::CellIndex c{c0.x + col, c0.y + row};
-        const Eigen::Vector2d centre = map.cell_center(c);
-        const std::vector<Interval> groups =
-            group(solids_at(world, static_cast<float>(centre.x()), static_cast<float>(centre.y()), z_top, length), gap);
-        if (groups.empty()) continue;
-        std::vector<float> lo(groups.size()), hi(groups.size());
-        for (std::size_t g = 0; g < groups.size(); ++g) lo[g] = hi[g] = groups[g].top;
-        for (int i = 0; i < n && n > 1; ++i) {
-          for (int j = 0; j < n; ++j) {
-            // Sample points spread across the cell and just beyond its edges, so that a face
-            // lying on a cell boundary (a wall on the grid) shows in the cells on both sides.
-            const double fx = -0.55 + 1.1 * i / (n - 1), fy = -0.55 + 1.1 * j / (n - 1);
-            for (const Interval& s : solids_at(world, static_cast<float>(centre.x() + fx * res),
-                                               static_cast<float>(centre.y() + fy * res), z_top, length)) {
-              for (std::size_t g = 0; g < groups.size(); ++g) {
-                if (s.top <= groups[g].top + gap && s.top >= groups[g].bottom - gap) {
-                  lo[g] = std::min(lo[g], s.top);
-                  hi[g] = std::max(hi[g], s.top);
-                  break;
-                }
-              }
-            }
-          }
-        }
-        auto& patches = out[static_cast<std::size_t>(col)];
-        for (std::size_t g = groups.size(); g-- > 0;) {  // bottom-up: sorted by height
-          mapping::Patch patch;
-          patch.variance = p.variance;
-          patch.count = 1;
-          if (hi[g] - lo[g] > vthr) {
-            patch.mean = hi[g];
-            patch.depth = hi[g] - lo[g];
-            patch.set_vertical(true);
-          } else {
-            patch.mean = groups[g].top;
-          }
-          if (!patches.empty() && patch.bottom() - patches.back().mean < gap) {
-            // A wider vertical patch reached down to the group below: keep them apart as one.
-            const float bottom = std::min(patches.back().bottom(), patch.bottom());
-            patches.back().mean = std::max(patches.back().mean, patch.mean);
-            patches.back().depth = patches.back().mean - bottom;
-            patches.back().set_vertical(patches.back().depth > vthr);
-            continue;
-          }
-          patches.push_back(patch);
-        }
-        if (patches.size() > 255) patches.resize(255);
+        out[static_cast<std::size_t>(col)] = cell_patches(ctx, map.cell_center({c0.x + col, c0.y + row}));
       }
     }
   });

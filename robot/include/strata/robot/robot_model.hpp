@@ -90,6 +90,11 @@ class RobotModel {
 
  private:
   Eigen::Isometry3d T_base_link_zero(std::size_t link) const;
+  std::size_t link_index(const std::string& name, const std::string& where) const;
+  std::size_t joint_index(const std::string& name, const std::string& where) const;
+  void check_structure(const std::string& where);
+  void find_pan_tilt(const std::string& where);
+  void compute_geometry(const std::string& where);
 
   std::string name_;
   std::vector<Link> links_;
