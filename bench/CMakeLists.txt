@@ -11,7 +11,7 @@ target_link_libraries(planning_bench PRIVATE strata::planning strata::mapping st
   nlohmann_json::nlohmann_json)
 strata_configure_target(planning_bench)
 
-add_executable(pose_graph_bench pose_graph_bench.cpp)
+add_executable(pose_graph_bench pose_graph_bench.cpp bench_timer.hpp)
 target_link_libraries(pose_graph_bench PRIVATE strata::estimation strata::data nlohmann_json::nlohmann_json)
 target_compile_definitions(pose_graph_bench PRIVATE
   STRATA_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
@@ -22,3 +22,8 @@ target_link_libraries(sim_bench PRIVATE strata::sim strata::robot strata::mappin
   nlohmann_json::nlohmann_json)
 target_compile_definitions(sim_bench PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 strata_configure_target(sim_bench)
+
+add_executable(mcl_bench mcl_bench.cpp bench_timer.hpp)
+target_link_libraries(mcl_bench PRIVATE strata::estimation strata::mapping strata::data
+  nlohmann_json::nlohmann_json)
+strata_configure_target(mcl_bench)

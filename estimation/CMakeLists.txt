@@ -1,5 +1,5 @@
-# Estimation: pose graph (g2o I/O, Ceres solver, SE-Sync objective) and quality reports.
-# Registration (PCL) and Monte Carlo localization join this target later.
+# Estimation: pose graph (g2o I/O, Ceres solver, SE-Sync objective), quality reports and
+# Monte Carlo localization on MLS maps (mcl/). Registration (PCL) joins this target later.
 strata_add_module(estimation
   SOURCES
     src/pose_graph/pose_graph.cpp
@@ -17,6 +17,8 @@ strata_add_module(estimation
     src/report/report_json.cpp
     src/report/report_html.cpp
     src/report/svg_plots.cpp
-  PUBLIC_DEPS strata::data Eigen3::Eigen
+    src/mcl/terrain_pose.cpp
+    src/mcl/mcl.cpp
+  PUBLIC_DEPS strata::mapping strata::data Eigen3::Eigen
   PRIVATE_DEPS Ceres::ceres
 )

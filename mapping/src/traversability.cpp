@@ -1,3 +1,4 @@
+#include <strata/mapping/parallel_for.hpp>
 #include <strata/mapping/patch_index.hpp>
 #include <strata/mapping/traversability.hpp>
 
@@ -6,8 +7,6 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
-
-#include "parallel_for.hpp"
 
 namespace strata::mapping {
 namespace {
@@ -107,14 +106,14 @@ void compute_region(TraversabilityMap& layer, const MlsMap& map, const PatchInde
     const auto v = layer.base(index.refs[i]);
     return v ? *v : 0.0f;
   };
-  detail::parallel_for(n, [&](std::size_t i) {
+  parallel_for(n, [&](std::size_t i) {
     prev[i] = dist[i] <= 1 ? base_value(map, index, i, p) : old_base(i);
   });
   const std::vector<float> base = prev;
   const Kernel w = make_kernel(p.kernel_sigma);
   const int window = 2 * K + 1;
   for (int j = 1; j <= K; ++j) {
-    detail::parallel_for(n, [&](std::size_t i) {
+    parallel_for(n, [&](std::size_t i) {
       next[i] = dist[i] <= window - j ? propagate(prev, index, i, w) : prev[i];
     });
     prev.swap(next);

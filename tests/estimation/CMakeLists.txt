@@ -6,5 +6,6 @@ strata_add_test_suite(estimation
     trajectory_error_test.cpp
     report_test.cpp
     se_sync_benchmarks_test.cpp
-  DEPS strata::estimation strata::data
+    mcl_test.cpp
+  DEPS strata::estimation strata::mapping strata::data
 )

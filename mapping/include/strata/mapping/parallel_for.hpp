@@ -1,18 +1,21 @@
 #pragma once
-// Internal: split [0, n) over the hardware threads. Each index is processed exactly once, so a
-// body that writes only its own outputs gives the same result as a serial loop.
+/// @file Split [0, n) over the hardware threads. Each index is processed exactly once, so a body
+/// that writes only its own outputs gives the same result as a serial loop. Shared by the map's
+/// and the estimators' per-patch and per-particle loops.
 
 #include <algorithm>
 #include <cstddef>
 #include <thread>
 #include <vector>
 
-namespace strata::mapping::detail {
+namespace strata::mapping {
 
+/// Calls fn(i) for i in [0, n), on up to hardware_concurrency threads, each taking at least
+/// `grain` indices (so cheap bodies over small ranges stay serial).
 template <typename Fn>
-void parallel_for(std::size_t n, Fn&& fn) {
-  const std::size_t threads =
-      std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()), (n + 4095) / 4096);
+void parallel_for(std::size_t n, Fn&& fn, std::size_t grain = 4096) {
+  const std::size_t threads = std::min<std::size_t>(std::max(1u, std::thread::hardware_concurrency()),
+                                                    (n + grain - 1) / std::max<std::size_t>(grain, 1));
   if (threads <= 1) {
     for (std::size_t i = 0; i < n; ++i) fn(i);
     return;
@@ -28,4 +31,4 @@ void parallel_for(std::size_t n, Fn&& fn) {
   for (auto& th : pool) th.join();
 }
 
-}  // namespace strata::mapping::detail
+}  // namespace strata::mapping

@@ -1,0 +1,143 @@
+#pragma once
+/// @file Monte Carlo localization on an MLS map (DESIGN.md section 7, after Kuemmerle et al. 2007):
+/// particles on the terrain, an odometry motion model, a beam-endpoint likelihood against the
+/// patches, low-variance resampling, and recovery from kidnapping (augmented MCL).
+
+#include <strata/mapping/mls_map.hpp>
+#include <strata/mapping/traversability.hpp>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace strata::estimation {
+
+namespace detail {
+/// log((1 - eps) exp(-d^2 / (2 sigma^2)) + eps) tabulated over d in [0, 6 sigma] (the update's
+/// hot loop evaluates it half a million times).
+class BeamLogLikelihood {
+ public:
+  BeamLogLikelihood() = default;
+  BeamLogLikelihood(double sigma, double eps);
+  float cap() const { return cap_; }
+  double operator()(float d) const {
+    const float x = d * scale_;
+    const auto i = static_cast<std::size_t>(x);
+    if (i + 1 >= table_.size()) return table_.back();
+    const float f = x - static_cast<float>(i);
+    return table_[i] + f * (table_[i + 1] - table_[i]);
+  }
+
+ private:
+  std::vector<float> table_;
+  float cap_ = 0.0f, scale_ = 0.0f;
+};
+}  // namespace detail
+
+/// Odometry noise of the motion model (Thrun et al., sample_motion_model_odometry): a move is
+/// a rotation, a translation and a rotation, each perturbed in proportion to all three.
+struct OdometryNoise {
+  double rot_per_rot = 0.05;      ///< alpha1: rotation noise per radian turned [1].
+  double rot_per_trans = 0.03;    ///< alpha2: rotation noise per metre driven [rad/m].
+  double trans_per_trans = 0.05;  ///< alpha3: translation noise per metre driven [1].
+  double trans_per_rot = 0.01;    ///< alpha4: translation noise per radian turned [m/rad].
+};
+
+struct MclParams {
+  int num_particles = 1000;         ///< Particles while tracking.
+  int global_particles = 20000;     ///< Particles of a global (uniform) initialisation.
+  OdometryNoise motion;
+  int max_beams = 500;              ///< Endpoints used per update, evenly subsampled.
+  double sigma_hit = 0.05;          ///< Std-dev of an endpoint's distance to the surface [m].
+  /// The same while the cloud is larger than num_particles (global search): a wider likelihood
+  /// lets the cloud drift into the right basin instead of settling in a nearby wrong one.
+  double sigma_hit_global = 0.15;
+  double outlier_probability = 0.1; ///< Floor of the per-beam likelihood (unmodelled objects).
+  /// Beams count as this many independent ones (laser beams are correlated); the log-likelihood
+  /// is scaled by independent_beams / beams used.
+  double independent_beams = 40.0;
+  double horizontal_thickness = 0.05;  ///< A horizontal patch spans this below its top [m].
+  double resample_ess_ratio = 0.5;  ///< Resample when ESS / N falls below this.
+  double alpha_slow = 0.05;         ///< Long-term average of the likelihood (augmented MCL).
+  double alpha_fast = 0.5;          ///< Short-term average; its drop below the long-term one is
+                                    ///< how a kidnapping shows.
+  double kidnap_ratio = 0.5;        ///< Short / long below this: a kidnapping; the next update
+                                    ///< spreads global_particles over the map again.
+  /// Short / long between kidnap_ratio and this: the cloud may sit in a wrong basin nearby; the
+  /// next update replaces a share (1 - ratio) of the particles by ones around the estimate.
+  double local_ratio = 0.9;
+  double local_sigma_xy = 0.5, local_sigma_yaw = 0.35;  ///< Spread of those [m, rad].
+  /// A cloud tighter than this (std-dev in x and y [m], yaw [rad]) is converged; a larger
+  /// (global) cloud is then halved at each update until it holds num_particles.
+  double converged_xy = 0.3, converged_yaw = 0.15;
+  std::uint64_t seed = 1;
+};
+
+/// Empty when usable, otherwise a one-line description of the first bad value.
+std::string validate(const MclParams& params);
+
+/// A hypothesis: planar pose, the height of the level it stands on, and its weight.
+struct Particle {
+  double x = 0, y = 0, yaw = 0, z = 0;
+  double weight = 0;
+};
+
+struct PoseEstimate {
+  Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();  ///< On the terrain.
+  double x = 0, y = 0, yaw = 0;
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  ///< Of (x, y, yaw) [m^2, rad^2].
+  double ess = 0;       ///< Effective sample size.
+  bool converged = false;
+};
+
+/// The filter. Holds a reference to the map (which must outlive it); not thread-safe.
+class MonteCarloLocalization {
+ public:
+  /// `layer` (may be null) restricts global initialisation and recovery to traversable patches;
+  /// without it, all horizontal patches are candidates.
+  /// @throws std::invalid_argument on invalid params or an empty map.
+  MonteCarloLocalization(const mapping::MlsMap& map, const mapping::TraversabilityMap* layer,
+                         const MclParams& params = {});
+
+  /// Particles around a known pose (std-devs in m and rad).
+  void init_gaussian(double x, double y, double yaw, double z, double sigma_xy, double sigma_yaw);
+  /// Particles spread uniformly over the candidate patches, with uniform yaw.
+  void init_global();
+
+  /// Applies the motion between two odometry poses (T_odom_base, only their planar part).
+  void predict(const Eigen::Isometry3d& odom_before, const Eigen::Isometry3d& odom_after);
+
+  /// Weighs the particles by a scan (points in the sensor frame; T_base_sensor the mounting),
+  /// then resamples when needed, injecting random particles when the likelihood dropped.
+  void update(const std::vector<Eigen::Vector3f>& points_sensor, const Eigen::Isometry3d& T_base_sensor);
+
+  PoseEstimate estimate() const;
+  const std::vector<Particle>& particles() const { return particles_; }
+  /// The last update saw a likelihood drop (kidnapping or a bad map) and reinjected particles.
+  bool recovering() const { return recovering_; }
+  /// Mean per-beam likelihood of the last update (0..1].
+  double last_likelihood() const { return last_likelihood_; }
+
+ private:
+  double log_likelihood(const Particle& p, const std::vector<Eigen::Vector3f>& beams,
+                        const Eigen::Isometry3d& T_base_sensor, double sigma) const;
+  Particle random_particle();
+  void resample(std::size_t count);
+  void inject_pending();
+
+  const mapping::MlsMap& map_;
+  MclParams params_;
+  std::vector<Eigen::Vector3f> candidates_;  // cell centre + top of each candidate patch
+  std::vector<Particle> particles_;
+  std::mt19937_64 rng_;
+  double w_slow_ = 0, w_fast_ = 0;
+  double pending_global_ = 0, pending_local_ = 0;  // shares to replace at the next update
+  detail::BeamLogLikelihood tracking_table_, global_table_;
+  bool recovering_ = false;
+  double last_likelihood_ = 0;
+};
+
+}  // namespace strata::estimation
