@@ -150,11 +150,64 @@ robot::RobotScan SimulatedRobot::take_scan(const data::TiltScanPattern& pattern)
   return out;
 }
 
+std::optional<SimulatedRobot::Stop> SimulatedRobot::turn_in_place(double turn, double e_turn) {
+  const double new_true_yaw = wrap_angle(true_yaw_ + turn * (1.0 + e_turn));
+  const TerrainQuery q = rest_on_terrain(*world_, model_, true_x_, true_y_, new_true_yaw,
+                                         contact_starts(), 2.0 * params_.step_limit + 0.02);
+  if (!q.pose) {
+    return Stop{q.inside_geometry ? robot::StopReason::collision : robot::StopReason::fall,
+                "turning: " + q.problem};
+  }
+  if (const auto hit = body_collision(q.pose->T_world_base, 0.0)) {
+    return Stop{robot::StopReason::collision, "turning: body meets '" + *hit + "'"};
+  }
+  pose_ = *q.pose;
+  true_yaw_ = new_true_yaw;
+  odom_yaw_ = wrap_angle(odom_yaw_ + turn);
+  time_ += std::abs(turn) / params_.turn_rate;
+  return std::nullopt;
+}
+
+std::optional<SimulatedRobot::Stop> SimulatedRobot::drive_step(double ds, double e_dist, double e_yaw_rate) {
+  const double ds_true = ds * (1.0 + e_dist);
+  const double yaw_next = wrap_angle(true_yaw_ + e_yaw_rate * ds_true);
+  if (const auto hit = body_collision(pose_.T_world_base, ds_true)) {
+    return Stop{robot::StopReason::collision, "body meets '" + *hit + "'"};
+  }
+  // Along the ground: the horizontal advance shrinks with the pitch.
+  const double horizontal = pose_.T_world_base.linear().col(0).head<2>().norm();
+  const double nx = true_x_ + ds_true * horizontal * std::cos(yaw_next);
+  const double ny = true_y_ + ds_true * horizontal * std::sin(yaw_next);
+  const TerrainQuery q = rest_on_terrain(*world_, model_, nx, ny, yaw_next, contact_starts(),
+                                         2.0 * params_.step_limit + 0.02);
+  if (!q.pose && q.inside_geometry) {
+    return Stop{robot::StopReason::collision, "edge higher than the step limit: " + q.problem};
+  }
+  if (!q.pose) {
+    return Stop{robot::StopReason::fall, "drop of more than " + std::to_string(params_.step_limit) + " m: " + q.problem};
+  }
+  if (q.pose->slope > params_.max_slope) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "ground at %s slopes %.1f deg (limit %.1f deg)", at(nx, ny).c_str(),
+                  q.pose->slope * 180.0 / M_PI, params_.max_slope * 180.0 / M_PI);
+    return Stop{robot::StopReason::too_steep, buf};
+  }
+  pose_ = *q.pose;
+  true_yaw_ = yaw_next;
+  true_x_ = nx;
+  true_y_ = ny;
+  odom_x_ += ds * horizontal * std::cos(odom_yaw_);
+  odom_y_ += ds * horizontal * std::sin(odom_yaw_);
+  time_ += ds / params_.speed;
+  return std::nullopt;
+}
+
 robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal) {
-  robot::FollowResult r;
   const Eigen::Vector2d delta = goal - Eigen::Vector2d(odom_x_, odom_y_);
   const double length = delta.norm();
-  auto finish = [&](robot::StopReason reason, double travelled, std::string detail) {
+  double travelled = 0.0;
+  auto finish = [&](robot::StopReason reason, std::string detail) {
+    robot::FollowResult r;
     r.reason = reason;
     r.distance = travelled;
     r.progress = length > 0.0 ? std::min(1.0, travelled / length) : 1.0;
@@ -162,7 +215,7 @@ robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal) 
     r.detail = std::move(detail);
     return r;
   };
-  if (length <= params_.goal_tolerance) return finish(robot::StopReason::reached, 0.0, "already there");
+  if (length <= params_.goal_tolerance) return finish(robot::StopReason::reached, "already there");
 
   // Drift of this segment (OdometryNoise).
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -170,62 +223,16 @@ robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal) 
   const double e_yaw_rate = params_.odometry.yaw_per_metre * normal(rng_);
   const double e_turn = params_.odometry.yaw_per_turn * normal(rng_);
 
-  // Turn in place.
   const double turn = wrap_angle(std::atan2(delta.y(), delta.x()) - odom_yaw_);
   if (std::abs(turn) > 1e-12) {
-    const double new_true_yaw = wrap_angle(true_yaw_ + turn * (1.0 + e_turn));
-    const TerrainQuery q = rest_on_terrain(*world_, model_, true_x_, true_y_, new_true_yaw,
-                                           contact_starts(), 2.0 * params_.step_limit + 0.02);
-    if (!q.pose) {
-      return finish(q.inside_geometry ? robot::StopReason::collision : robot::StopReason::fall, 0.0,
-                    "turning: " + q.problem);
-    }
-    if (const auto hit = body_collision(q.pose->T_world_base, 0.0)) {
-      return finish(robot::StopReason::collision, 0.0, "turning: body meets '" + *hit + "'");
-    }
-    pose_ = *q.pose;
-    true_yaw_ = new_true_yaw;
-    odom_yaw_ = wrap_angle(odom_yaw_ + turn);
-    time_ += std::abs(turn) / params_.turn_rate;
+    if (const auto stop = turn_in_place(turn, e_turn)) return finish(stop->reason, stop->detail);
   }
-
-  double travelled = 0.0;
   while (travelled < length - params_.goal_tolerance) {
     const double ds = std::min(params_.step, length - travelled);
-    const double ds_true = ds * (1.0 + e_dist);
-    const double yaw_next = wrap_angle(true_yaw_ + e_yaw_rate * ds_true);
-    if (const auto hit = body_collision(pose_.T_world_base, ds_true)) {
-      return finish(robot::StopReason::collision, travelled, "body meets '" + *hit + "'");
-    }
-    // Along the ground: the horizontal advance shrinks with the pitch.
-    const double horizontal = pose_.T_world_base.linear().col(0).head<2>().norm();
-    const double nx = true_x_ + ds_true * horizontal * std::cos(yaw_next);
-    const double ny = true_y_ + ds_true * horizontal * std::sin(yaw_next);
-    const TerrainQuery q = rest_on_terrain(*world_, model_, nx, ny, yaw_next, contact_starts(),
-                                           2.0 * params_.step_limit + 0.02);
-    if (!q.pose) {
-      if (q.inside_geometry) {
-        return finish(robot::StopReason::collision, travelled, "edge higher than the step limit: " + q.problem);
-      }
-      return finish(robot::StopReason::fall, travelled,
-                    "drop of more than " + std::to_string(params_.step_limit) + " m: " + q.problem);
-    }
-    if (q.pose->slope > params_.max_slope) {
-      char buf[96];
-      std::snprintf(buf, sizeof buf, "ground at %s slopes %.1f deg (limit %.1f deg)",
-                    at(nx, ny).c_str(), q.pose->slope * 180.0 / M_PI, params_.max_slope * 180.0 / M_PI);
-      return finish(robot::StopReason::too_steep, travelled, buf);
-    }
-    pose_ = *q.pose;
-    true_yaw_ = yaw_next;
-    true_x_ = nx;
-    true_y_ = ny;
-    odom_x_ += ds * horizontal * std::cos(odom_yaw_);
-    odom_y_ += ds * horizontal * std::sin(odom_yaw_);
+    if (const auto stop = drive_step(ds, e_dist, e_yaw_rate)) return finish(stop->reason, stop->detail);
     travelled += ds;
-    time_ += ds / params_.speed;
   }
-  return finish(robot::StopReason::reached, travelled, "");
+  return finish(robot::StopReason::reached, "");
 }
 
 }  // namespace strata::sim

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 
@@ -69,6 +70,14 @@ class SimulatedRobot final : public robot::Robot {
   std::optional<std::string> body_collision(const Eigen::Isometry3d& T_world_base,
                                             double distance) const;
   std::vector<double> contact_starts() const;
+  struct Stop {
+    robot::StopReason reason;
+    std::string detail;
+  };
+  // One in-place turn by `turn` [rad] (true turn scaled by 1 + e_turn); a stop, or nullopt.
+  std::optional<Stop> turn_in_place(double turn, double e_turn);
+  // One step of `ds` [m] by odometry along the heading; a stop, or nullopt after moving.
+  std::optional<Stop> drive_step(double ds, double e_dist, double e_yaw_rate);
 
   const RayCaster* world_;
   robot::RobotModel model_;
