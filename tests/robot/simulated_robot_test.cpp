@@ -151,6 +151,18 @@ TEST(SimulatedRobot, OdometryDriftMatchesTheConfiguredNoise) {
   EXPECT_LT((T_true.translation() - exact.odometry().translation()).norm(), 1e-6);
 }
 
+TEST(SimulatedRobot, ARobotOfAnotherShapeDrivesAndScans) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(ramp_world(dir, 10.0 * M_PI / 180.0)));
+  SimulatedRobot r(rc, robot::parse_robot_model(test::mast_robot_urdf(), "mast_bot.urdf"), 0, 0, 0, exact_params());
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.0, 1e-4);  // base_footprint on the ground
+  EXPECT_EQ(r.follow_segment({5, 0}).reason, robot::StopReason::reached);
+  EXPECT_NEAR(pitch_up(r.true_pose_for_evaluation()), 10.0 * M_PI / 180.0, 1e-4);
+  const robot::RobotScan s = r.take_scan({});
+  EXPECT_GT(s.scan.points.size(), 1000u);
+  EXPECT_NEAR(r.time(), 5.0 / 0.3 + 324.0 / 40.0, 1e-6);  // drive at 0.3 m/s, 324 lines at 40 Hz
+}
+
 TEST(SimulatedRobot, ScanIsPosedByOdometryAndTakesTime) {
   const auto dir = test::temp_dir("simrobot");
   const RayCaster rc(load_world(test::write_world(dir, "room.sdf", test::box_room_models())));
