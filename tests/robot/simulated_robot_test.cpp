@@ -93,6 +93,21 @@ TEST(SimulatedRobot, DrivingIntoAWallIsACollision) {
   EXPECT_EQ(r.follow_segment({0, 0}).reason, robot::StopReason::reached);
 }
 
+TEST(SimulatedRobot, StepsBelowTheLimitAreClimbedHigherOnesStopTheRobot) {
+  const auto dir = test::temp_dir("simrobot");
+  // Ground, a 6 cm step at x = 2 and a 10.5 cm one (just over the 10 cm limit) at x = 4.
+  const RayCaster rc(load_world(test::write_world(
+      dir, "steps.sdf",
+      test::aabb_model("ground", -5, -3, -0.2, 10, 3, 0) + test::aabb_model("low_step", 2, -3, 0, 10, 3, 0.06) +
+          test::aabb_model("high_step", 4, -3, 0.06, 10, 3, 0.165))));
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
+  EXPECT_EQ(r.follow_segment({3, 0}).reason, robot::StopReason::reached);
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.17, 1e-4);
+  const robot::FollowResult res = r.follow_segment({8, 0});
+  EXPECT_EQ(res.reason, robot::StopReason::collision) << res.detail;
+  EXPECT_NEAR(res.distance, 1.0 - 0.134, 0.06);  // front wheels at the step
+}
+
 TEST(SimulatedRobot, BadPlacementsFailClearly) {
   const auto dir = test::temp_dir("simrobot");
   const RayCaster rc(load_world(test::write_world(

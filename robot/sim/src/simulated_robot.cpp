@@ -186,6 +186,12 @@ std::optional<SimulatedRobot::Stop> SimulatedRobot::drive_step(double ds, double
   if (!q.pose) {
     return Stop{robot::StopReason::fall, "drop of more than " + std::to_string(params_.step_limit) + " m: " + q.problem};
   }
+  for (std::size_t i = 0; i < q.pose->contact_heights.size(); ++i) {
+    if (q.pose->contact_heights[i] - pose_.contact_heights[i] > params_.step_limit) {
+      return Stop{robot::StopReason::collision, "contact " + std::to_string(i) + " at " + at(nx, ny) +
+                                                    ": edge higher than the step limit"};
+    }
+  }
   if (q.pose->slope > params_.max_slope) {
     char buf[96];
     std::snprintf(buf, sizeof buf, "ground at %s slopes %.1f deg (limit %.1f deg)", at(nx, ny).c_str(),
