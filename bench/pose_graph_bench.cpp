@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "bench_timer.hpp"
+
 namespace {
 
 using namespace strata;
@@ -92,25 +94,21 @@ int main(int argc, char** argv) {
       "of %d)\n\n",
       threads, repeat);
   std::printf("%-20s %-12s %8s %8s %9s %6s %12s %12s %8s %10s\n", "graph", "model", "init s",
-              "total s", "median s", "iters", "F reached", "F published", "gap %", "to 0.5% s");
+              "best s", "median s", "iters", "F reached", "F published", "gap %", "to 0.5% s");
   for (const Graph& gr : graphs) {
     const estimation::PoseGraph g = estimation::read_g2o(dir + "/" + gr.file);
     for (CostModel model : {CostModel::chordal, CostModel::mahalanobis}) {
-      std::vector<Run> runs;
-      for (int k = 0; k < repeat; ++k) runs.push_back(solve(g, model, threads, gr.published_F));
-      std::sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) {
-        return a.result.solve_seconds < b.result.solve_seconds;
-      });
-      const Run& best = runs.front();
-      const double median = runs[runs.size() / 2].result.solve_seconds;
+      Run best;  // the outcome is deterministic; only the time varies between repeats
+      const bench::Timing t = bench::time_it(
+          repeat, [] {}, [&] { best = solve(g, model, threads, gr.published_F); });
       const double gap = 100.0 * (best.F - gr.published_F) / gr.published_F;
+      char to_half[16] = "-";
+      if (best.seconds_to_half_percent >= 0) {
+        std::snprintf(to_half, sizeof to_half, "%.3f", best.seconds_to_half_percent);
+      }
       std::printf("%-20s %-12s %8.3f %8.3f %9.3f %6d %12.6g %12.4g %8.3f %10s\n", gr.file,
-                  estimation::to_string(model), best.result.initialization_seconds,
-                  best.result.solve_seconds, median, best.result.iterations, best.F, gr.published_F,
-                  gap,
-                  best.seconds_to_half_percent >= 0
-                      ? std::to_string(best.seconds_to_half_percent).substr(0, 6).c_str()
-                      : "-");
+                  estimation::to_string(model), best.result.initialization_seconds, t.best_s,
+                  t.median_s, best.result.iterations, best.F, gr.published_F, gap, to_half);
       report["runs"].push_back({{"graph", gr.file},
                                 {"nodes", g.nodes.size()},
                                 {"edges", g.edges.size()},
@@ -118,8 +116,8 @@ int main(int argc, char** argv) {
                                 {"status", estimation::to_string(best.result.status)},
                                 {"iterations", best.result.iterations},
                                 {"initialization_seconds", best.result.initialization_seconds},
-                                {"solve_seconds_best", best.result.solve_seconds},
-                                {"solve_seconds_median", median},
+                                {"solve_seconds_best", t.best_s},
+                                {"solve_seconds_median", t.median_s},
                                 {"seconds_to_within_0.5_percent", best.seconds_to_half_percent},
                                 {"cost_final", best.result.cost_final},
                                 {"se_sync_objective", best.F},

@@ -120,5 +120,21 @@ TEST(EdgeResiduals, Chi2UsesTheG2oConvention) {
   EXPECT_NEAR(edge_chi2(g, e), 100.0 * std::sin(0.1) * std::sin(0.1), 1e-12);
 }
 
+TEST(EdgeResiduals, Chi2In2dIsInTheMeasurementFrame) {
+  // g2o's EdgeSE2 error lives in the frame of the measured pose: 0.1 m along the world's y after
+  // a measured quarter turn is 0.1 m along that pose's x, which carries the information 100.
+  PoseGraph g;
+  g.dimension = 2;
+  g.nodes = {{0, Eigen::Isometry3d::Identity()}, {1, planar_pose(1.0, 0.1, M_PI / 2)}};
+  PoseGraphEdge e;
+  e.from = 0;
+  e.to = 1;
+  e.T_from_to = planar_pose(1.0, 0.0, M_PI / 2);
+  e.information.setZero();
+  e.information.diagonal().head<3>() << 100.0, 1.0, 1.0;
+  g.edges = {e};
+  EXPECT_NEAR(edge_chi2(g, e), 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace strata::estimation

@@ -89,12 +89,11 @@ Eigen::Matrix<double, 6, 1> g2o_error(const PoseGraph& graph, const PoseGraphEdg
   const Eigen::Isometry3d& T_i = graph.nodes[edge.from].T_world_node;
   const Eigen::Isometry3d& T_j = graph.nodes[edge.to].T_world_node;
   Eigen::Matrix<double, 6, 1> e = Eigen::Matrix<double, 6, 1>::Zero();
-  if (graph.dimension == 2) {
-    e.head<3>() =
-        mahalanobis_error_2d(planar_vector(edge.T_from_to), planar_vector(T_i), planar_vector(T_j));
+  const Eigen::Isometry3d delta = edge.T_from_to.inverse() * (T_i.inverse() * T_j);
+  if (graph.dimension == 2) {  // g2o EdgeSE2: (t, normalised angle) of the same delta
+    e.head<3>() = planar_vector(delta);
     return e;
   }
-  const Eigen::Isometry3d delta = edge.T_from_to.inverse() * (T_i.inverse() * T_j);
   Eigen::Quaterniond q(delta.linear());
   if (q.w() < 0.0) q.coeffs() = -q.coeffs();
   e.head<3>() = delta.translation();  // g2o EdgeSE3: toVectorMQT(T_ij^-1 T_i^-1 T_j)

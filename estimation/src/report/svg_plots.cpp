@@ -115,7 +115,12 @@ std::string svg_chi2_histogram(const std::vector<double>& chi2, int dof, double 
   std::ostringstream o;
   o << open_svg(kW, kH);
   const int bins = 40;
-  const double top = 2.0 * q99;  // everything above goes into the last bin
+  // Up to twice the 99% quantile (the rest in the last bin); zoomed in on the data when it all
+  // lies far below the quantiles, as on graphs whose information overstates the noise.
+  std::vector<double> sorted = chi2;
+  std::sort(sorted.begin(), sorted.end());
+  const double p999 = sorted.empty() ? 0.0 : sorted[(sorted.size() - 1) * 999 / 1000];
+  const double top = std::max(std::min(2.0 * q99, 1.25 * p999), 1e-12);
   std::vector<double> count(bins, 0.0);
   for (double c : chi2)
     count[std::min(bins - 1, static_cast<int>(std::max(0.0, c) / top * bins))] += 1.0;
@@ -137,7 +142,12 @@ std::string svg_chi2_histogram(const std::vector<double>& chi2, int dof, double 
     o << fmt(X(x)) << ',' << fmt(Y(n * bw * chi2_pdf(x, dof))) << ' ';
   }
   o << "\"/>\n";
+  if (q95 > top) {
+    o << "<text x=\"" << kW - kMargin - 250 << "\" y=\"" << kMargin + 10
+      << "\">the 95% and 99% quantiles lie beyond the axis</text>\n";
+  }
   for (const auto& [q, name] : {std::pair<double, const char*>{q95, "95%"}, {q99, "99%"}}) {
+    if (q > top) continue;
     o << "<line x1=\"" << fmt(X(q)) << "\" x2=\"" << fmt(X(q)) << "\" y1=\"" << kMargin
       << "\" y2=\"" << kH - kMargin << "\" stroke=\"#d7191c\" stroke-dasharray=\"4 3\"/><text x=\""
       << fmt(X(q) + 3) << "\" y=\"" << kMargin + 10 << "\">" << name << "</text>\n";
@@ -149,7 +159,7 @@ std::string svg_chi2_histogram(const std::vector<double>& chi2, int dof, double 
       << fmt(top * k / 4, "%.3g") << "</text>\n";
   }
   o << "<text x=\"" << kMargin << "\" y=\"" << kH - 10 << "\">chi-square per edge (" << dof
-    << " dof; last bin: all above " << fmt(top, "%.3g")
+    << " dof; the last bin also holds all above " << fmt(top, "%.3g")
     << "); bars: edges, line: expected</text>\n";
   o << "<text x=\"4\" y=\"" << kMargin - 8 << "\">edges per bin (max " << fmt(cmax, "%.0f")
     << ")</text>\n</svg>\n";

@@ -50,8 +50,8 @@ Eigen::Vector3d mahalanobis_error_2d(const Eigen::Vector3d& z_ij, const Eigen::V
 
 /// The edge's error in g2o's own convention, the one its information matrix belongs to:
 /// 3D [t; vec(q)] of D = T_ij^-1 T_i^-1 T_j with q taken with w >= 0 (vec(q) is about half the
-/// rotation vector), as g2o's EdgeSE3 computes it; 2D as mahalanobis_error_2d(). Its chi-square
-/// statistic is e^T Omega e with pose_dof() degrees of freedom.
+/// rotation vector), as g2o's EdgeSE3 computes it; 2D [t; theta] of the same D (EdgeSE2). Its
+/// chi-square statistic is e^T Omega e with pose_dof() degrees of freedom.
 Eigen::Matrix<double, 6, 1> g2o_error(const PoseGraph& graph, const PoseGraphEdge& edge);
 
 /// e^T Omega e of g2o_error() at the graph's poses.
