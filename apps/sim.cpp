@@ -1,5 +1,10 @@
 // strata sim scan | drive | truth: the simulator from the command line.
 
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
 #include <strata/data/pcd_io.hpp>
 #include <strata/data/scan_log.hpp>
 #include <strata/mapping/map_file.hpp>
@@ -8,12 +13,6 @@
 #include <strata/sim/scan_drive.hpp>
 #include <strata/sim/simulated_robot.hpp>
 #include <strata/sim/world.hpp>
-
-#include <chrono>
-#include <cstdio>
-#include <memory>
-#include <sstream>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -35,7 +34,8 @@ std::vector<double> parse_numbers(const std::string& text, const std::string& wh
       pos = 0;
     }
     while (pos < item.size() && item[pos] == ' ') ++pos;
-    if (pos == 0 || pos != item.size()) throw std::invalid_argument(what + ": '" + item + "' is not a number");
+    if (pos == 0 || pos != item.size())
+      throw std::invalid_argument(what + ": '" + item + "' is not a number");
     v.push_back(x);
   }
   return v;
@@ -47,7 +47,8 @@ struct Pose2 {
 
 Pose2 parse_pose(const std::string& text) {
   const std::vector<double> v = parse_numbers(text, "--at");
-  if (v.size() != 3) throw std::invalid_argument("--at expects x,y,yaw (metres, radians), got '" + text + "'");
+  if (v.size() != 3)
+    throw std::invalid_argument("--at expects x,y,yaw (metres, radians), got '" + text + "'");
   return {v[0], v[1], v[2]};
 }
 
@@ -57,7 +58,8 @@ std::vector<Eigen::Vector2d> parse_path(const std::string& text) {
   for (std::string item; std::getline(in, item, ';');) {
     if (item.find_first_not_of(' ') == std::string::npos) continue;
     const std::vector<double> v = parse_numbers(item, "--path");
-    if (v.size() != 2) throw std::invalid_argument("--path expects \"x,y;x,y;...\", got '" + item + "'");
+    if (v.size() != 2)
+      throw std::invalid_argument("--path expects \"x,y;x,y;...\", got '" + item + "'");
     path.emplace_back(v[0], v[1]);
   }
   if (path.empty()) throw std::invalid_argument("--path has no waypoints");
@@ -89,7 +91,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 void run_scan(const SimOptions& o) {
   const sim::RayCaster world(sim::load_world(o.world));
   const Pose2 at = parse_pose(o.at);
-  sim::SimulatedRobot robot(world, robot::load_robot_model(o.robot), at.x, at.y, at.yaw, robot_params(o));
+  sim::SimulatedRobot robot(world, robot::load_robot_model(o.robot), at.x, at.y, at.yaw,
+                            robot_params(o));
   const auto t0 = std::chrono::steady_clock::now();
   const robot::RobotScan s = robot.take_scan({});
   const double dt = seconds_since(t0);
@@ -105,7 +108,8 @@ void run_scan(const SimOptions& o) {
 void run_drive(const SimOptions& o) {
   const sim::RayCaster world(sim::load_world(o.world));
   const Pose2 at = parse_pose(o.at);
-  sim::SimulatedRobot robot(world, robot::load_robot_model(o.robot), at.x, at.y, at.yaw, robot_params(o));
+  sim::SimulatedRobot robot(world, robot::load_robot_model(o.robot), at.x, at.y, at.yaw,
+                            robot_params(o));
   // The path is given in world coordinates; the robot drives in its odometry frame, which
   // starts at the start pose.
   const Eigen::Isometry3d T_odom_world = robot.T_world_odom_for_evaluation().inverse();
@@ -125,7 +129,8 @@ void run_drive(const SimOptions& o) {
   const Eigen::Vector3d e = robot.true_pose_for_evaluation().translation() -
                             robot.T_world_odom_for_evaluation() * robot.odometry().translation();
   std::printf("odometry error at the end: %.3f m\n", e.head<2>().norm());
-  std::printf("scans: %zu, simulated in %.2f s\nwrote %s\n", r.log.scans.size(), seconds_since(t0), o.log.c_str());
+  std::printf("scans: %zu, simulated in %.2f s\nwrote %s\n", r.log.scans.size(), seconds_since(t0),
+              o.log.c_str());
 }
 
 void run_truth(const SimOptions& o) {
@@ -142,7 +147,8 @@ void run_truth(const SimOptions& o) {
   map.for_each_cell([&](mapping::CellIndex, mapping::PatchRange r) {
     for (const mapping::Patch& patch : r) vertical += patch.is_vertical();
   });
-  std::printf("patches: %zu (%zu vertical), resolution %.3g m\n", map.patch_count(), vertical, o.resolution);
+  std::printf("patches: %zu (%zu vertical), resolution %.3g m\n", map.patch_count(), vertical,
+              o.resolution);
   std::printf("computed in %.2f s\nwrote %s\n", dt, o.out.c_str());
 }
 
@@ -153,9 +159,14 @@ void add_sim(CLI::App& app) {
   simc->require_subcommand(1);
   auto o = std::make_shared<SimOptions>();
   auto world_and_robot = [o](CLI::App* c) {
-    c->add_option("--world", o->world, "SDFormat world (.sdf)")->required()->check(CLI::ExistingFile);
-    c->add_option("--robot", o->robot, "Robot description (.urdf)")->required()->check(CLI::ExistingFile);
-    c->add_option("--at", o->at, "Start pose x,y,yaw in the world [m, m, rad]")->capture_default_str();
+    c->add_option("--world", o->world, "SDFormat world (.sdf)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    c->add_option("--robot", o->robot, "Robot description (.urdf)")
+        ->required()
+        ->check(CLI::ExistingFile);
+    c->add_option("--at", o->at, "Start pose x,y,yaw in the world [m, m, rad]")
+        ->capture_default_str();
     c->add_option("--seed", o->seed, "Noise seed")->capture_default_str();
     c->add_flag("--no-noise", o->no_noise, "No laser or odometry noise");
   };
@@ -164,15 +175,19 @@ void add_sim(CLI::App& app) {
   scan->add_option("--out", o->out, "Output PCD (points in the sensor frame)")->required();
   scan->callback([o] { run_scan(*o); });
 
-  CLI::App* drive = simc->add_subcommand("drive", "Drive a path, scanning at intervals, into a scan log");
+  CLI::App* drive =
+      simc->add_subcommand("drive", "Drive a path, scanning at intervals, into a scan log");
   world_and_robot(drive);
   drive->add_option("--path", o->path, "Waypoints \"x,y;x,y;...\" in the world [m]")->required();
-  drive->add_option("--scan-every", o->scan_every, "Distance between scans [m]")->capture_default_str();
+  drive->add_option("--scan-every", o->scan_every, "Distance between scans [m]")
+      ->capture_default_str();
   drive->add_option("--log", o->log, "Output log folder")->required();
   drive->callback([o] { run_drive(*o); });
 
   CLI::App* truth = simc->add_subcommand("truth", "Ground-truth MLS map of a world");
-  truth->add_option("--world", o->world, "SDFormat world (.sdf)")->required()->check(CLI::ExistingFile);
+  truth->add_option("--world", o->world, "SDFormat world (.sdf)")
+      ->required()
+      ->check(CLI::ExistingFile);
   truth->add_option("--resolution", o->resolution, "Cell size [m]")->capture_default_str();
   truth->add_option("--samples", o->samples, "Vertical rays per cell side")->capture_default_str();
   truth->add_option("--out", o->out, "Output map (.mls)")->required();

@@ -3,19 +3,17 @@
 // 8 rays per call) and on one, plus the ground-truth MLS of the whole world. Prints a table and
 // writes JSON. Usage: sim_bench [--world FILE] [--robot FILE] [--repeat N] [--json FILE]
 
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <nlohmann/json.hpp>
 #include <strata/data/atomic_file.hpp>
 #include <strata/robot/scan_pattern.hpp>
 #include <strata/sim/ground_truth.hpp>
 #include <strata/sim/lidar.hpp>
 #include <strata/sim/simulated_robot.hpp>
 #include <strata/sim/world.hpp>
-
-#include <nlohmann/json.hpp>
-
-#include <cmath>
-#include <cstdio>
-#include <cstdlib>
-#include <iostream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -59,8 +57,9 @@ int main(int argc, char** argv) {
     } else if (a == "--json" && i + 1 < argc) {
       json_path = argv[++i];
     } else {
-      std::cerr << "sim_bench: unknown argument '" << a
-                << "' (usage: sim_bench [--world FILE] [--robot FILE] [--repeat N] [--json FILE])\n";
+      std::cerr
+          << "sim_bench: unknown argument '" << a
+          << "' (usage: sim_bench [--world FILE] [--robot FILE] [--repeat N] [--json FILE])\n";
       return 2;
     }
   }
@@ -70,7 +69,8 @@ int main(int argc, char** argv) {
     for (const auto& o : world.objects) triangles += o.mesh.triangles.size();
     Timing t_build{};
     std::unique_ptr<sim::RayCaster> caster;
-    t_build = time_it(1, [] {}, [&] { caster = std::make_unique<sim::RayCaster>(world); });
+    t_build = time_it(
+        1, [] {}, [&] { caster = std::make_unique<sim::RayCaster>(world); });
     const robot::RobotModel model = robot::load_robot_model(robot_path);
     const auto lines = robot::scan_lines(robot::scan_pattern_for(model.laser()), model);
     const std::size_t rays = lines.size() * static_cast<std::size_t>(model.laser().samples);
@@ -86,11 +86,14 @@ int main(int argc, char** argv) {
     report["repeat"] = repeat;
     report["target_rays_per_s"] = 5e6;
 
-    std::printf("strata simulator benchmark: %s (%zu objects, %zu triangles; Embree scene built in %.3f s)\n",
-                world_path.c_str(), world.objects.size(), triangles, t_build.best_s);
+    std::printf(
+        "strata simulator benchmark: %s (%zu objects, %zu triangles; Embree scene built in %.3f "
+        "s)\n",
+        world_path.c_str(), world.objects.size(), triangles, t_build.best_s);
     std::printf("pattern: %zu lines x %d beams = %zu rays; %u cores; best of %d\n\n", lines.size(),
                 model.laser().samples, rays, cores, repeat);
-    std::printf("%-24s %8s %14s %14s %14s\n", "site", "hits", "all cores", "one core", "scan+assembly");
+    std::printf("%-24s %8s %14s %14s %14s\n", "site", "hits", "all cores", "one core",
+                "scan+assembly");
     std::printf("%-24s %8s %14s %14s %14s\n", "", "", "[M rays/s]", "[M rays/s]", "[M rays/s]");
     double worst_parallel = INFINITY;
     for (const Site& s : kSites) {
@@ -99,10 +102,14 @@ int main(int argc, char** argv) {
       sim::LidarParams par, ser;
       ser.parallel = false;
       std::vector<float> ranges;
-      const Timing tp = time_it(repeat, [] {}, [&] { ranges = sim::simulate_ranges(*caster, model, lines, T, par); });
-      const Timing ts = time_it(std::max(1, repeat / 4), [] {}, [&] { ranges = sim::simulate_ranges(*caster, model, lines, T, ser); });
+      const Timing tp = time_it(
+          repeat, [] {}, [&] { ranges = sim::simulate_ranges(*caster, model, lines, T, par); });
+      const Timing ts = time_it(
+          std::max(1, repeat / 4), [] {},
+          [&] { ranges = sim::simulate_ranges(*caster, model, lines, T, ser); });
       data::Scan scan;
-      const Timing ta = time_it(repeat, [] {}, [&] { scan = sim::simulate_scan(*caster, model, lines, T, par); });
+      const Timing ta = time_it(
+          repeat, [] {}, [&] { scan = sim::simulate_scan(*caster, model, lines, T, par); });
       std::size_t hits = 0;
       for (float r : ranges) hits += std::isfinite(r);
       const double n = static_cast<double>(rays);
@@ -123,16 +130,17 @@ int main(int argc, char** argv) {
     }
     report["worst_site_rays_per_s_all_cores"] = worst_parallel;
     report["meets_target"] = worst_parallel >= 5e6;
-    std::printf("\nworst site, all cores: %.2f M rays/s (target >= 5 M rays/s: %s)\n", worst_parallel * 1e-6,
-                worst_parallel >= 5e6 ? "met" : "NOT met");
+    std::printf("\nworst site, all cores: %.2f M rays/s (target >= 5 M rays/s: %s)\n",
+                worst_parallel * 1e-6, worst_parallel >= 5e6 ? "met" : "NOT met");
 
     mapping::MlsMap truth;
-    const Timing tg = time_it(std::max(1, repeat / 10), [] {}, [&] { truth = sim::ground_truth_map(*caster); });
+    const Timing tg = time_it(
+        std::max(1, repeat / 10), [] {}, [&] { truth = sim::ground_truth_map(*caster); });
     report["ground_truth"] = {{"resolution", truth.resolution()},
                               {"patches", truth.patch_count()},
                               {"seconds", tg.best_s}};
-    std::printf("ground-truth MLS of the whole world at %.2f m: %zu patches in %.2f s\n", truth.resolution(),
-                truth.patch_count(), tg.best_s);
+    std::printf("ground-truth MLS of the whole world at %.2f m: %zu patches in %.2f s\n",
+                truth.resolution(), truth.patch_count(), tg.best_s);
     data::write_file_atomically(json_path, report.dump(2) + "\n");
     std::printf("\nwrote %s\n", json_path.c_str());
   } catch (const std::exception& e) {

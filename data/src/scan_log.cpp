@@ -1,13 +1,12 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/data/pcd_io.hpp>
-#include <strata/data/scan_log.hpp>
-
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/pcd_io.hpp>
+#include <strata/data/scan_log.hpp>
 
 namespace strata::data {
 namespace {
@@ -36,7 +35,8 @@ Eigen::Isometry3d from_row_major(const YAML::Node& n, const std::string& file) {
   }
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 4; ++c) T.matrix()(r, c) = n[static_cast<std::size_t>(4 * r + c)].as<double>();
+    for (int c = 0; c < 4; ++c)
+      T.matrix()(r, c) = n[static_cast<std::size_t>(4 * r + c)].as<double>();
   }
   if (!(T.linear() * T.linear().transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-6)) {
     throw ParseError::in_file(file, "T_base_sensor rotation is not orthonormal");
@@ -79,12 +79,14 @@ void write_scan_log(const std::string& dir, const ScanLog& log) {
   }
   if (log.ground_truth && log.ground_truth->poses.size() != n) {
     throw std::invalid_argument("write_scan_log: " + std::to_string(n) + " scans but " +
-                                std::to_string(log.ground_truth->poses.size()) + " ground-truth poses");
+                                std::to_string(log.ground_truth->poses.size()) +
+                                " ground-truth poses");
   }
   const std::size_t nt = log.sensor.T_base_sensor.size();
   if (nt != 1 && nt != n) {
-    throw std::invalid_argument("write_scan_log: T_base_sensor must be one transform or one per scan, got " +
-                                std::to_string(nt) + " for " + std::to_string(n) + " scans");
+    throw std::invalid_argument(
+        "write_scan_log: T_base_sensor must be one transform or one per scan, got " +
+        std::to_string(nt) + " for " + std::to_string(n) + " scans");
   }
   const fs::path root(dir);
   fs::create_directories(root / "scans");
@@ -111,7 +113,8 @@ void write_scan_log(const std::string& dir, const ScanLog& log) {
   y << YAML::Key << "min_range" << YAML::Value << log.sensor.min_range;
   y << YAML::Key << "max_range" << YAML::Value << log.sensor.max_range;
   if (nt == 1) {
-    y << YAML::Key << "T_base_sensor" << YAML::Value << YAML::Flow << to_row_major(log.sensor.T_base_sensor[0]);
+    y << YAML::Key << "T_base_sensor" << YAML::Value << YAML::Flow
+      << to_row_major(log.sensor.T_base_sensor[0]);
   } else {
     y << YAML::Key << "T_base_sensor_per_scan" << YAML::Value << YAML::BeginSeq;
     for (const auto& T : log.sensor.T_base_sensor) y << YAML::Flow << to_row_major(T);
@@ -130,7 +133,8 @@ ScanLog read_scan_log(const std::string& dir) {
   try {
     const YAML::Node y = YAML::Load(read_file(yaml_path));
     if (!y.IsMap() || !y["format"] || y["format"].as<std::string>() != "strata_scan_log") {
-      throw ParseError::in_file(yaml_path, "not a strata scan log (format: strata_scan_log missing)");
+      throw ParseError::in_file(yaml_path,
+                                "not a strata scan log (format: strata_scan_log missing)");
     }
     if (y["version"].as<int>() != kLogVersion) {
       throw ParseError::in_file(yaml_path, "unsupported version " + y["version"].as<std::string>());
@@ -144,11 +148,13 @@ ScanLog read_scan_log(const std::string& dir) {
     if (y["T_base_sensor"]) {
       log.sensor.T_base_sensor.push_back(from_row_major(y["T_base_sensor"], yaml_path));
     } else if (y["T_base_sensor_per_scan"]) {
-      for (const YAML::Node& t : y["T_base_sensor_per_scan"]) log.sensor.T_base_sensor.push_back(from_row_major(t, yaml_path));
+      for (const YAML::Node& t : y["T_base_sensor_per_scan"])
+        log.sensor.T_base_sensor.push_back(from_row_major(t, yaml_path));
       if (log.sensor.T_base_sensor.size() != count) {
         throw ParseError::in_file(yaml_path, "T_base_sensor_per_scan has " +
                                                  std::to_string(log.sensor.T_base_sensor.size()) +
-                                                 " entries for " + std::to_string(count) + " scans");
+                                                 " entries for " + std::to_string(count) +
+                                                 " scans");
       }
     } else {
       throw ParseError::in_file(yaml_path, "no T_base_sensor");
@@ -159,8 +165,9 @@ ScanLog read_scan_log(const std::string& dir) {
   }
   log.odometry = read_tum((root / "odometry.tum").string());
   if (log.odometry.poses.size() != count) {
-    throw ParseError::in_file((root / "odometry.tum").string(), std::to_string(log.odometry.poses.size()) +
-                                                                   " poses for " + std::to_string(count) + " scans");
+    throw ParseError::in_file((root / "odometry.tum").string(),
+                              std::to_string(log.odometry.poses.size()) + " poses for " +
+                                  std::to_string(count) + " scans");
   }
   if (fs::exists(root / "ground_truth.tum")) {
     log.ground_truth = read_tum((root / "ground_truth.tum").string());
@@ -172,11 +179,12 @@ ScanLog read_scan_log(const std::string& dir) {
   }
   std::size_t files = 0;
   if (fs::is_directory(root / "scans")) {
-    for (const auto& e : fs::directory_iterator(root / "scans")) files += e.path().extension() == ".pcd";
+    for (const auto& e : fs::directory_iterator(root / "scans"))
+      files += e.path().extension() == ".pcd";
   }
   if (files != count) {
     throw ParseError::in_file((root / "scans").string(), std::to_string(files) + " PCD files for " +
-                                                              std::to_string(count) + " scans");
+                                                             std::to_string(count) + " scans");
   }
   for (std::size_t i = 0; i < count; ++i) {
     const fs::path p = root / "scans" / scan_name(i);

@@ -1,12 +1,11 @@
-#include <strata/data/parse_error.hpp>
+#include "gazebo_sensor.hpp"
 
 #include <tinyxml.h>
 
 #include <cstdlib>
 #include <sstream>
+#include <strata/data/parse_error.hpp>
 #include <vector>
-
-#include "gazebo_sensor.hpp"
 
 namespace strata::robot::detail {
 namespace {
@@ -60,8 +59,10 @@ LaserSpec parse_gazebo_ray_sensor(const TiXmlElement& robot, const std::string& 
   const TiXmlElement* found = nullptr;
   std::string reference;
   int count = 0;
-  for (const TiXmlElement* g = robot.FirstChildElement("gazebo"); g; g = g->NextSiblingElement("gazebo")) {
-    for (const TiXmlElement* s = g->FirstChildElement("sensor"); s; s = s->NextSiblingElement("sensor")) {
+  for (const TiXmlElement* g = robot.FirstChildElement("gazebo"); g;
+       g = g->NextSiblingElement("gazebo")) {
+    for (const TiXmlElement* s = g->FirstChildElement("sensor"); s;
+         s = s->NextSiblingElement("sensor")) {
       const char* type = s->Attribute("type");
       if (!type || (std::string(type) != "ray" && std::string(type) != "gpu_ray")) continue;
       const char* ref = g->Attribute("reference");
@@ -79,7 +80,8 @@ LaserSpec parse_gazebo_ray_sensor(const TiXmlElement& robot, const std::string& 
         file, "no laser: no <gazebo reference=\"LINK\"><sensor type=\"ray\"> block");
   }
   if (count > 1) {
-    throw data::ParseError::in_file(file, "more than one ray sensor; the robot needs exactly one laser");
+    throw data::ParseError::in_file(file,
+                                    "more than one ray sensor; the robot needs exactly one laser");
   }
   LaserSpec spec;
   spec.link = reference;
@@ -105,8 +107,9 @@ LaserSpec parse_gazebo_ray_sensor(const TiXmlElement& robot, const std::string& 
     double vs = 1;
     read_number(child(vertical, "samples"), vs, "vertical samples", file);
     if (vs > 1) {
-      throw data::ParseError::at_line(file, static_cast<std::size_t>(vertical->Row()),
-                                      "multi-line ray sensors are not supported (vertical samples > 1)");
+      throw data::ParseError::at_line(
+          file, static_cast<std::size_t>(vertical->Row()),
+          "multi-line ray sensors are not supported (vertical samples > 1)");
     }
   }
   const TiXmlElement* range = child(ray, "range");
@@ -125,7 +128,8 @@ LaserSpec parse_gazebo_ray_sensor(const TiXmlElement& robot, const std::string& 
     spec.noise_stddev = 0.0;
   }
   const std::string err = validate(spec);
-  if (!err.empty()) throw data::ParseError::at_line(file, static_cast<std::size_t>(found->Row()), err);
+  if (!err.empty())
+    throw data::ParseError::at_line(file, static_cast<std::size_t>(found->Row()), err);
   return spec;
 }
 

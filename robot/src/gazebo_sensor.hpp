@@ -2,7 +2,6 @@
 // Reading the laser specification from a URDF's Gazebo extension block.
 
 #include <strata/robot/laser_spec.hpp>
-
 #include <string>
 
 class TiXmlElement;

@@ -1,6 +1,5 @@
-#include <strata/robot/laser_spec.hpp>
-
 #include <stdexcept>
+#include <strata/robot/laser_spec.hpp>
 
 namespace strata::robot {
 

@@ -1,9 +1,8 @@
-#include <strata/robot/robot_model.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <strata/robot/robot_model.hpp>
 
 namespace strata::robot {
 namespace {
@@ -33,7 +32,8 @@ Eigen::Vector3d half_extents(const CollisionShape& s, const Eigen::Matrix3d& R) 
       const Eigen::Vector3d a = R.col(2);
       const double r = s.size.x(), h = 0.5 * s.size.z();
       Eigen::Vector3d e;
-      for (int i = 0; i < 3; ++i) e[i] = std::abs(a[i]) * h + r * std::sqrt(std::max(0.0, 1.0 - a[i] * a[i]));
+      for (int i = 0; i < 3; ++i)
+        e[i] = std::abs(a[i]) * h + r * std::sqrt(std::max(0.0, 1.0 - a[i] * a[i]));
       return e;
     }
   }
@@ -44,19 +44,27 @@ Eigen::Vector3d half_extents(const CollisionShape& s, const Eigen::Matrix3d& R) 
 
 const char* to_string(JointType t) {
   switch (t) {
-    case JointType::fixed: return "fixed";
-    case JointType::revolute: return "revolute";
-    case JointType::continuous: return "continuous";
-    case JointType::prismatic: return "prismatic";
-    case JointType::floating: return "floating";
-    case JointType::planar: return "planar";
+    case JointType::fixed:
+      return "fixed";
+    case JointType::revolute:
+      return "revolute";
+    case JointType::continuous:
+      return "continuous";
+    case JointType::prismatic:
+      return "prismatic";
+    case JointType::floating:
+      return "floating";
+    case JointType::planar:
+      return "planar";
   }
   return "unknown";
 }
 
 RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints,
                        LaserSpec laser)
-    : name_(std::move(name)), links_(std::move(links)), joints_(std::move(joints)),
+    : name_(std::move(name)),
+      links_(std::move(links)),
+      joints_(std::move(joints)),
       laser_(std::move(laser)) {
   const std::string where = "robot '" + name_ + "': ";
   if (links_.empty()) throw std::invalid_argument(where + "no links");
@@ -68,12 +76,14 @@ RobotModel::RobotModel(std::string name, std::vector<Link> links, std::vector<Jo
 }
 
 std::size_t RobotModel::link_index(const std::string& n, const std::string& where) const {
-  for (std::size_t i = 0; i < links_.size(); ++i) if (links_[i].name == n) return i;
+  for (std::size_t i = 0; i < links_.size(); ++i)
+    if (links_[i].name == n) return i;
   throw std::invalid_argument(where + "no link named '" + n + "'");
 }
 
 std::size_t RobotModel::joint_index(const std::string& n, const std::string& where) const {
-  for (std::size_t i = 0; i < joints_.size(); ++i) if (joints_[i].name == n) return i;
+  for (std::size_t i = 0; i < joints_.size(); ++i)
+    if (joints_[i].name == n) return i;
   throw std::invalid_argument(where + "no joint named '" + n + "'");
 }
 
@@ -83,12 +93,17 @@ void RobotModel::check_structure(const std::string& where) {
     link_index(j.parent_link, where);
     link_index(j.child_link, where);
   }
-  for (const Link& l : links_) if (!l.parent_joint.empty()) joint_index(l.parent_joint, where);
+  for (const Link& l : links_)
+    if (!l.parent_joint.empty()) joint_index(l.parent_joint, where);
   std::size_t roots = 0;
   for (std::size_t i = 0; i < links_.size(); ++i) {
-    if (links_[i].parent_joint.empty()) { root_ = i; ++roots; }
+    if (links_[i].parent_joint.empty()) {
+      root_ = i;
+      ++roots;
+    }
   }
-  if (roots != 1) throw std::invalid_argument(where + "expected one root link, found " + std::to_string(roots));
+  if (roots != 1)
+    throw std::invalid_argument(where + "expected one root link, found " + std::to_string(roots));
 
   // The chain from the laser link up to the root, then reversed.
   const std::size_t laser_link = link_index(laser_.link, where);
@@ -99,7 +114,6 @@ void RobotModel::check_structure(const std::string& where) {
     if (chain_.size() > links_.size()) throw std::invalid_argument(where + "kinematic loop");
   }
   std::reverse(chain_.begin(), chain_.end());
-
 }
 
 // Pan and tilt: the movable joints of the chain, told apart by their axes in the base frame.
@@ -118,25 +132,33 @@ void RobotModel::find_pan_tilt(const std::string& where) {
     }
     const Eigen::Vector3d axis = (T.linear() * jt.axis).normalized();
     const double from_vertical = std::acos(std::min(1.0, std::abs(axis.z())));
-    if (from_vertical <= kAxisToleranceRad) { pan_ = j; ++pans; }
-    else if (std::abs(M_PI / 2 - from_vertical) <= kAxisToleranceRad) { tilt_ = j; ++tilts; }
-    else throw std::invalid_argument(where + "joint '" + jt.name + "' axis is neither vertical (pan) nor horizontal (tilt)");
+    if (from_vertical <= kAxisToleranceRad) {
+      pan_ = j;
+      ++pans;
+    } else if (std::abs(M_PI / 2 - from_vertical) <= kAxisToleranceRad) {
+      tilt_ = j;
+      ++tilts;
+    } else
+      throw std::invalid_argument(where + "joint '" + jt.name +
+                                  "' axis is neither vertical (pan) nor horizontal (tilt)");
     movable.push_back(j);
   }
   if (pans != 1 || tilts != 1 || movable.size() != 2) {
-    throw std::invalid_argument(where + "the chain to laser link '" + laser_.link + "' has " +
-                                std::to_string(movable.size()) + " movable joints (" +
-                                std::to_string(pans) + " pan, " + std::to_string(tilts) +
-                                " tilt); need exactly one pan (vertical axis) and one tilt (horizontal axis)");
+    throw std::invalid_argument(
+        where + "the chain to laser link '" + laser_.link + "' has " +
+        std::to_string(movable.size()) + " movable joints (" + std::to_string(pans) + " pan, " +
+        std::to_string(tilts) +
+        " tilt); need exactly one pan (vertical axis) and one tilt (horizontal axis)");
   }
-
 }
 
 // Body box, ground contact and contact points at the zero configuration.
 void RobotModel::compute_geometry(const std::string& where) {
   body_.min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   body_.max = -body_.min;
-  struct Extent { Eigen::Vector3d lo, hi, centre; };
+  struct Extent {
+    Eigen::Vector3d lo, hi, centre;
+  };
   std::vector<Extent> extents;
   std::ptrdiff_t footprint_link = -1;
   for (std::size_t l = 0; l < links_.size(); ++l) {
@@ -151,14 +173,16 @@ void RobotModel::compute_geometry(const std::string& where) {
     }
   }
   if (extents.empty()) throw std::invalid_argument(where + "no collision geometry");
-  ground_z_ = footprint_link >= 0 ? T_base_link_zero(static_cast<std::size_t>(footprint_link)).translation().z()
-                                  : body_.min.z();
+  ground_z_ = footprint_link >= 0
+                  ? T_base_link_zero(static_cast<std::size_t>(footprint_link)).translation().z()
+                  : body_.min.z();
   if (ground_z_ > body_.min.z() + 1e-6) {
     // A base_footprint above the lowest collision point: trust the geometry.
     ground_z_ = body_.min.z();
   }
   std::vector<Extent> touching;
-  for (const Extent& e : extents) if (e.lo.z() <= ground_z_ + 0.01) touching.push_back(e);
+  for (const Extent& e : extents)
+    if (e.lo.z() <= ground_z_ + 0.01) touching.push_back(e);
   if (touching.size() >= 3) {
     for (const Extent& e : touching) contacts_.emplace_back(e.centre.x(), e.centre.y(), ground_z_);
   } else {
@@ -167,8 +191,10 @@ void RobotModel::compute_geometry(const std::string& where) {
       lo = lo.cwiseMin(e.lo.head<2>());
       hi = hi.cwiseMax(e.hi.head<2>());
     }
-    contacts_ = {{lo.x(), lo.y(), ground_z_}, {hi.x(), lo.y(), ground_z_},
-                 {hi.x(), hi.y(), ground_z_}, {lo.x(), hi.y(), ground_z_}};
+    contacts_ = {{lo.x(), lo.y(), ground_z_},
+                 {hi.x(), lo.y(), ground_z_},
+                 {hi.x(), hi.y(), ground_z_},
+                 {lo.x(), hi.y(), ground_z_}};
   }
 }
 
@@ -178,9 +204,10 @@ Eigen::Isometry3d RobotModel::T_base_link_zero(std::size_t link) const {
     const auto j = std::find_if(joints_.begin(), joints_.end(),
                                 [&](const Joint& jt) { return jt.name == links_[l].parent_joint; });
     T = j->T_parent_joint * T;
-    l = static_cast<std::size_t>(std::find_if(links_.begin(), links_.end(), [&](const Link& k) {
-          return k.name == j->parent_link;
-        }) - links_.begin());
+    l = static_cast<std::size_t>(
+        std::find_if(links_.begin(), links_.end(),
+                     [&](const Link& k) { return k.name == j->parent_link; }) -
+        links_.begin());
   }
   return T;
 }

@@ -1,7 +1,6 @@
-#include <strata/robot/scan_assembler.hpp>
-
 #include <cmath>
 #include <stdexcept>
+#include <strata/robot/scan_assembler.hpp>
 #include <string>
 
 namespace strata::robot {

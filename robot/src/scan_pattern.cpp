@@ -1,8 +1,7 @@
-#include <strata/robot/scan_pattern.hpp>
-
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <strata/robot/scan_pattern.hpp>
 
 namespace strata::robot {
 namespace {
@@ -29,7 +28,8 @@ data::TiltScanPattern scan_pattern_for(const LaserSpec& laser, data::TiltScanPat
 }
 
 std::string validate(const data::TiltScanPattern& p, const RobotModel& model) {
-  if (p.pan_count < 1) return "scan pattern pan_count must be >= 1, got " + std::to_string(p.pan_count);
+  if (p.pan_count < 1)
+    return "scan pattern pan_count must be >= 1, got " + std::to_string(p.pan_count);
   if (!(p.tilt_step > 0.0)) return "scan pattern tilt_step must be > 0";
   if (!(p.tilt_max >= p.tilt_min)) return "scan pattern tilt_max must be >= tilt_min";
   const Joint& tilt = model.tilt_joint();
@@ -56,7 +56,8 @@ std::vector<LineCommand> scan_lines(const data::TiltScanPattern& p, const RobotM
   std::vector<LineCommand> lines;
   lines.reserve(static_cast<std::size_t>(p.pan_count * tilts));
   for (int i = 0; i < p.pan_count; ++i) {
-    const double pan = *wrap_into(pan_angle(p, i), model.pan_joint().lower, model.pan_joint().upper);
+    const double pan =
+        *wrap_into(pan_angle(p, i), model.pan_joint().lower, model.pan_joint().upper);
     for (int t = 0; t < tilts; ++t) lines.push_back({pan, p.tilt_min + t * p.tilt_step});
   }
   return lines;

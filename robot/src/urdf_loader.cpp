@@ -1,16 +1,15 @@
 // Loading a RobotModel: urdfdom for the URDF proper, TinyXML (which urdfdom itself uses) for the
 // Gazebo sensor block that urdfdom skips and for line-numbered syntax errors.
 
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/robot/robot_model.hpp>
-
 #include <console_bridge/console.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <sstream>
 #include <stdexcept>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/robot/robot_model.hpp>
 
 #include "gazebo_sensor.hpp"
 
@@ -28,19 +27,27 @@ Eigen::Isometry3d to_isometry(const urdf::Pose& p) {
 
 JointType to_type(int t) {
   switch (t) {
-    case urdf::Joint::REVOLUTE: return JointType::revolute;
-    case urdf::Joint::CONTINUOUS: return JointType::continuous;
-    case urdf::Joint::PRISMATIC: return JointType::prismatic;
-    case urdf::Joint::FLOATING: return JointType::floating;
-    case urdf::Joint::PLANAR: return JointType::planar;
-    default: return JointType::fixed;
+    case urdf::Joint::REVOLUTE:
+      return JointType::revolute;
+    case urdf::Joint::CONTINUOUS:
+      return JointType::continuous;
+    case urdf::Joint::PRISMATIC:
+      return JointType::prismatic;
+    case urdf::Joint::FLOATING:
+      return JointType::floating;
+    case urdf::Joint::PLANAR:
+      return JointType::planar;
+    default:
+      return JointType::fixed;
   }
 }
 
-CollisionShape to_shape(const urdf::Collision& c, const std::string& link, const std::string& file) {
+CollisionShape to_shape(const urdf::Collision& c, const std::string& link,
+                        const std::string& file) {
   CollisionShape s;
   s.T_link_shape = to_isometry(c.origin);
-  if (!c.geometry) throw data::ParseError::in_file(file, "link '" + link + "': collision without geometry");
+  if (!c.geometry)
+    throw data::ParseError::in_file(file, "link '" + link + "': collision without geometry");
   switch (c.geometry->type) {
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(*c.geometry);
@@ -132,8 +139,8 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& name) {
     joints.push_back(std::move(joint));
   }
   if (!urdf_model->getLink(laser.link)) {
-    throw data::ParseError::in_file(name, "the ray sensor's reference '" + laser.link +
-                                              "' is not a link of the URDF");
+    throw data::ParseError::in_file(
+        name, "the ray sensor's reference '" + laser.link + "' is not a link of the URDF");
   }
   try {
     return RobotModel(urdf_model->getName(), std::move(links), std::move(joints), std::move(laser));

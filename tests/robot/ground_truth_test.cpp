@@ -1,11 +1,11 @@
+#include <gtest/gtest.h>
+
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/robot/scan_pattern.hpp>
 #include <strata/sim/ground_truth.hpp>
 #include <strata/sim/lidar.hpp>
 #include <strata/sim/simulated_robot.hpp>
 #include <strata/sim/world.hpp>
-
-#include <gtest/gtest.h>
 
 #include "robot/robot_fixtures.hpp"
 #include "robot/sim_worlds.hpp"
@@ -27,7 +27,8 @@ TEST(GroundTruth, BridgeHasGroundAndDeckUnderIt) {
                              test::aabb_model("wall", 4.0, -3, 0, 4.2, 3, 2.5);
   GroundTruthParams p;
   p.region = Eigen::AlignedBox2d(Eigen::Vector2d(-5, -5), Eigen::Vector2d(5, 5));
-  const mapping::MlsMap m = ground_truth_map(RayCaster(load_world(test::write_world(dir, "bridge.sdf", models))), p);
+  const mapping::MlsMap m =
+      ground_truth_map(RayCaster(load_world(test::write_world(dir, "bridge.sdf", models))), p);
   for (double x : {-1.55, 0.05, 1.45}) {
     const auto under = patches_at(m, x, 0.35);
     ASSERT_EQ(under.size(), 2u) << "x " << x;
@@ -71,7 +72,8 @@ TEST(GroundTruth, CampusBridgeAbysmAndIndoorTable) {
   EXPECT_NEAR(edge[0].depth, 2.0, 1e-3);
 
   p.region = Eigen::AlignedBox2d(Eigen::Vector2d(-3, 1.8), Eigen::Vector2d(-2, 2.2));
-  const mapping::MlsMap table = ground_truth_map(RayCaster(load_world(test::world_file("indoor.sdf"))), p);
+  const mapping::MlsMap table =
+      ground_truth_map(RayCaster(load_world(test::world_file("indoor.sdf"))), p);
   const auto t = patches_at(table, -2.45, 2.05);
   ASSERT_EQ(t.size(), 2u);  // floor and table top
   EXPECT_NEAR(t[0].mean, 0.0, 1e-4);

@@ -1,11 +1,10 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
 #include <strata/data/analytic_scene.hpp>
 #include <strata/robot/scan_pattern.hpp>
 #include <strata/sim/lidar.hpp>
 #include <strata/sim/world.hpp>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
 
 #include "robot/robot_fixtures.hpp"
 #include "robot/sim_worlds.hpp"
@@ -83,7 +82,9 @@ TEST_P(LidarRobots, BoxRoomRangesAreTruthPlusSensorNoise) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothRobots, LidarRobots, ::testing::Values(true, false),
-                         [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "pioneer" : "mast_bot"; });
+                         [](const ::testing::TestParamInfo<bool>& i) {
+                           return i.param ? "pioneer" : "mast_bot";
+                         });
 
 TEST(Lidar, ScanPointsLieOnTheRoomSurfaces) {
   const auto dir = test::temp_dir("lidar");

@@ -6,7 +6,9 @@
 
 namespace strata::test {
 
-inline std::string pioneer_urdf() { return std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"; }
+inline std::string pioneer_urdf() {
+  return std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf";
+}
 inline std::string world_file(const std::string& name) {
   return std::string(STRATA_SOURCE_DIR) + "/data/worlds/" + name;
 }

@@ -1,8 +1,7 @@
-#include <strata/data/parse_error.hpp>
-#include <strata/robot/robot_model.hpp>
-
 #include <gtest/gtest.h>
 
+#include <strata/data/parse_error.hpp>
+#include <strata/robot/robot_model.hpp>
 #include <string>
 
 #include "robot/robot_fixtures.hpp"
@@ -59,12 +58,14 @@ TEST(RobotModel, PioneerForwardKinematicsByHand) {
   expect_pose_near(m.T_base_sensor(), trans(0.08, 0, 0.37));
   for (double pan : {0.0, M_PI / 2, -2.0}) {
     for (double tilt : {-0.7, 0.0, 0.3}) {
-      // Written out: laser origin = (0.08, 0, 0.15) + Rz(pan) [(0, 0, 0.12) + Ry(tilt) (0, 0, 0.1)].
+      // Written out: laser origin = (0.08, 0, 0.15) + Rz(pan) [(0, 0, 0.12) + Ry(tilt) (0, 0,
+      // 0.1)].
       const Eigen::Vector3d o(0.08 + 0.1 * std::sin(tilt) * std::cos(pan),
                               0.1 * std::sin(tilt) * std::sin(pan), 0.27 + 0.1 * std::cos(tilt));
       Eigen::Isometry3d expected = trans(o.x(), o.y(), o.z());
       expected.linear() = (Eigen::AngleAxisd(pan, Eigen::Vector3d::UnitZ()) *
-                           Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY())).toRotationMatrix();
+                           Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitY()))
+                              .toRotationMatrix();
       expect_pose_near(m.T_base_laser(pan, tilt), expected);
     }
   }
@@ -120,10 +121,11 @@ TEST(RobotModel, BadUrdfsFailClearly) {
   std::string one_joint = test::mast_robot_urdf();
   one_joint.replace(one_joint.find("type=\"continuous\""), 17, "type=\"fixed\"");
   expect_parse_error(one_joint, "1 movable joints");
-  expect_parse_error("<robot name=\"r\"><link name=\"a\"/>" + std::string(
-                         "<gazebo reference=\"a\"><sensor type=\"ray\"><ray><scan><horizontal>"
-                         "<samples>ten</samples></horizontal></scan></ray></sensor></gazebo></robot>"),
-                     "samples is not a number");
+  expect_parse_error(
+      "<robot name=\"r\"><link name=\"a\"/>" +
+          std::string("<gazebo reference=\"a\"><sensor type=\"ray\"><ray><scan><horizontal>"
+                      "<samples>ten</samples></horizontal></scan></ray></sensor></gazebo></robot>"),
+      "samples is not a number");
   EXPECT_THROW(load_robot_model("/nonexistent/robot.urdf"), std::runtime_error);
 }
 

@@ -1,12 +1,11 @@
-#include <strata/data/parse_error.hpp>
-#include <strata/data/scan_log.hpp>
-#include <strata/sim/scan_drive.hpp>
-#include <strata/sim/world.hpp>
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/scan_log.hpp>
+#include <strata/sim/scan_drive.hpp>
+#include <strata/sim/world.hpp>
 
 #include "robot/robot_fixtures.hpp"
 #include "robot/sim_worlds.hpp"

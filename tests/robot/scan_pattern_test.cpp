@@ -1,8 +1,8 @@
+#include <gtest/gtest.h>
+
 #include <strata/robot/robot_model.hpp>
 #include <strata/robot/scan_assembler.hpp>
 #include <strata/robot/scan_pattern.hpp>
-
-#include <gtest/gtest.h>
 
 #include "robot/robot_fixtures.hpp"
 
@@ -41,13 +41,14 @@ TEST(ScanAssembler, PointsFollowForwardKinematics) {
   ASSERT_EQ(dirs.size(), 271u);
   ScanAssembler a(m);
   std::vector<float> ranges(dirs.size(), 2.0f);
-  ranges[0] = 0.01f;   // closer than min_range: dropped
-  ranges[1] = 25.0f;   // beyond max_range: dropped
+  ranges[0] = 0.01f;  // closer than min_range: dropped
+  ranges[1] = 25.0f;  // beyond max_range: dropped
   ranges[2] = NAN;
   const LineCommand line{1.0, -0.5};
   a.add_line(line, ranges);
   ASSERT_EQ(a.points().size(), dirs.size() - 3);
-  const Eigen::Isometry3d T_sensor_laser = m.T_base_sensor().inverse() * m.T_base_laser(line.pan, line.tilt);
+  const Eigen::Isometry3d T_sensor_laser =
+      m.T_base_sensor().inverse() * m.T_base_laser(line.pan, line.tilt);
   for (std::size_t i = 3; i < dirs.size(); ++i) {
     const Eigen::Vector3d expected = T_sensor_laser * (2.0 * dirs[i].cast<double>());
     EXPECT_LT((a.points()[i - 3].cast<double>() - expected).norm(), 1e-5);

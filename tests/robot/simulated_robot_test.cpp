@@ -1,9 +1,8 @@
-#include <strata/sim/simulated_robot.hpp>
-#include <strata/sim/world.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <strata/sim/simulated_robot.hpp>
+#include <strata/sim/world.hpp>
 
 #include "robot/robot_fixtures.hpp"
 #include "robot/sim_worlds.hpp"
@@ -30,12 +29,14 @@ double pitch_up(const Eigen::Isometry3d& T) {
 // Flat ground (top z = 0) from x = -5 to 3, then a ramp of `angle` rising along +x.
 std::string ramp_world(const std::filesystem::path& dir, double angle) {
   const double len = 6.0, t = 0.2;
-  const Eigen::Vector3d along(std::cos(angle), 0, std::sin(angle)), up(-std::sin(angle), 0, std::cos(angle));
+  const Eigen::Vector3d along(std::cos(angle), 0, std::sin(angle)),
+      up(-std::sin(angle), 0, std::cos(angle));
   const Eigen::Vector3d c = Eigen::Vector3d(3, 0, 0) + 0.5 * len * along - 0.5 * t * up;
-  return test::write_world(dir, "ramp.sdf",
-                           test::aabb_model("ground", -5, -3, -0.2, 3, 3, 0) +
-                               test::model_xml("ramp", test::pose_xml(c.x(), c.y(), c.z(), 0, -angle, 0),
-                                               test::box_xml(len, 4, t)));
+  return test::write_world(
+      dir, "ramp.sdf",
+      test::aabb_model("ground", -5, -3, -0.2, 3, 3, 0) +
+          test::model_xml("ramp", test::pose_xml(c.x(), c.y(), c.z(), 0, -angle, 0),
+                          test::box_xml(len, 4, t)));
 }
 
 TEST(SimulatedRobot, PitchOnARampEqualsTheRamp) {
@@ -67,10 +68,11 @@ TEST(SimulatedRobot, TooSteepSlopeStopsTheRobot) {
 TEST(SimulatedRobot, DrivingIntoAnAbysmIsAFall) {
   const auto dir = test::temp_dir("simrobot");
   // Ground with a 2 m deep pit at x in [3, 6].
-  const std::string world = test::write_world(
-      dir, "pit.sdf",
-      test::aabb_model("ground_a", -5, -3, -2.2, 3, 3, 0) + test::aabb_model("ground_b", 6, -3, -2.2, 10, 3, 0) +
-          test::aabb_model("pit_floor", 3, -3, -2.2, 6, 3, -2.0));
+  const std::string world =
+      test::write_world(dir, "pit.sdf",
+                        test::aabb_model("ground_a", -5, -3, -2.2, 3, 3, 0) +
+                            test::aabb_model("ground_b", 6, -3, -2.2, 10, 3, 0) +
+                            test::aabb_model("pit_floor", 3, -3, -2.2, 6, 3, -2.0));
   const RayCaster rc(load_world(world));
   SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
   const robot::FollowResult res = r.follow_segment({8, 0});
@@ -96,10 +98,11 @@ TEST(SimulatedRobot, DrivingIntoAWallIsACollision) {
 TEST(SimulatedRobot, StepsBelowTheLimitAreClimbedHigherOnesStopTheRobot) {
   const auto dir = test::temp_dir("simrobot");
   // Ground, a 6 cm step at x = 2 and a 10.5 cm one (just over the 10 cm limit) at x = 4.
-  const RayCaster rc(load_world(test::write_world(
-      dir, "steps.sdf",
-      test::aabb_model("ground", -5, -3, -0.2, 10, 3, 0) + test::aabb_model("low_step", 2, -3, 0, 10, 3, 0.06) +
-          test::aabb_model("high_step", 4, -3, 0.06, 10, 3, 0.165))));
+  const RayCaster rc(
+      load_world(test::write_world(dir, "steps.sdf",
+                                   test::aabb_model("ground", -5, -3, -0.2, 10, 3, 0) +
+                                       test::aabb_model("low_step", 2, -3, 0, 10, 3, 0.06) +
+                                       test::aabb_model("high_step", 4, -3, 0.06, 10, 3, 0.165))));
   SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
   EXPECT_EQ(r.follow_segment({3, 0}).reason, robot::StopReason::reached);
   EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.17, 1e-4);
@@ -110,8 +113,10 @@ TEST(SimulatedRobot, StepsBelowTheLimitAreClimbedHigherOnesStopTheRobot) {
 
 TEST(SimulatedRobot, BadPlacementsFailClearly) {
   const auto dir = test::temp_dir("simrobot");
-  const RayCaster rc(load_world(test::write_world(
-      dir, "w.sdf", test::aabb_model("ground", -5, -5, -0.2, 5, 5, 0) + test::aabb_model("pillar", 2, 2, 0, 3, 3, 3))));
+  const RayCaster rc(
+      load_world(test::write_world(dir, "w.sdf",
+                                   test::aabb_model("ground", -5, -5, -0.2, 5, 5, 0) +
+                                       test::aabb_model("pillar", 2, 2, 0, 3, 3, 3))));
   try {
     SimulatedRobot(rc, pioneer(), 20, 0, 0);
     FAIL();
@@ -134,7 +139,8 @@ TEST(SimulatedRobot, BadPlacementsFailClearly) {
 
 TEST(SimulatedRobot, OdometryDriftMatchesTheConfiguredNoise) {
   const auto dir = test::temp_dir("simrobot");
-  const RayCaster rc(load_world(test::write_world(dir, "flat.sdf", test::aabb_model("ground", -10, -10, -0.2, 10, 10, 0))));
+  const RayCaster rc(load_world(
+      test::write_world(dir, "flat.sdf", test::aabb_model("ground", -10, -10, -0.2, 10, 10, 0))));
   const double d = 4.0;
   const int runs = 200;
   SimRobotParams p;  // defaults: 2 % of distance, 1 degree of yaw per metre
@@ -144,13 +150,16 @@ TEST(SimulatedRobot, OdometryDriftMatchesTheConfiguredNoise) {
     p.seed = 1000 + static_cast<std::uint64_t>(i);
     SimulatedRobot r(rc, pioneer(), -2, 0, 0, p);
     ASSERT_EQ(r.follow_segment({d, 0}).reason, robot::StopReason::reached);
-    const Eigen::Isometry3d T_true = r.T_world_odom_for_evaluation().inverse() * r.true_pose_for_evaluation();
+    const Eigen::Isometry3d T_true =
+        r.T_world_odom_for_evaluation().inverse() * r.true_pose_for_evaluation();
     const Eigen::Isometry3d T_odom = r.odometry();
     EXPECT_NEAR(T_odom.translation().x(), d, 1e-9);  // odometry believes it arrived
     const double e_dist = T_true.translation().head<2>().norm() - d;
     const double e_yaw = std::atan2(T_true.linear()(1, 0), T_true.linear()(0, 0));
-    s_dist += e_dist; s_dist2 += e_dist * e_dist;
-    s_yaw += e_yaw; s_yaw2 += e_yaw * e_yaw;
+    s_dist += e_dist;
+    s_dist2 += e_dist * e_dist;
+    s_yaw += e_yaw;
+    s_yaw2 += e_yaw * e_yaw;
   }
   const double sd_dist = std::sqrt(s_dist2 / runs - (s_dist / runs) * (s_dist / runs));
   const double sd_yaw = std::sqrt(s_yaw2 / runs - (s_yaw / runs) * (s_yaw / runs));
@@ -162,15 +171,18 @@ TEST(SimulatedRobot, OdometryDriftMatchesTheConfiguredNoise) {
   // Without noise, odometry and truth agree.
   SimulatedRobot exact(rc, pioneer(), -2, 0, 0, exact_params());
   exact.follow_segment({d, 1});
-  const Eigen::Isometry3d T_true = exact.T_world_odom_for_evaluation().inverse() * exact.true_pose_for_evaluation();
+  const Eigen::Isometry3d T_true =
+      exact.T_world_odom_for_evaluation().inverse() * exact.true_pose_for_evaluation();
   EXPECT_LT((T_true.translation() - exact.odometry().translation()).norm(), 1e-6);
 }
 
 TEST(SimulatedRobot, ARobotOfAnotherShapeDrivesAndScans) {
   const auto dir = test::temp_dir("simrobot");
   const RayCaster rc(load_world(ramp_world(dir, 10.0 * M_PI / 180.0)));
-  SimulatedRobot r(rc, robot::parse_robot_model(test::mast_robot_urdf(), "mast_bot.urdf"), 0, 0, 0, exact_params());
-  EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.0, 1e-4);  // base_footprint on the ground
+  SimulatedRobot r(rc, robot::parse_robot_model(test::mast_robot_urdf(), "mast_bot.urdf"), 0, 0, 0,
+                   exact_params());
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.0,
+              1e-4);  // base_footprint on the ground
   EXPECT_EQ(r.follow_segment({5, 0}).reason, robot::StopReason::reached);
   EXPECT_NEAR(pitch_up(r.true_pose_for_evaluation()), 10.0 * M_PI / 180.0, 1e-4);
   const robot::RobotScan s = r.take_scan({});

@@ -1,11 +1,10 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
 #include <strata/data/parse_error.hpp>
 #include <strata/sim/ray_caster.hpp>
 #include <strata/sim/shapes.hpp>
 #include <strata/sim/world.hpp>
-
-#include <gtest/gtest.h>
-
-#include <fstream>
 
 #include "robot/sim_worlds.hpp"
 #include "test_support.hpp"
@@ -28,10 +27,13 @@ TEST(World, PrimitivesAndPosesAreWhereTheSdfPutsThem) {
                                     "vertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n";
   const std::string models =
       test::model_xml("box", test::pose_xml(0, 0, 0.5, 0, 0, M_PI / 4), test::box_xml(1, 1, 1)) +
-      test::model_xml("cyl", test::pose_xml(5, 0, 1), "<cylinder><radius>0.5</radius><length>2</length></cylinder>") +
+      test::model_xml("cyl", test::pose_xml(5, 0, 1),
+                      "<cylinder><radius>0.5</radius><length>2</length></cylinder>") +
       test::model_xml("ball", test::pose_xml(0, 5, 3), "<sphere><radius>1</radius></sphere>") +
-      test::model_xml("ground", test::pose_xml(0, 0, -1), "<plane><normal>0 0 1</normal><size>40 40</size></plane>") +
-      test::model_xml("tile", test::pose_xml(10, 10, 0.3), "<mesh><uri>square.obj</uri><scale>2 2 1</scale></mesh>") +
+      test::model_xml("ground", test::pose_xml(0, 0, -1),
+                      "<plane><normal>0 0 1</normal><size>40 40</size></plane>") +
+      test::model_xml("tile", test::pose_xml(10, 10, 0.3),
+                      "<mesh><uri>square.obj</uri><scale>2 2 1</scale></mesh>") +
       test::model_xml("tri", test::pose_xml(-10, -10, 0.7), "<mesh><uri>tri.stl</uri></mesh>") +
       // Nested model: the inner box sits at outer pose + inner pose.
       "<model name=\"outer\"><static>true</static>" + test::pose_xml(-10, 10, 0) +
@@ -41,8 +43,8 @@ TEST(World, PrimitivesAndPosesAreWhereTheSdfPutsThem) {
   EXPECT_EQ(w.objects[0].name, "box::link::collision");
   EXPECT_EQ(w.objects.back().name, "outer::inner::link::collision");
   const RayCaster rc(w);
-  EXPECT_NEAR(top_at(rc, 0.6f, 0.0f), 1.0f, 1e-4);    // inside the 45-degree box's diamond
-  EXPECT_NEAR(top_at(rc, 0.6f, 0.6f), -1.0f, 1e-4);   // outside it: the plane
+  EXPECT_NEAR(top_at(rc, 0.6f, 0.0f), 1.0f, 1e-4);   // inside the 45-degree box's diamond
+  EXPECT_NEAR(top_at(rc, 0.6f, 0.6f), -1.0f, 1e-4);  // outside it: the plane
   EXPECT_NEAR(top_at(rc, 5.4f, 0.0f), 2.0f, 1e-4);
   EXPECT_NEAR(top_at(rc, 0.0f, 5.0f), 4.0f, 1e-3);
   EXPECT_NEAR(top_at(rc, 11.9f, 11.9f), 0.3f, 1e-4);  // scaled mesh reaches x, y = 12
@@ -72,16 +74,20 @@ void expect_world_error(const std::string& path, const std::string& needle) {
 
 TEST(World, BadWorldsFailClearly) {
   const auto dir = test::temp_dir("world");
-  expect_world_error(test::write_world(dir, "capsule.sdf",
-                                       test::model_xml("pill", "", "<capsule><radius>1</radius><length>1</length></capsule>")),
-                     "pill::link::collision: geometry type 'capsule' is not supported");
-  expect_world_error(test::write_world(dir, "nomesh.sdf",
-                                       test::model_xml("m", "", "<mesh><uri>missing.obj</uri></mesh>")),
-                     "missing.obj");
+  expect_world_error(
+      test::write_world(
+          dir, "capsule.sdf",
+          test::model_xml("pill", "", "<capsule><radius>1</radius><length>1</length></capsule>")),
+      "pill::link::collision: geometry type 'capsule' is not supported");
+  expect_world_error(
+      test::write_world(dir, "nomesh.sdf",
+                        test::model_xml("m", "", "<mesh><uri>missing.obj</uri></mesh>")),
+      "missing.obj");
   std::ofstream(dir / "garbage.stl") << "this is not a mesh";
-  expect_world_error(test::write_world(dir, "badmesh.sdf",
-                                       test::model_xml("m", "", "<mesh><uri>garbage.stl</uri></mesh>")),
-                     "garbage.stl");
+  expect_world_error(
+      test::write_world(dir, "badmesh.sdf",
+                        test::model_xml("m", "", "<mesh><uri>garbage.stl</uri></mesh>")),
+      "garbage.stl");
   std::ofstream(dir / "broken.sdf") << "<sdf version=\"1.7\"><world name=\"w\"><model name=\"m\">";
   expect_world_error((dir / "broken.sdf").string(), "broken.sdf");
   expect_world_error((dir / "absent.sdf").string(), "not found");
@@ -89,13 +95,17 @@ TEST(World, BadWorldsFailClearly) {
 
 TEST(Shapes, MeshesAreClosedWithOutwardNormals) {
   const Eigen::Isometry3d T(Eigen::Translation3d(1, 2, 3));
-  for (const TriangleMesh& m : {box_mesh({1, 2, 3}, T), cylinder_mesh(0.5, 2, T), sphere_mesh(1, T)}) {
+  for (const TriangleMesh& m :
+       {box_mesh({1, 2, 3}, T), cylinder_mesh(0.5, 2, T), sphere_mesh(1, T)}) {
     // Closed and outward: the signed volume (divergence theorem) is positive.
     double volume = 0;
     for (const auto& t : m.triangles) {
-      const Eigen::Vector3d a = m.vertices[static_cast<std::size_t>(t[0])].cast<double>() - T.translation();
-      const Eigen::Vector3d b = m.vertices[static_cast<std::size_t>(t[1])].cast<double>() - T.translation();
-      const Eigen::Vector3d c = m.vertices[static_cast<std::size_t>(t[2])].cast<double>() - T.translation();
+      const Eigen::Vector3d a =
+          m.vertices[static_cast<std::size_t>(t[0])].cast<double>() - T.translation();
+      const Eigen::Vector3d b =
+          m.vertices[static_cast<std::size_t>(t[1])].cast<double>() - T.translation();
+      const Eigen::Vector3d c =
+          m.vertices[static_cast<std::size_t>(t[2])].cast<double>() - T.translation();
       volume += a.dot(b.cross(c)) / 6.0;
     }
     EXPECT_GT(volume, 0.0);
@@ -105,7 +115,8 @@ TEST(Shapes, MeshesAreClosedWithOutwardNormals) {
   for (const auto& t : b.triangles) {
     box_volume += b.vertices[static_cast<std::size_t>(t[0])].cast<double>().dot(
                       b.vertices[static_cast<std::size_t>(t[1])].cast<double>().cross(
-                          b.vertices[static_cast<std::size_t>(t[2])].cast<double>())) / 6.0;
+                          b.vertices[static_cast<std::size_t>(t[2])].cast<double>())) /
+                  6.0;
   }
   EXPECT_NEAR(box_volume, 6.0, 1e-5);
 }

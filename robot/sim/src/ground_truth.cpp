@@ -1,12 +1,11 @@
-#include <strata/mapping/patch.hpp>
-#include <strata/sim/ground_truth.hpp>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <strata/mapping/patch.hpp>
+#include <strata/sim/ground_truth.hpp>
 #include <vector>
 
 namespace strata::sim {
@@ -19,16 +18,21 @@ struct Interval {
 constexpr float kHitStep = 1e-4f;  // solids closer than this touch [m]
 
 // Solids along the vertical line at (x, y), unioned, sorted from the top down.
-std::vector<Interval> solids_at(const RayCaster& world, float x, float y, float z_top, float length) {
+std::vector<Interval> solids_at(const RayCaster& world, float x, float y, float z_top,
+                                float length) {
   const Eigen::Vector3f down(0.0f, 0.0f, -1.0f);
   const Eigen::Vector3f origin(x, y, z_top);
-  struct Open { unsigned object; float top; };
+  struct Open {
+    unsigned object;
+    float top;
+  };
   std::vector<Open> open;
   std::vector<Interval> out;
   for (const RayHit& hit : world.cast_all(origin, down, 0.0f, length)) {
     const float z = z_top - hit.distance;
     if (std::abs(hit.normal.z()) < 1e-6f) continue;  // grazing a vertical face
-    const auto it = std::find_if(open.begin(), open.end(), [&](const Open& o) { return o.object == hit.object; });
+    const auto it = std::find_if(open.begin(), open.end(),
+                                 [&](const Open& o) { return o.object == hit.object; });
     if (!hit.from_inside(down)) {
       if (it == open.end()) open.push_back({hit.object, z});
     } else if (it != open.end()) {
@@ -37,7 +41,8 @@ std::vector<Interval> solids_at(const RayCaster& world, float x, float y, float 
     }
   }
   for (const Open& o : open) out.push_back({o.top, o.top});  // open surfaces: no underside
-  std::sort(out.begin(), out.end(), [](const Interval& a, const Interval& b) { return a.top > b.top; });
+  std::sort(out.begin(), out.end(),
+            [](const Interval& a, const Interval& b) { return a.top > b.top; });
   std::vector<Interval> merged;
   for (const Interval& s : out) {
     if (!merged.empty() && s.top >= merged.back().bottom - kHitStep) {
@@ -90,7 +95,9 @@ std::vector<mapping::Patch> cell_patches(const CellContext& ctx, const Eigen::Ve
   const double res = p.map.resolution;
   const int n = p.samples_per_side;
   const std::vector<Interval> groups =
-      group(solids_at(ctx.world, static_cast<float>(centre.x()), static_cast<float>(centre.y()), ctx.z_top, ctx.length), gap);
+      group(solids_at(ctx.world, static_cast<float>(centre.x()), static_cast<float>(centre.y()),
+                      ctx.z_top, ctx.length),
+            gap);
   std::vector<mapping::Patch> patches;
   if (groups.empty()) return patches;
   // Span of the surface tops that the sample rays find within each group.
@@ -101,8 +108,9 @@ std::vector<mapping::Patch> cell_patches(const CellContext& ctx, const Eigen::Ve
       // Sample points spread across the cell and just beyond its edges, so that a face lying on
       // a cell boundary (a wall on the grid) shows in the cells on both sides.
       const double fx = -0.55 + 1.1 * i / (n - 1), fy = -0.55 + 1.1 * j / (n - 1);
-      for (const Interval& s : solids_at(ctx.world, static_cast<float>(centre.x() + fx * res),
-                                         static_cast<float>(centre.y() + fy * res), ctx.z_top, ctx.length)) {
+      for (const Interval& s :
+           solids_at(ctx.world, static_cast<float>(centre.x() + fx * res),
+                     static_cast<float>(centre.y() + fy * res), ctx.z_top, ctx.length)) {
         for (std::size_t g = 0; g < groups.size(); ++g) {
           if (s.top <= groups[g].top + gap && s.top >= groups[g].bottom - gap) {
             lo[g] = std::min(lo[g], s.top);
@@ -146,7 +154,8 @@ mapping::MlsMap ground_truth_map(const RayCaster& world, const GroundTruthParams
   mapping::MlsMap map(p.map);
   const Eigen::AlignedBox3d& b = world.bounds();
   if (b.isEmpty()) return map;
-  const Eigen::AlignedBox2d region = p.region ? *p.region : Eigen::AlignedBox2d(b.min().head<2>(), b.max().head<2>());
+  const Eigen::AlignedBox2d region =
+      p.region ? *p.region : Eigen::AlignedBox2d(b.min().head<2>(), b.max().head<2>());
   const mapping::CellIndex c0 = map.cell_at(region.min().x(), region.min().y());
   const mapping::CellIndex c1 = map.cell_at(region.max().x(), region.max().y());
   const CellContext ctx{world, p, static_cast<float>(b.max().z() + 1.0),
@@ -159,7 +168,8 @@ mapping::MlsMap ground_truth_map(const RayCaster& world, const GroundTruthParams
       auto& out = cells[static_cast<std::size_t>(row)];
       out.resize(static_cast<std::size_t>(cols));
       for (int col = 0; col < cols; ++col) {
-        out[static_cast<std::size_t>(col)] = cell_patches(ctx, map.cell_center({c0.x + col, c0.y + row}));
+        out[static_cast<std::size_t>(col)] =
+            cell_patches(ctx, map.cell_center({c0.x + col, c0.y + row}));
       }
     }
   });

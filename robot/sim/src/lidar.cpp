@@ -1,10 +1,9 @@
-#include <strata/robot/scan_assembler.hpp>
-#include <strata/sim/lidar.hpp>
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <cmath>
+#include <strata/robot/scan_assembler.hpp>
+#include <strata/sim/lidar.hpp>
 
 #include "noise.hpp"
 
@@ -18,7 +17,8 @@ std::vector<float> simulate_ranges(const RayCaster& world, const robot::RobotMod
   const std::size_t n = beams.size();
   std::vector<float> ranges(lines.size() * n);
   auto do_line = [&](std::size_t l) {
-    const Eigen::Isometry3d T_world_laser = T_world_base * model.T_base_laser(lines[l].pan, lines[l].tilt);
+    const Eigen::Isometry3d T_world_laser =
+        T_world_base * model.T_base_laser(lines[l].pan, lines[l].tilt);
     const Eigen::Matrix3f R = T_world_laser.linear().cast<float>();
     const Eigen::Vector3f origin = T_world_laser.translation().cast<float>();
     Eigen::Vector3f dirs[512];
@@ -31,7 +31,8 @@ std::vector<float> simulate_ranges(const RayCaster& world, const robot::RobotMod
     if (p.noise && (laser.noise_stddev > 0.0 || laser.noise_mean != 0.0)) {
       for (std::size_t i = 0; i < n; ++i) {
         if (!std::isfinite(out[i])) continue;
-        const double e = laser.noise_mean + laser.noise_stddev * detail::gaussian(p.seed, l * n + i);
+        const double e =
+            laser.noise_mean + laser.noise_stddev * detail::gaussian(p.seed, l * n + i);
         out[i] = static_cast<float>(out[i] + e);
       }
     }
@@ -49,7 +50,8 @@ std::vector<float> simulate_ranges(const RayCaster& world, const robot::RobotMod
 
 data::Scan simulate_scan(const RayCaster& world, const robot::RobotModel& model,
                          const std::vector<robot::LineCommand>& lines,
-                         const Eigen::Isometry3d& T_world_base, const LidarParams& p, double stamp) {
+                         const Eigen::Isometry3d& T_world_base, const LidarParams& p,
+                         double stamp) {
   const std::vector<float> ranges = simulate_ranges(world, model, lines, T_world_base, p);
   const std::size_t n = static_cast<std::size_t>(model.laser().samples);
   robot::ScanAssembler assembler(model);

@@ -1,10 +1,10 @@
-#include <strata/data/parse_error.hpp>
+#include "mesh_loader.hpp"
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 
-#include "mesh_loader.hpp"
+#include <assimp/Importer.hpp>
+#include <strata/data/parse_error.hpp>
 
 namespace strata::sim::detail {
 
@@ -12,11 +12,12 @@ TriangleMesh load_mesh_file(const std::string& path, const Eigen::Vector3d& scal
                             const Eigen::Isometry3d& T_world_mesh) {
   Assimp::Importer importer;
   // Node transforms are baked in so that every mesh comes out in the file's own frame.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                aiProcess_PreTransformVertices | aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_PreTransformVertices | aiProcess_SortByPType);
   if (!scene) {
-    throw data::ParseError::in_file(path, std::string("mesh failed to load: ") + importer.GetErrorString());
+    throw data::ParseError::in_file(
+        path, std::string("mesh failed to load: ") + importer.GetErrorString());
   }
   TriangleMesh out;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {

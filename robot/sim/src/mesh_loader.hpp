@@ -1,9 +1,8 @@
 #pragma once
 // Reading mesh files (OBJ, STL, and whatever else assimp reads) into triangles.
 
-#include <strata/sim/world.hpp>
-
 #include <Eigen/Geometry>
+#include <strata/sim/world.hpp>
 #include <string>
 
 namespace strata::sim::detail {

@@ -1,5 +1,3 @@
-#include <strata/sim/ray_caster.hpp>
-
 #include <embree3/rtcore.h>
 
 #include <algorithm>
@@ -7,6 +5,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <strata/sim/ray_caster.hpp>
 
 namespace strata::sim {
 namespace {
@@ -21,8 +20,9 @@ struct CollectContext {
 void collect_hit(const RTCFilterFunctionNArguments* args) {
   if (args->valid[0] == 0) return;
   const auto* ctx = reinterpret_cast<const CollectContext*>(args->context);
-  ctx->hits->push_back({RTCRayN_tfar(args->ray, args->N, 0),
-                        {RTCHitN_geomID(args->hit, args->N, 0), RTCHitN_primID(args->hit, args->N, 0)}});
+  ctx->hits->push_back(
+      {RTCRayN_tfar(args->ray, args->N, 0),
+       {RTCHitN_geomID(args->hit, args->N, 0), RTCHitN_primID(args->hit, args->N, 0)}});
   args->valid[0] = 0;
 }
 
@@ -43,8 +43,10 @@ struct RayCaster::Impl {
   Eigen::Vector3f face_normal(unsigned geom, unsigned prim) const {
     const TriangleMesh& m = meshes[geom];
     const Eigen::Vector3i& t = m.triangles[prim];
-    const Eigen::Vector3f n = (m.vertices[static_cast<std::size_t>(t[1])] - m.vertices[static_cast<std::size_t>(t[0])])
-                                  .cross(m.vertices[static_cast<std::size_t>(t[2])] - m.vertices[static_cast<std::size_t>(t[0])]);
+    const Eigen::Vector3f n =
+        (m.vertices[static_cast<std::size_t>(t[1])] - m.vertices[static_cast<std::size_t>(t[0])])
+            .cross(m.vertices[static_cast<std::size_t>(t[2])] -
+                   m.vertices[static_cast<std::size_t>(t[0])]);
     const float len = n.norm();
     return len > 0.0f ? Eigen::Vector3f(n / len) : Eigen::Vector3f::UnitZ();
   }
@@ -59,10 +61,10 @@ RayCaster::RayCaster(const World& world) : impl_(std::make_unique<Impl>()) {
   for (const WorldObject& o : world.objects) {
     const TriangleMesh& m = o.mesh;
     RTCGeometry g = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), m.vertices.size()));
-    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                               3 * sizeof(unsigned), m.triangles.size()));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), m.vertices.size()));
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), m.triangles.size()));
     if (!v || !idx) {
       rtcReleaseGeometry(g);
       throw std::runtime_error("RayCaster: Embree buffer allocation failed for '" + o.name + "'");
@@ -72,7 +74,8 @@ RayCaster::RayCaster(const World& world) : impl_(std::make_unique<Impl>()) {
       impl_->bounds.extend(m.vertices[i].cast<double>());
     }
     for (std::size_t i = 0; i < m.triangles.size(); ++i) {
-      for (int k = 0; k < 3; ++k) idx[3 * i + static_cast<std::size_t>(k)] = static_cast<unsigned>(m.triangles[i][k]);
+      for (int k = 0; k < 3; ++k)
+        idx[3 * i + static_cast<std::size_t>(k)] = static_cast<unsigned>(m.triangles[i][k]);
     }
     rtcCommitGeometry(g);
     rtcAttachGeometryByID(impl_->scene, g, static_cast<unsigned>(impl_->names.size()));
@@ -90,13 +93,17 @@ RayCaster::~RayCaster() = default;
 RayCaster::RayCaster(RayCaster&&) noexcept = default;
 RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 
-std::optional<RayHit> RayCaster::cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t_min,
-                                      float t_max) const {
+std::optional<RayHit> RayCaster::cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d,
+                                      float t_min, float t_max) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh;
-  rh.ray.org_x = o.x(); rh.ray.org_y = o.y(); rh.ray.org_z = o.z();
-  rh.ray.dir_x = d.x(); rh.ray.dir_y = d.y(); rh.ray.dir_z = d.z();
+  rh.ray.org_x = o.x();
+  rh.ray.org_y = o.y();
+  rh.ray.org_z = o.z();
+  rh.ray.dir_x = d.x();
+  rh.ray.dir_y = d.y();
+  rh.ray.dir_z = d.z();
   rh.ray.tnear = t_min;
   rh.ray.tfar = t_max;
   rh.ray.time = 0.0f;
@@ -118,8 +125,12 @@ std::vector<RayHit> RayCaster::cast_all(const Eigen::Vector3f& o, const Eigen::V
   ctx.base.filter = collect_hit;
   ctx.hits = &raw;
   RTCRayHit rh;
-  rh.ray.org_x = o.x(); rh.ray.org_y = o.y(); rh.ray.org_z = o.z();
-  rh.ray.dir_x = d.x(); rh.ray.dir_y = d.y(); rh.ray.dir_z = d.z();
+  rh.ray.org_x = o.x();
+  rh.ray.org_y = o.y();
+  rh.ray.org_z = o.z();
+  rh.ray.dir_x = d.x();
+  rh.ray.dir_y = d.y();
+  rh.ray.dir_z = d.z();
   rh.ray.tnear = t_min;
   rh.ray.tfar = t_max;
   rh.ray.time = 0.0f;
@@ -133,7 +144,8 @@ std::vector<RayHit> RayCaster::cast_all(const Eigen::Vector3f& o, const Eigen::V
   raw.erase(std::unique(raw.begin(), raw.end()), raw.end());
   std::vector<RayHit> hits;
   hits.reserve(raw.size());
-  for (const auto& [t, id] : raw) hits.push_back({t, impl_->face_normal(id.first, id.second), id.first});
+  for (const auto& [t, id] : raw)
+    hits.push_back({t, impl_->face_normal(id.first, id.second), id.first});
   return hits;
 }
 
@@ -151,8 +163,12 @@ void RayCaster::cast_fan(const Eigen::Vector3f& o, const Eigen::Vector3f* dirs, 
       const bool on = k < count;
       valid[k] = on ? -1 : 0;
       const Eigen::Vector3f& d = dirs[on ? start + k : start];
-      rh.ray.org_x[k] = o.x(); rh.ray.org_y[k] = o.y(); rh.ray.org_z[k] = o.z();
-      rh.ray.dir_x[k] = d.x(); rh.ray.dir_y[k] = d.y(); rh.ray.dir_z[k] = d.z();
+      rh.ray.org_x[k] = o.x();
+      rh.ray.org_y[k] = o.y();
+      rh.ray.org_z[k] = o.z();
+      rh.ray.dir_x[k] = d.x();
+      rh.ray.dir_y[k] = d.y();
+      rh.ray.dir_z[k] = d.z();
       rh.ray.tnear[k] = t_min;
       rh.ray.tfar[k] = t_max;
       rh.ray.time[k] = 0.0f;

@@ -1,7 +1,6 @@
-#include <strata/sim/scan_drive.hpp>
-
 #include <cmath>
 #include <stdexcept>
+#include <strata/sim/scan_drive.hpp>
 
 namespace strata::sim {
 namespace {

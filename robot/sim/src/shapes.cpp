@@ -1,7 +1,6 @@
-#include <strata/sim/shapes.hpp>
-
 #include <cmath>
 #include <stdexcept>
+#include <strata/sim/shapes.hpp>
 #include <string>
 
 namespace strata::sim {
@@ -17,7 +16,8 @@ int add_vertex(TriangleMesh& m, const Eigen::Isometry3d& T, const Eigen::Vector3
 void TriangleMesh::append(const TriangleMesh& other) {
   const int base = static_cast<int>(vertices.size());
   vertices.insert(vertices.end(), other.vertices.begin(), other.vertices.end());
-  for (const Eigen::Vector3i& t : other.triangles) triangles.push_back(t + Eigen::Vector3i::Constant(base));
+  for (const Eigen::Vector3i& t : other.triangles)
+    triangles.push_back(t + Eigen::Vector3i::Constant(base));
 }
 
 Eigen::AlignedBox3d World::bounds() const {
@@ -33,8 +33,9 @@ TriangleMesh box_mesh(const Eigen::Vector3d& size, const Eigen::Isometry3d& T) {
   TriangleMesh m;
   const Eigen::Vector3d h = 0.5 * size;
   for (int i = 0; i < 8; ++i) {
-    add_vertex(m, T, Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
-                                     (i & 4) ? h.z() : -h.z()));
+    add_vertex(m, T,
+               Eigen::Vector3d((i & 1) ? h.x() : -h.x(), (i & 2) ? h.y() : -h.y(),
+                               (i & 4) ? h.z() : -h.z()));
   }
   // Two triangles per face, counter-clockwise seen from outside.
   const int faces[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
@@ -71,15 +72,17 @@ TriangleMesh cylinder_mesh(double radius, double length, const Eigen::Isometry3d
 }
 
 TriangleMesh sphere_mesh(double radius, const Eigen::Isometry3d& T, int rings) {
-  if (!(radius > 0.0) || rings < 2) throw std::invalid_argument("sphere_mesh: radius must be > 0, rings >= 2");
+  if (!(radius > 0.0) || rings < 2)
+    throw std::invalid_argument("sphere_mesh: radius must be > 0, rings >= 2");
   TriangleMesh m;
   const int segments = 2 * rings;
   for (int r = 0; r <= rings; ++r) {
     const double polar = M_PI * r / rings;
     for (int s = 0; s < segments; ++s) {
       const double az = 2.0 * M_PI * s / segments;
-      add_vertex(m, T, radius * Eigen::Vector3d(std::sin(polar) * std::cos(az),
-                                                std::sin(polar) * std::sin(az), std::cos(polar)));
+      add_vertex(m, T,
+                 radius * Eigen::Vector3d(std::sin(polar) * std::cos(az),
+                                          std::sin(polar) * std::sin(az), std::cos(polar)));
     }
   }
   for (int r = 0; r < rings; ++r) {
@@ -93,7 +96,8 @@ TriangleMesh sphere_mesh(double radius, const Eigen::Isometry3d& T, int rings) {
   return m;
 }
 
-TriangleMesh plane_mesh(const Eigen::Vector3d& normal, double sx, double sy, const Eigen::Isometry3d& T) {
+TriangleMesh plane_mesh(const Eigen::Vector3d& normal, double sx, double sy,
+                        const Eigen::Isometry3d& T) {
   if (!(sx > 0.0) || !(sy > 0.0) || !(normal.norm() > 0.0)) {
     throw std::invalid_argument("plane_mesh: size must be > 0 and the normal non-zero");
   }

@@ -1,9 +1,8 @@
-#include <strata/robot/scan_pattern.hpp>
-#include <strata/sim/simulated_robot.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
+#include <strata/robot/scan_pattern.hpp>
+#include <strata/sim/simulated_robot.hpp>
 
 namespace strata::sim {
 namespace {
@@ -24,7 +23,8 @@ std::string validate(const SimRobotParams& p) {
   if (!(p.step > 0.0)) return "step must be > 0 m";
   if (!(p.step_limit > 0.0)) return "step_limit must be > 0 m";
   if (!(p.max_slope > 0.0 && p.max_slope < M_PI / 2)) return "max_slope must be in (0, pi/2) rad";
-  if (!(p.wall_slope > 0.0 && p.wall_slope <= M_PI / 2)) return "wall_slope must be in (0, pi/2] rad";
+  if (!(p.wall_slope > 0.0 && p.wall_slope <= M_PI / 2))
+    return "wall_slope must be in (0, pi/2] rad";
   if (!(p.goal_tolerance >= 0.0)) return "goal_tolerance must be >= 0 m";
   if (!(p.odometry.translation >= 0.0) || !(p.odometry.yaw_per_metre >= 0.0) ||
       !(p.odometry.yaw_per_turn >= 0.0)) {
@@ -43,7 +43,8 @@ SimulatedRobot::SimulatedRobot(const RayCaster& world, robot::RobotModel model, 
     // The lowest upward-facing surface under the base: the floor of a room with a ceiling, the
     // road under a bridge. Without one the robot is off the world (caught below).
     const Eigen::Vector3f down(0.0f, 0.0f, -1.0f);
-    const Eigen::Vector3f top(static_cast<float>(x), static_cast<float>(y), static_cast<float>(b.max().z() + 1.0));
+    const Eigen::Vector3f top(static_cast<float>(x), static_cast<float>(y),
+                              static_cast<float>(b.max().z() + 1.0));
     z_from = b.max().z() + 1.0;
     float t = 0.0f;
     while (const auto hit = world.cast(top, down, t, static_cast<float>(b.sizes().z() + 2.0))) {
@@ -55,16 +56,18 @@ SimulatedRobot::SimulatedRobot(const RayCaster& world, robot::RobotModel model, 
   const std::vector<double> starts(model_.ground_contacts().size(), z_from);
   const TerrainQuery q = rest_on_terrain(world, model_, x, y, yaw, starts, depth);
   if (!q.pose) {
-    throw std::invalid_argument("SimulatedRobot: robot at " + at(x, y) +
-                                (q.inside_geometry ? " is inside geometry: " : " is off the world: ") +
-                                q.problem);
+    throw std::invalid_argument(
+        "SimulatedRobot: robot at " + at(x, y) +
+        (q.inside_geometry ? " is inside geometry: " : " is off the world: ") + q.problem);
   }
-  const auto [lo, hi] = std::minmax_element(q.pose->contact_heights.begin(), q.pose->contact_heights.end());
+  const auto [lo, hi] =
+      std::minmax_element(q.pose->contact_heights.begin(), q.pose->contact_heights.end());
   if (*hi - *lo > params_.step_limit + (model_.body().max - model_.body().min).head<2>().norm() *
-                                            std::tan(params_.max_slope)) {
-    throw std::invalid_argument("SimulatedRobot: robot at " + at(x, y) +
-                                " does not stand on one surface (ground heights under it range from " +
-                                std::to_string(*lo) + " to " + std::to_string(*hi) + " m)");
+                                           std::tan(params_.max_slope)) {
+    throw std::invalid_argument(
+        "SimulatedRobot: robot at " + at(x, y) +
+        " does not stand on one surface (ground heights under it range from " +
+        std::to_string(*lo) + " to " + std::to_string(*hi) + " m)");
   }
   pose_ = *q.pose;
   // Looking up from the base: a face seen from behind means the base is inside a solid.
@@ -76,7 +79,8 @@ SimulatedRobot::SimulatedRobot(const RayCaster& world, robot::RobotModel model, 
                                 world.object_name(above->object) + "'");
   }
   if (const auto hit = body_collision(pose_.T_world_base, 0.0)) {
-    throw std::invalid_argument("SimulatedRobot: robot at " + at(x, y) + " overlaps geometry '" + *hit + "'");
+    throw std::invalid_argument("SimulatedRobot: robot at " + at(x, y) + " overlaps geometry '" +
+                                *hit + "'");
   }
   true_yaw_ = yaw;
   true_x_ = x;
@@ -89,11 +93,12 @@ Eigen::Isometry3d SimulatedRobot::odometry() const {
   // x, y and yaw integrate the commands; height, roll and pitch are measured (an IMU and the
   // wheel geometry), so they come from the true pose relative to the start.
   const Eigen::Matrix3d R_tilt =
-      Eigen::AngleAxisd(-true_yaw_, Eigen::Vector3d::UnitZ()).toRotationMatrix() * pose_.T_world_base.linear();
+      Eigen::AngleAxisd(-true_yaw_, Eigen::Vector3d::UnitZ()).toRotationMatrix() *
+      pose_.T_world_base.linear();
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(odom_yaw_, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_tilt;
-  T.translation() = Eigen::Vector3d(odom_x_, odom_y_,
-                                    pose_.T_world_base.translation().z() - T_world_odom_.translation().z());
+  T.translation() = Eigen::Vector3d(
+      odom_x_, odom_y_, pose_.T_world_base.translation().z() - T_world_odom_.translation().z());
   return T;
 }
 
@@ -103,11 +108,15 @@ std::vector<double> SimulatedRobot::contact_starts() const {
   return z;
 }
 
-std::optional<std::string> SimulatedRobot::body_collision(const Eigen::Isometry3d& T, double distance) const {
+std::optional<std::string> SimulatedRobot::body_collision(const Eigen::Isometry3d& T,
+                                                          double distance) const {
   const robot::BodyBox& body = model_.body();
   const double z_lo = model_.ground_z() + params_.step_limit + 0.01, z_hi = body.max.z();
   const float cos_wall = static_cast<float>(std::cos(params_.wall_slope));
-  struct Probe { Eigen::Vector3d dir; double reach; };
+  struct Probe {
+    Eigen::Vector3d dir;
+    double reach;
+  };
   std::vector<Probe> probes{{Eigen::Vector3d::UnitX(), body.max.x() + distance}};
   if (distance == 0.0) {
     probes.push_back({-Eigen::Vector3d::UnitX(), -body.min.x()});
@@ -122,8 +131,10 @@ std::optional<std::string> SimulatedRobot::body_collision(const Eigen::Isometry3
         // Spread the probes across the body face perpendicular to the probe direction.
         const double f = -1.0 + 0.5 * k;  // -1 .. 1
         Eigen::Vector3d o(0.0, 0.0, z);
-        if (p.dir.x() != 0.0) o.y() = 0.5 * (body.min.y() + body.max.y()) + 0.49 * f * (body.max.y() - body.min.y());
-        else o.x() = 0.5 * (body.min.x() + body.max.x()) + 0.49 * f * (body.max.x() - body.min.x());
+        if (p.dir.x() != 0.0)
+          o.y() = 0.5 * (body.min.y() + body.max.y()) + 0.49 * f * (body.max.y() - body.min.y());
+        else
+          o.x() = 0.5 * (body.min.x() + body.max.x()) + 0.49 * f * (body.max.x() - body.min.x());
         const Eigen::Vector3f origin = (T * o).cast<float>();
         const auto hit = world_->cast(origin, dir, 0.0f, static_cast<float>(p.reach));
         if (hit && (hit->from_inside(dir) || std::abs(hit->normal.z()) < cos_wall)) {
@@ -168,7 +179,8 @@ std::optional<SimulatedRobot::Stop> SimulatedRobot::turn_in_place(double turn, d
   return std::nullopt;
 }
 
-std::optional<SimulatedRobot::Stop> SimulatedRobot::drive_step(double ds, double e_dist, double e_yaw_rate) {
+std::optional<SimulatedRobot::Stop> SimulatedRobot::drive_step(double ds, double e_dist,
+                                                               double e_yaw_rate) {
   const double ds_true = ds * (1.0 + e_dist);
   const double yaw_next = wrap_angle(true_yaw_ + e_yaw_rate * ds_true);
   if (const auto hit = body_collision(pose_.T_world_base, ds_true)) {
@@ -184,18 +196,21 @@ std::optional<SimulatedRobot::Stop> SimulatedRobot::drive_step(double ds, double
     return Stop{robot::StopReason::collision, "edge higher than the step limit: " + q.problem};
   }
   if (!q.pose) {
-    return Stop{robot::StopReason::fall, "drop of more than " + std::to_string(params_.step_limit) + " m: " + q.problem};
+    return Stop{robot::StopReason::fall,
+                "drop of more than " + std::to_string(params_.step_limit) + " m: " + q.problem};
   }
   for (std::size_t i = 0; i < q.pose->contact_heights.size(); ++i) {
     if (q.pose->contact_heights[i] - pose_.contact_heights[i] > params_.step_limit) {
-      return Stop{robot::StopReason::collision, "contact " + std::to_string(i) + " at " + at(nx, ny) +
+      return Stop{robot::StopReason::collision, "contact " + std::to_string(i) + " at " +
+                                                    at(nx, ny) +
                                                     ": edge higher than the step limit"};
     }
   }
   if (q.pose->slope > params_.max_slope) {
     char buf[96];
-    std::snprintf(buf, sizeof buf, "ground at %s slopes %.1f deg (limit %.1f deg)", at(nx, ny).c_str(),
-                  q.pose->slope * 180.0 / M_PI, params_.max_slope * 180.0 / M_PI);
+    std::snprintf(buf, sizeof buf, "ground at %s slopes %.1f deg (limit %.1f deg)",
+                  at(nx, ny).c_str(), q.pose->slope * 180.0 / M_PI,
+                  params_.max_slope * 180.0 / M_PI);
     return Stop{robot::StopReason::too_steep, buf};
   }
   pose_ = *q.pose;
@@ -235,7 +250,8 @@ robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal) 
   }
   while (travelled < length - params_.goal_tolerance) {
     const double ds = std::min(params_.step, length - travelled);
-    if (const auto stop = drive_step(ds, e_dist, e_yaw_rate)) return finish(stop->reason, stop->detail);
+    if (const auto stop = drive_step(ds, e_dist, e_yaw_rate))
+      return finish(stop->reason, stop->detail);
     travelled += ds;
   }
   return finish(robot::StopReason::reached, "");

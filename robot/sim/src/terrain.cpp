@@ -1,8 +1,7 @@
-#include <strata/sim/terrain.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <strata/sim/terrain.hpp>
 
 namespace strata::sim {
 
@@ -12,11 +11,13 @@ double yaw_of(const Eigen::Isometry3d& T) {
 }
 
 TerrainQuery rest_on_terrain(const RayCaster& world, const robot::RobotModel& model, double x,
-                             double y, double yaw, const std::vector<double>& z_from, double depth) {
+                             double y, double yaw, const std::vector<double>& z_from,
+                             double depth) {
   const std::vector<Eigen::Vector3d>& contacts = model.ground_contacts();
   if (z_from.size() != contacts.size()) {
     throw std::invalid_argument("rest_on_terrain: " + std::to_string(z_from.size()) +
-                                " start heights for " + std::to_string(contacts.size()) + " contacts");
+                                " start heights for " + std::to_string(contacts.size()) +
+                                " contacts");
   }
   const double c = std::cos(yaw), s = std::sin(yaw);
   TerrainQuery q;
@@ -27,13 +28,14 @@ TerrainQuery rest_on_terrain(const RayCaster& world, const robot::RobotModel& mo
   for (std::size_t i = 0; i < contacts.size(); ++i) {
     const double u = contacts[i].x(), v = contacts[i].y();
     const double wx = x + c * u - s * v, wy = y + s * u + c * v;
-    const Eigen::Vector3f origin(static_cast<float>(wx), static_cast<float>(wy), static_cast<float>(z_from[i]));
+    const Eigen::Vector3f origin(static_cast<float>(wx), static_cast<float>(wy),
+                                 static_cast<float>(z_from[i]));
     const auto hit = world.cast(origin, down, 0.0f, static_cast<float>(depth));
     char where[96];
     std::snprintf(where, sizeof where, "contact %zu at (%.2f, %.2f)", i, wx, wy);
     if (!hit) {
-      q.problem = std::string(where) + ": no ground within " + std::to_string(depth) + " m below z " +
-                  std::to_string(z_from[i]);
+      q.problem = std::string(where) + ": no ground within " + std::to_string(depth) +
+                  " m below z " + std::to_string(z_from[i]);
       return q;
     }
     if (hit->from_inside(down)) {

@@ -1,9 +1,6 @@
 // SDFormat worlds through libsdformat: the collision elements of every model become meshes.
 
-#include <strata/data/parse_error.hpp>
-#include <strata/sim/shapes.hpp>
-#include <strata/sim/world.hpp>
-
+#include <filesystem>
 #include <sdf/Box.hh>
 #include <sdf/Collision.hh>
 #include <sdf/Cylinder.hh>
@@ -15,8 +12,9 @@
 #include <sdf/Root.hh>
 #include <sdf/Sphere.hh>
 #include <sdf/World.hh>
-
-#include <filesystem>
+#include <strata/data/parse_error.hpp>
+#include <strata/sim/shapes.hpp>
+#include <strata/sim/world.hpp>
 #include <string>
 
 #include "mesh_loader.hpp"
@@ -43,15 +41,24 @@ Eigen::Isometry3d pose_in_parent(const Element& e) {
 
 const char* type_name(sdf::GeometryType t) {
   switch (t) {
-    case sdf::GeometryType::EMPTY: return "empty";
-    case sdf::GeometryType::BOX: return "box";
-    case sdf::GeometryType::CYLINDER: return "cylinder";
-    case sdf::GeometryType::PLANE: return "plane";
-    case sdf::GeometryType::SPHERE: return "sphere";
-    case sdf::GeometryType::MESH: return "mesh";
-    case sdf::GeometryType::HEIGHTMAP: return "heightmap";
-    case sdf::GeometryType::CAPSULE: return "capsule";
-    case sdf::GeometryType::ELLIPSOID: return "ellipsoid";
+    case sdf::GeometryType::EMPTY:
+      return "empty";
+    case sdf::GeometryType::BOX:
+      return "box";
+    case sdf::GeometryType::CYLINDER:
+      return "cylinder";
+    case sdf::GeometryType::PLANE:
+      return "plane";
+    case sdf::GeometryType::SPHERE:
+      return "sphere";
+    case sdf::GeometryType::MESH:
+      return "mesh";
+    case sdf::GeometryType::HEIGHTMAP:
+      return "heightmap";
+    case sdf::GeometryType::CAPSULE:
+      return "capsule";
+    case sdf::GeometryType::ELLIPSOID:
+      return "ellipsoid";
   }
   return "unknown";
 }
@@ -62,8 +69,9 @@ std::string resolve_mesh_uri(const sdf::Mesh& mesh, const std::string& world_fil
   const std::string file_scheme = "file://";
   if (uri.rfind(file_scheme, 0) == 0) uri = uri.substr(file_scheme.size());
   if (uri.find("://") != std::string::npos) {
-    throw data::ParseError::in_file(world_file, object + ": mesh URI '" + mesh.Uri() +
-                                                    "' is not supported (use a path relative to the world file)");
+    throw data::ParseError::in_file(
+        world_file, object + ": mesh URI '" + mesh.Uri() +
+                        "' is not supported (use a path relative to the world file)");
   }
   std::filesystem::path p(uri);
   if (p.is_relative()) {
@@ -95,12 +103,13 @@ TriangleMesh geometry_mesh(const sdf::Geometry& g, const Eigen::Isometry3d& T,
         throw data::ParseError::in_file(world_file, object + ": mesh <submesh> is not supported");
       }
       const auto s = m.Scale();
-      return detail::load_mesh_file(resolve_mesh_uri(m, world_file, object), {s.X(), s.Y(), s.Z()}, T);
+      return detail::load_mesh_file(resolve_mesh_uri(m, world_file, object), {s.X(), s.Y(), s.Z()},
+                                    T);
     }
     default:
-      throw data::ParseError::in_file(world_file, object + ": geometry type '" +
-                                                      type_name(g.Type()) +
-                                                      "' is not supported (box, cylinder, sphere, plane, mesh)");
+      throw data::ParseError::in_file(
+          world_file, object + ": geometry type '" + type_name(g.Type()) +
+                          "' is not supported (box, cylinder, sphere, plane, mesh)");
   }
 }
 
@@ -115,7 +124,8 @@ void add_model(const sdf::Model& model, const Eigen::Isometry3d& T_world_parent,
       const sdf::Collision& col = *link.CollisionByIndex(c);
       const std::string object = name + "::" + link.Name() + "::" + col.Name();
       if (!col.Geom()) continue;
-      WorldObject o{object, geometry_mesh(*col.Geom(), T_world_link * pose_in_parent(col), file, object)};
+      WorldObject o{object,
+                    geometry_mesh(*col.Geom(), T_world_link * pose_in_parent(col), file, object)};
       if (!o.mesh.triangles.empty()) world.objects.push_back(std::move(o));
     }
   }
@@ -135,8 +145,10 @@ World load_world(const std::string& path) {
   if (!errors.empty()) {
     const sdf::Error& e = errors.front();
     std::string msg = e.Message();
-    for (char& ch : msg) if (ch == '\n') ch = ' ';
-    if (e.LineNumber()) throw data::ParseError::at_line(path, static_cast<std::size_t>(*e.LineNumber()), msg);
+    for (char& ch : msg)
+      if (ch == '\n') ch = ' ';
+    if (e.LineNumber())
+      throw data::ParseError::at_line(path, static_cast<std::size_t>(*e.LineNumber()), msg);
     throw data::ParseError::in_file(path, msg);
   }
   if (root.WorldCount() == 0) throw data::ParseError::in_file(path, "no <world> in the file");
@@ -146,7 +158,8 @@ World load_world(const std::string& path) {
   for (uint64_t m = 0; m < w.ModelCount(); ++m) {
     add_model(*w.ModelByIndex(m), Eigen::Isometry3d::Identity(), "", path, world);
   }
-  if (world.objects.empty()) throw data::ParseError::in_file(path, "the world has no collision geometry");
+  if (world.objects.empty())
+    throw data::ParseError::in_file(path, "the world has no collision geometry");
   return world;
 }
 

@@ -18,11 +18,10 @@
 /// or `T_base_sensor_per_scan: [[12 numbers], ...]` when the sensor mount changes between scans.
 /// Every number is written with 17 significant digits, so a round trip is exact.
 
-#include <strata/data/scan.hpp>
-#include <strata/data/trajectory.hpp>
-
 #include <Eigen/Geometry>
 #include <optional>
+#include <strata/data/scan.hpp>
+#include <strata/data/trajectory.hpp>
 #include <string>
 #include <vector>
 
@@ -48,7 +47,8 @@ struct ScanLog {
 
   /// T_base_sensor of scan `i` (the fixed one when there is only one).
   const Eigen::Isometry3d& T_base_sensor(std::size_t i) const {
-    return sensor.T_base_sensor.size() == 1 ? sensor.T_base_sensor.front() : sensor.T_base_sensor.at(i);
+    return sensor.T_base_sensor.size() == 1 ? sensor.T_base_sensor.front()
+                                            : sensor.T_base_sensor.at(i);
   }
 };
 

@@ -1,12 +1,11 @@
 #pragma once
 /// @file What the exploration loop sees of a robot, real or simulated (DESIGN.md section 6).
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <strata/data/scan.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/robot/robot_model.hpp>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <string>
 
 namespace strata::robot {
@@ -28,7 +27,7 @@ struct FollowResult {
   double distance = 0.0;  ///< Distance driven along the segment, by odometry [m].
   double progress = 0.0;  ///< distance / segment length, in [0, 1].
   Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();  ///< Odometry at the stop.
-  std::string detail;     ///< One line: what was hit or where the robot fell.
+  std::string detail;  ///< One line: what was hit or where the robot fell.
 };
 
 /// A 3D scan with the poses it was taken at.

@@ -1,10 +1,9 @@
 #pragma once
 /// @file A robot described by URDF: links, joints, limits, the pan-tilt laser and its kinematics.
 
-#include <strata/robot/laser_spec.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <strata/robot/laser_spec.hpp>
 #include <string>
 #include <vector>
 
@@ -21,7 +20,7 @@ struct Joint {
   std::string parent_link;
   std::string child_link;
   Eigen::Isometry3d T_parent_joint = Eigen::Isometry3d::Identity();  ///< `<origin>`.
-  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();  ///< Unit, in the joint frame.
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitX();                   ///< Unit, in the joint frame.
   double lower = 0.0;     ///< [rad] or [m]; -inf for continuous joints.
   double upper = 0.0;     ///< [rad] or [m]; +inf for continuous joints.
   double velocity = 0.0;  ///< Velocity limit [rad/s] or [m/s]; 0 when not given.
@@ -58,8 +57,7 @@ class RobotModel {
  public:
   /// Builds the model from parsed parts; see load_robot_model for the checks.
   /// @throws std::invalid_argument naming what is missing or inconsistent.
-  RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints,
-             LaserSpec laser);
+  RobotModel(std::string name, std::vector<Link> links, std::vector<Joint> joints, LaserSpec laser);
 
   const std::string& name() const { return name_; }
   const std::vector<Link>& links() const { return links_; }

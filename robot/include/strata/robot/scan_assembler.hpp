@@ -1,11 +1,10 @@
 #pragma once
 /// @file Assembling a 3D scan from the lines of a pan-tilt laser by forward kinematics.
 
+#include <Eigen/Core>
 #include <strata/data/scan.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/robot/scan_pattern.hpp>
-
-#include <Eigen/Core>
 #include <vector>
 
 namespace strata::robot {

@@ -3,7 +3,6 @@
 
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/robot/robot_model.hpp>
-
 #include <string>
 #include <vector>
 
@@ -18,8 +17,7 @@ struct LineCommand {
 /// The paper's pattern (data::TiltScanPattern: pan_count pan angles 2 pi / pan_count apart, tilt
 /// from tilt_min to tilt_max in tilt_step) with beams, field of view and range taken from the
 /// robot's laser.
-data::TiltScanPattern scan_pattern_for(const LaserSpec& laser,
-                                       data::TiltScanPattern pattern = {});
+data::TiltScanPattern scan_pattern_for(const LaserSpec& laser, data::TiltScanPattern pattern = {});
 
 /// Empty when the robot can scan `pattern`, otherwise a one-line reason: a tilt outside the
 /// tilt joint's limits, or a pan angle that no turn by a multiple of 2 pi brings inside them.

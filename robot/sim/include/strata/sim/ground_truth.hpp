@@ -1,19 +1,18 @@
 #pragma once
 /// @file The ground-truth MLS map of a world, for coverage and map-error metrics.
 
-#include <strata/mapping/mls_map.hpp>
-#include <strata/sim/ray_caster.hpp>
-
 #include <Eigen/Geometry>
 #include <optional>
+#include <strata/mapping/mls_map.hpp>
+#include <strata/sim/ray_caster.hpp>
 #include <string>
 
 namespace strata::sim {
 
 struct GroundTruthParams {
-  mapping::MlsParams map;          ///< Resolution, tile size, gap and vertical threshold.
-  int samples_per_side = 3;        ///< Vertical rays per cell side (>= 1); the centre is one.
-  float variance = 1e-4f;          ///< Variance given to every patch [m^2].
+  mapping::MlsParams map;    ///< Resolution, tile size, gap and vertical threshold.
+  int samples_per_side = 3;  ///< Vertical rays per cell side (>= 1); the centre is one.
+  float variance = 1e-4f;    ///< Variance given to every patch [m^2].
   /// Region to map (x, y) [m]; default: the world's bounding box.
   std::optional<Eigen::AlignedBox2d> region;
 };

@@ -1,12 +1,11 @@
 #pragma once
 /// @file The pan-tilt laser simulated in a world, line by line.
 
+#include <cstdint>
 #include <strata/data/scan.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/robot/scan_pattern.hpp>
 #include <strata/sim/ray_caster.hpp>
-
-#include <cstdint>
 #include <vector>
 
 namespace strata::sim {

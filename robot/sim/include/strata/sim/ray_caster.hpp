@@ -1,22 +1,21 @@
 #pragma once
 /// @file Ray casting against a world: one Embree scene of all its triangles.
 
-#include <strata/sim/world.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <memory>
 #include <optional>
+#include <strata/sim/world.hpp>
 #include <string>
 #include <vector>
 
 namespace strata::sim {
 
 struct RayHit {
-  float distance = 0.0f;                         ///< Along the unit direction [m].
+  float distance = 0.0f;                              ///< Along the unit direction [m].
   Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();  ///< Unit face normal (outward), world.
-  unsigned object = 0;                           ///< Index into World::objects.
+  unsigned object = 0;                                ///< Index into World::objects.
 
   /// The ray met the face from behind: its origin is inside a solid (or under a plane).
   bool from_inside(const Eigen::Vector3f& dir) const { return normal.dot(dir) > 0.0f; }
@@ -34,8 +33,8 @@ class RayCaster {
 
   /// First surface along the unit direction `dir` from `origin` with distance in
   /// [t_min, t_max] [m], or nullopt.
-  std::optional<RayHit> cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir,
-                             float t_min, float t_max) const;
+  std::optional<RayHit> cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float t_min,
+                             float t_max) const;
 
   /// Every surface along the ray with distance in [t_min, t_max], nearest first, coincident
   /// faces included (where two solids touch, both faces are reported).

@@ -1,18 +1,17 @@
 #pragma once
 /// @file Driving a simulated robot along a path, scanning at regular distances, into a scan log.
 
+#include <Eigen/Core>
 #include <strata/data/scan_log.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/sim/simulated_robot.hpp>
-
-#include <Eigen/Core>
 #include <string>
 #include <vector>
 
 namespace strata::sim {
 
 struct ScanDriveParams {
-  double scan_every = 2.0;        ///< Distance driven between scans [m]; a scan also at start and end.
+  double scan_every = 2.0;  ///< Distance driven between scans [m]; a scan also at start and end.
   data::TiltScanPattern pattern;  ///< Pan angles and tilt sweep of each scan.
 };
 

@@ -1,9 +1,8 @@
 #pragma once
 /// @file Triangle meshes of the primitive shapes, placed by a pose (SDFormat conventions).
 
-#include <strata/sim/world.hpp>
-
 #include <Eigen/Geometry>
+#include <strata/sim/world.hpp>
 
 namespace strata::sim {
 

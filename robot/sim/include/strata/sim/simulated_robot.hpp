@@ -1,15 +1,14 @@
 #pragma once
 /// @file A simulated robot in a world, behind the same interface as a real one.
 
-#include <strata/robot/robot.hpp>
-#include <strata/sim/lidar.hpp>
-#include <strata/sim/ray_caster.hpp>
-#include <strata/sim/terrain.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <strata/robot/robot.hpp>
+#include <strata/sim/lidar.hpp>
+#include <strata/sim/ray_caster.hpp>
+#include <strata/sim/terrain.hpp>
 #include <string>
 
 namespace strata::sim {
@@ -19,22 +18,22 @@ namespace strata::sim {
 /// the distance error has standard deviation `translation` * d and the heading error
 /// `yaw_per_metre` * d.
 struct OdometryNoise {
-  double translation = 0.02;                    ///< Relative distance error (std dev) [m/m].
-  double yaw_per_metre = 1.0 * M_PI / 180.0;    ///< Heading drift (std dev) [rad/m].
-  double yaw_per_turn = 0.0;                    ///< Relative error of in-place turns [rad/rad].
+  double translation = 0.02;                  ///< Relative distance error (std dev) [m/m].
+  double yaw_per_metre = 1.0 * M_PI / 180.0;  ///< Heading drift (std dev) [rad/m].
+  double yaw_per_turn = 0.0;                  ///< Relative error of in-place turns [rad/rad].
 };
 
 struct SimRobotParams {
-  double speed = 0.3;                        ///< Driving speed [m/s].
-  double turn_rate = 0.6;                    ///< In-place turning rate [rad/s].
-  double step = 0.05;                        ///< Simulation step along the path [m].
-  double step_limit = 0.10;                  ///< Highest edge a wheel drives over [m].
-  double max_slope = 25.0 * M_PI / 180.0;    ///< Steepest ground the robot climbs [rad].
-  double wall_slope = 60.0 * M_PI / 180.0;   ///< Surfaces steeper than this stop the body [rad].
-  double goal_tolerance = 1e-3;              ///< Distance counted as arrived [m].
+  double speed = 0.3;                       ///< Driving speed [m/s].
+  double turn_rate = 0.6;                   ///< In-place turning rate [rad/s].
+  double step = 0.05;                       ///< Simulation step along the path [m].
+  double step_limit = 0.10;                 ///< Highest edge a wheel drives over [m].
+  double max_slope = 25.0 * M_PI / 180.0;   ///< Steepest ground the robot climbs [rad].
+  double wall_slope = 60.0 * M_PI / 180.0;  ///< Surfaces steeper than this stop the body [rad].
+  double goal_tolerance = 1e-3;             ///< Distance counted as arrived [m].
   OdometryNoise odometry;
-  LidarParams lidar;                         ///< Laser noise and its seed.
-  std::uint64_t seed = 1;                    ///< Odometry noise stream.
+  LidarParams lidar;       ///< Laser noise and its seed.
+  std::uint64_t seed = 1;  ///< Odometry noise stream.
 };
 
 /// Empty when usable, otherwise a one-line description of the first bad value.
@@ -83,7 +82,7 @@ class SimulatedRobot final : public robot::Robot {
   robot::RobotModel model_;
   SimRobotParams params_;
   std::mt19937_64 rng_;
-  TerrainPose pose_;             // true
+  TerrainPose pose_;  // true
   Eigen::Isometry3d T_world_odom_ = Eigen::Isometry3d::Identity();
   double odom_x_ = 0, odom_y_ = 0, odom_yaw_ = 0;  // integrated commands, odometry frame
   // Where the terrain is sampled: the base's ground point in the heading frame (world). The base

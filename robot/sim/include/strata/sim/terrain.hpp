@@ -1,11 +1,10 @@
 #pragma once
 /// @file A wheeled base resting on the terrain under its ground contacts.
 
-#include <strata/robot/robot_model.hpp>
-#include <strata/sim/ray_caster.hpp>
-
 #include <Eigen/Geometry>
 #include <optional>
+#include <strata/robot/robot_model.hpp>
+#include <strata/sim/ray_caster.hpp>
 #include <string>
 #include <vector>
 
