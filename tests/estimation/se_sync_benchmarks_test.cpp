@@ -42,6 +42,18 @@ TEST_P(SeSyncBenchmark, ChordalModelReachesThePublishedOptimum) {
   EXPECT_GT(F, GetParam().published_F * (1.0 - 5e-4));
 }
 
+TEST_P(SeSyncBenchmark, ChordalModelWithoutChordalInitializationReachesItToo) {
+  if (graph_.dimension == 3 && graph_.nodes.size() > 2000) {
+    GTEST_SKIP() << "large 3D graph: the uninitialised solve takes seconds (see pose_graph_bench)";
+  }
+  PoseGraphSolveParams p;
+  p.cost = CostModel::chordal;
+  p.chordal_initialization = false;  // Levenberg-Marquardt from the file's own poses
+  const PoseGraphSolveResult r = optimize_pose_graph(graph_, p);
+  ASSERT_NE(r.status, SolveStatus::failed) << r.message;
+  EXPECT_NEAR(se_sync_objective(r.graph), GetParam().published_F, 0.005 * GetParam().published_F);
+}
+
 TEST_P(SeSyncBenchmark, MahalanobisModelFromTheFileIsNoWorseThanFromTheChordalOptimum) {
   PoseGraphSolveParams chordal;
   chordal.cost = CostModel::chordal;
@@ -57,17 +69,18 @@ TEST_P(SeSyncBenchmark, MahalanobisModelFromTheFileIsNoWorseThanFromTheChordalOp
   EXPECT_LT(from_file.cost_final, 0.2 * from_file.cost_initial);  // it did optimise
 }
 
-INSTANTIATE_TEST_SUITE_P(Graphs, SeSyncBenchmark,
-                         ::testing::Values(Benchmark{"sphere2500.g2o", 1.687e3},
-                                           Benchmark{"torus3D.g2o", 2.423e4},
-                                           Benchmark{"parking-garage.g2o", 1.263e0},
-                                           Benchmark{"intel.g2o", 5.235e1}),
-                         [](const auto& param_info) {
-                           std::string n = param_info.param.file;
-                           n = n.substr(0, n.find('.'));
-                           n.erase(std::remove(n.begin(), n.end(), '-'), n.end());
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Graphs, SeSyncBenchmark,
+    ::testing::Values(Benchmark{"sphere2500.g2o", 1.687e3}, Benchmark{"torus3D.g2o", 2.423e4},
+                      Benchmark{"parking-garage.g2o", 1.263e0}, Benchmark{"intel.g2o", 5.235e1},
+                      // edges only: the guess is a spanning tree
+                      Benchmark{"CSAIL.g2o", 3.170e1}, Benchmark{"manhattan.g2o", 6.432e3}),
+    [](const auto& param_info) {
+      std::string n = param_info.param.file;
+      n = n.substr(0, n.find('.'));
+      n.erase(std::remove(n.begin(), n.end(), '-'), n.end());
+      return n;
+    });
 
 // SE-Sync's verification (Rosen et al., IJRR 2019, sec. 4.2 and Theorem 7): write F(X) =
 // tr(X M X^T) with X = [t_1 .. t_n | R_1 .. R_n]; at a critical point X M = X Lambda with Lambda =
