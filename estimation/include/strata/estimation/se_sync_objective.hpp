@@ -8,7 +8,7 @@ namespace strata::estimation {
 
 /// Isotropic weights of one edge in SE-Sync's Problem 1.
 struct SeSyncWeights {
-  double kappa = 0.0;  ///< Rotation weight [1/rad^2-like, unitless in F].
+  double kappa = 0.0;  ///< Rotation weight; multiplies a squared Frobenius norm [1].
   double tau = 0.0;    ///< Translation weight [1/m^2].
 };
 
