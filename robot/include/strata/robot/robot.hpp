@@ -51,7 +51,8 @@ class Robot {
   /// Robot clock [s].
   virtual double time() const = 0;
   /// Stands still, sweeps the laser through `pattern` (commanding the pan and tilt joints line
-  /// by line) and assembles the lines by forward kinematics.
+  /// by line) and assembles the lines by forward kinematics. Only the pattern's pan count and
+  /// tilt sweep are used; beams, field of view and range are the laser's own (scan_pattern_for).
   /// @throws std::invalid_argument when the pattern does not fit the joint limits.
   virtual RobotScan take_scan(const data::TiltScanPattern& pattern) = 0;
   /// Turns towards `goal_odom` (x, y in the odometry frame) and drives there in a straight line.
