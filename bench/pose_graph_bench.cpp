@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
     }
   }
   std::printf(
-      "\ntotal s: chordal initialization + Levenberg-Marquardt to the default tolerance "
+      "\nbest/median s: chordal initialization + Levenberg-Marquardt to the default tolerance "
       "(relative cost change 1e-5);\nto 0.5%% s: wall time until an iterate's F is within 0.5%% of "
       "the published optimum (chordal model).\nThe mahalanobis model optimises a different cost, "
       "so its F "
