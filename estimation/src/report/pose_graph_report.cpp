@@ -29,6 +29,38 @@ double chi2_quantile(int dof, double p) {
                               std::to_string(dof) + ", p " + std::to_string(p));
 }
 
+namespace {
+
+// Per-edge chi-square at the reported poses, the shares above the quantiles, the worst edges.
+void add_chi2(PoseGraphReport& r, int worst_edges) {
+  r.chi2_dof = pose_dof(r.graph);
+  r.chi2_quantile_95 = chi2_quantile(r.chi2_dof, 0.95);
+  r.chi2_quantile_99 = chi2_quantile(r.chi2_dof, 0.99);
+  std::size_t above95 = 0, above99 = 0;
+  for (const PoseGraphEdge& e : r.graph.edges) {
+    const double c = edge_chi2(r.graph, e);
+    r.edge_chi2.push_back(c);
+    above95 += c > r.chi2_quantile_95;
+    above99 += c > r.chi2_quantile_99;
+  }
+  if (r.edges > 0) {
+    r.chi2_fraction_above_95 = static_cast<double>(above95) / static_cast<double>(r.edges);
+    r.chi2_fraction_above_99 = static_cast<double>(above99) / static_cast<double>(r.edges);
+  }
+  std::vector<std::size_t> order(r.edges);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  const std::size_t worst = std::min(order.size(), static_cast<std::size_t>(worst_edges));
+  std::partial_sort(order.begin(), order.begin() + static_cast<long>(worst), order.end(),
+                    [&](std::size_t a, std::size_t b) { return r.edge_chi2[a] > r.edge_chi2[b]; });
+  for (std::size_t k = 0; k < worst; ++k) {
+    const PoseGraphEdge& e = r.graph.edges[order[k]];
+    r.worst_edges.push_back({order[k], r.graph.nodes[e.from].id, r.graph.nodes[e.to].id, e.kind,
+                             r.edge_chi2[order[k]]});
+  }
+}
+
+}  // namespace
+
 PoseGraphReport make_report(const PoseGraph& graph, const PoseGraphReportParams& params,
                             const std::optional<std::vector<Eigen::Isometry3d>>& ground_truth) {
   if (std::string err = validate(graph); !err.empty())
@@ -64,30 +96,7 @@ PoseGraphReport make_report(const PoseGraph& graph, const PoseGraphReportParams&
   }
   r.se_sync_objective = se_sync_objective(r.graph);
 
-  r.chi2_dof = pose_dof(graph);
-  r.chi2_quantile_95 = chi2_quantile(r.chi2_dof, 0.95);
-  r.chi2_quantile_99 = chi2_quantile(r.chi2_dof, 0.99);
-  std::size_t above95 = 0, above99 = 0;
-  for (const PoseGraphEdge& e : r.graph.edges) {
-    const double c = edge_chi2(r.graph, e);
-    r.edge_chi2.push_back(c);
-    above95 += c > r.chi2_quantile_95;
-    above99 += c > r.chi2_quantile_99;
-  }
-  if (r.edges > 0) {
-    r.chi2_fraction_above_95 = static_cast<double>(above95) / static_cast<double>(r.edges);
-    r.chi2_fraction_above_99 = static_cast<double>(above99) / static_cast<double>(r.edges);
-  }
-  std::vector<std::size_t> order(r.edges);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  const std::size_t worst = std::min(order.size(), static_cast<std::size_t>(params.worst_edges));
-  std::partial_sort(order.begin(), order.begin() + static_cast<long>(worst), order.end(),
-                    [&](std::size_t a, std::size_t b) { return r.edge_chi2[a] > r.edge_chi2[b]; });
-  for (std::size_t k = 0; k < worst; ++k) {
-    const PoseGraphEdge& e = r.graph.edges[order[k]];
-    r.worst_edges.push_back({order[k], r.graph.nodes[e.from].id, r.graph.nodes[e.to].id, e.kind,
-                             r.edge_chi2[order[k]]});
-  }
+  add_chi2(r, params.worst_edges);
   r.uncertainty = position_uncertainty(r.graph, params.uncertainty);
   if (ground_truth) {
     std::vector<Eigen::Isometry3d> estimate;
