@@ -186,8 +186,9 @@ def ramp(name, x, y0, y1, z0, z1, width, t=0.2):
 def campus():
     m = [shape("ground", 0, 0, 0, "<mesh><uri>meshes/campus_ground.obj</uri></mesh>")]
     # Buildings (from 1 m below ground so that they meet the uneven ground everywhere).
-    m.append(aabb("building_west", -28, -23, -1, -16, -13, 9))
-    m.append(aabb("building_north", 13, 14, -1, 27, 22, 12))
+    # (-20, -20) and (20, 20) stay open ground: the planning acceptance run goes between them.
+    m.append(aabb("building_west", -28, -11, -1, -18, -3, 9))
+    m.append(aabb("building_north", 14, 23, -1, 28, 29, 12))
     m.append(aabb("building_south", -9, -27, -1, -1, -17, 6))
     # House with a pitched roof (STL): walls 8 x 6 x 3 m, roof ridge 2 m above them.
     m.append(aabb("house_walls", 18, -3, 0, 26, 3, 3))
