@@ -4,19 +4,21 @@
 
 namespace strata::mapping {
 
-std::optional<int> neighbour_in(const MlsMap& map, const Patch& p, CellIndex other) {
-  const PatchRange candidates = map.patches(other);
-  const float limit = static_cast<float>(map.params().max_neighbour_dz);
+std::optional<int> closest_level(PatchRange patches, float z, float tolerance) {
   std::optional<int> best;
-  float best_dz = limit;
-  for (int i = 0; i < candidates.size(); ++i) {
-    const float dz = std::abs(candidates[i].mean - p.mean);
+  float best_dz = tolerance;
+  for (int i = 0; i < patches.size(); ++i) {
+    const float dz = std::abs(patches[i].mean - z);
     if (dz <= best_dz) {
       best_dz = dz;
       best = i;
     }
   }
   return best;
+}
+
+std::optional<int> neighbour_in(const MlsMap& map, const Patch& p, CellIndex other) {
+  return closest_level(map.patches(other), p.mean, static_cast<float>(map.params().max_neighbour_dz));
 }
 
 std::array<std::optional<PatchRef>, 8> neighbours8(const MlsMap& map, PatchRef ref) {

@@ -176,24 +176,25 @@ int propagation_iterations(const TraversabilityParams& p, double resolution) {
   return static_cast<int>(std::clamp(rings, 0.0, 50.0));
 }
 
-std::optional<float> TraversabilityMap::value(PatchRef ref) const {
+const TraversabilityMap::TileLayer* TraversabilityMap::slot(PatchRef ref, std::uint32_t& k) const {
   const auto it = tiles.find(tile_key({ref.cell.x >> tile_log2, ref.cell.y >> tile_log2}));
-  if (it == tiles.end()) return std::nullopt;
+  if (it == tiles.end() || ref.index < 0) return nullptr;
   const std::int32_t mask = (1 << tile_log2) - 1;
   const auto local = static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2) | (ref.cell.x & mask));
-  const std::uint32_t k = it->second.first[local] + static_cast<std::uint32_t>(ref.index);
-  if (ref.index < 0 || k >= it->second.first[local + 1]) return std::nullopt;
-  return it->second.value[k];
+  k = it->second.first[local] + static_cast<std::uint32_t>(ref.index);
+  return k < it->second.first[local + 1] ? &it->second : nullptr;
+}
+
+std::optional<float> TraversabilityMap::value(PatchRef ref) const {
+  std::uint32_t k = 0;
+  const TileLayer* t = slot(ref, k);
+  return t ? std::optional<float>(t->value[k]) : std::nullopt;
 }
 
 std::optional<float> TraversabilityMap::base(PatchRef ref) const {
-  const auto it = tiles.find(tile_key({ref.cell.x >> tile_log2, ref.cell.y >> tile_log2}));
-  if (it == tiles.end()) return std::nullopt;
-  const std::int32_t mask = (1 << tile_log2) - 1;
-  const auto local = static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2) | (ref.cell.x & mask));
-  const std::uint32_t k = it->second.first[local] + static_cast<std::uint32_t>(ref.index);
-  if (ref.index < 0 || k >= it->second.first[local + 1]) return std::nullopt;
-  return it->second.base[k];
+  std::uint32_t k = 0;
+  const TileLayer* t = slot(ref, k);
+  return t ? std::optional<float>(t->base[k]) : std::nullopt;
 }
 
 std::size_t TraversabilityMap::size() const {

@@ -7,17 +7,10 @@ namespace strata::planning {
 
 std::optional<mapping::PatchRef> patch_near(const Surface& s, double x, double y, double z) {
   const mapping::CellIndex c = s.map->cell_at(x, y);
-  const mapping::PatchRange patches = s.map->patches(c);
-  std::optional<mapping::PatchRef> best;
-  double best_dz = s.level_tolerance;
-  for (int i = 0; i < patches.size(); ++i) {
-    const double dz = std::abs(patches[i].mean - z);
-    if (dz <= best_dz) {
-      best_dz = dz;
-      best = mapping::PatchRef{c, i};
-    }
-  }
-  return best;
+  const auto i = mapping::closest_level(s.map->patches(c), static_cast<float>(z),
+                                        static_cast<float>(s.level_tolerance));
+  if (!i) return std::nullopt;
+  return mapping::PatchRef{c, *i};
 }
 
 float traversability(const Surface& s, const mapping::PatchRef& ref) {
@@ -40,17 +33,11 @@ bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x
       const double along = c * dx + sn * dy, across = -sn * dx + c * dy;
       if (std::abs(along) > hl || std::abs(across) > hw) continue;
       const mapping::PatchRange patches = map.patches({cx, cy});
-      int best = -1;
-      float best_dz = static_cast<float>(s.level_tolerance);
-      for (int i = 0; i < patches.size(); ++i) {
-        const float dz = std::abs(patches[i].mean - base.mean);
-        if (dz <= best_dz) {
-          best_dz = dz;
-          best = i;
-        }
-      }
-      if (best < 0) return false;  // unknown ground or a drop under the robot
+      const auto level = mapping::closest_level(patches, base.mean, static_cast<float>(s.level_tolerance));
+      if (!level) return false;  // unknown ground or a drop under the robot
+      const int best = *level;
       const mapping::Patch& q = patches[best];
+      const float best_dz = std::abs(q.mean - base.mean);
       if (q.is_vertical()) return false;
       if (best + 1 < patches.size() &&
           patches[best + 1].bottom() - q.mean < static_cast<float>(s.footprint.robot_height)) {
@@ -90,15 +77,8 @@ WalkResult walk_segment(const Surface& s, const mapping::PatchRef& start, const 
     float step_dz = 0.0f;
     if (c != cur.cell) {
       const mapping::PatchRange patches = map.patches(c);
-      int best = -1;
-      float best_dz = max_step;
-      for (int i = 0; i < patches.size(); ++i) {
-        const float dz = std::abs(patches[i].mean - cur_top);
-        if (dz <= best_dz) {
-          best_dz = dz;
-          best = i;
-        }
-      }
+      const auto level = mapping::closest_level(patches, cur_top, max_step);
+      const int best = level ? *level : -1;
       if (best < 0) {
         w.reason = "no patch within the step limit at cell (" + std::to_string(c.x) + ", " +
                    std::to_string(c.y) + ")";

@@ -7,17 +7,10 @@ namespace strata::estimation {
 
 std::optional<mapping::PatchRef> level_at(const mapping::MlsMap& map, double x, double y, double z) {
   const mapping::CellIndex c = map.cell_at(x, y);
-  const mapping::PatchRange patches = map.patches(c);
-  std::optional<mapping::PatchRef> best;
-  double best_dz = map.params().max_neighbour_dz;
-  for (int i = 0; i < patches.size(); ++i) {
-    const double dz = std::abs(patches[i].mean - z);
-    if (dz <= best_dz) {
-      best_dz = dz;
-      best = mapping::PatchRef{c, i};
-    }
-  }
-  return best;
+  const auto i = mapping::closest_level(map.patches(c), static_cast<float>(z),
+                                        static_cast<float>(map.params().max_neighbour_dz));
+  if (!i) return std::nullopt;
+  return mapping::PatchRef{c, *i};
 }
 
 std::optional<Eigen::Isometry3d> pose_on_terrain(const mapping::MlsMap& map, double x, double y,

@@ -20,6 +20,10 @@ struct PatchRef {
 inline constexpr std::array<std::array<int, 2>, 8> kNeighbourOffsets{
     {{1, 0}, {1, 1}, {0, 1}, {-1, 1}, {-1, 0}, {-1, -1}, {0, -1}, {1, -1}}};
 
+/// Index of the patch of `patches` whose top is closest to z, if within `tolerance` [m] (ties: the
+/// higher patch). The one rule behind neighbours, a robot's level and a planner's states.
+std::optional<int> closest_level(PatchRange patches, float z, float tolerance);
+
 /// The neighbour of patch `p` in cell `other`: its patch whose top is closest to p's top, if
 /// within params().max_neighbour_dz; otherwise none. The deck of a bridge is therefore not a
 /// neighbour of the road beneath it.

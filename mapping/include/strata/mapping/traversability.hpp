@@ -54,6 +54,10 @@ class TraversabilityMap {
   };
   int tile_log2 = 5;
   std::unordered_map<std::uint64_t, TileLayer> tiles;
+
+ private:
+  /// The tile layer holding `ref` and the patch's offset in it; nullptr when unknown.
+  const TileLayer* slot(PatchRef ref, std::uint32_t& k) const;
 };
 
 /// The traversability of every patch of `map`. Runs on all hardware threads.
