@@ -57,6 +57,18 @@ rc=$?
 if [ $rc -eq 3 ] && grep -q '"status": "no path"' "$work/plan/path.json"; then passed=$((passed + 1)); else
   failed=$((failed + 1)); echo "FAIL: an unreachable goal exits 3 with status 'no path' (exit $rc)"; cat "$work/out"; fi
 
+check "report help" 0 "$STRATA" report --help
+printf 'VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 0 1 0 0 1 0 1\nEDGE_SE2 0 1 1 0 zero 1 0 0 1 0 1\n' >"$work/bad.g2o"
+check "report on a corrupt graph" 1 "$STRATA" report --graph "$work/bad.g2o" --out "$work/r"
+if grep -q "bad.g2o:4:" "$work/err"; then passed=$((passed + 1)); else
+  failed=$((failed + 1)); echo "FAIL: the g2o error names file and line"; fi
+check "report bad cost" 1 "$STRATA" report --graph "$work/bad.g2o" --cost bogus --out "$work/r"
+if [ -n "$data" ] && [ -f "$data/se_sync_pose_graphs/intel.g2o" ]; then
+  check "report intel" 0 "$STRATA" report --graph "$data/se_sync_pose_graphs/intel.g2o" --optimize --cost chordal --out "$work/r"
+  if [ -s "$work/r/report.json" ] && [ -s "$work/r/report.html" ] && grep -q '"se_sync_objective"' "$work/r/report.json"; then
+    passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: report writes report.json and report.html"; fi
+fi
+
 if [ -n "$data" ] && [ -d "$data/3dtk_dat_three_scans" ]; then
   check "3dtk build" 0 "$STRATA" map build --3dtk "$data/3dtk_dat_three_scans" --out "$work/m.mls"
   check "3dtk info" 0 "$STRATA" map info "$work/m.mls"
