@@ -1,3 +1,4 @@
+#include <strata/mapping/parallel_for.hpp>
 #include <strata/mapping/patch_index.hpp>
 
 #include <algorithm>
@@ -50,12 +51,13 @@ PatchIndex build_patch_index(const MlsMap& map, std::vector<TileIndex> tiles) {
   index.refs.resize(total);
   index.neighbours.assign(total, {-1, -1, -1, -1, -1, -1, -1, -1});
 
-  // Pass 2: neighbours, with the 3 x 3 block of tiles around each tile looked up once.
+  // Pass 2: neighbours, with the 3 x 3 block of tiles around each tile looked up once. Tiles
+  // write disjoint ranges of refs and neighbours, so they run in parallel.
   const float limit = static_cast<float>(map.params().max_neighbour_dz);
-  for (std::size_t s = 0; s < tiles.size(); ++s) {
+  parallel_for(tiles.size(), [&](std::size_t s) {
     const TileIndex ti = tiles[s];
     const Tile* tile = map.find_tile(ti);
-    if (!tile) continue;
+    if (!tile) return;
     const Tile* around[3][3];
     std::int64_t around_slot[3][3];
     for (int dy = -1; dy <= 1; ++dy) {
@@ -110,7 +112,7 @@ PatchIndex build_patch_index(const MlsMap& map, std::vector<TileIndex> tiles) {
         }
       }
     }
-  }
+  }, 4);
   return index;
 }
 
