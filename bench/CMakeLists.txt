@@ -27,3 +27,10 @@ add_executable(mcl_bench mcl_bench.cpp bench_timer.hpp)
 target_link_libraries(mcl_bench PRIVATE strata::estimation strata::mapping strata::data
   nlohmann_json::nlohmann_json)
 strata_configure_target(mcl_bench)
+
+add_executable(registration_bench registration_bench.cpp bench_timer.hpp)
+target_link_libraries(registration_bench PRIVATE strata::estimation strata::data strata_pcl
+  nlohmann_json::nlohmann_json)
+target_compile_definitions(registration_bench PRIVATE
+  STRATA_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+strata_configure_target(registration_bench)

@@ -59,3 +59,13 @@ find_package(TBB CONFIG REQUIRED)
 
 # data/ scan logs (issue 3): sensor.yaml.
 find_package(yaml-cpp CONFIG REQUIRED)
+
+# estimation/ registration (issue 5): PCL filters, kd-tree and ICP/GICP. PCL 1.13 gives variables;
+# wrap them once. Its headers are SYSTEM so their warnings stay out of our builds.
+find_package(PCL 1.13 REQUIRED COMPONENTS common filters kdtree search registration)
+if(NOT TARGET strata_pcl)
+  add_library(strata_pcl INTERFACE IMPORTED)
+  target_include_directories(strata_pcl SYSTEM INTERFACE ${PCL_INCLUDE_DIRS})
+  target_compile_definitions(strata_pcl INTERFACE ${PCL_DEFINITIONS})
+  target_link_libraries(strata_pcl INTERFACE ${PCL_LIBRARIES})
+endif()

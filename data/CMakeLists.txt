@@ -8,6 +8,8 @@ strata_add_module(data
     src/analytic_scene.cpp
     src/tilt_scan_pattern.cpp
     src/scan_log.cpp
+    src/vtk_reader.cpp
+    src/kitti_reader.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp
 )

@@ -19,6 +19,15 @@ strata_add_module(estimation
     src/report/svg_plots.cpp
     src/mcl/terrain_pose.cpp
     src/mcl/mcl.cpp
+    src/registration/preprocess.cpp
+    src/registration/point_index.cpp
+    src/registration/local_planes.cpp
+    src/registration/coarse_alignment.cpp
+    src/registration/pose_refinement.cpp
+    src/registration/registration_params.cpp
+    src/registration/register_scans.cpp
+    src/registration/map_surfaces.cpp
+    src/registration/register_scan_to_map.cpp
   PUBLIC_DEPS strata::mapping strata::data Eigen3::Eigen
-  PRIVATE_DEPS Ceres::ceres
+  PRIVATE_DEPS Ceres::ceres strata_pcl
 )

@@ -7,5 +7,9 @@ strata_add_test_suite(estimation
     report_test.cpp
     se_sync_benchmarks_test.cpp
     mcl_test.cpp
+    registration_real_data_test.cpp
+    registration_synthetic_test.cpp
+    preprocess_test.cpp
+    cloud_readers_test.cpp
   DEPS strata::estimation strata::mapping strata::data
 )

@@ -1,0 +1,61 @@
+#pragma once
+/// @file Parameters of scan registration (scan to scan and scan to MLS map): a coarse PCL
+/// alignment followed by a Ceres refinement with robust point-to-plane residuals.
+
+#include <string>
+
+namespace strata::estimation {
+
+/// The PCL algorithm of the coarse stage.
+enum class CoarseMethod {
+  none,  ///< Start the refinement from the initial guess directly.
+  icp,   ///< pcl::IterativeClosestPoint (point to point).
+  gicp,  ///< pcl::GeneralizedIterativeClosestPoint (plane to plane).
+};
+
+struct CoarseParams {
+  CoarseMethod method = CoarseMethod::icp;
+  double voxel_size = 0.8;                   ///< Both clouds are downsampled to this first [m].
+  double max_correspondence_distance = 3.0;  ///< Pairs farther apart are ignored [m].
+  int max_iterations = 30;                   ///< PCL iterations.
+  double transformation_epsilon = 1e-6;      ///< PCL stops when the update is below this.
+};
+
+/// The robust loss on each residual (metres).
+enum class RobustLoss { huber, cauchy };
+
+/// What a source point is measured against in scan-to-scan registration.
+enum class ScanMetric {
+  point_to_plane,  ///< The local plane at the nearest target point (Chen and Medioni).
+  point_to_point,  ///< The nearest target point itself, one residual per axis (Besl and McKay).
+};
+
+struct RefineParams {
+  ScanMetric metric = ScanMetric::point_to_plane;  ///< Scan to scan only.
+  double max_correspondence_distance = 1.0;  ///< Pairs farther apart are ignored [m].
+  int max_iterations = 50;       ///< Rounds of re-association followed by a Ceres solve.
+  int solver_iterations = 5;     ///< Ceres (Levenberg-Marquardt) iterations per round.
+  RobustLoss loss = RobustLoss::huber;
+  double loss_scale = 0.1;       ///< Residuals beyond this are down-weighted [m].
+  double translation_tolerance = 1e-4;  ///< Converged when a round moves less than this [m]
+  double rotation_tolerance = 1e-5;     ///< and turns less than this [rad].
+  int plane_neighbours = 10;     ///< Target points fitting each local plane (scan to scan).
+  double max_plane_variation = 0.1;  ///< lambda_min / sum(lambda) above this: not a plane.
+  int wall_search_cells = 2;     ///< Vertical patches are sought this many cells around a point.
+  double inlier_distance = 0.2;  ///< A source point closer than this to the target is an inlier [m].
+  int min_correspondences = 30;  ///< Fewer: failed.
+  double min_inlier_ratio = 0.05;  ///< Lower: failed (no overlap or a wrong basin).
+  /// Smallest / largest eigenvalue of the scaled 6x6 Gauss-Newton Hessian below this: the
+  /// geometry does not constrain all six degrees of freedom (a plane, a corridor): failed.
+  double degeneracy_threshold = 1e-4;
+};
+
+struct RegistrationParams {
+  CoarseParams coarse;
+  RefineParams refine;
+};
+
+/// Empty when usable, otherwise a one-line description of the first bad value.
+std::string validate(const RegistrationParams& params);
+
+}  // namespace strata::estimation

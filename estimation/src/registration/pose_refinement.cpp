@@ -1,0 +1,229 @@
+// Internal: alternating association and robust Ceres solves, then the verdict.
+
+#include "pose_refinement.hpp"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <memory>
+#include <string>
+
+#include "plane_residual.hpp"
+
+namespace strata::estimation::detail {
+namespace {
+
+std::unique_ptr<ceres::LossFunction> make_loss(const RefineParams& params) {
+  if (params.loss == RobustLoss::cauchy) {
+    return std::make_unique<ceres::CauchyLoss>(params.loss_scale);
+  }
+  return std::make_unique<ceres::HuberLoss>(params.loss_scale);
+}
+
+// Residual blocks of one association; the loss is shared, so the problem must not own it.
+std::size_t add_residuals(ceres::Problem& problem, const std::vector<Eigen::Vector3d>& points,
+                          const std::vector<Correspondence>& corr, ceres::LossFunction* loss,
+                          double* delta) {
+  std::size_t added = 0;
+  for (const Correspondence& c : corr) {
+    if (c.n.isZero()) continue;
+    auto* cost = new ceres::AutoDiffCostFunction<PlaneResidual, 1, 6>(
+        new PlaneResidual{points[static_cast<std::size_t>(c.source)], c.q, c.n});
+    problem.AddResidualBlock(cost, loss, delta);
+    ++added;
+  }
+  return added;
+}
+
+ceres::Problem::Options problem_options() {
+  ceres::Problem::Options o;
+  o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  return o;
+}
+
+// T <- Exp(omega) T, then translated by tau (the perturbation of plane_residual.hpp).
+Eigen::Isometry3d apply_delta(const double* delta, const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d omega(delta[0], delta[1], delta[2]);
+  const double angle = omega.norm();
+  const Eigen::Matrix3d R = angle > 0.0 ? Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix()
+                                        : Eigen::Matrix3d::Identity();
+  Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
+  out.linear() = R * T.linear();
+  out.translation() = R * T.translation() + Eigen::Vector3d(delta[3], delta[4], delta[5]);
+  return out;
+}
+
+// Smallest / largest eigenvalue of the robustly weighted Gauss-Newton Hessian, with rotations
+// taken about the centroid of the points and scaled by their RMS distance L to it, so that both
+// blocks are in metres: a row is (((p - c) x n) / L, n). A plane leaves three directions with
+// zero eigenvalue, a corridor one; anything that fully constrains the pose stays well above 0.
+double conditioning(const std::vector<Eigen::Vector3d>& points,
+                    const std::vector<Correspondence>& corr, const ceres::LossFunction& loss) {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  std::size_t m = 0;
+  for (const Correspondence& k : corr) {
+    if (k.n.isZero()) continue;
+    c += points[static_cast<std::size_t>(k.source)];
+    ++m;
+  }
+  if (m == 0) return 0.0;
+  c /= static_cast<double>(m);
+  double l2 = 0.0;
+  for (const Correspondence& k : corr) {
+    if (!k.n.isZero()) l2 += (points[static_cast<std::size_t>(k.source)] - c).squaredNorm();
+  }
+  const double L = std::max(std::sqrt(l2 / static_cast<double>(m)), 1e-6);
+  Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
+  for (const Correspondence& k : corr) {
+    if (k.n.isZero()) continue;
+    const Eigen::Vector3d& p = points[static_cast<std::size_t>(k.source)];
+    const double r = k.n.dot(p - k.q);
+    double rho[3];
+    loss.Evaluate(r * r, rho);  // rho[1]: the weight iteratively reweighted least squares uses
+    Eigen::Matrix<double, 6, 1> j;
+    j << (p - c).cross(k.n) / L, k.n;
+    H += rho[1] * j * j.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(H);
+  const double hi = eig.eigenvalues()[5];
+  return hi > 0.0 ? std::max(eig.eigenvalues()[0], 0.0) / hi : 0.0;
+}
+
+void transform_points(const std::vector<Eigen::Vector3f>& source, const Eigen::Isometry3d& T,
+                      std::vector<Eigen::Vector3d>& out) {
+  out.resize(source.size());
+  for (std::size_t i = 0; i < source.size(); ++i) out[i] = T * source[i].cast<double>();
+}
+
+}  // namespace
+
+RegistrationResult failed_result(const Eigen::Isometry3d& T_init, RegistrationFailure failure,
+                                 const std::string& reason) {
+  RegistrationResult r;
+  r.T_target_source = T_init;
+  r.status = RegistrationStatus::failed;
+  r.failure = failure;
+  r.reason = reason;
+  return r;
+}
+
+RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
+                               const Eigen::Isometry3d& T_init, const Associate& associate,
+                               const RefineParams& params) {
+  if (source.empty()) {
+    return failed_result(T_init, RegistrationFailure::invalid_input, "empty source cloud");
+  }
+  const auto loss = make_loss(params);
+  ceres::Solver::Options solver;
+  solver.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;  // 6 unknowns
+  solver.max_num_iterations = params.solver_iterations;
+  solver.num_threads = 1;
+  solver.logging_type = ceres::SILENT;
+
+  RegistrationResult result;
+  Eigen::Isometry3d T = T_init;
+  std::vector<Eigen::Vector3d> points;
+  std::vector<Correspondence> corr;
+  bool converged = false;
+  for (int round = 0; round < params.max_iterations && !converged; ++round) {
+    transform_points(source, T, points);
+    corr.clear();
+    associate(points, corr);
+    double delta[6] = {0, 0, 0, 0, 0, 0};
+    ceres::Problem problem(problem_options());
+    const std::size_t m = add_residuals(problem, points, corr, loss.get(), delta);
+    if (m < static_cast<std::size_t>(params.min_correspondences)) {
+      RegistrationResult r = failed_result(
+          T, RegistrationFailure::too_few_correspondences,
+          std::to_string(m) + " correspondences (at least " +
+              std::to_string(params.min_correspondences) + " needed) in round " +
+              std::to_string(round + 1));
+      r.iterations = round + 1;
+      r.solver_iterations = result.solver_iterations;
+      return r;
+    }
+    ceres::Solver::Summary summary;
+    ceres::Solve(solver, &problem, &summary);
+    if (summary.termination_type == ceres::FAILURE) {
+      return failed_result(T, RegistrationFailure::solver_failure, summary.message);
+    }
+    result.iterations = round + 1;
+    result.solver_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+    T = apply_delta(delta, T);
+    converged = Eigen::Vector3d(delta[0], delta[1], delta[2]).norm() < params.rotation_tolerance &&
+                Eigen::Vector3d(delta[3], delta[4], delta[5]).norm() < params.translation_tolerance;
+  }
+
+  // The verdict is taken on a fresh association at the final pose.
+  transform_points(source, T, points);
+  corr.clear();
+  associate(points, corr);
+  double delta[6] = {0, 0, 0, 0, 0, 0};
+  ceres::Problem problem(problem_options());
+  result.correspondences = add_residuals(problem, points, corr, loss.get(), delta);
+  result.T_target_source = T;
+  std::size_t inliers = 0, fit_n = 0;
+  double fit_sum = 0.0;
+  for (const Correspondence& c : corr) {
+    if (!c.counted) continue;
+    if (c.distance <= params.max_correspondence_distance) {
+      fit_sum += c.distance * c.distance;
+      ++fit_n;
+    }
+    if (c.distance < params.inlier_distance) ++inliers;
+  }
+  result.fitness = fit_n > 0 ? fit_sum / static_cast<double>(fit_n) : 0.0;
+  result.inlier_ratio = static_cast<double>(inliers) / static_cast<double>(source.size());
+  result.conditioning = conditioning(points, corr, *loss);
+
+  auto fail = [&](RegistrationFailure f, const std::string& why) {
+    result.status = RegistrationStatus::failed;
+    result.failure = f;
+    result.reason = why;
+    return result;
+  };
+  if (result.correspondences < static_cast<std::size_t>(params.min_correspondences)) {
+    return fail(RegistrationFailure::too_few_correspondences,
+                std::to_string(result.correspondences) + " correspondences at the final pose");
+  }
+  if (problem.NumResidualBlocks() > 0) {
+    problem.Evaluate(ceres::Problem::EvaluateOptions(), &result.final_cost, nullptr, nullptr,
+                     nullptr);
+  }
+  if (result.conditioning < params.degeneracy_threshold) {
+    return fail(RegistrationFailure::degenerate,
+                "degenerate geometry: Hessian eigenvalue ratio " +
+                    std::to_string(result.conditioning) + " below " +
+                    std::to_string(params.degeneracy_threshold) +
+                    " (a plane or corridor leaves the pose unconstrained)");
+  }
+  if (result.inlier_ratio < params.min_inlier_ratio) {
+    return fail(RegistrationFailure::low_inlier_ratio,
+                "inlier ratio " + std::to_string(result.inlier_ratio) + " below " +
+                    std::to_string(params.min_inlier_ratio));
+  }
+  if (!converged) {
+    return fail(RegistrationFailure::not_converged,
+                "still moving after " + std::to_string(params.max_iterations) + " rounds");
+  }
+
+  ceres::Covariance::Options cov_options;
+  cov_options.algorithm_type = ceres::DENSE_SVD;
+  ceres::Covariance covariance(cov_options);
+  const std::vector<std::pair<const double*, const double*>> blocks = {{delta, delta}};
+  if (!covariance.Compute(blocks, &problem)) {
+    return fail(RegistrationFailure::degenerate, "covariance is rank deficient");
+  }
+  Eigen::Matrix<double, 6, 6, Eigen::RowMajor> cov;
+  covariance.GetCovarianceBlock(delta, delta, cov.data());
+  // Ceres assumes unit-variance residuals; scale by the estimated residual variance.
+  const double dof = std::max(1.0, static_cast<double>(result.correspondences) - 6.0);
+  result.covariance = cov * (2.0 * result.final_cost / dof);
+  result.status = RegistrationStatus::converged;
+  result.failure = RegistrationFailure::none;
+  result.reason.clear();
+  return result;
+}
+
+}  // namespace strata::estimation::detail

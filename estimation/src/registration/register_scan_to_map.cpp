@@ -1,0 +1,96 @@
+#include <strata/estimation/register_scan_to_map.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "coarse_alignment.hpp"
+#include "map_surfaces.hpp"
+#include "pose_refinement.hpp"
+
+namespace strata::estimation {
+namespace {
+
+// A point may lie this far above or below a wall's span and still be measured against it [m]:
+// the top and bottom of a vertical patch are known to the height noise only.
+constexpr double kWallSpanMargin = 0.05;
+
+// The closest surface to p: the horizontal patch of its cell nearest in height, or a wall line
+// around it whose span holds p's height. Sets c.n to zero when nothing is within max_distance.
+detail::Correspondence closest_surface(const Eigen::Vector3d& p, const mapping::MlsMap& map,
+                                       const detail::MapSurfaces& surfaces, int radius,
+                                       double max_distance) {
+  detail::Correspondence best;
+  best.n.setZero();
+  best.distance = max_distance;
+  const mapping::CellIndex cell = map.cell_at(p.x(), p.y());
+  for (const mapping::Patch& patch : map.patches(cell)) {
+    if (patch.is_vertical()) continue;
+    const double r = std::abs(p.z() - patch.mean);
+    if (r < best.distance) {
+      best.distance = r;
+      best.q = Eigen::Vector3d(p.x(), p.y(), patch.mean);
+      best.n = Eigen::Vector3d::UnitZ();
+    }
+  }
+  for (int dy = -radius; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const auto it = surfaces.walls.find(detail::cell_key({cell.x + dx, cell.y + dy}));
+      if (it == surfaces.walls.end()) continue;
+      for (const detail::Wall& w : it->second) {
+        if (p.z() < w.bottom - kWallSpanMargin || p.z() > w.top + kWallSpanMargin) continue;
+        const double r = std::abs(w.n.dot(p.head<2>() - w.q));
+        if (r < best.distance) {
+          best.distance = r;
+          best.q = Eigen::Vector3d(w.q.x(), w.q.y(), p.z());
+          best.n = Eigen::Vector3d(w.n.x(), w.n.y(), 0.0);
+        }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& source,
+                                        const mapping::MlsMap& map,
+                                        const Eigen::Isometry3d& T_map_source_init,
+                                        const RegistrationParams& params) {
+  const std::string problem = validate(params);
+  if (!problem.empty()) throw std::invalid_argument("register_scan_to_map: " + problem);
+  using detail::failed_result;
+  if (!T_map_source_init.matrix().allFinite()) {
+    return failed_result(T_map_source_init, RegistrationFailure::invalid_input,
+                         "initial guess is not finite");
+  }
+  if (source.empty()) {
+    return failed_result(T_map_source_init, RegistrationFailure::invalid_input,
+                         "empty source cloud");
+  }
+  if (map.patch_count() == 0) {
+    return failed_result(T_map_source_init, RegistrationFailure::invalid_input, "empty map");
+  }
+
+  const int radius = params.refine.wall_search_cells;
+  const detail::MapSurfaces surfaces = detail::map_surfaces(map, radius);
+  const detail::CoarseAlignment coarse =
+      detail::coarse_align(source, surfaces.cloud, T_map_source_init, params.coarse);
+
+  const double max_distance = params.refine.max_correspondence_distance;
+  const detail::Associate associate = [&](const std::vector<Eigen::Vector3d>& points,
+                                          std::vector<detail::Correspondence>& out) {
+    out.reserve(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      detail::Correspondence c = closest_surface(points[i], map, surfaces, radius, max_distance);
+      if (c.n.isZero()) continue;
+      c.source = static_cast<int>(i);
+      out.push_back(c);
+    }
+  };
+  RegistrationResult result =
+      detail::refine_pose(source, coarse.T_target_source, associate, params.refine);
+  result.coarse_iterations = coarse.iterations;
+  return result;
+}
+
+}  // namespace strata::estimation

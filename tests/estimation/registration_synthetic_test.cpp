@@ -1,0 +1,170 @@
+// Registration with known truth: the analytic demo room scanned with the tilting-laser pattern,
+// registered to itself under a known perturbation (both directions) and to an MLS map built from
+// another scan; plus the failure verdicts (single plane, empty input).
+
+#include <strata/data/analytic_scene.hpp>
+#include <strata/data/tilt_scan_pattern.hpp>
+#include <strata/estimation/preprocess.hpp>
+#include <strata/estimation/register_scan_to_map.hpp>
+#include <strata/estimation/register_scans.hpp>
+#include <strata/mapping/insert_scan.hpp>
+
+#include <gtest/gtest.h>
+
+#include <random>
+#include <vector>
+
+#include "estimation/registration_helpers.hpp"
+
+namespace strata::estimation {
+namespace {
+
+using test::make_pose;
+using test::pose_error;
+constexpr double kDeg = M_PI / 180.0;
+
+// Two noisy scans of the demo room, 0.4 m apart, downsampled to 0.1 m.
+class RoomScans : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    data::TiltScanPattern pattern;
+    pattern.tilt_step = 2.0 * kDeg;
+    const auto dirs = data::tilt_scan_directions(pattern);
+    const auto scene = data::demo_room_scene();
+    T_world_a_ = new Eigen::Isometry3d(make_pose(0.0, 0.0, 0.6, 0, 0, 0));
+    T_world_b_ = new Eigen::Isometry3d(make_pose(0.4, -0.2, 0.6, 0, 0, 10 * kDeg));
+    scan_a_ = new data::Scan(data::simulate_scan(scene, *T_world_a_, dirs, 30.0, 0.01, 1));
+    scan_b_ = new data::Scan(data::simulate_scan(scene, *T_world_b_, dirs, 30.0, 0.01, 2));
+    PreprocessParams p;
+    p.min_range = 0.3;
+    p.voxel_size = 0.1;
+    a_ = new std::vector<Eigen::Vector3f>(preprocess(scan_a_->points, p).points);
+    b_ = new std::vector<Eigen::Vector3f>(preprocess(scan_b_->points, p).points);
+  }
+  static void TearDownTestSuite() {
+    delete T_world_a_;
+    delete T_world_b_;
+    delete scan_a_;
+    delete scan_b_;
+    delete a_;
+    delete b_;
+  }
+  static Eigen::Isometry3d *T_world_a_, *T_world_b_;
+  static data::Scan *scan_a_, *scan_b_;
+  static std::vector<Eigen::Vector3f>*a_, *b_;
+};
+Eigen::Isometry3d *RoomScans::T_world_a_, *RoomScans::T_world_b_;
+data::Scan *RoomScans::scan_a_, *RoomScans::scan_b_;
+std::vector<Eigen::Vector3f>*RoomScans::a_, *RoomScans::b_;
+
+void expect_pose_near(const RegistrationResult& r, const Eigen::Isometry3d& T_true, double tol_m,
+                      double tol_deg, double min_inliers = 0.8) {
+  ASSERT_TRUE(r.ok()) << to_string(r.failure) << ": " << r.reason;
+  const test::PoseError e = pose_error(T_true, r.T_target_source);
+  EXPECT_LT(e.translation_m, tol_m);
+  EXPECT_LT(e.rotation_deg, tol_deg);
+  EXPECT_GT(r.inlier_ratio, min_inliers);
+  EXPECT_GT(r.conditioning, 1e-3);
+  EXPECT_TRUE(r.covariance.allFinite());
+  EXPECT_GT(r.covariance.diagonal().minCoeff(), 0.0);
+}
+
+// A scan registered to a second scan of the room from a pose 0.4 m and 10 degrees away, from
+// the identity; then the other way round, which must give the inverse.
+TEST_F(RoomScans, ScanToScanForwardAndInverse) {
+  const Eigen::Isometry3d T_a_b = T_world_a_->inverse() * *T_world_b_;
+  for (CoarseMethod m : {CoarseMethod::icp, CoarseMethod::gicp}) {
+    RegistrationParams params;
+    params.coarse.method = m;
+    expect_pose_near(register_scans(*b_, *a_, Eigen::Isometry3d::Identity(), params), T_a_b, 0.02,
+                     0.3);
+    expect_pose_near(register_scans(*a_, *b_, Eigen::Isometry3d::Identity(), params),
+                     T_a_b.inverse(), 0.02, 0.3);
+  }
+}
+
+// A scan registered to itself (different noise) under random perturbations of up to 0.5 m and
+// 10 degrees must return the perturbation.
+TEST_F(RoomScans, RecoversRandomPerturbations) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 3; ++i) {
+    const Eigen::Isometry3d T_noise = make_pose(0.5 * u(rng), 0.5 * u(rng), 0.2 * u(rng),
+                                                3 * kDeg * u(rng), 3 * kDeg * u(rng),
+                                                10 * kDeg * u(rng));
+    std::vector<Eigen::Vector3f> moved;
+    for (const auto& p : *a_) moved.push_back((T_noise.inverse() * p.cast<double>()).cast<float>());
+    expect_pose_near(register_scans(moved, *a_, Eigen::Isometry3d::Identity()), T_noise, 0.01,
+                     0.2);
+  }
+}
+
+// Scan b against an MLS map built from scan a, from its true pose offset by 0.3 m, 0.2 m,
+// 0.05 m and 5 degrees of yaw: the refinement uses the floor, ceiling and table heights and the
+// room's walls. Walls are known to the 0.1 m cell only, hence the looser tolerance.
+TEST_F(RoomScans, ScanToMapRecoversAKnownOffset) {
+  mapping::MlsMap map;
+  mapping::InsertParams ip;
+  ip.min_range = 0.3;
+  mapping::insert_scan(map, *scan_a_, ip);
+  const Eigen::Isometry3d T_offset = make_pose(0.3, 0.2, 0.05, 0, 0, 5 * kDeg);
+  const RegistrationResult r = register_scan_to_map(*b_, map, *T_world_b_ * T_offset);
+  // Scan b sees surfaces that a did not (a's occlusions): fewer inliers than scan to scan.
+  expect_pose_near(r, *T_world_b_, 0.04, 0.5, 0.6);
+  const test::PoseError e = pose_error(*T_world_b_, r.T_target_source);
+  std::printf("  scan to map: %.4f m %.4f deg, inliers %.3f\n", e.translation_m, e.rotation_deg,
+              r.inlier_ratio);
+}
+
+TEST(RegistrationVerdict, SinglePlaneIsDegenerate) {
+  std::vector<Eigen::Vector3f> plane, moved;
+  for (int i = 0; i < 40; ++i) {
+    for (int j = 0; j < 40; ++j) {
+      plane.emplace_back(0.25f * static_cast<float>(i) - 5.0f, 0.25f * static_cast<float>(j) - 5.0f,
+                         0.0f);
+      moved.push_back(plane.back() + Eigen::Vector3f(0.3f, -0.2f, 0.05f));
+    }
+  }
+  const RegistrationResult r = register_scans(moved, plane, Eigen::Isometry3d::Identity());
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.failure, RegistrationFailure::degenerate) << r.reason;
+  EXPECT_NE(r.reason.find("degenerate"), std::string::npos);
+
+  // The same plane as an MLS map: a floor alone leaves x, y and yaw free.
+  mapping::MlsMap map;
+  data::Scan floor;
+  floor.points = plane;
+  mapping::insert_scan(map, floor);
+  const RegistrationResult m = register_scan_to_map(moved, map, Eigen::Isometry3d::Identity());
+  EXPECT_FALSE(m.ok());
+  EXPECT_EQ(m.failure, RegistrationFailure::degenerate) << m.reason;
+}
+
+TEST(RegistrationVerdict, EmptyCloudsFail) {
+  const std::vector<Eigen::Vector3f> none;
+  const std::vector<Eigen::Vector3f> some = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
+  for (const RegistrationResult& r : {register_scans(none, some, I), register_scans(some, none, I)}) {
+    EXPECT_FALSE(r.ok());
+    EXPECT_EQ(r.failure, RegistrationFailure::invalid_input);
+    EXPECT_NE(r.reason.find("empty"), std::string::npos);
+  }
+  const RegistrationResult empty_map = register_scan_to_map(some, mapping::MlsMap(), I);
+  EXPECT_EQ(empty_map.failure, RegistrationFailure::invalid_input);
+  EXPECT_EQ(empty_map.reason, "empty map");
+  Eigen::Isometry3d bad = I;
+  bad.translation().x() = std::nan("");
+  EXPECT_EQ(register_scans(some, some, bad).failure, RegistrationFailure::invalid_input);
+}
+
+TEST(RegistrationParamsTest, ValidateNamesTheBadValue) {
+  EXPECT_EQ(validate(RegistrationParams{}), "");
+  RegistrationParams p;
+  p.refine.loss_scale = -1.0;
+  EXPECT_NE(validate(p).find("loss_scale"), std::string::npos);
+  EXPECT_THROW(register_scans({{0, 0, 0}}, {{0, 0, 0}}, Eigen::Isometry3d::Identity(), p),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace strata::estimation
