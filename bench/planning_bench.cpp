@@ -126,6 +126,7 @@ int main(int argc, char** argv) {
   // OMPL: roadmap construction, then queries between random reachable patches.
   planning::PlannerParams params;
   params.time_limit = 2.0;
+  params.exact_reference = false;  // the query alone is timed; its optimum is computed below
   planning::MlsPlanner planner(map, layer, params);
   const double t0 = now_s();
   planner.build_roadmap(roadmap_seconds);
@@ -145,7 +146,7 @@ int main(int argc, char** argv) {
     query_s.push_back(r.seconds);
     if (r.status == planning::PlanStatus::exact) {
       ++exact;
-      ratio.push_back(r.cost / r.dijkstra_cost);
+      ratio.push_back(r.cost / planning::astar(graph, source, goal).cost);
     }
   }
   std::sort(query_s.begin(), query_s.end());

@@ -12,6 +12,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <stdexcept>
 #include <unordered_set>
@@ -264,7 +265,7 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   const std::uint32_t gn = *graph.node(gref, m.map.tile_log2());
   if (graph.traversability[sn] <= 0.0f) return done(PlanStatus::invalid_start, "the start patch is not traversable");
   // The exact optimum, and with it an exact answer to "is there a path at all".
-  r.dijkstra_cost = astar(graph, sn, gn).cost;
+  if (m.params.exact_reference) r.dijkstra_cost = astar(graph, sn, gn).cost;
   if (graph.traversability[gn] <= 0.0f) return done(PlanStatus::invalid_goal, "the goal patch is not traversable");
   const double heading = std::atan2(goal.y() - start.y(), goal.x() - start.x());
   const auto syaw = m.fitting_yaw(sref, start.x(), start.y(), heading);
@@ -272,7 +273,9 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   const auto gyaw = m.fitting_yaw(gref, goal.x(), goal.y(), heading);
   if (!gyaw) return done(PlanStatus::invalid_goal, "the robot's footprint does not fit at the goal");
 
-  if (!(r.dijkstra_cost < DijkstraResult::kUnreachable)) {
+  const bool unreachable = m.params.exact_reference ? !(r.dijkstra_cost < DijkstraResult::kUnreachable)
+                                                    : graph.component[sn] != graph.component[gn];
+  if (unreachable) {
     return done(PlanStatus::no_path, "the goal is not reachable from the start over traversable patches");
   }
 
@@ -281,7 +284,9 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   write_state(g.get(), {goal.x(), goal.y(), *gyaw, m.map.patches(gref.cell)[gref.index].mean});
   auto pdef = m.problem();
   pdef->setStartAndGoalStates(s, g, 1e-6);
-  if (m.params.cost_tolerance >= 0.0) {
+  if (!m.params.exact_reference) {
+    m.objective->setCostThreshold(ob::Cost(std::numeric_limits<double>::infinity()));  // first solution
+  } else if (m.params.cost_tolerance >= 0.0) {
     m.objective->setCostThreshold(ob::Cost(r.dijkstra_cost * (1.0 + m.params.cost_tolerance)));
   } else {
     m.objective->setCostThreshold(ob::Cost(0.0));  // never satisfied: use the whole time

@@ -1,9 +1,33 @@
 #include <strata/planning/patch_graph.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 namespace strata::planning {
+
+namespace {
+
+// Union-find over the edges, then one label per root.
+void label_components(PatchGraph& g) {
+  const std::size_t n = g.nodes();
+  std::vector<std::uint32_t> parent(n);
+  for (std::uint32_t i = 0; i < n; ++i) parent[i] = i;
+  auto find = [&](std::uint32_t v) {
+    while (parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  for (std::uint32_t u = 0; u < n; ++u) {
+    for (std::uint32_t e = g.edge_begin[u]; e < g.edge_begin[u + 1]; ++e) {
+      const std::uint32_t a = find(u), b = find(g.edge_target[e]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  g.component.resize(n);
+  for (std::uint32_t i = 0; i < n; ++i) g.component[i] = find(i);
+}
+
+}  // namespace
 
 std::optional<std::uint32_t> PatchGraph::node(const mapping::PatchRef& ref, int tile_log2) const {
   const std::int64_t i = index.find(ref, tile_log2);
@@ -50,6 +74,7 @@ PatchGraph build_patch_graph(const mapping::MlsMap& map, const mapping::Traversa
     }
   }
   g.edge_begin[n] = static_cast<std::uint32_t>(g.edge_target.size());
+  label_components(g);
   return g;
 }
 

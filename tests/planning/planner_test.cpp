@@ -57,6 +57,23 @@ TEST(Planner, UnreachableGoalIsNoPathNeverApproximate) {
             PlanStatus::invalid_goal);
 }
 
+TEST(Planner, WithoutTheExactReferenceComponentsStillDecideNoPath) {
+  const Scene s(terrain(0, 80, 0, 30, [](int x, int) {
+    const float z = x < 20 ? 0.0f : mapping::test::ramp_height(std::min(x, 40), 20, 30.0);
+    return std::vector<mapping::Patch>{surface_patch(z)};
+  }));
+  PlannerParams p = quick();
+  p.exact_reference = false;
+  MlsPlanner planner(s.map, s.layer, p);
+  const double top = mapping::test::ramp_height(40, 20, 30.0);
+  const PlanResult none = planner.plan(at(5, 15), at(60, 15, top));
+  EXPECT_EQ(none.status, PlanStatus::no_path);
+  EXPECT_FALSE(std::isfinite(none.dijkstra_cost));
+  const PlanResult r = planner.plan(at(3, 3), at(17, 26));
+  ASSERT_EQ(r.status, PlanStatus::exact) << r.message;
+  EXPECT_LE(r.cost, 1.10 * s.dijkstra_cost(at(3, 3), at(17, 26)));
+}
+
 TEST(Planner, InvalidStartGoalAndPositionsOffTheMap) {
   const Scene s(terrain(0, 40, 0, 40, floor0));
   MlsPlanner planner(s.map, s.layer, quick());

@@ -27,8 +27,13 @@ const char* to_string(PlanStatus status);
 struct PlannerParams {
   PlannerType type = PlannerType::lazyprmstar;
   double time_limit = 1.0;       ///< Per query [s].
-  /// Stop as soon as the path costs at most (1 + cost_tolerance) times the exact Dijkstra optimum
-  /// (computed for every query anyway); a negative value uses the whole time limit.
+  /// Compute the exact optimum of every query (A* over the patch graph): it decides "no path"
+  /// exactly, reports dijkstra_cost and lets the query stop within cost_tolerance of it. Off,
+  /// "no path" comes from the graph's connected components and the query returns its first
+  /// solution, which saves the A* time (on a 60 x 60 m map, about half of a query).
+  bool exact_reference = true;
+  /// With exact_reference: stop as soon as the path costs at most (1 + cost_tolerance) times the
+  /// optimum; a negative value uses the whole time limit.
   double cost_tolerance = 0.10;
   bool simplify = true;          ///< Shortcut the path (only changes that stay valid and cheaper).
   std::uint32_t seed = 1;        ///< For the planner's sampling, so runs repeat.
@@ -44,7 +49,7 @@ struct PlanResult {
   std::vector<Eigen::Vector3d> waypoints;  ///< x, y and the patch top z [m]; empty unless exact/approximate.
   double cost = std::numeric_limits<double>::infinity();           ///< Paper eq. (1) along the path.
   double length = 0.0;                                              ///< 3D length [m].
-  double dijkstra_cost = std::numeric_limits<double>::infinity();  ///< The exact optimum.
+  double dijkstra_cost = std::numeric_limits<double>::infinity();  ///< The exact optimum (with exact_reference).
   double seconds = 0.0;
   std::string message;  ///< Why, for every status but exact.
 };

@@ -23,6 +23,9 @@ struct PatchGraph {
   std::vector<std::uint32_t> edge_begin;
   std::vector<std::uint32_t> edge_target;
   std::vector<float> edge_cost;
+  /// Weakly connected component of each node (edges taken both ways): nodes in different
+  /// components can never reach each other.
+  std::vector<std::uint32_t> component;
   double resolution = 0.1;
 
   std::size_t nodes() const { return index.size(); }
