@@ -7,6 +7,7 @@ add_executable(strata
   robot_info.cpp
   sim.cpp
   plan.cpp
+  register.cpp
   parse_position.hpp
 )
 target_link_libraries(strata PRIVATE strata::mapping strata::planning strata::estimation strata::data strata::robot strata::sim CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   strata::apps::add_robot(app);
   strata::apps::add_sim(app);
   strata::apps::add_plan(app);
+  strata::apps::add_register(app);
 
   try {
     app.parse(argc, argv);
