@@ -1,9 +1,11 @@
 #pragma once
 // Internal: the one residual of the refinement, a signed distance to a plane.
 
-#include <ceres/rotation.h>
+#include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
 
 namespace strata::estimation::detail {
 
@@ -24,23 +26,52 @@ namespace strata::estimation::detail {
 // - scan to MLS map, vertical patch: n = (n_x, n_y, 0), the wall normal fitted to the cell centres
 //   of the neighbouring vertical patches, q on that wall line, so r = n_xy^T (p'_xy - q_xy), the
 //   horizontal point-to-plane residual (a wall says nothing about height).
-// Omega is a rotation vector (ceres::AngleAxisRotatePoint), exact away from 0 as well; automatic
-// differentiation gives the Jacobian. The robust loss (Huber or Cauchy) wraps r.
-struct PlaneResidual {
-  Eigen::Vector3d p0;  ///< Source point under the round's starting pose (target frame) [m].
-  Eigen::Vector3d q;   ///< A point of the plane [m].
-  Eigen::Vector3d n;   ///< Unit normal.
+// Omega is a rotation vector. The Jacobian is analytic (automatic differentiation of the same
+// expression cost a tenth of the refinement): with p' = Exp(omega) p0,
+//
+//     d(Exp(omega) p0)/domega = -[p']_x J_l(omega),   so   dr/domega = (p' x n)^T J_l(omega),
+//
+// J_l(omega) = I + (1 - cos t) / t^2 [omega]_x + (t - sin t) / t^3 [omega]_x^2 (t = |omega|) being
+// the left Jacobian of SO(3), I at omega = 0 (Barfoot, State Estimation for Robotics, 7.1.5).
+// The robust loss (Huber or Cauchy) wraps r.
+class PlaneResidual final : public ceres::SizedCostFunction<1, 6> {
+ public:
+  /// p0: the source point under the round's starting pose (target frame); q, n: a point of the
+  /// plane and its unit normal [m].
+  PlaneResidual(const Eigen::Vector3d& p0, const Eigen::Vector3d& q, const Eigen::Vector3d& n)
+      : p0_(p0), q_(q), n_(n) {}
 
-  template <typename T>
-  bool operator()(const T* delta, T* residual) const {
-    const T p[3] = {T(p0.x()), T(p0.y()), T(p0.z())};
-    T rp[3];
-    ceres::AngleAxisRotatePoint(delta, p, rp);
-    residual[0] = T(n.x()) * (rp[0] + delta[3] - T(q.x())) +
-                  T(n.y()) * (rp[1] + delta[4] - T(q.y())) +
-                  T(n.z()) * (rp[2] + delta[5] - T(q.z()));
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Eigen::Map<const Eigen::Vector3d> omega(parameters[0]);
+    const Eigen::Map<const Eigen::Vector3d> tau(parameters[0] + 3);
+    const double t = omega.norm();
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if (t > 0.0) R = Eigen::AngleAxisd(t, omega / t).toRotationMatrix();
+    const Eigen::Vector3d p = R * p0_;
+    residuals[0] = n_.dot(p + tau - q_);
+    if (jacobians == nullptr || jacobians[0] == nullptr) return true;
+    Eigen::Matrix3d J_l = Eigen::Matrix3d::Identity();
+    if (t > 1e-8) {
+      const Eigen::Matrix3d W = skew(omega);
+      J_l += (1.0 - std::cos(t)) / (t * t) * W + (t - std::sin(t)) / (t * t * t) * W * W;
+    }
+    const Eigen::RowVector3d d_omega = p.cross(n_).transpose() * J_l;
+    for (int k = 0; k < 3; ++k) {
+      jacobians[0][k] = d_omega[k];
+      jacobians[0][3 + k] = n_[k];
+    }
     return true;
   }
+
+ private:
+  static Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
+    Eigen::Matrix3d m;
+    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+    return m;
+  }
+
+  Eigen::Vector3d p0_, q_, n_;
 };
 
 }  // namespace strata::estimation::detail

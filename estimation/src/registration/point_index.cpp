@@ -1,54 +1,121 @@
-// Internal: the kd-tree behind PointIndex. One of the three files of the module that include PCL.
+// Internal: the kd-tree behind PointIndex.
 
 #include "point_index.hpp"
 
-#include <pcl/kdtree/kdtree_flann.h>
-#include <pcl/point_cloud.h>
-#include <pcl/point_types.h>
-
-#include <cstdint>
+#include <algorithm>
+#include <limits>
+#include <numeric>
 
 namespace strata::estimation::detail {
 
-struct PointIndex::Impl {
-  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
-  std::size_t size = 0;
+// Up to `capacity` (index, squared distance) pairs, closest first; `bound` is the distance a
+// new candidate must beat, which prunes the search.
+struct PointIndex::Candidates {
+  int capacity = 1;
+  float bound = 0.0f;
+  std::vector<std::pair<float, std::int32_t>> items;
+
+  void offer(float d2, std::int32_t i) {
+    if (d2 >= bound) return;
+    auto it = std::upper_bound(items.begin(), items.end(), std::make_pair(d2, i));
+    items.insert(it, {d2, i});
+    if (static_cast<int>(items.size()) > capacity) items.pop_back();
+    if (static_cast<int>(items.size()) == capacity) bound = items.back().first;
+  }
 };
 
-PointIndex::PointIndex(const std::vector<Eigen::Vector3f>& points) : impl_(new Impl) {
-  auto cloud = std::make_shared<pcl::PointCloud<pcl::PointXYZ>>();
-  cloud->reserve(points.size());
-  for (const auto& p : points) cloud->push_back(pcl::PointXYZ(p.x(), p.y(), p.z()));
-  cloud->width = static_cast<std::uint32_t>(cloud->size());
-  cloud->height = 1;
-  impl_->size = cloud->size();
-  // A kd-tree over no points is invalid in FLANN; queries on an empty index find nothing.
-  if (!cloud->empty()) impl_->tree.setInputCloud(cloud);
+PointIndex::PointIndex(const std::vector<Eigen::Vector3f>& points) : points_(points) {
+  original_.resize(points_.size());
+  std::iota(original_.begin(), original_.end(), 0);
+  if (!points_.empty()) {
+    nodes_.reserve(2 * points_.size() / kLeafSize + 2);
+    build(0, static_cast<std::int32_t>(points_.size()));
+  }
 }
 
-PointIndex::~PointIndex() = default;
-PointIndex::PointIndex(PointIndex&&) noexcept = default;
-PointIndex& PointIndex::operator=(PointIndex&&) noexcept = default;
+std::int32_t PointIndex::build(std::int32_t begin, std::int32_t end) {
+  const auto id = static_cast<std::int32_t>(nodes_.size());
+  nodes_.emplace_back();
+  if (end - begin <= kLeafSize) {
+    nodes_[static_cast<std::size_t>(id)].begin = begin;
+    nodes_[static_cast<std::size_t>(id)].end = end;
+    return id;
+  }
+  Eigen::Vector3f lo = points_[static_cast<std::size_t>(begin)], hi = lo;
+  for (std::int32_t i = begin; i < end; ++i) {
+    lo = lo.cwiseMin(points_[static_cast<std::size_t>(i)]);
+    hi = hi.cwiseMax(points_[static_cast<std::size_t>(i)]);
+  }
+  int axis = 0;
+  (hi - lo).maxCoeff(&axis);
+  // Median split on the widest axis; points and their original indices move together.
+  std::vector<std::int32_t> order(static_cast<std::size_t>(end - begin));
+  std::iota(order.begin(), order.end(), begin);
+  const std::int32_t mid = (end - begin) / 2;
+  std::nth_element(order.begin(), order.begin() + mid, order.end(),
+                   [&](std::int32_t a, std::int32_t b) {
+                     return points_[static_cast<std::size_t>(a)][axis] <
+                            points_[static_cast<std::size_t>(b)][axis];
+                   });
+  std::vector<Eigen::Vector3f> p(order.size());
+  std::vector<std::int32_t> o(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    p[k] = points_[static_cast<std::size_t>(order[k])];
+    o[k] = original_[static_cast<std::size_t>(order[k])];
+  }
+  std::copy(p.begin(), p.end(), points_.begin() + begin);
+  std::copy(o.begin(), o.end(), original_.begin() + begin);
+  const float split = points_[static_cast<std::size_t>(begin + mid)][axis];
+  const std::int32_t left = build(begin, begin + mid);
+  const std::int32_t right = build(begin + mid, end);
+  Node& n = nodes_[static_cast<std::size_t>(id)];
+  n.axis = axis;
+  n.split = split;
+  n.left = left;
+  n.right = right;
+  return id;
+}
 
-std::size_t PointIndex::size() const { return impl_->size; }
+void PointIndex::search(std::int32_t node, const Eigen::Vector3f& p, Candidates& best) const {
+  const Node& n = nodes_[static_cast<std::size_t>(node)];
+  if (n.axis < 0) {
+    for (std::int32_t i = n.begin; i < n.end; ++i) {
+      best.offer((points_[static_cast<std::size_t>(i)] - p).squaredNorm(), i);
+    }
+    return;
+  }
+  const float d = p[n.axis] - n.split;
+  const std::int32_t near = d < 0.0f ? n.left : n.right;
+  const std::int32_t far = d < 0.0f ? n.right : n.left;
+  search(near, p, best);
+  if (d * d < best.bound) search(far, p, best);  // the other side may still hold a closer point
+}
 
 PointIndex::Neighbour PointIndex::nearest(const Eigen::Vector3f& p, float max_distance) const {
-  if (impl_->size == 0) return {};
-  pcl::Indices idx(1);
-  std::vector<float> d2(1);
-  if (impl_->tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), 1, idx, d2) < 1) return {};
-  if (d2[0] > max_distance * max_distance) return {};
-  return {static_cast<int>(idx[0]), d2[0]};
+  if (points_.empty()) return {};
+  Candidates best;
+  best.capacity = 1;
+  best.bound = max_distance * max_distance;
+  best.items.reserve(2);
+  search(0, p, best);
+  if (best.items.empty()) return {};
+  return {original_[static_cast<std::size_t>(best.items[0].second)], best.items[0].first};
 }
 
 void PointIndex::knn(const Eigen::Vector3f& p, int k, std::vector<int>& indices,
                      std::vector<float>& squared_distances) const {
   indices.clear();
   squared_distances.clear();
-  if (impl_->size == 0 || k <= 0) return;
-  pcl::Indices idx;
-  impl_->tree.nearestKSearch(pcl::PointXYZ(p.x(), p.y(), p.z()), k, idx, squared_distances);
-  indices.assign(idx.begin(), idx.end());
+  if (points_.empty() || k <= 0) return;
+  Candidates best;
+  best.capacity = k;
+  best.bound = std::numeric_limits<float>::infinity();
+  best.items.reserve(static_cast<std::size_t>(k) + 1);
+  search(0, p, best);
+  for (const auto& [d2, i] : best.items) {
+    indices.push_back(original_[static_cast<std::size_t>(i)]);
+    squared_distances.push_back(d2);
+  }
 }
 
 }  // namespace strata::estimation::detail

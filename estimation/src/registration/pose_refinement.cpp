@@ -28,8 +28,7 @@ std::size_t add_residuals(ceres::Problem& problem, const std::vector<Eigen::Vect
   std::size_t added = 0;
   for (const Correspondence& c : corr) {
     if (c.n.isZero()) continue;
-    auto* cost = new ceres::AutoDiffCostFunction<PlaneResidual, 1, 6>(
-        new PlaneResidual{points[static_cast<std::size_t>(c.source)], c.q, c.n});
+    auto* cost = new PlaneResidual(points[static_cast<std::size_t>(c.source)], c.q, c.n);
     problem.AddResidualBlock(cost, loss, delta);
     ++added;
   }
@@ -39,6 +38,7 @@ std::size_t add_residuals(ceres::Problem& problem, const std::vector<Eigen::Vect
 ceres::Problem::Options problem_options() {
   ceres::Problem::Options o;
   o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
+  o.disable_all_safety_checks = true;  // tens of thousands of blocks on one known-good block
   return o;
 }
 
@@ -125,34 +125,48 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
   Eigen::Isometry3d T = T_init;
   std::vector<Eigen::Vector3d> points;
   std::vector<Correspondence> corr;
+  // Two phases: rounds on an evenly strided subset of about params.subsample_points points find
+  // the basin at a fraction of the cost, then rounds on every point finish from there.
+  std::vector<Eigen::Vector3f> subset;
+  std::vector<const std::vector<Eigen::Vector3f>*> phases = {&source};
+  const auto cap = static_cast<std::size_t>(params.subsample_points);
+  if (cap > 0 && source.size() > 2 * cap) {
+    const std::size_t stride = (source.size() + cap - 1) / cap;
+    for (std::size_t i = 0; i < source.size(); i += stride) subset.push_back(source[i]);
+    phases = {&subset, &source};
+  }
   bool converged = false;
-  for (int round = 0; round < params.max_iterations && !converged; ++round) {
-    transform_points(source, T, points);
-    corr.clear();
-    associate(points, corr);
-    double delta[6] = {0, 0, 0, 0, 0, 0};
-    ceres::Problem problem(problem_options());
-    const std::size_t m = add_residuals(problem, points, corr, loss.get(), delta);
-    if (m < static_cast<std::size_t>(params.min_correspondences)) {
-      RegistrationResult r = failed_result(
-          T, RegistrationFailure::too_few_correspondences,
-          std::to_string(m) + " correspondences (at least " +
-              std::to_string(params.min_correspondences) + " needed) in round " +
-              std::to_string(round + 1));
-      r.iterations = round + 1;
-      r.solver_iterations = result.solver_iterations;
-      return r;
+  int round = 0;
+  for (const std::vector<Eigen::Vector3f>* phase : phases) {
+    converged = false;
+    for (; round < params.max_iterations && !converged; ++round) {
+      transform_points(*phase, T, points);
+      corr.clear();
+      associate(points, corr);
+      double delta[6] = {0, 0, 0, 0, 0, 0};
+      ceres::Problem problem(problem_options());
+      const std::size_t m = add_residuals(problem, points, corr, loss.get(), delta);
+      if (m < static_cast<std::size_t>(params.min_correspondences)) {
+        RegistrationResult r = failed_result(T, RegistrationFailure::too_few_correspondences,
+                                             std::to_string(m) + " correspondences (at least " +
+                                                 std::to_string(params.min_correspondences) +
+                                                 " needed) in round " + std::to_string(round + 1));
+        r.iterations = round + 1;
+        r.solver_iterations = result.solver_iterations;
+        return r;
+      }
+      ceres::Solver::Summary summary;
+      ceres::Solve(solver, &problem, &summary);
+      if (summary.termination_type == ceres::FAILURE) {
+        return failed_result(T, RegistrationFailure::solver_failure, summary.message);
+      }
+      result.iterations = round + 1;
+      result.solver_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+      T = apply_delta(delta, T);
+      converged =
+          Eigen::Vector3d(delta[0], delta[1], delta[2]).norm() < params.rotation_tolerance &&
+          Eigen::Vector3d(delta[3], delta[4], delta[5]).norm() < params.translation_tolerance;
     }
-    ceres::Solver::Summary summary;
-    ceres::Solve(solver, &problem, &summary);
-    if (summary.termination_type == ceres::FAILURE) {
-      return failed_result(T, RegistrationFailure::solver_failure, summary.message);
-    }
-    result.iterations = round + 1;
-    result.solver_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
-    T = apply_delta(delta, T);
-    converged = Eigen::Vector3d(delta[0], delta[1], delta[2]).norm() < params.rotation_tolerance &&
-                Eigen::Vector3d(delta[3], delta[4], delta[5]).norm() < params.translation_tolerance;
   }
 
   // The verdict is taken on a fresh association at the final pose.

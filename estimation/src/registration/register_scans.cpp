@@ -29,8 +29,8 @@ RegistrationResult register_scans(const std::vector<Eigen::Vector3f>& source,
       detail::coarse_align(source, target, T_target_source_init, params.coarse);
 
   const detail::PointIndex index(target);
-  const detail::LocalPlanes planes = detail::fit_local_planes(
-      target, index, params.refine.plane_neighbours, params.refine.max_plane_variation);
+  detail::LocalPlanes planes(target, index, params.refine.plane_neighbours,
+                             params.refine.max_plane_variation);
   const auto max_distance = static_cast<float>(params.refine.max_correspondence_distance);
   const bool point_to_point = params.refine.metric == ScanMetric::point_to_point;
 
@@ -46,7 +46,7 @@ RegistrationResult register_scans(const std::vector<Eigen::Vector3f>& source,
       detail::Correspondence c;
       c.source = static_cast<int>(i);
       c.q = target[j].cast<double>();
-      c.n = planes.normals[j].cast<double>();
+      c.n = planes.normal(j).cast<double>();
       c.distance = std::sqrt(static_cast<double>(nn.squared_distance));
       if (!point_to_point) {
         out.push_back(c);

@@ -26,6 +26,7 @@ std::string validate(const RegistrationParams& params) {
   }
   if (r.max_iterations < 1) return "refine.max_iterations must be >= 1";
   if (r.solver_iterations < 1) return "refine.solver_iterations must be >= 1";
+  if (r.subsample_points < 0) return "refine.subsample_points must be >= 0";
   if (!positive(r.loss_scale)) return "refine.loss_scale must be > 0";
   if (!(r.translation_tolerance >= 0.0) || !(r.rotation_tolerance >= 0.0)) {
     return "refine tolerances must be >= 0";

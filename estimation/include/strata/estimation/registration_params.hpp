@@ -15,7 +15,7 @@ enum class CoarseMethod {
 
 struct CoarseParams {
   CoarseMethod method = CoarseMethod::icp;
-  double voxel_size = 0.8;                   ///< Both clouds are downsampled to this first [m].
+  double voxel_size = 1.5;                   ///< Both clouds are downsampled to this first [m].
   double max_correspondence_distance = 3.0;  ///< Pairs farther apart are ignored [m].
   int max_iterations = 30;                   ///< PCL iterations.
   double transformation_epsilon = 1e-6;      ///< PCL stops when the update is below this.
@@ -33,12 +33,15 @@ enum class ScanMetric {
 struct RefineParams {
   ScanMetric metric = ScanMetric::point_to_plane;  ///< Scan to scan only.
   double max_correspondence_distance = 1.0;  ///< Pairs farther apart are ignored [m].
-  int max_iterations = 50;       ///< Rounds of re-association followed by a Ceres solve.
-  int solver_iterations = 5;     ///< Ceres (Levenberg-Marquardt) iterations per round.
+  int max_iterations = 100;      ///< Rounds of re-association followed by a Ceres solve.
+  int solver_iterations = 2;     ///< Ceres (Levenberg-Marquardt) iterations per round.
+  /// Rounds run first on an evenly strided subset of about this many source points, then on all
+  /// of them; 0 uses all points throughout.
+  int subsample_points = 2000;
   RobustLoss loss = RobustLoss::huber;
   double loss_scale = 0.1;       ///< Residuals beyond this are down-weighted [m].
-  double translation_tolerance = 1e-4;  ///< Converged when a round moves less than this [m]
-  double rotation_tolerance = 1e-5;     ///< and turns less than this [rad].
+  double translation_tolerance = 5e-4;  ///< Converged when a round moves less than this [m]
+  double rotation_tolerance = 5e-5;     ///< and turns less than this [rad].
   int plane_neighbours = 10;     ///< Target points fitting each local plane (scan to scan).
   double max_plane_variation = 0.1;  ///< lambda_min / sum(lambda) above this: not a plane.
   int wall_search_cells = 2;     ///< Vertical patches are sought this many cells around a point.
