@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "estimation/registration_helpers.hpp"
@@ -140,7 +141,11 @@ INSTANTIATE_TEST_SUITE_P(Scans, ThreeDtkRegistration,
                          ::testing::Values(ThreeDtkCase{1, false, 0.03, 1.0},
                                            ThreeDtkCase{1, true, 0.03, 1.0},
                                            ThreeDtkCase{2, false, 0.10, 1.5},
-                                           ThreeDtkCase{2, true, 0.10, 1.5}));
+                                           ThreeDtkCase{2, true, 0.10, 1.5}),
+                         [](const ::testing::TestParamInfo<ThreeDtkCase>& info) {
+                           return "scan" + std::to_string(info.param.index) +
+                                  (info.param.from_identity ? "_from_identity" : "_from_pose");
+                         });
 
 }  // namespace
 }  // namespace strata::estimation
