@@ -1,23 +1,21 @@
 // strata register: register a source cloud to a target cloud (PCD, VTK POLYDATA ASCII, KITTI
 // .bin, 3DTK .3d) and print the transform, fitness, inlier ratio, time and verdict as JSON.
 
-#include <strata/data/kitti_reader.hpp>
-#include <strata/data/pcd_io.hpp>
-#include <strata/data/threedtk_reader.hpp>
-#include <strata/data/vtk_reader.hpp>
-#include <strata/estimation/preprocess.hpp>
-#include <strata/estimation/register_scans.hpp>
-
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
+#include <strata/data/kitti_reader.hpp>
+#include <strata/data/pcd_io.hpp>
+#include <strata/data/threedtk_reader.hpp>
+#include <strata/data/vtk_reader.hpp>
+#include <strata/estimation/preprocess.hpp>
+#include <strata/estimation/register_scans.hpp>
 #include <string>
 #include <vector>
 
@@ -102,12 +100,14 @@ void run_register(const RegisterOptions& o) {
   } else {
     throw std::invalid_argument("--method must be 'icp' or 'gicp', got '" + o.method + "'");
   }
-  const Eigen::Isometry3d T_init = o.init.empty() ? Eigen::Isometry3d::Identity() : parse_init(o.init);
+  const Eigen::Isometry3d T_init =
+      o.init.empty() ? Eigen::Isometry3d::Identity() : parse_init(o.init);
   const auto t_read = std::chrono::steady_clock::now();
   const auto source = prepare(o.source, o);
   const auto target = prepare(o.target, o);
   const auto t_reg = std::chrono::steady_clock::now();
-  const estimation::RegistrationResult r = estimation::register_scans(source, target, T_init, params);
+  const estimation::RegistrationResult r =
+      estimation::register_scans(source, target, T_init, params);
   const auto t_done = std::chrono::steady_clock::now();
 
   const Eigen::Isometry3d& T = r.T_target_source;

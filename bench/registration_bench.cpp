@@ -4,19 +4,9 @@
 // reference. Single-threaded (one core each). Prints a table and writes JSON.
 // Usage: registration_bench [--data DIR] [--repeat N] [--json FILE]
 
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/kitti_reader.hpp>
-#include <strata/data/pcd_io.hpp>
-#include <strata/data/threedtk_reader.hpp>
-#include <strata/data/vtk_reader.hpp>
-#include <strata/estimation/preprocess.hpp>
-#include <strata/estimation/register_scans.hpp>
-
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
-
-#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -24,7 +14,16 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/kitti_reader.hpp>
+#include <strata/data/pcd_io.hpp>
+#include <strata/data/threedtk_reader.hpp>
+#include <strata/data/vtk_reader.hpp>
+#include <strata/estimation/preprocess.hpp>
+#include <strata/estimation/register_scans.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench_timer.hpp"
@@ -35,6 +34,8 @@ using namespace strata;
 using Points = std::vector<Eigen::Vector3f>;
 
 struct Pair {
+  Pair(std::string n, Points s, Points t)
+      : name(std::move(n)), source(std::move(s)), target(std::move(t)) {}
   std::string name;
   Points source, target;
   Eigen::Isometry3d T_init = Eigen::Isometry3d::Identity();
@@ -81,8 +82,8 @@ std::vector<Pair> load_pairs(const std::string& root) {
     Pair p{"kitti00_0_1", prepared(data::read_kitti_bin(d + "/000001.bin"), 0.3, 2.0, 60.0),
            prepared(data::read_kitti_bin(d + "/000000.bin"), 0.3, 2.0, 60.0)};
     Eigen::Matrix4d m;
-    m << 0.9999968, -0.0020607, -0.0011729, 0.8587676, 0.0020613, 0.9999980, 0.0005118,
-        0.0465165, 0.0011718, -0.0005143, 0.9999991, 0.0222404, 0, 0, 0, 1;
+    m << 0.9999968, -0.0020607, -0.0011729, 0.8587676, 0.0020613, 0.9999980, 0.0005118, 0.0465165,
+        0.0011718, -0.0005143, 0.9999991, 0.0222404, 0, 0, 0, 1;
     p.T_ref = iso(m);
     pairs.push_back(std::move(p));
   }
@@ -90,7 +91,8 @@ std::vector<Pair> load_pairs(const std::string& root) {
     const std::string d = root + "/libpointmatcher_three_scans";
     Pair p{"libpointmatcher_1_0", prepared(data::read_vtk_points(d + "/cloud.00001.vtk"), 0.2),
            prepared(data::read_vtk_points(d + "/cloud.00000.vtk"), 0.2)};
-    p.T_ref = read_matrix4(d + "/icp_reference_transforms/defaultIdentityDataPointsFilter.ref_trans");
+    p.T_ref =
+        read_matrix4(d + "/icp_reference_transforms/defaultIdentityDataPointsFilter.ref_trans");
     pairs.push_back(std::move(p));
   }
   if (has("3dtk_dat_three_scans")) {
@@ -166,18 +168,19 @@ int main(int argc, char** argv) {
   report["data_dir"] = data_dir;
   report["repeat"] = repeat;
   report["pairs"] = nlohmann::json::array();
-  std::printf("%-20s %7s %7s | %9s %8s %7s %-9s | %9s %8s %7s | %6s\n", "pair", "source",
-              "target", "strata s", "err m", "err deg", "status", "gicp s", "err m", "err deg",
-              "speedup");
+  std::printf("%-20s %7s %7s | %9s %8s %7s %-9s | %9s %8s %7s | %6s\n", "pair", "source", "target",
+              "strata s", "err m", "err deg", "status", "gicp s", "err m", "err deg", "speedup");
   for (const Pair& pair : pairs) {
     estimation::RegistrationResult ours;
-    const bench::Timing t_ours = bench::time_it(repeat, [] {}, [&] {
-      ours = estimation::register_scans(pair.source, pair.target, pair.T_init, pair.params);
-    });
+    const bench::Timing t_ours = bench::time_it(
+        repeat, [] {},
+        [&] {
+          ours = estimation::register_scans(pair.source, pair.target, pair.T_init, pair.params);
+        });
     Eigen::Isometry3d T_gicp;
     bool gicp_converged = false;
-    const bench::Timing t_gicp =
-        bench::time_it(repeat, [] {}, [&] { T_gicp = pcl_gicp(pair, gicp_converged); });
+    const bench::Timing t_gicp = bench::time_it(
+        repeat, [] {}, [&] { T_gicp = pcl_gicp(pair, gicp_converged); });
     const nlohmann::json e_ours = errors(pair.T_ref, ours.T_target_source);
     const nlohmann::json e_gicp = errors(pair.T_ref, T_gicp);
     const double speedup = t_gicp.median_s / t_ours.median_s;
@@ -187,17 +190,23 @@ int main(int argc, char** argv) {
                 estimation::to_string(ours.status), t_gicp.median_s,
                 e_gicp["translation_m"].get<double>(), e_gicp["rotation_deg"].get<double>(),
                 speedup);
-    report["pairs"].push_back(
-        {{"pair", pair.name},
-         {"source_points", pair.source.size()},
-         {"target_points", pair.target.size()},
-         {"strata", {{"median_s", t_ours.median_s}, {"best_s", t_ours.best_s},
-                     {"status", estimation::to_string(ours.status)}, {"reason", ours.reason},
-                     {"inlier_ratio", ours.inlier_ratio}, {"fitness", ours.fitness},
-                     {"error", e_ours}}},
-         {"pcl_gicp", {{"median_s", t_gicp.median_s}, {"best_s", t_gicp.best_s},
-                       {"converged", gicp_converged}, {"error", e_gicp}}},
-         {"speedup", speedup}});
+    report["pairs"].push_back({{"pair", pair.name},
+                               {"source_points", pair.source.size()},
+                               {"target_points", pair.target.size()},
+                               {"strata",
+                                {{"median_s", t_ours.median_s},
+                                 {"best_s", t_ours.best_s},
+                                 {"status", estimation::to_string(ours.status)},
+                                 {"reason", ours.reason},
+                                 {"inlier_ratio", ours.inlier_ratio},
+                                 {"fitness", ours.fitness},
+                                 {"error", e_ours}}},
+                               {"pcl_gicp",
+                                {{"median_s", t_gicp.median_s},
+                                 {"best_s", t_gicp.best_s},
+                                 {"converged", gicp_converged},
+                                 {"error", e_gicp}}},
+                               {"speedup", speedup}});
   }
   strata::data::write_file_atomically(json_path, report.dump(2) + "\n");
   std::printf("\nwrote %s\n", json_path.c_str());

@@ -1,10 +1,9 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/kitti_reader.hpp>
-#include <strata/data/parse_error.hpp>
-
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/kitti_reader.hpp>
+#include <strata/data/parse_error.hpp>
 
 namespace strata::data {
 namespace {
@@ -51,8 +50,7 @@ std::vector<Eigen::Vector3f> read_kitti_bin(const std::string& path, KittiLayout
     const Eigen::Vector3f p(float_at(bytes, off), float_at(bytes, off + 4),
                             float_at(bytes, off + 8));
     if (!p.allFinite()) {
-      throw ParseError::at_offset(path, off,
-                                  "non-finite coordinate in point " + std::to_string(i));
+      throw ParseError::at_offset(path, off, "non-finite coordinate in point " + std::to_string(i));
     }
     points[i] = p;
   }

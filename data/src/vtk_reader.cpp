@@ -1,8 +1,7 @@
+#include <sstream>
 #include <strata/data/atomic_file.hpp>
 #include <strata/data/parse_error.hpp>
 #include <strata/data/vtk_reader.hpp>
-
-#include <sstream>
 
 #include "text_lines.hpp"
 
@@ -43,7 +42,8 @@ std::vector<Eigen::Vector3f> read_vtk_points(const std::string& path) {
         if (w == "BINARY") {
           throw ParseError::at_line(path, line_no, "BINARY VTK is not supported, only ASCII");
         }
-        if (w != "ASCII") throw ParseError::at_line(path, line_no, "expected ASCII, got '" + w + "'");
+        if (w != "ASCII")
+          throw ParseError::at_line(path, line_no, "expected ASCII, got '" + w + "'");
         state = State::dataset;
         return;
       }
@@ -65,8 +65,8 @@ std::vector<Eigen::Vector3f> read_vtk_points(const std::string& path) {
         in >> kw >> n >> type;
         if (!in || n < 0) throw ParseError::at_line(path, line_no, "expected 'POINTS <n> <type>'");
         if (type != "float" && type != "double") {
-          throw ParseError::at_line(path, line_no, "POINTS type must be float or double, got '" +
-                                                       type + "'");
+          throw ParseError::at_line(path, line_no,
+                                    "POINTS type must be float or double, got '" + type + "'");
         }
         expected = static_cast<std::size_t>(n) * 3;
         values.reserve(expected);

@@ -1,14 +1,13 @@
 // The VTK POLYDATA and KITTI .bin readers that strata register uses: good files round-trip,
 // malformed ones fail naming the file and the line or byte offset.
 
-#include <strata/data/kitti_reader.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/data/vtk_reader.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
+#include <strata/data/kitti_reader.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/vtk_reader.hpp>
 #include <string>
 #include <vector>
 
@@ -43,9 +42,10 @@ const char* kHeader = "# vtk DataFile Version 3.0\ndata\nASCII\nDATASET POLYDATA
 
 TEST(VtkReader, ReadsPointsOverAnyLineLayout) {
   const auto dir = test::temp_dir("vtk");
-  const std::string path = write(dir, "ok.vtk", std::string(kHeader) +
-                                                    "POINTS 3 float\n1 2 3\n4 5\n6 7 8 9 \n"
-                                                    "VERTICES 3 6\n1 0\n1 1\n1 2\n");
+  const std::string path = write(dir, "ok.vtk",
+                                 std::string(kHeader) +
+                                     "POINTS 3 float\n1 2 3\n4 5\n6 7 8 9 \n"
+                                     "VERTICES 3 6\n1 0\n1 1\n1 2\n");
   const auto points = read_vtk_points(path);
   ASSERT_EQ(points.size(), 3u);
   EXPECT_EQ(points[1], Eigen::Vector3f(4, 5, 6));
@@ -65,15 +65,14 @@ TEST(VtkReader, MalformedFilesNameTheLine) {
   const std::string binary =
       write(dir, "c.vtk", "# vtk DataFile Version 3.0\ndata\nBINARY\nDATASET POLYDATA\n");
   EXPECT_NE(error_of([&] { read_vtk_points(binary); }).find("c.vtk:3: BINARY"), std::string::npos);
-  const std::string grid = write(dir, "d.vtk",
-                                 "# vtk DataFile Version 3.0\ndata\nASCII\nDATASET STRUCTURED_GRID\n");
+  const std::string grid =
+      write(dir, "d.vtk", "# vtk DataFile Version 3.0\ndata\nASCII\nDATASET STRUCTURED_GRID\n");
   EXPECT_NE(error_of([&] { read_vtk_points(grid); }).find("d.vtk:4: expected 'DATASET POLYDATA'"),
             std::string::npos);
   const std::string not_vtk = write(dir, "e.vtk", "ply\n");
   EXPECT_NE(error_of([&] { read_vtk_points(not_vtk); }).find("e.vtk:1:"), std::string::npos);
   const std::string inf = write(dir, "f.vtk", std::string(kHeader) + "POINTS 1 float\n1 inf 3\n");
-  EXPECT_NE(error_of([&] { read_vtk_points(inf); }).find("f.vtk:6: non-finite"),
-            std::string::npos);
+  EXPECT_NE(error_of([&] { read_vtk_points(inf); }).find("f.vtk:6: non-finite"), std::string::npos);
 }
 
 TEST(KittiReader, ReadsBothLayouts) {
@@ -87,7 +86,8 @@ TEST(KittiReader, ReadsBothLayouts) {
   ASSERT_EQ(b.size(), 2u);
   EXPECT_EQ(b[1], Eigen::Vector3f(4, 5, 6));
   // 48 bytes fit both layouts: intensities in [0, 1] decide, or the caller does.
-  const std::string both = write(dir, "both.bin", floats({1, 2, 3, 0.1f, 4, 5, 6, 0.2f, 7, 8, 9, 0.3f}));
+  const std::string both =
+      write(dir, "both.bin", floats({1, 2, 3, 0.1f, 4, 5, 6, 0.2f, 7, 8, 9, 0.3f}));
   EXPECT_EQ(read_kitti_bin(both).size(), 3u);
   EXPECT_EQ(read_kitti_bin(both, KittiLayout::xyz).size(), 4u);
 }

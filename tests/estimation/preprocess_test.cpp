@@ -1,11 +1,10 @@
-#include <strata/estimation/preprocess.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <random>
 #include <set>
+#include <strata/estimation/preprocess.hpp>
 #include <tuple>
 #include <vector>
 
@@ -15,8 +14,8 @@ namespace {
 TEST(Preprocess, DropsNonFiniteAndOutOfRangePoints) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  const std::vector<Eigen::Vector3f> in = {
-      {1, 0, 0}, {nan, 0, 0}, {0, inf, 0}, {0.2f, 0, 0}, {0, 0, 5}, {0, 3, 0}};
+  const std::vector<Eigen::Vector3f> in = {{1, 0, 0},    {nan, 0, 0}, {0, inf, 0},
+                                           {0.2f, 0, 0}, {0, 0, 5},   {0, 3, 0}};
   PreprocessParams p;
   p.min_range = 0.5;
   p.max_range = 5.0;
@@ -42,7 +41,9 @@ TEST(Preprocess, VoxelDownsampleKeepsOneCentroidPerVoxel) {
                      static_cast<int>(std::floor(p.z() / 0.5f))});
     }
     EXPECT_EQ(voxels.size(), 64u);  // every voxel of the 2 m cube is occupied, and kept
-    if (!approximate) EXPECT_EQ(out.size(), 64u);
+    if (!approximate) {
+      EXPECT_EQ(out.size(), 64u);
+    }
   }
   EXPECT_TRUE(voxel_downsample({}, 0.1).empty());
   EXPECT_THROW(voxel_downsample(in, 0.0), std::invalid_argument);

@@ -16,8 +16,7 @@ struct PoseError {
 /// Error of `T_est` against `T_ref` as Delta = T_ref^-1 T_est (the fast_gicp convention).
 inline PoseError pose_error(const Eigen::Isometry3d& T_ref, const Eigen::Isometry3d& T_est) {
   const Eigen::Isometry3d d = T_ref.inverse() * T_est;
-  return {d.translation().norm(),
-          Eigen::AngleAxisd(d.linear()).angle() * 180.0 / M_PI};
+  return {d.translation().norm(), Eigen::AngleAxisd(d.linear()).angle() * 180.0 / M_PI};
 }
 
 /// A 4x4 row-major matrix of whitespace-separated numbers (the first 16 in the file).

@@ -1,17 +1,16 @@
 // Registration on the real pairs of ../shared/data, against the references and tolerances of
 // their SOURCE.md files.
 
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 #include <strata/data/kitti_reader.hpp>
 #include <strata/data/pcd_io.hpp>
 #include <strata/data/threedtk_reader.hpp>
 #include <strata/data/vtk_reader.hpp>
 #include <strata/estimation/preprocess.hpp>
 #include <strata/estimation/register_scans.hpp>
-
-#include <gtest/gtest.h>
-
-#include <algorithm>
-#include <cmath>
 #include <string>
 #include <vector>
 
@@ -137,15 +136,14 @@ TEST_P(ThreeDtkRegistration, MatchesSlam6dFrames) {
   expect_within(register_scans(source, target, T_init, params), T_ref, c.tol_m, c.tol_deg);
 }
 
-INSTANTIATE_TEST_SUITE_P(Scans, ThreeDtkRegistration,
-                         ::testing::Values(ThreeDtkCase{1, false, 0.03, 1.0},
-                                           ThreeDtkCase{1, true, 0.03, 1.0},
-                                           ThreeDtkCase{2, false, 0.10, 1.5},
-                                           ThreeDtkCase{2, true, 0.10, 1.5}),
-                         [](const ::testing::TestParamInfo<ThreeDtkCase>& info) {
-                           return "scan" + std::to_string(info.param.index) +
-                                  (info.param.from_identity ? "_from_identity" : "_from_pose");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Scans, ThreeDtkRegistration,
+    ::testing::Values(ThreeDtkCase{1, false, 0.03, 1.0}, ThreeDtkCase{1, true, 0.03, 1.0},
+                      ThreeDtkCase{2, false, 0.10, 1.5}, ThreeDtkCase{2, true, 0.10, 1.5}),
+    [](const ::testing::TestParamInfo<ThreeDtkCase>& param_info) {
+      const ThreeDtkCase& c = param_info.param;
+      return "scan" + std::to_string(c.index) + (c.from_identity ? "_from_identity" : "_from_pose");
+    });
 
 }  // namespace
 }  // namespace strata::estimation

@@ -2,16 +2,15 @@
 // registered to itself under a known perturbation (both directions) and to an MLS map built from
 // another scan; plus the failure verdicts (single plane, empty input).
 
+#include <gtest/gtest.h>
+
+#include <random>
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/estimation/preprocess.hpp>
 #include <strata/estimation/register_scan_to_map.hpp>
 #include <strata/estimation/register_scans.hpp>
 #include <strata/mapping/insert_scan.hpp>
-
-#include <gtest/gtest.h>
-
-#include <random>
 #include <vector>
 
 #include "estimation/registration_helpers.hpp"
@@ -89,13 +88,12 @@ TEST_F(RoomScans, RecoversRandomPerturbations) {
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   for (int i = 0; i < 3; ++i) {
-    const Eigen::Isometry3d T_noise = make_pose(0.5 * u(rng), 0.5 * u(rng), 0.2 * u(rng),
-                                                3 * kDeg * u(rng), 3 * kDeg * u(rng),
-                                                10 * kDeg * u(rng));
+    const Eigen::Isometry3d T_noise =
+        make_pose(0.5 * u(rng), 0.5 * u(rng), 0.2 * u(rng), 3 * kDeg * u(rng), 3 * kDeg * u(rng),
+                  10 * kDeg * u(rng));
     std::vector<Eigen::Vector3f> moved;
     for (const auto& p : *a_) moved.push_back((T_noise.inverse() * p.cast<double>()).cast<float>());
-    expect_pose_near(register_scans(moved, *a_, Eigen::Isometry3d::Identity()), T_noise, 0.01,
-                     0.2);
+    expect_pose_near(register_scans(moved, *a_, Eigen::Isometry3d::Identity()), T_noise, 0.01, 0.2);
   }
 }
 
@@ -144,7 +142,8 @@ TEST(RegistrationVerdict, EmptyCloudsFail) {
   const std::vector<Eigen::Vector3f> none;
   const std::vector<Eigen::Vector3f> some = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const Eigen::Isometry3d I = Eigen::Isometry3d::Identity();
-  for (const RegistrationResult& r : {register_scans(none, some, I), register_scans(some, none, I)}) {
+  for (const RegistrationResult& r :
+       {register_scans(none, some, I), register_scans(some, none, I)}) {
     EXPECT_FALSE(r.ok());
     EXPECT_EQ(r.failure, RegistrationFailure::invalid_input);
     EXPECT_NE(r.reason.find("empty"), std::string::npos);

@@ -3,14 +3,13 @@
 
 #include "coarse_alignment.hpp"
 
-#include <strata/estimation/preprocess.hpp>
-
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
 #include <pcl/registration/icp.h>
 
 #include <cstdint>
+#include <strata/estimation/preprocess.hpp>
 
 namespace strata::estimation::detail {
 namespace {
@@ -43,8 +42,8 @@ CoarseAlignment run(Registration& reg, const Cloud::Ptr& source, const Cloud::Pt
   const Eigen::Matrix4d T = reg.getFinalTransformation().template cast<double>();
   if (T.allFinite()) {
     // Re-orthonormalize: PCL accumulates the transform in float.
-    out.T_target_source.linear() = Eigen::Quaterniond(T.topLeftCorner<3, 3>()).normalized()
-                                       .toRotationMatrix();
+    out.T_target_source.linear() =
+        Eigen::Quaterniond(T.topLeftCorner<3, 3>()).normalized().toRotationMatrix();
     out.T_target_source.translation() = T.topRightCorner<3, 1>();
   }
   return out;

@@ -1,17 +1,16 @@
 #pragma once
 // Internal: the coarse stage of registration, PCL's ICP or GICP on downsampled copies.
 
-#include <strata/estimation/registration_params.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <strata/estimation/registration_params.hpp>
 #include <vector>
 
 namespace strata::estimation::detail {
 
 struct CoarseAlignment {
   Eigen::Isometry3d T_target_source = Eigen::Isometry3d::Identity();
-  int iterations = 0;        ///< PCL iterations run (0 for CoarseMethod::none).
+  int iterations = 0;  ///< PCL iterations run (0 for CoarseMethod::none).
   bool pcl_converged = false;
 };
 

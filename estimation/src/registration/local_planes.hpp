@@ -2,11 +2,11 @@
 // Internal: the local plane at a point of a target cloud, for point-to-plane residuals. Fitted
 // on first use and cached: a registration only ever asks for the target points it matched.
 
-#include "point_index.hpp"
-
 #include <Eigen/Core>
 #include <cstdint>
 #include <vector>
+
+#include "point_index.hpp"
 
 namespace strata::estimation::detail {
 

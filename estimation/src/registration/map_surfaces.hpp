@@ -2,10 +2,9 @@
 // Internal: what registration needs of an MLS map: a point cloud of its surfaces for the coarse
 // stage, and for every vertical patch the wall line it lies on.
 
-#include <strata/mapping/mls_map.hpp>
-
 #include <Eigen/Core>
 #include <cstdint>
+#include <strata/mapping/mls_map.hpp>
 #include <unordered_map>
 #include <vector>
 
@@ -14,7 +13,7 @@ namespace strata::estimation::detail {
 /// A vertical patch with the wall it belongs to: the vertical plane through `q` with horizontal
 /// unit normal `n`, valid over [bottom, top].
 struct Wall {
-  float bottom = 0.0f, top = 0.0f;  ///< [m]
+  float bottom = 0.0f, top = 0.0f;              ///< [m]
   Eigen::Vector2d q = Eigen::Vector2d::Zero();  ///< A point of the wall line [m].
   Eigen::Vector2d n = Eigen::Vector2d::UnitX();
 };

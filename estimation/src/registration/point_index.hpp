@@ -32,9 +32,9 @@ class PointIndex {
   static constexpr int kLeafSize = 12;
   struct Node {
     float split = 0.0f;
-    std::int32_t axis = -1;             ///< -1: leaf over [begin, end) of points_.
-    std::int32_t begin = 0, end = 0;    ///< Leaf range.
-    std::int32_t left = -1, right = -1; ///< Children (inner nodes).
+    std::int32_t axis = -1;              ///< -1: leaf over [begin, end) of points_.
+    std::int32_t begin = 0, end = 0;     ///< Leaf range.
+    std::int32_t left = -1, right = -1;  ///< Children (inner nodes).
   };
   /// The best candidates so far, sorted by distance, at most `capacity`.
   struct Candidates;

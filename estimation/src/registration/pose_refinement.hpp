@@ -4,12 +4,11 @@
 // alternates association and a robust Ceres solve until the pose stops moving, then judges the
 // geometry and computes the covariance.
 
-#include <strata/estimation/registration_params.hpp>
-#include <strata/estimation/registration_result.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <functional>
+#include <strata/estimation/registration_params.hpp>
+#include <strata/estimation/registration_result.hpp>
 #include <vector>
 
 namespace strata::estimation::detail {
@@ -17,8 +16,8 @@ namespace strata::estimation::detail {
 /// Source point `source` (index into the source cloud) is measured against the plane (q, n).
 struct Correspondence {
   int source = 0;
-  Eigen::Vector3d q = Eigen::Vector3d::Zero();  ///< Target frame [m].
-  Eigen::Vector3d n = Eigen::Vector3d::UnitZ(); ///< Unit normal; zero: fitness only, no residual.
+  Eigen::Vector3d q = Eigen::Vector3d::Zero();   ///< Target frame [m].
+  Eigen::Vector3d n = Eigen::Vector3d::UnitZ();  ///< Unit normal; zero: fitness only, no residual.
   double distance = 0.0;  ///< Distance to the target for fitness and inliers [m].
   bool counted = true;    ///< Counts for fitness and inliers (once per source point).
 };

@@ -1,8 +1,6 @@
 // Preprocessing: the filters are plain loops; downsampling is PCL's (VoxelGrid or
 // ApproximateVoxelGrid). One of the three files of the module that include PCL.
 
-#include <strata/estimation/preprocess.hpp>
-
 #include <pcl/filters/approximate_voxel_grid.h>
 #include <pcl/filters/voxel_grid.h>
 #include <pcl/point_cloud.h>
@@ -12,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <stdexcept>
+#include <strata/estimation/preprocess.hpp>
 
 namespace strata::estimation {
 namespace {

@@ -1,7 +1,6 @@
-#include <strata/estimation/register_scan_to_map.hpp>
-
 #include <cmath>
 #include <stdexcept>
+#include <strata/estimation/register_scan_to_map.hpp>
 
 #include "coarse_alignment.hpp"
 #include "map_surfaces.hpp"

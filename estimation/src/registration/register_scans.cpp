@@ -1,6 +1,5 @@
-#include <strata/estimation/register_scans.hpp>
-
 #include <stdexcept>
+#include <strata/estimation/register_scans.hpp>
 
 #include "coarse_alignment.hpp"
 #include "local_planes.hpp"

@@ -1,7 +1,6 @@
+#include <cmath>
 #include <strata/estimation/registration_params.hpp>
 #include <strata/estimation/registration_result.hpp>
-
-#include <cmath>
 
 namespace strata::estimation {
 namespace {
@@ -55,13 +54,20 @@ const char* to_string(RegistrationStatus status) {
 
 const char* to_string(RegistrationFailure failure) {
   switch (failure) {
-    case RegistrationFailure::none: return "none";
-    case RegistrationFailure::invalid_input: return "invalid_input";
-    case RegistrationFailure::too_few_correspondences: return "too_few_correspondences";
-    case RegistrationFailure::low_inlier_ratio: return "low_inlier_ratio";
-    case RegistrationFailure::degenerate: return "degenerate";
-    case RegistrationFailure::not_converged: return "not_converged";
-    case RegistrationFailure::solver_failure: return "solver_failure";
+    case RegistrationFailure::none:
+      return "none";
+    case RegistrationFailure::invalid_input:
+      return "invalid_input";
+    case RegistrationFailure::too_few_correspondences:
+      return "too_few_correspondences";
+    case RegistrationFailure::low_inlier_ratio:
+      return "low_inlier_ratio";
+    case RegistrationFailure::degenerate:
+      return "degenerate";
+    case RegistrationFailure::not_converged:
+      return "not_converged";
+    case RegistrationFailure::solver_failure:
+      return "solver_failure";
   }
   return "unknown";
 }

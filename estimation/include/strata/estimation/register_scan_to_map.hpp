@@ -3,12 +3,11 @@
 /// surfaces, then a Ceres refinement with robust height residuals against horizontal patches
 /// and horizontal point-to-plane residuals against vertical ones (walls).
 
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <strata/estimation/registration_params.hpp>
 #include <strata/estimation/registration_result.hpp>
 #include <strata/mapping/mls_map.hpp>
-
-#include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <vector>
 
 namespace strata::estimation {

@@ -2,11 +2,10 @@
 /// @file Scan-to-scan registration: PCL ICP/GICP coarse alignment, then a Ceres refinement with
 /// robust point-to-plane residuals against the target's local planes.
 
-#include <strata/estimation/registration_params.hpp>
-#include <strata/estimation/registration_result.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <strata/estimation/registration_params.hpp>
+#include <strata/estimation/registration_result.hpp>
 #include <vector>
 
 namespace strata::estimation {

@@ -32,21 +32,22 @@ enum class ScanMetric {
 
 struct RefineParams {
   ScanMetric metric = ScanMetric::point_to_plane;  ///< Scan to scan only.
-  double max_correspondence_distance = 1.0;  ///< Pairs farther apart are ignored [m].
-  int max_iterations = 100;      ///< Rounds of re-association followed by a Ceres solve.
-  int solver_iterations = 2;     ///< Ceres (Levenberg-Marquardt) iterations per round.
+  double max_correspondence_distance = 1.0;        ///< Pairs farther apart are ignored [m].
+  int max_iterations = 100;   ///< Rounds of re-association followed by a Ceres solve.
+  int solver_iterations = 2;  ///< Ceres (Levenberg-Marquardt) iterations per round.
   /// Rounds run first on an evenly strided subset of about this many source points, then on all
   /// of them; 0 uses all points throughout.
   int subsample_points = 2000;
   RobustLoss loss = RobustLoss::huber;
-  double loss_scale = 0.1;       ///< Residuals beyond this are down-weighted [m].
+  double loss_scale = 0.1;              ///< Residuals beyond this are down-weighted [m].
   double translation_tolerance = 5e-4;  ///< Converged when a round moves less than this [m]
   double rotation_tolerance = 5e-5;     ///< and turns less than this [rad].
-  int plane_neighbours = 10;     ///< Target points fitting each local plane (scan to scan).
-  double max_plane_variation = 0.1;  ///< lambda_min / sum(lambda) above this: not a plane.
-  int wall_search_cells = 2;     ///< Vertical patches are sought this many cells around a point.
-  double inlier_distance = 0.2;  ///< A source point closer than this to the target is an inlier [m].
-  int min_correspondences = 30;  ///< Fewer: failed.
+  int plane_neighbours = 10;            ///< Target points fitting each local plane (scan to scan).
+  double max_plane_variation = 0.1;     ///< lambda_min / sum(lambda) above this: not a plane.
+  int wall_search_cells = 2;  ///< Vertical patches are sought this many cells around a point.
+  double inlier_distance =
+      0.2;  ///< A source point closer than this to the target is an inlier [m].
+  int min_correspondences = 30;    ///< Fewer: failed.
   double min_inlier_ratio = 0.05;  ///< Lower: failed (no overlap or a wrong basin).
   /// Smallest / largest eigenvalue of the scaled 6x6 Gauss-Newton Hessian below this: the
   /// geometry does not constrain all six degrees of freedom (a plane, a corridor): failed.

@@ -16,12 +16,12 @@ enum class RegistrationStatus {
 /// Why a registration failed; `none` when it converged.
 enum class RegistrationFailure {
   none,
-  invalid_input,         ///< Empty source or target, or non-finite initial guess.
+  invalid_input,  ///< Empty source or target, or non-finite initial guess.
   too_few_correspondences,
   low_inlier_ratio,
-  degenerate,            ///< The geometry leaves a direction unconstrained (a plane, a corridor).
-  not_converged,         ///< Still moving after the last refinement round.
-  solver_failure,        ///< Ceres reported a numerical failure.
+  degenerate,      ///< The geometry leaves a direction unconstrained (a plane, a corridor).
+  not_converged,   ///< Still moving after the last refinement round.
+  solver_failure,  ///< Ceres reported a numerical failure.
 };
 
 struct RegistrationResult {
@@ -34,15 +34,15 @@ struct RegistrationResult {
   Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Zero();
   RegistrationStatus status = RegistrationStatus::failed;
   RegistrationFailure failure = RegistrationFailure::invalid_input;
-  std::string reason;          ///< One line; empty when converged.
-  int coarse_iterations = 0;   ///< PCL iterations of the coarse stage.
-  int iterations = 0;          ///< Refinement rounds (association + Ceres solve).
-  int solver_iterations = 0;   ///< Ceres iterations over all rounds.
-  double final_cost = 0.0;     ///< Ceres cost (0.5 sum of robustified squares) [m^2].
-  double fitness = 0.0;        ///< Mean squared distance of the correspondences [m^2] (as PCL's).
-  double inlier_ratio = 0.0;   ///< Source points within inlier_distance of the target.
+  std::string reason;         ///< One line; empty when converged.
+  int coarse_iterations = 0;  ///< PCL iterations of the coarse stage.
+  int iterations = 0;         ///< Refinement rounds (association + Ceres solve).
+  int solver_iterations = 0;  ///< Ceres iterations over all rounds.
+  double final_cost = 0.0;    ///< Ceres cost (0.5 sum of robustified squares) [m^2].
+  double fitness = 0.0;       ///< Mean squared distance of the correspondences [m^2] (as PCL's).
+  double inlier_ratio = 0.0;  ///< Source points within inlier_distance of the target.
   std::size_t correspondences = 0;  ///< Residuals of the last round.
-  double conditioning = 0.0;   ///< Smallest / largest eigenvalue of the scaled Hessian.
+  double conditioning = 0.0;        ///< Smallest / largest eigenvalue of the scaled Hessian.
 
   bool ok() const { return status == RegistrationStatus::converged; }
 };
