@@ -91,15 +91,31 @@ void PointIndex::search(std::int32_t node, const Eigen::Vector3f& p, Candidates&
   if (d * d < best.bound) search(far, p, best);  // the other side may still hold a closer point
 }
 
+void PointIndex::search_nearest(std::int32_t node, const Eigen::Vector3f& p, std::int32_t& best,
+                                float& best_d2) const {
+  const Node& n = nodes_[static_cast<std::size_t>(node)];
+  if (n.axis < 0) {
+    for (std::int32_t i = n.begin; i < n.end; ++i) {
+      const float d2 = (points_[static_cast<std::size_t>(i)] - p).squaredNorm();
+      if (d2 < best_d2) {
+        best_d2 = d2;
+        best = i;
+      }
+    }
+    return;
+  }
+  const float d = p[n.axis] - n.split;
+  search_nearest(d < 0.0f ? n.left : n.right, p, best, best_d2);
+  if (d * d < best_d2) search_nearest(d < 0.0f ? n.right : n.left, p, best, best_d2);
+}
+
 PointIndex::Neighbour PointIndex::nearest(const Eigen::Vector3f& p, float max_distance) const {
   if (points_.empty()) return {};
-  Candidates best;
-  best.capacity = 1;
-  best.bound = max_distance * max_distance;
-  best.items.reserve(2);
-  search(0, p, best);
-  if (best.items.empty()) return {};
-  return {original_[static_cast<std::size_t>(best.items[0].second)], best.items[0].first};
+  std::int32_t best = -1;
+  float best_d2 = max_distance * max_distance;
+  search_nearest(0, p, best, best_d2);
+  if (best < 0) return {};
+  return {original_[static_cast<std::size_t>(best)], best_d2};
 }
 
 void PointIndex::knn(const Eigen::Vector3f& p, int k, std::vector<int>& indices,

@@ -41,6 +41,9 @@ class PointIndex {
 
   std::int32_t build(std::int32_t begin, std::int32_t end);
   void search(std::int32_t node, const Eigen::Vector3f& p, Candidates& best) const;
+  /// The 1-NN special case: no candidate list, best point and distance in two scalars.
+  void search_nearest(std::int32_t node, const Eigen::Vector3f& p, std::int32_t& best,
+                      float& best_d2) const;
 
   std::vector<Eigen::Vector3f> points_;  ///< Permuted so that every leaf is contiguous.
   std::vector<std::int32_t> original_;   ///< Index in the input of points_[i].
