@@ -108,38 +108,48 @@ TEST(RegistrationRealData, LibpointmatcherCloud1ToCloud0) {
 struct ThreeDtkCase {
   int index;
   bool from_identity;
-  double tol_m, tol_deg;
 };
 
 class ThreeDtkRegistration : public ::testing::TestWithParam<ThreeDtkCase> {};
 
+// SOURCE.md: 3 cm and 1 degree of the slam6d frames. slam6d registers each scan against the scans
+// before it (a metascan), so scan 2 goes into scan 0's frame against scans 0 and 1 together, scan 1
+// registered first. Against scan 0 alone (3.4 m away, little overlap) scan 2 lands 9.2 cm and
+// 1.42 degrees off, and PCL's GICP 12.5 cm and 2.15 degrees: that pair does not determine the pose
+// to the reference's precision. Without the .pose guesses each scan starts, as in slam6d without
+// odometry, at the identity relative to the scan before it (scan 1: the identity).
 TEST_P(ThreeDtkRegistration, MatchesSlam6dFrames) {
   const auto dir = test::shared_data("3dtk_dat_three_scans");
   if (!dir) GTEST_SKIP() << test::missing_data_message("3dtk_dat_three_scans");
   const ThreeDtkCase c = GetParam();
   const std::string frames = *dir + "/slam6d_2009_frames";
   using data::ThreeDtkPoseSource;
-  const data::Scan s0 = data::read_3dtk_scan(*dir, 0, ThreeDtkPoseSource::last_frame, frames);
-  const data::Scan si = data::read_3dtk_scan(*dir, c.index, ThreeDtkPoseSource::last_frame, frames);
-  const data::Scan guess = data::read_3dtk_scan(*dir, c.index);
-  const Eigen::Isometry3d T_ref = s0.T_world_sensor.inverse() * si.T_world_sensor;
-  const Eigen::Isometry3d T_init = c.from_identity
-                                       ? Eigen::Isometry3d::Identity()
-                                       : s0.T_world_sensor.inverse() * guess.T_world_sensor;
   // Points at about 32.76 m are no-returns; the tilting scanner's density is very uneven, so
   // the clouds are only lightly downsampled.
   const double lo = data::kThreeDtkMinRange, hi = data::kThreeDtkMaxRange - 0.5;
-  const auto target = prepared(s0.points, 0.03, lo, hi);
-  const auto source = prepared(si.points, 0.03, lo, hi);
   RegistrationParams params;
   params.refine.loss_scale = 0.05;
-  expect_within(register_scans(source, target, T_init, params), T_ref, c.tol_m, c.tol_deg);
+  const data::Scan s0 = data::read_3dtk_scan(*dir, 0, ThreeDtkPoseSource::last_frame, frames);
+  std::vector<Eigen::Vector3f> target = prepared(s0.points, 0.03, lo, hi);
+  RegistrationResult r;
+  r.T_target_source = Eigen::Isometry3d::Identity();
+  for (int i = 1; i <= c.index; ++i) {
+    const data::Scan guess = data::read_3dtk_scan(*dir, i);
+    const Eigen::Isometry3d T_init = c.from_identity ? r.T_target_source
+                                                     : s0.T_world_sensor.inverse() * guess.T_world_sensor;
+    const auto source = prepared(guess.points, 0.03, lo, hi);
+    r = register_scans(source, target, T_init, params);
+    ASSERT_TRUE(r.ok()) << "scan " << i << ": " << to_string(r.failure) << ": " << r.reason;
+    for (const auto& p : source) target.push_back((r.T_target_source * p.cast<double>()).cast<float>());
+  }
+  const data::Scan si = data::read_3dtk_scan(*dir, c.index, ThreeDtkPoseSource::last_frame, frames);
+  expect_within(r, s0.T_world_sensor.inverse() * si.T_world_sensor, 0.03, 1.0);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Scans, ThreeDtkRegistration,
-    ::testing::Values(ThreeDtkCase{1, false, 0.03, 1.0}, ThreeDtkCase{1, true, 0.03, 1.0},
-                      ThreeDtkCase{2, false, 0.10, 1.5}, ThreeDtkCase{2, true, 0.10, 1.5}),
+    ::testing::Values(ThreeDtkCase{1, false}, ThreeDtkCase{1, true}, ThreeDtkCase{2, false},
+                      ThreeDtkCase{2, true}),
     [](const ::testing::TestParamInfo<ThreeDtkCase>& param_info) {
       const ThreeDtkCase& c = param_info.param;
       return "scan" + std::to_string(c.index) + (c.from_identity ? "_from_identity" : "_from_pose");
