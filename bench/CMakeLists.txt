@@ -34,3 +34,12 @@ target_link_libraries(registration_bench PRIVATE strata::estimation strata::data
 target_compile_definitions(registration_bench PRIVATE
   STRATA_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 strata_configure_target(registration_bench)
+
+# Issue 5's estimation benchmark in one run: the three benchmarks above as parts of one program.
+add_executable(estimation_bench estimation_bench.cpp estimation_bench_pose_graph.cpp
+  estimation_bench_mcl.cpp estimation_bench_registration.cpp bench_timer.hpp)
+target_link_libraries(estimation_bench PRIVATE strata::estimation strata::mapping strata::data
+  strata_pcl nlohmann_json::nlohmann_json)
+target_compile_definitions(estimation_bench PRIVATE
+  STRATA_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+strata_configure_target(estimation_bench)

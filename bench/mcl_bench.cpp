@@ -19,7 +19,11 @@
 
 #include "bench_timer.hpp"
 
-int main(int argc, char** argv) {
+// estimation_bench includes this file with STRATA_BENCH_ENTRY renamed, to run it in one go.
+#ifndef STRATA_BENCH_ENTRY
+#define STRATA_BENCH_ENTRY main
+#endif
+int STRATA_BENCH_ENTRY(int argc, char** argv) {
   using namespace strata;
   std::string json_path = "mcl_bench.json";
   int repeat = 20;

@@ -52,7 +52,11 @@ Run solve(const estimation::PoseGraph& g, CostModel model, int threads, double p
 
 }  // namespace
 
-int main(int argc, char** argv) {
+// estimation_bench includes this file with STRATA_BENCH_ENTRY renamed, to run it in one go.
+#ifndef STRATA_BENCH_ENTRY
+#define STRATA_BENCH_ENTRY main
+#endif
+int STRATA_BENCH_ENTRY(int argc, char** argv) {
   std::string data_dir =
       std::getenv("STRATA_DATA_DIR") ? std::getenv("STRATA_DATA_DIR") : STRATA_DEFAULT_DATA_DIR;
   std::string json_path = "pose_graph_bench.json";

@@ -1,0 +1,2 @@
+#define STRATA_BENCH_ENTRY run_mcl_bench
+#include "mcl_bench.cpp"
