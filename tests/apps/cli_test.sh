@@ -69,6 +69,16 @@ if [ -n "$data" ] && [ -f "$data/se_sync_pose_graphs/intel.g2o" ]; then
     passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: report writes report.json and report.html"; fi
 fi
 
+check "register help" 0 "$STRATA" register --help
+printf 'not a cloud' >"$work/junk.pcd"
+check "register junk" 1 "$STRATA" register --source "$work/junk.pcd" --target "$work/junk.pcd"
+if [ -n "$data" ] && [ -d "$data/fast_gicp_scan_pair" ]; then
+  check "register fast_gicp" 0 "$STRATA" register --source "$data/fast_gicp_scan_pair/251371071.pcd" \
+    --target "$data/fast_gicp_scan_pair/251370668.pcd"
+  if grep -q '"status": *"converged"' "$work/out"; then passed=$((passed + 1)); else
+    failed=$((failed + 1)); echo "FAIL: register prints a converged JSON verdict"; cat "$work/out"; fi
+fi
+
 if [ -n "$data" ] && [ -d "$data/3dtk_dat_three_scans" ]; then
   check "3dtk build" 0 "$STRATA" map build --3dtk "$data/3dtk_dat_three_scans" --out "$work/m.mls"
   check "3dtk info" 0 "$STRATA" map info "$work/m.mls"
