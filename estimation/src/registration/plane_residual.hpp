@@ -1,11 +1,14 @@
 #pragma once
 // Internal: the one residual of the refinement, a signed distance to a plane.
 
+#include <ceres/cost_function.h>
 #include <ceres/sized_cost_function.h>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 namespace strata::estimation::detail {
 
@@ -72,6 +75,56 @@ class PlaneResidual final : public ceres::SizedCostFunction<1, 6> {
   }
 
   Eigen::Vector3d p0_, q_, n_;
+};
+
+// The same residuals for a whole batch of correspondences in one block, for the rounds: the
+// rotation and J_l are built once per evaluation instead of once per point, and Ceres handles a
+// few hundred blocks instead of tens of thousands. The robust loss enters as iteratively
+// reweighted least squares: each residual is scaled by sqrt(rho'(r0^2)) at the round's start
+// (delta = 0), which gives the robust cost's gradient there and its Gauss-Newton Hessian.
+class PlaneResidualBatch final : public ceres::CostFunction {
+ public:
+  struct Item {
+    Eigen::Vector3d p0, q, n;
+    double weight;  // sqrt of the loss derivative at the round's start
+  };
+
+  explicit PlaneResidualBatch(std::vector<Item> items) : items_(std::move(items)) {
+    set_num_residuals(static_cast<int>(items_.size()));
+    mutable_parameter_block_sizes()->push_back(6);
+  }
+
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override {
+    const Eigen::Map<const Eigen::Vector3d> omega(parameters[0]);
+    const Eigen::Map<const Eigen::Vector3d> tau(parameters[0] + 3);
+    const double t = omega.norm();
+    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
+    if (t > 0.0) R = Eigen::AngleAxisd(t, omega / t).toRotationMatrix();
+    Eigen::Matrix3d J_l = Eigen::Matrix3d::Identity();
+    const bool jac = jacobians != nullptr && jacobians[0] != nullptr;
+    if (jac && t > 1e-8) {
+      Eigen::Matrix3d W;
+      W << 0, -omega.z(), omega.y(), omega.z(), 0, -omega.x(), -omega.y(), omega.x(), 0;
+      J_l += (1.0 - std::cos(t)) / (t * t) * W + (t - std::sin(t)) / (t * t * t) * W * W;
+    }
+    for (std::size_t i = 0; i < items_.size(); ++i) {
+      const Item& it = items_[i];
+      const Eigen::Vector3d p = R * it.p0;
+      residuals[i] = it.weight * it.n.dot(p + tau - it.q);
+      if (!jac) continue;
+      const Eigen::RowVector3d d_omega = it.weight * p.cross(it.n).transpose() * J_l;
+      double* row = jacobians[0] + 6 * i;  // row-major, one row per residual
+      for (int k = 0; k < 3; ++k) {
+        row[k] = d_omega[k];
+        row[3 + k] = it.weight * it.n[k];
+      }
+    }
+    return true;
+  }
+
+ private:
+  std::vector<Item> items_;
 };
 
 }  // namespace strata::estimation::detail

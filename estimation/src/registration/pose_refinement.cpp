@@ -35,6 +35,35 @@ std::size_t add_residuals(ceres::Problem& problem, const std::vector<Eigen::Vect
   return added;
 }
 
+// The rounds' residuals in batches of kBatch (PlaneResidualBatch), robustly weighted at delta = 0.
+constexpr std::size_t kBatch = 128;
+
+std::size_t add_batched_residuals(ceres::Problem& problem, const std::vector<Eigen::Vector3d>& points,
+                                  const std::vector<Correspondence>& corr, const ceres::LossFunction& loss,
+                                  double* delta) {
+  std::size_t added = 0;
+  std::vector<PlaneResidualBatch::Item> items;
+  items.reserve(kBatch);
+  auto flush = [&] {
+    if (items.empty()) return;
+    problem.AddResidualBlock(new PlaneResidualBatch(std::move(items)), nullptr, delta);
+    items.clear();
+    items.reserve(kBatch);
+  };
+  for (const Correspondence& c : corr) {
+    if (c.n.isZero()) continue;
+    const Eigen::Vector3d& p0 = points[static_cast<std::size_t>(c.source)];
+    const double r0 = c.n.dot(p0 - c.q);
+    double rho[3];
+    loss.Evaluate(r0 * r0, rho);
+    items.push_back({p0, c.q, c.n, std::sqrt(std::max(rho[1], 0.0))});
+    ++added;
+    if (items.size() == kBatch) flush();
+  }
+  flush();
+  return added;
+}
+
 ceres::Problem::Options problem_options() {
   ceres::Problem::Options o;
   o.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
@@ -145,7 +174,7 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
       associate(points, corr);
       double delta[6] = {0, 0, 0, 0, 0, 0};
       ceres::Problem problem(problem_options());
-      const std::size_t m = add_residuals(problem, points, corr, loss.get(), delta);
+      const std::size_t m = add_batched_residuals(problem, points, corr, *loss, delta);
       if (m < static_cast<std::size_t>(params.min_correspondences)) {
         RegistrationResult r = failed_result(T, RegistrationFailure::too_few_correspondences,
                                              std::to_string(m) + " correspondences (at least " +

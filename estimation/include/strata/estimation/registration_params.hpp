@@ -17,8 +17,8 @@ struct CoarseParams {
   CoarseMethod method = CoarseMethod::icp;
   double voxel_size = 1.5;                   ///< Both clouds are downsampled to this first [m].
   double max_correspondence_distance = 3.0;  ///< Pairs farther apart are ignored [m].
-  int max_iterations = 30;                   ///< PCL iterations.
-  double transformation_epsilon = 1e-6;      ///< PCL stops when the update is below this.
+  int max_iterations = 15;                   ///< PCL iterations (the refinement finishes).
+  double transformation_epsilon = 1e-5;      ///< PCL stops when the update is below this.
 };
 
 /// The robust loss on each residual (metres).
