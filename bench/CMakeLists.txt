@@ -43,3 +43,7 @@ target_link_libraries(estimation_bench PRIVATE strata::estimation strata::mappin
 target_compile_definitions(estimation_bench PRIVATE
   STRATA_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 strata_configure_target(estimation_bench)
+
+# PCL's GICP inlines Eigen::umeyama here too (see estimation/CMakeLists.txt): a false -Warray-bounds.
+set_source_files_properties(registration_bench.cpp estimation_bench_registration.cpp
+  PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)

@@ -31,3 +31,7 @@ strata_add_module(estimation
   PUBLIC_DEPS strata::mapping strata::data Eigen3::Eigen
   PRIVATE_DEPS Ceres::ceres strata_pcl
 )
+
+# PCL's SVD transformation estimation inlines Eigen::umeyama into this file, where GCC 12 reports a
+# false -Warray-bounds inside SSE intrinsics (PCL's own headers are SYSTEM, the inlined code is not).
+set_source_files_properties(src/registration/coarse_alignment.cpp PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
