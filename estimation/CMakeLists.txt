@@ -1,5 +1,5 @@
-# Estimation: pose graph (g2o I/O, Ceres solver, SE-Sync objective), quality reports and
-# Monte Carlo localization on MLS maps (mcl/). Registration (PCL) joins this target later.
+# Estimation: pose graph (g2o I/O, Ceres solver, SE-Sync objective), quality reports, Monte Carlo
+# localization on MLS maps (mcl/) and scan registration with PCL and Ceres (registration/).
 strata_add_module(estimation
   SOURCES
     src/pose_graph/pose_graph.cpp
