@@ -37,6 +37,19 @@ namespace strata::estimation::detail {
 // J_l(omega) = I + (1 - cos t) / t^2 [omega]_x + (t - sin t) / t^3 [omega]_x^2 (t = |omega|) being
 // the left Jacobian of SO(3), I at omega = 0 (Barfoot, State Estimation for Robotics, 7.1.5).
 // The robust loss (Huber or Cauchy) wraps r.
+/// R = Exp(omega) and, when wanted, the left Jacobian J_l(omega) of SO(3) (formula above).
+inline void exp_and_left_jacobian(const Eigen::Vector3d& omega, Eigen::Matrix3d& R, Eigen::Matrix3d* J_l) {
+  const double t = omega.norm();
+  R = t > 0.0 ? Eigen::AngleAxisd(t, omega / t).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  if (!J_l) return;
+  J_l->setIdentity();
+  if (t > 1e-8) {
+    Eigen::Matrix3d W;
+    W << 0, -omega.z(), omega.y(), omega.z(), 0, -omega.x(), -omega.y(), omega.x(), 0;
+    *J_l += (1.0 - std::cos(t)) / (t * t) * W + (t - std::sin(t)) / (t * t * t) * W * W;
+  }
+}
+
 class PlaneResidual final : public ceres::SizedCostFunction<1, 6> {
  public:
   /// p0: the source point under the round's starting pose (target frame); q, n: a point of the
@@ -48,17 +61,12 @@ class PlaneResidual final : public ceres::SizedCostFunction<1, 6> {
                 double** jacobians) const override {
     const Eigen::Map<const Eigen::Vector3d> omega(parameters[0]);
     const Eigen::Map<const Eigen::Vector3d> tau(parameters[0] + 3);
-    const double t = omega.norm();
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    if (t > 0.0) R = Eigen::AngleAxisd(t, omega / t).toRotationMatrix();
+    const bool jac = jacobians != nullptr && jacobians[0] != nullptr;
+    Eigen::Matrix3d R, J_l;
+    exp_and_left_jacobian(omega, R, jac ? &J_l : nullptr);
     const Eigen::Vector3d p = R * p0_;
     residuals[0] = n_.dot(p + tau - q_);
-    if (jacobians == nullptr || jacobians[0] == nullptr) return true;
-    Eigen::Matrix3d J_l = Eigen::Matrix3d::Identity();
-    if (t > 1e-8) {
-      const Eigen::Matrix3d W = skew(omega);
-      J_l += (1.0 - std::cos(t)) / (t * t) * W + (t - std::sin(t)) / (t * t * t) * W * W;
-    }
+    if (!jac) return true;
     const Eigen::RowVector3d d_omega = p.cross(n_).transpose() * J_l;
     for (int k = 0; k < 3; ++k) {
       jacobians[0][k] = d_omega[k];
@@ -68,12 +76,6 @@ class PlaneResidual final : public ceres::SizedCostFunction<1, 6> {
   }
 
  private:
-  static Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
-    Eigen::Matrix3d m;
-    m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-    return m;
-  }
-
   Eigen::Vector3d p0_, q_, n_;
 };
 
@@ -98,16 +100,9 @@ class PlaneResidualBatch final : public ceres::CostFunction {
                 double** jacobians) const override {
     const Eigen::Map<const Eigen::Vector3d> omega(parameters[0]);
     const Eigen::Map<const Eigen::Vector3d> tau(parameters[0] + 3);
-    const double t = omega.norm();
-    Eigen::Matrix3d R = Eigen::Matrix3d::Identity();
-    if (t > 0.0) R = Eigen::AngleAxisd(t, omega / t).toRotationMatrix();
-    Eigen::Matrix3d J_l = Eigen::Matrix3d::Identity();
     const bool jac = jacobians != nullptr && jacobians[0] != nullptr;
-    if (jac && t > 1e-8) {
-      Eigen::Matrix3d W;
-      W << 0, -omega.z(), omega.y(), omega.z(), 0, -omega.x(), -omega.y(), omega.x(), 0;
-      J_l += (1.0 - std::cos(t)) / (t * t) * W + (t - std::sin(t)) / (t * t * t) * W * W;
-    }
+    Eigen::Matrix3d R, J_l;
+    exp_and_left_jacobian(omega, R, jac ? &J_l : nullptr);
     for (std::size_t i = 0; i < items_.size(); ++i) {
       const Item& it = items_[i];
       const Eigen::Vector3d p = R * it.p0;
