@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_flags.hpp"
 #include "bench_timer.hpp"
 
 namespace {
@@ -110,26 +111,17 @@ nlohmann::json bench_insertion(const PointSet& set, int repeat) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string data_dir = std::getenv("STRATA_DATA_DIR") ? std::getenv("STRATA_DATA_DIR")
-                                                        : STRATA_DEFAULT_DATA_DIR;
-  std::string json_path = "mapping_bench.json";
-  int repeat = 7;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--data" && i + 1 < argc) {
-      data_dir = argv[++i];
-    } else if (a == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--tile-size" && i + 1 < argc) {
-      g_tile_size = std::atoi(argv[++i]);
-    } else if (a == "--json" && i + 1 < argc) {
-      json_path = argv[++i];
-    } else {
-      std::cerr << "mapping_bench: unknown argument '" << a
-                << "' (usage: mapping_bench [--data DIR] [--repeat N] [--tile-size N] [--json FILE])\n";
-      return 2;
-    }
+  const char* env = std::getenv("STRATA_DATA_DIR");
+  const bench::Flags flags(argc, argv,
+                           {{"--data", env ? env : STRATA_DEFAULT_DATA_DIR}, {"--repeat", "7"},
+                            {"--tile-size", std::to_string(mapping::MlsParams{}.tile_size)}, {"--json", "mapping_bench.json"}});
+  if (!flags.ok()) {
+    std::cerr << flags.usage("mapping_bench") << "\n";
+    return 2;
   }
+  const std::string data_dir = flags.text("--data"), json_path = flags.text("--json");
+  const int repeat = std::max(1, flags.integer("--repeat"));
+  g_tile_size = flags.integer("--tile-size");
 
   // The two point sets: the real 3DTK scans and one synthetic tilting-laser scan of 58,644 rays.
   const data::TiltScanPattern pattern;

@@ -17,6 +17,7 @@
 #include <string>
 #include <thread>
 
+#include "bench_flags.hpp"
 #include "bench_timer.hpp"
 
 // estimation_bench includes this file with STRATA_BENCH_ENTRY renamed, to run it in one go.
@@ -25,19 +26,13 @@
 #endif
 int STRATA_BENCH_ENTRY(int argc, char** argv) {
   using namespace strata;
-  std::string json_path = "mcl_bench.json";
-  int repeat = 20;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--json" && i + 1 < argc) {
-      json_path = argv[++i];
-    } else {
-      std::cerr << "mcl_bench: unknown argument '" << a << "' (usage: mcl_bench [--repeat N] [--json FILE])\n";
-      return 2;
-    }
+  const bench::Flags flags(argc, argv, {{"--repeat", "20"}, {"--json", "mcl_bench.json"}});
+  if (!flags.ok()) {
+    std::cerr << flags.usage("mcl_bench") << "\n";
+    return 2;
   }
+  const int repeat = std::max(1, flags.integer("--repeat"));
+  const std::string json_path = flags.text("--json");
   const data::AnalyticScene room = data::demo_room_scene();
   const auto dirs = data::tilt_scan_directions(data::TiltScanPattern{});
   const Eigen::Isometry3d mount(Eigen::Translation3d(0, 0, 0.6));

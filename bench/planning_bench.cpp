@@ -21,6 +21,7 @@
 #include <string>
 #include <thread>
 
+#include "bench_flags.hpp"
 #include "bench_timer.hpp"
 
 namespace {
@@ -64,25 +65,15 @@ double now_s() {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string map_path, json_path = "planning_bench.json";
-  int repeat = 5;
-  double roadmap_seconds = 0.5;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--map" && i + 1 < argc) {
-      map_path = argv[++i];
-    } else if (a == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--roadmap-seconds" && i + 1 < argc) {
-      roadmap_seconds = std::atof(argv[++i]);
-    } else if (a == "--json" && i + 1 < argc) {
-      json_path = argv[++i];
-    } else {
-      std::cerr << "planning_bench: unknown argument '" << a
-                << "' (usage: planning_bench [--map FILE.mls] [--repeat N] [--roadmap-seconds S] [--json FILE])\n";
-      return 2;
-    }
+  const bench::Flags flags(argc, argv,
+                           {{"--map", ""}, {"--repeat", "5"}, {"--roadmap-seconds", "0.5"}, {"--json", "planning_bench.json"}});
+  if (!flags.ok()) {
+    std::cerr << flags.usage("planning_bench") << "\n";
+    return 2;
   }
+  const std::string map_path = flags.text("--map"), json_path = flags.text("--json");
+  const int repeat = std::max(1, flags.integer("--repeat"));
+  const double roadmap_seconds = flags.real("--roadmap-seconds");
   mapping::MlsMap map = map_path.empty() ? synthetic_terrain() : mapping::load_map(map_path);
   const std::string map_name = map_path.empty() ? "synthetic 45 x 45 m terrain" : map_path;
   const std::size_t patches = map.patch_count();

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_flags.hpp"
 #include "bench_timer.hpp"
 
 namespace {
@@ -57,30 +58,18 @@ Run solve(const estimation::PoseGraph& g, CostModel model, int threads, double p
 #define STRATA_BENCH_ENTRY main
 #endif
 int STRATA_BENCH_ENTRY(int argc, char** argv) {
-  std::string data_dir =
-      std::getenv("STRATA_DATA_DIR") ? std::getenv("STRATA_DATA_DIR") : STRATA_DEFAULT_DATA_DIR;
-  std::string json_path = "pose_graph_bench.json";
-  int repeat = 3, threads = 1;
-  bool all = false;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--data" && i + 1 < argc) {
-      data_dir = argv[++i];
-    } else if (a == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--threads" && i + 1 < argc) {
-      threads = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--all") {
-      all = true;
-    } else if (a == "--json" && i + 1 < argc) {
-      json_path = argv[++i];
-    } else {
-      std::cerr << "pose_graph_bench: unknown argument '" << a
-                << "' (usage: pose_graph_bench [--data DIR] [--repeat N] [--threads N] [--all] "
-                   "[--json FILE])\n";
-      return 2;
-    }
+  const char* env = std::getenv("STRATA_DATA_DIR");
+  const strata::bench::Flags flags(argc, argv,
+                           {{"--data", env ? env : STRATA_DEFAULT_DATA_DIR}, {"--repeat", "3"}, {"--threads", "1"},
+                            {"--json", "pose_graph_bench.json"}},
+                           {"--all"});
+  if (!flags.ok()) {
+    std::cerr << flags.usage("pose_graph_bench") << "\n";
+    return 2;
   }
+  const std::string data_dir = flags.text("--data"), json_path = flags.text("--json");
+  const int repeat = std::max(1, flags.integer("--repeat")), threads = std::max(1, flags.integer("--threads"));
+  const bool all = flags.has("--all");
   const std::string dir = data_dir + "/se_sync_pose_graphs";
   if (!std::filesystem::is_directory(dir)) {
     std::cerr << "pose_graph_bench: no pose graphs at " << dir << " (set STRATA_DATA_DIR)\n";

@@ -26,6 +26,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench_flags.hpp"
 #include "bench_timer.hpp"
 
 namespace {
@@ -145,23 +146,16 @@ nlohmann::json errors(const Eigen::Isometry3d& T_ref, const Eigen::Isometry3d& T
 #define STRATA_BENCH_ENTRY main
 #endif
 int STRATA_BENCH_ENTRY(int argc, char** argv) {
-  std::string data_dir =
-      std::getenv("STRATA_DATA_DIR") ? std::getenv("STRATA_DATA_DIR") : STRATA_DEFAULT_DATA_DIR;
-  std::string json_path = "registration_bench.json";
-  int repeat = 3;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--data" && i + 1 < argc) {
-      data_dir = argv[++i];
-    } else if (a == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--json" && i + 1 < argc) {
-      json_path = argv[++i];
-    } else {
-      std::cerr << "usage: registration_bench [--data DIR] [--repeat N] [--json FILE]\n";
-      return 2;
-    }
+  const char* env = std::getenv("STRATA_DATA_DIR");
+  const strata::bench::Flags flags(argc, argv,
+                           {{"--data", env ? env : STRATA_DEFAULT_DATA_DIR}, {"--repeat", "3"},
+                            {"--json", "registration_bench.json"}});
+  if (!flags.ok()) {
+    std::cerr << flags.usage("registration_bench") << "\n";
+    return 2;
   }
+  const std::string data_dir = flags.text("--data"), json_path = flags.text("--json");
+  const int repeat = std::max(1, flags.integer("--repeat"));
   const std::vector<Pair> pairs = load_pairs(data_dir);
   if (pairs.empty()) {
     std::cerr << "registration_bench: no registration pairs under " << data_dir

@@ -18,6 +18,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_flags.hpp"
 #include "bench_timer.hpp"
 
 namespace {
@@ -42,27 +43,19 @@ const Site kSites[] = {{"origin (start)", 0.0, 0.0, 0.0},
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string world_path = std::string(STRATA_SOURCE_DIR) + "/data/worlds/campus.sdf";
-  std::string robot_path = std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf";
-  std::string json_path = "sim_bench.json";
-  int repeat = 20;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    if (a == "--world" && i + 1 < argc) {
-      world_path = argv[++i];
-    } else if (a == "--robot" && i + 1 < argc) {
-      robot_path = argv[++i];
-    } else if (a == "--repeat" && i + 1 < argc) {
-      repeat = std::max(1, std::atoi(argv[++i]));
-    } else if (a == "--json" && i + 1 < argc) {
-      json_path = argv[++i];
-    } else {
-      std::cerr
-          << "sim_bench: unknown argument '" << a
-          << "' (usage: sim_bench [--world FILE] [--robot FILE] [--repeat N] [--json FILE])\n";
-      return 2;
-    }
+  const strata::bench::Flags flags(
+      argc, argv,
+      {{"--world", std::string(STRATA_SOURCE_DIR) + "/data/worlds/campus.sdf"},
+       {"--robot", std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"},
+       {"--repeat", "20"},
+       {"--json", "sim_bench.json"}});
+  if (!flags.ok()) {
+    std::cerr << flags.usage("sim_bench") << "\n";
+    return 2;
   }
+  const std::string world_path = flags.text("--world"), robot_path = flags.text("--robot");
+  const std::string json_path = flags.text("--json");
+  const int repeat = std::max(1, flags.integer("--repeat"));
   try {
     const sim::World world = sim::load_world(world_path);
     std::size_t triangles = 0;
