@@ -93,10 +93,10 @@ RayCaster::~RayCaster() = default;
 RayCaster::RayCaster(RayCaster&&) noexcept = default;
 RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
 
-std::optional<RayHit> RayCaster::cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d,
-                                      float t_min, float t_max) const {
-  RTCIntersectContext ctx;
-  rtcInitIntersectContext(&ctx);
+namespace {
+
+// One Embree ray from o along d over [t_min, t_max], with no hit yet.
+RTCRayHit single_ray(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t_min, float t_max) {
   RTCRayHit rh;
   rh.ray.org_x = o.x();
   rh.ray.org_y = o.y();
@@ -112,6 +112,16 @@ std::optional<RayHit> RayCaster::cast(const Eigen::Vector3f& o, const Eigen::Vec
   rh.ray.flags = 0;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return rh;
+}
+
+}  // namespace
+
+std::optional<RayHit> RayCaster::cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d,
+                                      float t_min, float t_max) const {
+  RTCIntersectContext ctx;
+  rtcInitIntersectContext(&ctx);
+  RTCRayHit rh = single_ray(o, d, t_min, t_max);
   rtcIntersect1(impl_->scene, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   return RayHit{rh.ray.tfar, impl_->face_normal(rh.hit.geomID, rh.hit.primID), rh.hit.geomID};
@@ -124,21 +134,7 @@ std::vector<RayHit> RayCaster::cast_all(const Eigen::Vector3f& o, const Eigen::V
   rtcInitIntersectContext(&ctx.base);
   ctx.base.filter = collect_hit;
   ctx.hits = &raw;
-  RTCRayHit rh;
-  rh.ray.org_x = o.x();
-  rh.ray.org_y = o.y();
-  rh.ray.org_z = o.z();
-  rh.ray.dir_x = d.x();
-  rh.ray.dir_y = d.y();
-  rh.ray.dir_z = d.z();
-  rh.ray.tnear = t_min;
-  rh.ray.tfar = t_max;
-  rh.ray.time = 0.0f;
-  rh.ray.mask = 0xFFFFFFFFu;
-  rh.ray.id = 0;
-  rh.ray.flags = 0;
-  rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-  rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCRayHit rh = single_ray(o, d, t_min, t_max);
   rtcIntersect1(impl_->scene, &ctx.base, &rh);
   std::sort(raw.begin(), raw.end());
   raw.erase(std::unique(raw.begin(), raw.end()), raw.end());
