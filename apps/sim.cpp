@@ -17,29 +17,10 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "parse_position.hpp"
 
 namespace strata::apps {
 namespace {
-
-// "a,b,c" -> numbers; `what` names the option in errors.
-std::vector<double> parse_numbers(const std::string& text, const std::string& what) {
-  std::vector<double> v;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, ',');) {
-    std::size_t pos = 0;
-    double x = 0;
-    try {
-      x = std::stod(item, &pos);
-    } catch (const std::exception&) {
-      pos = 0;
-    }
-    while (pos < item.size() && item[pos] == ' ') ++pos;
-    if (pos == 0 || pos != item.size())
-      throw std::invalid_argument(what + ": '" + item + "' is not a number");
-    v.push_back(x);
-  }
-  return v;
-}
 
 struct Pose2 {
   double x = 0, y = 0, yaw = 0;
