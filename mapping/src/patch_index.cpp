@@ -2,6 +2,7 @@
 #include <strata/mapping/patch_index.hpp>
 
 #include <algorithm>
+#include <optional>
 #include <cmath>
 
 namespace strata::mapping {
@@ -89,17 +90,10 @@ PatchIndex build_patch_index(const MlsMap& map, std::vector<TileIndex> tiles) {
           const PatchRange cand = nt->patches(nlocal);
           const std::int64_t slot = around_slot[ty][tx];
           for (int i = 0; i < own.size(); ++i) {
-            // The closest top within the limit (neighbour_in, inlined for the tile walk).
-            int best = -1;
-            float best_dz = limit;
-            for (int j = 0; j < cand.size(); ++j) {
-              const float dz = std::abs(cand[j].mean - own[i].mean);
-              if (dz <= best_dz) {
-                best_dz = dz;
-                best = j;
-              }
-            }
-            if (best < 0) continue;
+            // The rule of neighbour_in, on the tile looked up once above.
+            const std::optional<int> level = closest_level(cand, own[i].mean, limit);
+            if (!level) continue;
+            const int best = *level;
             if (slot < 0) {
               index.neighbours[base + static_cast<std::uint32_t>(i)][k] = kNeighbourNotIndexed;
               continue;
