@@ -92,9 +92,8 @@ void export_ply(const MlsMap& map, const std::string& path, const PlyExportParam
 namespace {
 
 // One RGBA pixel per cell over the map's bounds (north up), coloured by `colour` of each cell.
-void export_raster(const MlsMap& map, const std::string& path, const char* what,
+void export_raster(const MlsMap& map, const MapStats& stats, const std::string& path, const char* what,
                    const std::function<bool(CellIndex, PatchRange, detail::Rgb&)>& colour) {
-  const MapStats stats = compute_stats(map);
   if (stats.patches == 0) throw std::invalid_argument(std::string(what) + ": the map is empty");
   const double r = map.resolution();
   const CellIndex lo = map.cell_at(stats.min.x() + 0.5 * r, stats.min.y() + 0.5 * r);
@@ -145,7 +144,7 @@ void export_raster(const MlsMap& map, const std::string& path, const char* what,
 
 void export_height_png(const MlsMap& map, const std::string& path) {
   const MapStats stats = compute_stats(map);
-  export_raster(map, path, "export_height_png", [&](CellIndex, PatchRange patches, detail::Rgb& rgb) {
+  export_raster(map, stats, path, "export_height_png", [&](CellIndex, PatchRange patches, detail::Rgb& rgb) {
     const Patch& top = patches[patches.size() - 1];
     rgb = detail::height_colour(top.mean, stats.min.z(), stats.max.z());
     if (top.is_vertical()) {
@@ -159,7 +158,7 @@ void export_traversability_png(const MlsMap& map, const TraversabilityMap& layer
                                const std::string& path, const std::vector<CellIndex>& highlight) {
   std::unordered_set<std::uint64_t> marked;
   for (const CellIndex c : highlight) marked.insert(tile_key({c.x, c.y}));
-  export_raster(map, path, "export_traversability_png",
+  export_raster(map, compute_stats(map), path, "export_traversability_png",
                 [&](CellIndex c, PatchRange patches, detail::Rgb& rgb) {
                   if (marked.count(tile_key({c.x, c.y}))) {
                     rgb = {30, 60, 255};
