@@ -73,10 +73,8 @@ ceres::Problem::Options problem_options() {
 
 // T <- Exp(omega) T, then translated by tau (the perturbation of plane_residual.hpp).
 Eigen::Isometry3d apply_delta(const double* delta, const Eigen::Isometry3d& T) {
-  const Eigen::Vector3d omega(delta[0], delta[1], delta[2]);
-  const double angle = omega.norm();
-  const Eigen::Matrix3d R = angle > 0.0 ? Eigen::AngleAxisd(angle, omega / angle).toRotationMatrix()
-                                        : Eigen::Matrix3d::Identity();
+  Eigen::Matrix3d R;
+  exp_and_left_jacobian(Eigen::Vector3d(delta[0], delta[1], delta[2]), R, nullptr);
   Eigen::Isometry3d out = Eigen::Isometry3d::Identity();
   out.linear() = R * T.linear();
   out.translation() = R * T.translation() + Eigen::Vector3d(delta[3], delta[4], delta[5]);
