@@ -9,6 +9,14 @@
 
 namespace strata::bench {
 
+#ifdef STRATA_DEFAULT_DATA_DIR
+/// The shared data folder: STRATA_DATA_DIR, else the path CMake compiled in.
+inline std::string default_data_dir() {
+  const char* env = std::getenv("STRATA_DATA_DIR");
+  return env && *env ? env : STRATA_DEFAULT_DATA_DIR;
+}
+#endif
+
 class Flags {
  public:
   /// `values`: flags taking a value, with their defaults; `switches`: flags without one.

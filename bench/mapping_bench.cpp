@@ -111,9 +111,8 @@ nlohmann::json bench_insertion(const PointSet& set, int repeat) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const char* env = std::getenv("STRATA_DATA_DIR");
   const bench::Flags flags(argc, argv,
-                           {{"--data", env ? env : STRATA_DEFAULT_DATA_DIR}, {"--repeat", "7"},
+                           {{"--data", strata::bench::default_data_dir()}, {"--repeat", "7"},
                             {"--tile-size", std::to_string(mapping::MlsParams{}.tile_size)}, {"--json", "mapping_bench.json"}});
   if (!flags.ok()) {
     std::cerr << flags.usage("mapping_bench") << "\n";

@@ -58,9 +58,8 @@ Run solve(const estimation::PoseGraph& g, CostModel model, int threads, double p
 #define STRATA_BENCH_ENTRY main
 #endif
 int STRATA_BENCH_ENTRY(int argc, char** argv) {
-  const char* env = std::getenv("STRATA_DATA_DIR");
   const strata::bench::Flags flags(argc, argv,
-                           {{"--data", env ? env : STRATA_DEFAULT_DATA_DIR}, {"--repeat", "3"}, {"--threads", "1"},
+                           {{"--data", strata::bench::default_data_dir()}, {"--repeat", "3"}, {"--threads", "1"},
                             {"--json", "pose_graph_bench.json"}},
                            {"--all"});
   if (!flags.ok()) {

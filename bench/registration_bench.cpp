@@ -146,9 +146,8 @@ nlohmann::json errors(const Eigen::Isometry3d& T_ref, const Eigen::Isometry3d& T
 #define STRATA_BENCH_ENTRY main
 #endif
 int STRATA_BENCH_ENTRY(int argc, char** argv) {
-  const char* env = std::getenv("STRATA_DATA_DIR");
   const strata::bench::Flags flags(argc, argv,
-                           {{"--data", env ? env : STRATA_DEFAULT_DATA_DIR}, {"--repeat", "3"},
+                           {{"--data", strata::bench::default_data_dir()}, {"--repeat", "3"},
                             {"--json", "registration_bench.json"}});
   if (!flags.ok()) {
     std::cerr << flags.usage("registration_bench") << "\n";
