@@ -72,7 +72,7 @@ mapping::MlsMap build_mls(const PointSet& set) {
   mp.tile_size = g_tile_size;
   mapping::MlsMap map(mp);
   mapping::InsertParams ip;
-  ip.record_touched_cells = false;
+  ip.record_delta = false;
   for (const auto& s : set.scans) mapping::insert_scan(map, s, ip);
   return map;
 }

@@ -4,6 +4,7 @@ strata_add_module(mapping
     src/cell_update.cpp
     src/tile.cpp
     src/mls_map.cpp
+    src/map_delta.cpp
     src/insert_scan.cpp
     src/raycast.cpp
     src/neighbours.cpp

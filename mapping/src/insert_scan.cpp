@@ -100,6 +100,7 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
     throw std::invalid_argument("insert_scan: sensor pose is not finite");
   }
   InsertStats stats;
+  stats.delta.base_revision = stats.delta.revision = map.revision();
   if (scan.points.empty()) return stats;
 
   // Pass 1: filter, transform, find each point's tile; nothing touches the map until all points
@@ -178,7 +179,7 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
 
   // Pass 3: one read-modify-write of each touched cell.
   const MlsParams& mp = map.params();
-  std::vector<Patch> cell;
+  std::vector<Patch> cell, old;
   cell.reserve(16);
   float min_h = INFINITY, max_h = -INFINITY;
   for (std::size_t begin = 0; begin < points.size();) {
@@ -191,6 +192,7 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
     const int local = static_cast<int>(key & ((1u << (2 * log2)) - 1));
     const PatchRange existing = tile.patches(local);
     cell.assign(existing.begin(), existing.end());
+    if (params.record_delta) old = cell;
     for (std::size_t i = begin; i < end; ++i) {
       if (insert_height(cell, points[i].z, points[i].var, mp)) {
         ++stats.inserted;
@@ -201,13 +203,19 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
     tile.set_patches(local, cell.data(), static_cast<int>(cell.size()));
     min_h = std::min(min_h, cell.front().bottom());
     max_h = std::max(max_h, cell.back().mean);
-    if (params.record_touched_cells) {
+    if (params.record_delta) {
       const TileIndex ti = touched_tiles[key >> (2 * log2)];
-      stats.touched_cells.push_back({ti.x * (1 << log2) + (local & mask), ti.y * (1 << log2) + (local >> log2)});
+      stats.delta.add_cell({ti.x * (1 << log2) + (local & mask), ti.y * (1 << log2) + (local >> log2)},
+                           old.data(), static_cast<int>(old.size()), cell.data(),
+                           static_cast<int>(cell.size()), static_cast<float>(mp.gap));
     }
     begin = end;
   }
   map.note_heights(min_h, max_h);
+  if (!points.empty()) {
+    stats.delta.revision = map.raise_revision();
+    stats.delta.full = !params.record_delta;  // changed without saying where
+  }
   return stats;
 }
 

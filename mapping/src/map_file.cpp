@@ -201,6 +201,7 @@ MlsMap decode_map(const std::string& bytes, const std::string& name) {
   if (total != patch_count) r.fail("header patch count does not match the tiles", 56);
   if (r.pos() != bytes.size() - 4) r.fail("unexpected bytes after the last tile", r.pos());
   map.shrink_to_fit();
+  map.raise_revision();  // a loaded map is a change from the empty map it started as
   return map;
 }
 

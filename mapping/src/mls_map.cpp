@@ -49,6 +49,7 @@ void MlsMap::set_patches(CellIndex c, const Patch* patches, int n) {
     max_height_ = std::max(max_height_, patches[n - 1].mean);
   }
   tile(tile_of(c)).set_patches(local_index(c), patches, n);
+  ++revision_;
 }
 
 void MlsMap::for_each_tile(const std::function<void(TileIndex, const Tile&)>& fn) const {

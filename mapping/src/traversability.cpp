@@ -220,6 +220,7 @@ TraversabilityMap compute_traversability(const MlsMap& map, const Traversability
   if (!problem.empty()) throw std::invalid_argument("compute_traversability: " + problem);
   TraversabilityMap layer;
   layer.tile_log2 = map.tile_log2();
+  layer.revision = map.revision();
   const PatchIndex index = build_patch_index(map);
   compute_region(layer, map, index, std::vector<std::uint8_t>(index.size(), 0), params);
   return layer;
@@ -232,6 +233,7 @@ void update_traversability(TraversabilityMap& layer, const MlsMap& map,
   if (layer.tile_log2 != map.tile_log2()) {
     throw std::invalid_argument("update_traversability: layer and map have different tile sizes");
   }
+  layer.revision = map.revision();
   if (touched.empty()) return;
   const int K = propagation_iterations(params, map.resolution());
   const int window = 2 * K + 1;
@@ -265,6 +267,16 @@ void update_traversability(TraversabilityMap& layer, const MlsMap& map,
     if (it != dist.end()) d[i] = it->second;
   }
   compute_region(layer, map, index, d, params);
+}
+
+void update_traversability(TraversabilityMap& layer, const MlsMap& map, const MapDelta& delta,
+                           const TraversabilityParams& params) {
+  if (!delta.follows(layer.revision) || delta.revision != map.revision() ||
+      layer.tile_log2 != map.tile_log2()) {
+    layer = compute_traversability(map, params);
+    return;
+  }
+  update_traversability(layer, map, delta.cells, params);
 }
 
 }  // namespace strata::mapping

@@ -7,6 +7,7 @@ strata_add_test_suite(mapping
     map_file_test.cpp
     map_export_test.cpp
     traversability_test.cpp
+    map_delta_test.cpp
     threedtk_map_test.cpp
   DEPS strata::mapping strata::data
 )

@@ -96,9 +96,9 @@ TEST(InsertScan, PoseMovesPointsAndTouchedCellsAreListedOnce) {
   // Rotated 90 degrees: sensor x points along world y, sensor y along world -x.
   EXPECT_EQ(map.patches(map.cell_at(9.95, -18.95)).size(), 1);
   EXPECT_EQ(map.patches(map.cell_at(9.95, -17.95)).size(), 1);
-  ASSERT_EQ(st.touched_cells.size(), 2u);
+  ASSERT_EQ(st.delta.cells.size(), 2u);
   std::set<std::pair<int, int>> cells;
-  for (CellIndex c : st.touched_cells) cells.insert({c.x, c.y});
+  for (CellIndex c : st.delta.cells) cells.insert({c.x, c.y});
   EXPECT_EQ(cells.size(), 2u);
   EXPECT_TRUE(cells.count({99, -190}));
   EXPECT_TRUE(cells.count({99, -180}));

@@ -156,7 +156,7 @@ TEST(Traversability, IncrementalUpdateEqualsFullRecomputation) {
   for (int k = 0; k < 3; ++k) {
     pose.translation() = Eigen::Vector3d(-1.0 + 1.5 * k, -1.0 + 0.7 * k, 0.6);
     const InsertStats st = insert_scan(map, data::simulate_scan(room, pose, dirs, 30.0, 0.01, 2 + k));
-    update_traversability(layer, map, st.touched_cells);
+    update_traversability(layer, map, st.delta.cells);
     EXPECT_TRUE(layer == compute_traversability(map)) << "after scan " << k;
   }
   EXPECT_GT(layer.size(), 10000u);

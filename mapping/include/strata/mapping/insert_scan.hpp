@@ -3,6 +3,7 @@
 
 #include <strata/data/scan.hpp>
 #include <strata/mapping/cell_index.hpp>
+#include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/mls_map.hpp>
 
 #include <cstddef>
@@ -26,7 +27,7 @@ struct InsertParams {
   double max_range = 1e9;                ///< Points this far or farther are dropped [m].
   double max_abs_coordinate = 1e6;       ///< A point beyond this in the map frame is an error [m].
   SensorNoise noise;
-  bool record_touched_cells = true;      ///< Fill InsertStats::touched_cells.
+  bool record_delta = true;              ///< Fill InsertStats::delta (off: its cells stay empty).
 };
 
 /// Empty when usable, otherwise a one-line description of the first bad value.
@@ -37,7 +38,9 @@ struct InsertStats {
   std::size_t dropped_nonfinite = 0; ///< NaN or Inf coordinates.
   std::size_t dropped_range = 0;     ///< Outside [min_range, max_range).
   std::size_t dropped_cell_full = 0; ///< Cell already held the maximum number of patches.
-  std::vector<CellIndex> touched_cells;  ///< Each cell that received a point, once.
+  /// The change: each cell that received a point, once, with how its patches moved. The map's
+  /// revision rises by one when any point went in (base_revision == revision otherwise).
+  MapDelta delta;
 };
 
 /// Inserts `scan` (points in the sensor frame, posed by scan.T_world_sensor) into `map`.

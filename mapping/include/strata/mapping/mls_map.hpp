@@ -16,6 +16,10 @@
 
 namespace strata::mapping {
 
+struct MapDelta;
+class MlsMap;
+MapDelta replace_map(MlsMap& map, MlsMap rebuilt);
+
 /// An MLS map. Cells live in tiles of tile_size x tile_size, allocated on demand and found by a
 /// hash of the tile index, so the map grows without bound in x and y. A value type: copies are
 /// deep. Not thread-safe for writes; concurrent reads are fine.
@@ -53,8 +57,16 @@ class MlsMap {
   /// The tile, allocated when missing.
   Tile& tile(TileIndex t);
 
-  /// Replaces the patches of a cell (sorted by height, disjoint, at most 255).
+  /// Replaces the patches of a cell (sorted by height, disjoint, at most 255). Raises the
+  /// revision but returns no delta: layers derived from the map recompute in full afterwards.
+  /// Changes that layers follow incrementally go through insert_scan or apply_edits.
   void set_patches(CellIndex c, const Patch* patches, int n);
+
+  /// Counts the changes of the patches (DESIGN.md 2, "Revisions and deltas"); copies keep it.
+  /// A derived layer records the revision it reflects.
+  std::uint64_t revision() const { return revision_; }
+  /// Marks one change; for writers that fill tiles directly (insertion, edits, decoding).
+  std::uint64_t raise_revision() { return ++revision_; }
 
   /// Calls fn(TileIndex, const Tile&) for every allocated tile, in unspecified order.
   void for_each_tile(const std::function<void(TileIndex, const Tile&)>& fn) const;
@@ -84,12 +96,13 @@ class MlsMap {
   /// Compacts every tile (drops relocation garbage and spare capacity).
   void shrink_to_fit();
 
-  /// Same parameters and the same patches in every cell (storage layout may differ).
+  /// Same parameters and the same patches in every cell (storage layout and revision may differ).
   bool operator==(const MlsMap& other) const;
   bool operator!=(const MlsMap& other) const { return !(*this == other); }
 
  private:
   void note_tile(TileIndex t);
+  friend MapDelta replace_map(MlsMap& map, MlsMap rebuilt);
 
   MlsParams params_;
   int tile_log2_;
@@ -98,6 +111,7 @@ class MlsMap {
   TileBounds bounds_{};
   float min_height_ = INFINITY;
   float max_height_ = -INFINITY;
+  std::uint64_t revision_ = 0;
 };
 
 }  // namespace strata::mapping

@@ -2,6 +2,7 @@
 /// @file Traversability of every patch (DESIGN.md section 3, paper section 2.1).
 
 #include <strata/mapping/cell_index.hpp>
+#include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/neighbours.hpp>
 
@@ -44,7 +45,11 @@ class TraversabilityMap {
   std::optional<float> base(PatchRef ref) const;
   /// Patches held.
   std::size_t size() const;
+  /// Same values for the same patches (the revisions may differ).
   bool operator==(const TraversabilityMap& other) const;
+
+  /// Revision of the map these values reflect (MlsMap::revision).
+  std::uint64_t revision = 0;
 
   /// Storage of one tile: per cell the offset of its first patch (cells + 1 entries).
   struct TileLayer {
@@ -69,6 +74,12 @@ TraversabilityMap compute_traversability(const MlsMap& map, const Traversability
 /// gives exactly what compute_traversability gives on the new map.
 void update_traversability(TraversabilityMap& layer, const MlsMap& map,
                            const std::vector<CellIndex>& touched,
+                           const TraversabilityParams& params = {});
+
+/// The same from a map delta (DESIGN.md 2): incremental when the delta follows the layer's
+/// revision, a full recomputation otherwise (a full delta, a missed change). Afterwards the layer
+/// reflects map.revision().
+void update_traversability(TraversabilityMap& layer, const MlsMap& map, const MapDelta& delta,
                            const TraversabilityParams& params = {});
 
 }  // namespace strata::mapping
