@@ -26,7 +26,7 @@ strata_add_module(estimation
     src/registration/pose_refinement.cpp
     src/registration/registration_params.cpp
     src/registration/register_scans.cpp
-    src/registration/map_surfaces.cpp
+    src/registration/registration_map_layer.cpp
     src/registration/register_scan_to_map.cpp
   PUBLIC_DEPS strata::mapping strata::data Eigen3::Eigen
   PRIVATE_DEPS Ceres::ceres strata_pcl

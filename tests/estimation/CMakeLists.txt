@@ -11,5 +11,6 @@ strata_add_test_suite(estimation
     registration_synthetic_test.cpp
     preprocess_test.cpp
     cloud_readers_test.cpp
+    derived_layers_test.cpp
   DEPS strata::estimation strata::mapping strata::data
 )

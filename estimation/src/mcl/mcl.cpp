@@ -67,32 +67,91 @@ std::string validate(const MclParams& p) {
 MonteCarloLocalization::MonteCarloLocalization(const mapping::MlsMap& map,
                                                const mapping::TraversabilityMap* layer,
                                                const MclParams& params)
-    : map_(map), params_(params), rng_(params.seed) {
+    : map_(map), layer_(layer), params_(params), rng_(params.seed) {
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("MonteCarloLocalization: " + problem);
   tracking_table_ = detail::BeamLogLikelihood(params.sigma_hit, params.outlier_probability);
   global_table_ = detail::BeamLogLikelihood(params.sigma_hit_global, params.outlier_probability);
-  map.for_each_cell([&](mapping::CellIndex c, mapping::PatchRange patches) {
-    const Eigen::Vector2d xy = map.cell_center(c);
-    for (int i = 0; i < patches.size(); ++i) {
-      if (patches[i].is_vertical()) continue;
-      if (layer) {
-        const auto t = layer->value({c, i});
-        if (!t || *t <= 0.0f) continue;
-      }
-      candidates_.emplace_back(static_cast<float>(xy.x()), static_cast<float>(xy.y()), patches[i].mean);
-    }
-  });
+  if (params.update_margin_cells < 0) {
+    throw std::invalid_argument("MonteCarloLocalization: update_margin_cells must be >= 0");
+  }
+  update(map, mapping::full_delta(0, map.revision()));
   if (candidates_.empty()) {
     throw std::invalid_argument("MonteCarloLocalization: the map has no patch a robot could stand on");
   }
 }
 
+void MonteCarloLocalization::refresh_cell(mapping::CellIndex c) {
+  const std::uint64_t key = mapping::tile_key({c.x, c.y});
+  std::vector<Eigen::Vector3f> found;
+  const mapping::PatchRange patches = map_.patches(c);
+  const Eigen::Vector2d xy = map_.cell_center(c);
+  for (int i = 0; i < patches.size(); ++i) {
+    if (patches[i].is_vertical()) continue;
+    if (layer_) {
+      const auto t = layer_->value({c, i});
+      if (!t || *t <= 0.0f) continue;
+    }
+    found.emplace_back(static_cast<float>(xy.x()), static_cast<float>(xy.y()), patches[i].mean);
+  }
+  if (found.empty()) {
+    candidates_.erase(key);
+  } else {
+    candidates_[key] = std::move(found);
+  }
+}
+
+void MonteCarloLocalization::update(const mapping::MlsMap& map, const mapping::MapDelta& delta) {
+  if (&map != &map_) throw std::invalid_argument("MonteCarloLocalization::update: not the filter's map");
+  flat_stale_ = true;
+  if (!delta.follows(revision_) || delta.revision != map.revision()) {
+    candidates_.clear();
+    map.for_each_cell([&](mapping::CellIndex c, mapping::PatchRange) { refresh_cell(c); });
+    revision_ = map.revision();
+    return;
+  }
+  // Traversability, and with it a patch's candidacy, moves up to its propagation reach.
+  const int m = params_.update_margin_cells;
+  std::vector<std::uint64_t> cells;
+  for (const mapping::CellIndex c : delta.cells) {
+    for (int dy = -m; dy <= m; ++dy) {
+      for (int dx = -m; dx <= m; ++dx) cells.push_back(mapping::tile_key({c.x + dx, c.y + dy}));
+    }
+  }
+  std::sort(cells.begin(), cells.end());
+  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
+  for (const std::uint64_t key : cells) {
+    const mapping::TileIndex t = mapping::tile_from_key(key);  // the same packing as a cell's
+    refresh_cell({t.x, t.y});
+  }
+  revision_ = map.revision();
+}
+
+const std::vector<Eigen::Vector3f>& MonteCarloLocalization::flat_candidates() {
+  if (flat_stale_) {
+    flat_ = candidates();
+    flat_stale_ = false;
+  }
+  return flat_;
+}
+
+std::vector<Eigen::Vector3f> MonteCarloLocalization::candidates() const {
+  // In the map's cell order: the same draws for the same map, however it was updated.
+  std::vector<Eigen::Vector3f> out;
+  map_.for_each_cell([&](mapping::CellIndex c, mapping::PatchRange) {
+    const auto it = candidates_.find(mapping::tile_key({c.x, c.y}));
+    if (it != candidates_.end()) out.insert(out.end(), it->second.begin(), it->second.end());
+  });
+  return out;
+}
+
 Particle MonteCarloLocalization::random_particle() {
-  std::uniform_int_distribution<std::size_t> pick(0, candidates_.size() - 1);
+  const std::vector<Eigen::Vector3f>& candidates = flat_candidates();
+  if (candidates.empty()) throw std::logic_error("MonteCarloLocalization: the map has no candidate patch left");
+  std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
   std::uniform_real_distribution<double> jitter(-0.5 * map_.resolution(), 0.5 * map_.resolution());
   std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
-  const Eigen::Vector3f& c = candidates_[pick(rng_)];
+  const Eigen::Vector3f& c = candidates[pick(rng_)];
   return {c.x() + jitter(rng_), c.y() + jitter(rng_), yaw(rng_), c.z(), 1.0};
 }
 

@@ -3,7 +3,6 @@
 #include <strata/estimation/register_scan_to_map.hpp>
 
 #include "coarse_alignment.hpp"
-#include "map_surfaces.hpp"
 #include "pose_refinement.hpp"
 
 namespace strata::estimation {
@@ -16,7 +15,7 @@ constexpr double kWallSpanMargin = 0.05;
 // The closest surface to p: the horizontal patch of its cell nearest in height, or a wall line
 // around it whose span holds p's height. Sets c.n to zero when nothing is within max_distance.
 detail::Correspondence closest_surface(const Eigen::Vector3d& p, const mapping::MlsMap& map,
-                                       const detail::MapSurfaces& surfaces, int radius,
+                                       const RegistrationMapLayer& surfaces, int radius,
                                        double max_distance) {
   detail::Correspondence best;
   best.n.setZero();
@@ -33,9 +32,9 @@ detail::Correspondence closest_surface(const Eigen::Vector3d& p, const mapping::
   }
   for (int dy = -radius; dy <= radius; ++dy) {
     for (int dx = -radius; dx <= radius; ++dx) {
-      const auto it = surfaces.walls.find(detail::cell_key({cell.x + dx, cell.y + dy}));
-      if (it == surfaces.walls.end()) continue;
-      for (const detail::Wall& w : it->second) {
+      const std::vector<WallLine>* walls = surfaces.walls({cell.x + dx, cell.y + dy});
+      if (!walls) continue;
+      for (const WallLine& w : *walls) {
         if (p.z() < w.bottom - kWallSpanMargin || p.z() > w.top + kWallSpanMargin) continue;
         const double r = std::abs(w.n.dot(p.head<2>() - w.q));
         if (r < best.distance) {
@@ -57,6 +56,19 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
                                         const RegistrationParams& params) {
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("register_scan_to_map: " + problem);
+  return register_scan_to_map(source, map, RegistrationMapLayer(map, params.refine.wall_search_cells),
+                              T_map_source_init, params);
+}
+
+RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& source,
+                                        const mapping::MlsMap& map, const RegistrationMapLayer& surfaces,
+                                        const Eigen::Isometry3d& T_map_source_init,
+                                        const RegistrationParams& params) {
+  const std::string problem = validate(params);
+  if (!problem.empty()) throw std::invalid_argument("register_scan_to_map: " + problem);
+  if (surfaces.wall_search_cells() != params.refine.wall_search_cells) {
+    throw std::invalid_argument("register_scan_to_map: the layer's wall_search_cells differs from the params'");
+  }
   using detail::failed_result;
   if (!T_map_source_init.matrix().allFinite()) {
     return failed_result(T_map_source_init, RegistrationFailure::invalid_input,
@@ -71,9 +83,9 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
   }
 
   const int radius = params.refine.wall_search_cells;
-  const detail::MapSurfaces surfaces = detail::map_surfaces(map, radius);
-  const detail::CoarseAlignment coarse =
-      detail::coarse_align(source, surfaces.cloud, T_map_source_init, params.coarse);
+  const Eigen::Vector2d centre = T_map_source_init.translation().head<2>();
+  const detail::CoarseAlignment coarse = detail::coarse_align(
+      source, surface_samples(map, centre, params.coarse.map_radius), T_map_source_init, params.coarse);
 
   const double max_distance = params.refine.max_correspondence_distance;
   const detail::Associate associate = [&](const std::vector<Eigen::Vector3d>& points,

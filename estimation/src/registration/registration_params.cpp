@@ -19,6 +19,7 @@ std::string validate(const RegistrationParams& params) {
     }
     if (c.max_iterations < 1) return "coarse.max_iterations must be >= 1";
     if (!(c.transformation_epsilon >= 0.0)) return "coarse.transformation_epsilon must be >= 0";
+    if (!positive(c.map_radius)) return "coarse.map_radius must be > 0";
   }
   if (!positive(r.max_correspondence_distance)) {
     return "refine.max_correspondence_distance must be > 0";

@@ -3,6 +3,7 @@
 /// particles on the terrain, an odometry motion model, a beam-endpoint likelihood against the
 /// patches, low-variance resampling, and recovery from kidnapping (augmented MCL).
 
+#include <strata/mapping/map_layer.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/traversability.hpp>
 
@@ -11,6 +12,7 @@
 #include <cstdint>
 #include <random>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace strata::estimation {
@@ -73,6 +75,10 @@ struct MclParams {
   /// A cloud tighter than this (std-dev in x and y [m], yaw [rad]) is converged; a larger
   /// (global) cloud is then halved at each update until it holds num_particles.
   double converged_xy = 0.3, converged_yaw = 0.15;
+  /// After a map change, the candidate patches (for global initialisation and recovery) of the
+  /// cells within this many cells of the touched ones are refreshed; at least traversability's
+  /// K + 1, the reach of its propagation [cells].
+  int update_margin_cells = 8;
   std::uint64_t seed = 1;
 };
 
@@ -93,14 +99,24 @@ struct PoseEstimate {
   bool converged = false;
 };
 
-/// The filter. Holds a reference to the map (which must outlive it); not thread-safe.
-class MonteCarloLocalization {
+/// The filter. Holds a reference to the map (and the traversability layer), which must outlive
+/// it; not thread-safe. A derived layer of the map: after each change of the map call update()
+/// (the mapping pipeline does) so that global initialisation and recovery draw from the current
+/// patches. Particles hold heights, not patch indices, so merges never leave them dangling.
+class MonteCarloLocalization final : public mapping::MapLayer {
  public:
   /// `layer` (may be null) restricts global initialisation and recovery to traversable patches;
   /// without it, all horizontal patches are candidates.
   /// @throws std::invalid_argument on invalid params or an empty map.
   MonteCarloLocalization(const mapping::MlsMap& map, const mapping::TraversabilityMap* layer,
                          const MclParams& params = {});
+
+  /// Refreshes the candidate patches of the cells near the delta's (all of them when the delta
+  /// does not follow this filter's revision). Call after the traversability layer was updated.
+  void update(const mapping::MlsMap& map, const mapping::MapDelta& delta) override;
+  std::uint64_t revision() const override { return revision_; }
+  /// Candidate patches (cell centre x, y and top), in a canonical order; for tests.
+  std::vector<Eigen::Vector3f> candidates() const;
 
   /// Particles around a known pose (std-devs in m and rad).
   void init_gaussian(double x, double y, double yaw, double z, double sigma_xy, double sigma_yaw);
@@ -127,10 +143,17 @@ class MonteCarloLocalization {
   Particle random_particle();
   void resample(std::size_t count);
   void inject_pending();
+  void refresh_cell(mapping::CellIndex c);
+  const std::vector<Eigen::Vector3f>& flat_candidates();
 
   const mapping::MlsMap& map_;
+  const mapping::TraversabilityMap* layer_;
   MclParams params_;
-  std::vector<Eigen::Vector3f> candidates_;  // cell centre + top of each candidate patch
+  std::uint64_t revision_ = 0;
+  // Cell centre + top of each candidate patch, by cell; flattened when drawn from.
+  std::unordered_map<std::uint64_t, std::vector<Eigen::Vector3f>> candidates_;
+  std::vector<Eigen::Vector3f> flat_;
+  bool flat_stale_ = true;
   std::vector<Particle> particles_;
   std::mt19937_64 rng_;
   double w_slow_ = 0, w_fast_ = 0;

@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <strata/estimation/registration_map_layer.hpp>
 #include <strata/estimation/registration_params.hpp>
 #include <strata/estimation/registration_result.hpp>
 #include <strata/mapping/mls_map.hpp>
@@ -24,6 +25,16 @@ namespace strata::estimation {
 /// @throws std::invalid_argument when validate(params) reports a problem.
 RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& source,
                                         const mapping::MlsMap& map,
+                                        const Eigen::Isometry3d& T_map_source_init,
+                                        const RegistrationParams& params = {});
+
+/// The same against a registration layer kept current from the map's deltas (the mapping
+/// pipeline's way: nothing is recomputed per call). The coarse stage takes the map's surfaces
+/// within params.coarse.map_radius of the initial sensor position.
+/// @throws std::invalid_argument as above, or when the layer's wall_search_cells differs from
+/// params.refine.wall_search_cells.
+RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& source,
+                                        const mapping::MlsMap& map, const RegistrationMapLayer& surfaces,
                                         const Eigen::Isometry3d& T_map_source_init,
                                         const RegistrationParams& params = {});
 

@@ -19,6 +19,9 @@ struct CoarseParams {
   double max_correspondence_distance = 3.0;  ///< Pairs farther apart are ignored [m].
   int max_iterations = 15;                   ///< PCL iterations (the refinement finishes).
   double transformation_epsilon = 1e-5;      ///< PCL stops when the update is below this.
+  /// Scan to map: the coarse stage aligns to the map's surfaces within this distance of the
+  /// initial sensor position (the local map) [m].
+  double map_radius = 40.0;
 };
 
 /// The robust loss on each residual (metres).

@@ -1,0 +1,64 @@
+#pragma once
+/// @file What scan-to-map registration matches against (DESIGN.md 7): the wall line of every
+/// vertical patch, a layer derived from the MLS map and kept current from its deltas, and the
+/// map's surface samples near the robot for the coarse stage.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <strata/mapping/map_layer.hpp>
+#include <strata/mapping/mls_map.hpp>
+#include <unordered_map>
+#include <vector>
+
+namespace strata::estimation {
+
+/// A vertical patch with the wall it belongs to: the vertical plane through `q` with horizontal
+/// unit normal `n`, valid over [bottom, top].
+struct WallLine {
+  float bottom = 0.0f, top = 0.0f;              ///< [m]
+  Eigen::Vector2d q = Eigen::Vector2d::Zero();  ///< A point of the wall line [m].
+  Eigen::Vector2d n = Eigen::Vector2d::UnitX();
+
+  bool operator==(const WallLine& o) const {
+    return bottom == o.bottom && top == o.top && q == o.q && n == o.n;
+  }
+};
+
+/// The wall lines of a map: one for every vertical patch that has at least two overlapping
+/// vertical patches within `wall_search_cells` cells lying on a line with it (a corner or a
+/// pillar gives no line and no wall residual). Walls are known to the map's resolution only.
+class RegistrationMapLayer final : public mapping::MapLayer {
+ public:
+  /// An empty layer (revision 0); the first update computes it.
+  explicit RegistrationMapLayer(int wall_search_cells = 2);
+  /// The layer of `map`, computed in full.
+  RegistrationMapLayer(const mapping::MlsMap& map, int wall_search_cells = 2);
+
+  /// Refits the walls of the cells within wall_search_cells of the touched ones (a full
+  /// recomputation when the delta does not follow this layer's revision).
+  void update(const mapping::MlsMap& map, const mapping::MapDelta& delta) override;
+  std::uint64_t revision() const override { return revision_; }
+
+  int wall_search_cells() const { return radius_; }
+  /// The wall lines of the vertical patches of a cell, lowest first; nullptr when it has none.
+  const std::vector<WallLine>* walls(mapping::CellIndex cell) const;
+  std::size_t wall_count() const;
+  /// Same walls in every cell (revisions may differ).
+  bool operator==(const RegistrationMapLayer& other) const;
+
+ private:
+  void recompute(const mapping::MlsMap& map);
+  void refit(const mapping::MlsMap& map, mapping::CellIndex cell);
+
+  int radius_;
+  std::uint64_t revision_ = 0;
+  std::unordered_map<std::uint64_t, std::vector<WallLine>> walls_;
+};
+
+/// Points on the map's surfaces in the cells whose centres lie within `radius` [m] of `centre`
+/// (x, y): the top of each horizontal patch, vertical patches every cell size from top to
+/// bottom. The target cloud of the coarse stage of scan-to-map registration.
+std::vector<Eigen::Vector3f> surface_samples(const mapping::MlsMap& map, const Eigen::Vector2d& centre,
+                                             double radius);
+
+}  // namespace strata::estimation

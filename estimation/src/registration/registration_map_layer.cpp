@@ -1,0 +1,163 @@
+#include <strata/estimation/registration_map_layer.hpp>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace strata::estimation {
+namespace {
+
+// Largest ratio of the two eigenvalues of the cell centres' spread for them to count as a line.
+// A straight wall gives 0 (a diagonal one a little more); an L-shaped corner about 0.3 and
+// more.
+constexpr double kMaxLineRatio = 0.15;
+
+std::uint64_t cell_key(mapping::CellIndex c) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) |
+         static_cast<std::uint32_t>(c.y);
+}
+
+// The wall line of vertical patch p of cell c, fitted to the cell centres of the vertical
+// patches around it that overlap its height span; false when they lie on no line.
+bool fit_wall(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p, int radius,
+              WallLine& w) {
+  std::vector<Eigen::Vector2d> centres;
+  for (int dy = -radius; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const mapping::CellIndex nc{c.x + dx, c.y + dy};
+      for (const mapping::Patch& o : map.patches(nc)) {
+        if (o.is_vertical() && o.bottom() <= p.mean && o.mean >= p.bottom()) {
+          centres.push_back(map.cell_center(nc));
+          break;
+        }
+      }
+    }
+  }
+  if (centres.size() < 3) return false;
+  Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+  for (const auto& x : centres) mean += x;
+  mean /= static_cast<double>(centres.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const auto& x : centres) cov += (x - mean) * (x - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
+  if (!(eig.eigenvalues()[1] > 0.0) || eig.eigenvalues()[0] > kMaxLineRatio * eig.eigenvalues()[1]) {
+    return false;
+  }
+  w.bottom = p.bottom();
+  w.top = p.mean;
+  w.q = mean;
+  w.n = eig.eigenvectors().col(0).normalized();
+  return true;
+}
+
+}  // namespace
+
+RegistrationMapLayer::RegistrationMapLayer(int wall_search_cells) : radius_(wall_search_cells) {
+  if (wall_search_cells < 0 || wall_search_cells > 10) {
+    throw std::invalid_argument("RegistrationMapLayer: wall_search_cells must be in [0, 10]");
+  }
+}
+
+RegistrationMapLayer::RegistrationMapLayer(const mapping::MlsMap& map, int wall_search_cells)
+    : RegistrationMapLayer(wall_search_cells) {
+  recompute(map);
+}
+
+void RegistrationMapLayer::refit(const mapping::MlsMap& map, mapping::CellIndex cell) {
+  std::vector<WallLine> lines;
+  for (const mapping::Patch& p : map.patches(cell)) {
+    WallLine w;
+    if (p.is_vertical() && fit_wall(map, cell, p, radius_, w)) lines.push_back(w);
+  }
+  if (lines.empty()) {
+    walls_.erase(cell_key(cell));
+  } else {
+    walls_[cell_key(cell)] = std::move(lines);
+  }
+}
+
+void RegistrationMapLayer::recompute(const mapping::MlsMap& map) {
+  walls_.clear();
+  map.for_each_cell([&](mapping::CellIndex c, mapping::PatchRange patches) {
+    for (const mapping::Patch& p : patches) {
+      if (p.is_vertical()) {
+        refit(map, c);
+        break;
+      }
+    }
+  });
+  revision_ = map.revision();
+}
+
+void RegistrationMapLayer::update(const mapping::MlsMap& map, const mapping::MapDelta& delta) {
+  if (!delta.follows(revision_) || delta.revision != map.revision()) {
+    recompute(map);
+    return;
+  }
+  // A wall line depends on the vertical patches within radius_ of its cell.
+  std::vector<std::uint64_t> done;
+  done.reserve(delta.size() * static_cast<std::size_t>((2 * radius_ + 1) * (2 * radius_ + 1)));
+  for (const mapping::CellIndex c : delta.cells) {
+    for (int dy = -radius_; dy <= radius_; ++dy) {
+      for (int dx = -radius_; dx <= radius_; ++dx) done.push_back(cell_key({c.x + dx, c.y + dy}));
+    }
+  }
+  std::sort(done.begin(), done.end());
+  done.erase(std::unique(done.begin(), done.end()), done.end());
+  for (const std::uint64_t key : done) {
+    const mapping::CellIndex c{static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32)),
+                               static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffu))};
+    refit(map, c);
+  }
+  revision_ = map.revision();
+}
+
+const std::vector<WallLine>* RegistrationMapLayer::walls(mapping::CellIndex cell) const {
+  const auto it = walls_.find(cell_key(cell));
+  return it == walls_.end() ? nullptr : &it->second;
+}
+
+std::size_t RegistrationMapLayer::wall_count() const {
+  std::size_t n = 0;
+  for (const auto& [key, lines] : walls_) n += lines.size();
+  return n;
+}
+
+bool RegistrationMapLayer::operator==(const RegistrationMapLayer& o) const {
+  return radius_ == o.radius_ && walls_ == o.walls_;
+}
+
+std::vector<Eigen::Vector3f> surface_samples(const mapping::MlsMap& map, const Eigen::Vector2d& centre,
+                                             double radius) {
+  std::vector<Eigen::Vector3f> cloud;
+  const auto step = static_cast<float>(map.resolution());
+  const double r2 = radius * radius;
+  const mapping::CellIndex lo = map.cell_at(centre.x() - radius, centre.y() - radius);
+  const mapping::CellIndex hi = map.cell_at(centre.x() + radius, centre.y() + radius);
+  const int log2 = map.tile_log2();
+  const int size = map.tile_size();
+  for (int ty = lo.y >> log2; ty <= hi.y >> log2; ++ty) {
+    for (int tx = lo.x >> log2; tx <= hi.x >> log2; ++tx) {
+      const mapping::Tile* tile = map.find_tile({tx, ty});
+      if (!tile) continue;
+      for (int local = 0; local < tile->cell_count(); ++local) {
+        const mapping::PatchRange patches = tile->patches(local);
+        if (patches.empty()) continue;
+        const Eigen::Vector2d xy = map.cell_center({tx * size + (local & (size - 1)), ty * size + (local >> log2)});
+        if ((xy - centre).squaredNorm() > r2) continue;
+        const auto x = static_cast<float>(xy.x()), y = static_cast<float>(xy.y());
+        for (const mapping::Patch& p : patches) {
+          if (!p.is_vertical()) {
+            cloud.emplace_back(x, y, p.mean);
+            continue;
+          }
+          for (float z = p.mean; z >= p.bottom(); z -= step) cloud.emplace_back(x, y, z);
+        }
+      }
+    }
+  }
+  return cloud;
+}
+
+}  // namespace strata::estimation
