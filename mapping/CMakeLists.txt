@@ -5,6 +5,7 @@ strata_add_module(mapping
     src/tile.cpp
     src/mls_map.cpp
     src/map_delta.cpp
+    src/cell_region.cpp
     src/insert_scan.cpp
     src/raycast.cpp
     src/neighbours.cpp

@@ -5,12 +5,14 @@
 #include <strata/data/threedtk_reader.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/cell_region.hpp>
 #include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/traversability.hpp>
 
 #include <gtest/gtest.h>
 
 #include <map>
+#include <set>
 
 #include "scenes.hpp"
 #include "test_support.hpp"
@@ -171,6 +173,33 @@ TEST(MapDelta, TraversabilityFromDeltasOfThe3dtkScansEqualsRecomputation) {
   for (int i : data::list_3dtk_scans(*dir)) scans.push_back(data::read_3dtk_scan(*dir, i));
   MlsMap map;
   expect_layer_follows(map, scans, ip);
+}
+
+}  // namespace
+}  // namespace strata::mapping
+
+namespace strata::mapping {
+namespace {
+
+TEST(CellRegion, DilationIsTheChebyshevNeighbourhoodOnce) {
+  const std::vector<CellIndex> cells{{0, 0}, {1, 0}, {10, -3}};
+  const std::vector<CellIndex> d = dilate_cells(cells, 2);
+  std::set<std::pair<int, int>> want;
+  for (const CellIndex c : cells) {
+    for (int dy = -2; dy <= 2; ++dy) {
+      for (int dx = -2; dx <= 2; ++dx) want.insert({c.y + dy, c.x + dx});
+    }
+  }
+  std::vector<std::pair<int, int>> got;
+  for (const CellIndex c : d) got.emplace_back(c.y, c.x);
+  const std::vector<std::pair<int, int>> expected(want.begin(), want.end());
+  EXPECT_EQ(got, expected);  // row by row, once
+  EXPECT_EQ(dilate_cells(cells, 0).size(), 3u);
+  EXPECT_TRUE(dilate_cells({}, 3).empty());
+  EXPECT_THROW(dilate_cells(cells, -1), std::invalid_argument);
+  // Cells kilometres apart take the sparse path and give the same answer.
+  const std::vector<CellIndex> far{{0, 0}, {100000, 100000}};
+  EXPECT_EQ(dilate_cells(far, 1).size(), 18u);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <strata/estimation/mcl.hpp>
 #include <strata/estimation/terrain_pose.hpp>
+#include <strata/mapping/cell_region.hpp>
 #include <strata/mapping/parallel_for.hpp>
 
 #include <algorithm>
@@ -111,19 +112,7 @@ void MonteCarloLocalization::update(const mapping::MlsMap& map, const mapping::M
     return;
   }
   // Traversability, and with it a patch's candidacy, moves up to its propagation reach.
-  const int m = params_.update_margin_cells;
-  std::vector<std::uint64_t> cells;
-  for (const mapping::CellIndex c : delta.cells) {
-    for (int dy = -m; dy <= m; ++dy) {
-      for (int dx = -m; dx <= m; ++dx) cells.push_back(mapping::tile_key({c.x + dx, c.y + dy}));
-    }
-  }
-  std::sort(cells.begin(), cells.end());
-  cells.erase(std::unique(cells.begin(), cells.end()), cells.end());
-  for (const std::uint64_t key : cells) {
-    const mapping::TileIndex t = mapping::tile_from_key(key);  // the same packing as a cell's
-    refresh_cell({t.x, t.y});
-  }
+  for (const mapping::CellIndex c : mapping::dilate_cells(delta.cells, params_.update_margin_cells)) refresh_cell(c);
   revision_ = map.revision();
 }
 
