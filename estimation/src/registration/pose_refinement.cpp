@@ -15,7 +15,7 @@ namespace strata::estimation::detail {
 namespace {
 
 std::unique_ptr<ceres::LossFunction> make_loss(const RefineParams& params) {
-  if (params.loss == RobustLoss::cauchy) {
+  if (params.loss == ResidualLoss::cauchy) {
     return std::make_unique<ceres::CauchyLoss>(params.loss_scale);
   }
   return std::make_unique<ceres::HuberLoss>(params.loss_scale);
@@ -164,8 +164,17 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
   }
   bool converged = false;
   int round = 0;
+  // Association by nearest cell or point can cycle between a few states near the optimum; a
+  // pose coming back to within tolerance of one of the last few counts as converged.
+  constexpr std::size_t kCycle = 4;
+  auto near = [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+    const Eigen::Isometry3d d = a.inverse() * b;
+    return Eigen::AngleAxisd(d.linear()).angle() < params.rotation_tolerance &&
+           d.translation().norm() < params.translation_tolerance;
+  };
   for (const std::vector<Eigen::Vector3f>* phase : phases) {
     converged = false;
+    std::vector<Eigen::Isometry3d> recent;
     for (; round < params.max_iterations && !converged; ++round) {
       transform_points(*phase, T, points);
       corr.clear();
@@ -193,6 +202,9 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
       converged =
           Eigen::Vector3d(delta[0], delta[1], delta[2]).norm() < params.rotation_tolerance &&
           Eigen::Vector3d(delta[3], delta[4], delta[5]).norm() < params.translation_tolerance;
+      for (std::size_t k = 0; k + 1 < recent.size() && !converged; ++k) converged = near(recent[k], T);
+      recent.push_back(T);
+      if (recent.size() > kCycle) recent.erase(recent.begin());
     }
   }
 

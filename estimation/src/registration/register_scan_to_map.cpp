@@ -11,12 +11,19 @@ namespace {
 // A point may lie this far above or below a wall's span and still be measured against it [m]:
 // the top and bottom of a vertical patch are known to the height noise only.
 constexpr double kWallSpanMargin = 0.05;
+// Points this close above a wall's bottom are not measured against the wall: they are mostly
+// floor in front of it (in a cell the map has not seen yet), which would pull the scan towards
+// the wall [m].
+constexpr double kWallFootClearance = 0.1;
 
 // The closest surface to p: the horizontal patch of its cell nearest in height, or a wall line
-// around it whose span holds p's height. Sets c.n to zero when nothing is within max_distance.
-detail::Correspondence closest_surface(const Eigen::Vector3d& p, const mapping::MlsMap& map,
-                                       const RegistrationMapLayer& surfaces, int radius,
-                                       double max_distance) {
+// around it whose span holds p's height, within max_wall_distance of it and facing the sensor
+// at `origin` where its seen side is known. Sets c.n to zero when nothing is within
+// max_distance.
+detail::Correspondence closest_surface(const Eigen::Vector3d& p, const Eigen::Vector2d& origin,
+                                       const mapping::MlsMap& map,
+                                       const RegistrationMapLayer& surfaces, int radius, double max_distance,
+                                       double max_wall_distance) {
   detail::Correspondence best;
   best.n.setZero();
   best.distance = max_distance;
@@ -35,8 +42,10 @@ detail::Correspondence closest_surface(const Eigen::Vector3d& p, const mapping::
       const std::vector<WallLine>* walls = surfaces.walls({cell.x + dx, cell.y + dy});
       if (!walls) continue;
       for (const WallLine& w : *walls) {
-        if (p.z() < w.bottom - kWallSpanMargin || p.z() > w.top + kWallSpanMargin) continue;
+        if (p.z() < w.bottom + kWallFootClearance || p.z() > w.top + kWallSpanMargin) continue;
+        if (w.seen_side_known && w.n.dot(origin - p.head<2>()) <= 0.0) continue;  // its far face
         const double r = std::abs(w.n.dot(p.head<2>() - w.q));
+        if (r > max_wall_distance) continue;
         if (r < best.distance) {
           best.distance = r;
           best.q = Eigen::Vector3d(w.q.x(), w.q.y(), p.z());
@@ -88,11 +97,14 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
       source, surface_samples(map, centre, params.coarse.map_radius), T_map_source_init, params.coarse);
 
   const double max_distance = params.refine.max_correspondence_distance;
+  // Which face of a wall the sensor sees is judged from its initial position.
+  const Eigen::Vector2d origin = T_map_source_init.translation().head<2>();
   const detail::Associate associate = [&](const std::vector<Eigen::Vector3d>& points,
                                           std::vector<detail::Correspondence>& out) {
     out.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
-      detail::Correspondence c = closest_surface(points[i], map, surfaces, radius, max_distance);
+      detail::Correspondence c =
+          closest_surface(points[i], origin, map, surfaces, radius, max_distance, params.refine.max_wall_distance);
       if (c.n.isZero()) continue;
       c.source = static_cast<int>(i);
       out.push_back(c);

@@ -1,6 +1,8 @@
 #include <strata/estimation/registration_map_layer.hpp>
 
 #include <Eigen/Eigenvalues>
+#include <strata/mapping/neighbours.hpp>
+#include <strata/mapping/cell_region.hpp>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -18,16 +20,41 @@ std::uint64_t cell_key(mapping::CellIndex c) {
          static_cast<std::uint32_t>(c.y);
 }
 
+// The side a vertical patch p of cell c was seen from: the mean direction of its 8 neighbours
+// holding the ground it stands on (a horizontal patch at or a little below its bottom, so that
+// a roof or a deck a wall rises from elsewhere does not count). Zero when there is none or no
+// clear side (a post in the open, a wall whose floor is not mapped).
+Eigen::Vector2d seen_side(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p) {
+  constexpr float kAbove = 0.1f;  // ground this far above the bottom still counts [m]
+  const float below = static_cast<float>(map.params().max_neighbour_dz);
+  const float gap = static_cast<float>(map.params().gap);
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  for (const auto& o : mapping::kNeighbourOffsets) {
+    for (const mapping::Patch& q : map.patches({c.x + o[0], c.y + o[1]})) {
+      if (!q.is_vertical() && q.mean <= p.bottom() + kAbove && q.mean >= p.bottom() - below &&
+          q.mean <= p.mean - gap) {
+        f += Eigen::Vector2d(o[0], o[1]).normalized();
+        break;
+      }
+    }
+  }
+  return f.norm() < 0.5 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(f.normalized());
+}
+
 // The wall line of vertical patch p of cell c, fitted to the cell centres of the vertical
-// patches around it that overlap its height span; false when they lie on no line.
+// patches around it that overlap its height span and do not face the other way (so the two
+// faces of a thin wall stay two lines); false when they lie on no line. The normal points to
+// the side the wall was seen from where that is known.
 bool fit_wall(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p, int radius,
               WallLine& w) {
+  const Eigen::Vector2d side = seen_side(map, c, p);
   std::vector<Eigen::Vector2d> centres;
   for (int dy = -radius; dy <= radius; ++dy) {
     for (int dx = -radius; dx <= radius; ++dx) {
       const mapping::CellIndex nc{c.x + dx, c.y + dy};
       for (const mapping::Patch& o : map.patches(nc)) {
-        if (o.is_vertical() && o.bottom() <= p.mean && o.mean >= p.bottom()) {
+        if (o.is_vertical() && o.bottom() <= p.mean && o.mean >= p.bottom() &&
+            (side.isZero() || seen_side(map, nc, o).dot(side) > -0.5)) {
           centres.push_back(map.cell_center(nc));
           break;
         }
@@ -48,6 +75,8 @@ bool fit_wall(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::P
   w.top = p.mean;
   w.q = mean;
   w.n = eig.eigenvectors().col(0).normalized();
+  w.seen_side_known = !side.isZero();
+  if (w.n.dot(side) < 0.0) w.n = -w.n;
   return true;
 }
 
@@ -96,20 +125,8 @@ void RegistrationMapLayer::update(const mapping::MlsMap& map, const mapping::Map
     return;
   }
   // A wall line depends on the vertical patches within radius_ of its cell.
-  std::vector<std::uint64_t> done;
-  done.reserve(delta.size() * static_cast<std::size_t>((2 * radius_ + 1) * (2 * radius_ + 1)));
-  for (const mapping::CellIndex c : delta.cells) {
-    for (int dy = -radius_; dy <= radius_; ++dy) {
-      for (int dx = -radius_; dx <= radius_; ++dx) done.push_back(cell_key({c.x + dx, c.y + dy}));
-    }
-  }
-  std::sort(done.begin(), done.end());
-  done.erase(std::unique(done.begin(), done.end()), done.end());
-  for (const std::uint64_t key : done) {
-    const mapping::CellIndex c{static_cast<std::int32_t>(static_cast<std::uint32_t>(key >> 32)),
-                               static_cast<std::int32_t>(static_cast<std::uint32_t>(key & 0xffffffffu))};
-    refit(map, c);
-  }
+  // (and the sides of those on the ground next to them).
+  for (const mapping::CellIndex c : mapping::dilate_cells(delta.cells, radius_ + 1)) refit(map, c);
   revision_ = map.revision();
 }
 

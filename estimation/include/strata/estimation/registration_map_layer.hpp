@@ -13,20 +13,24 @@
 namespace strata::estimation {
 
 /// A vertical patch with the wall it belongs to: the vertical plane through `q` with horizontal
-/// unit normal `n`, valid over [bottom, top].
+/// unit normal `n`, valid over [bottom, top]. Where the ground the wall stands on is mapped on
+/// one side, `n` points there, the side it was seen from, and points on the far face of a thin
+/// wall (seen for the first time through a door) are not measured against it.
 struct WallLine {
   float bottom = 0.0f, top = 0.0f;              ///< [m]
   Eigen::Vector2d q = Eigen::Vector2d::Zero();  ///< A point of the wall line [m].
   Eigen::Vector2d n = Eigen::Vector2d::UnitX();
+  bool seen_side_known = false;  ///< Otherwise points on either side are measured against it.
 
   bool operator==(const WallLine& o) const {
-    return bottom == o.bottom && top == o.top && q == o.q && n == o.n;
+    return bottom == o.bottom && top == o.top && q == o.q && n == o.n && seen_side_known == o.seen_side_known;
   }
 };
 
 /// The wall lines of a map: one for every vertical patch that has at least two overlapping
-/// vertical patches within `wall_search_cells` cells lying on a line with it (a corner or a
-/// pillar gives no line and no wall residual). Walls are known to the map's resolution only.
+/// vertical patches not facing the other way within `wall_search_cells` cells, lying on a line
+/// with it (a corner or a pillar gives no line and no wall residual). Walls are
+/// known to the map's resolution only; a layer's walls change when the ground beside them does.
 class RegistrationMapLayer final : public mapping::MapLayer {
  public:
   /// An empty layer (revision 0); the first update computes it.

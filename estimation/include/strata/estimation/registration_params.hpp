@@ -25,7 +25,7 @@ struct CoarseParams {
 };
 
 /// The robust loss on each residual (metres).
-enum class RobustLoss { huber, cauchy };
+enum class ResidualLoss { huber, cauchy };
 
 /// What a source point is measured against in scan-to-scan registration.
 enum class ScanMetric {
@@ -41,13 +41,18 @@ struct RefineParams {
   /// Rounds run first on an evenly strided subset of about this many source points, then on all
   /// of them; 0 uses all points throughout.
   int subsample_points = 2000;
-  RobustLoss loss = RobustLoss::huber;
+  ResidualLoss loss = ResidualLoss::huber;
   double loss_scale = 0.1;              ///< Residuals beyond this are down-weighted [m].
   double translation_tolerance = 5e-4;  ///< Converged when a round moves less than this [m]
   double rotation_tolerance = 5e-5;     ///< and turns less than this [rad].
   int plane_neighbours = 10;            ///< Target points fitting each local plane (scan to scan).
   double max_plane_variation = 0.1;     ///< lambda_min / sum(lambda) above this: not a plane.
   int wall_search_cells = 2;  ///< Vertical patches are sought this many cells around a point.
+  /// Scan to map: a point farther than this from a wall line is not measured against it [m].
+  /// A wall is known to half a cell; a point 0.15 m or more off is mostly the unmapped far face
+  /// of a thin wall (seen for the first time through a door), which would pull the scan onto the
+  /// near face.
+  double max_wall_distance = 0.12;
   double inlier_distance =
       0.2;  ///< A source point closer than this to the target is an inlier [m].
   int min_correspondences = 30;    ///< Fewer: failed.
