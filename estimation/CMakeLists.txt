@@ -1,5 +1,6 @@
 # Estimation: pose graph (g2o I/O, Ceres solver, SE-Sync objective), quality reports, Monte Carlo
-# localization on MLS maps (mcl/) and scan registration with PCL and Ceres (registration/).
+# localization on MLS maps (mcl/), scan registration with PCL and Ceres (registration/) and the
+# mapping pipeline that connects them (pipeline/).
 strata_add_module(estimation
   SOURCES
     src/pose_graph/pose_graph.cpp
@@ -28,6 +29,11 @@ strata_add_module(estimation
     src/registration/register_scans.cpp
     src/registration/registration_map_layer.cpp
     src/registration/register_scan_to_map.cpp
+    src/pipeline/scan_store.cpp
+    src/pipeline/graph_edges.cpp
+    src/pipeline/loop_closure.cpp
+    src/pipeline/pipeline_params.cpp
+    src/pipeline/mapping_pipeline.cpp
   PUBLIC_DEPS strata::mapping strata::data Eigen3::Eigen
   PRIVATE_DEPS Ceres::ceres strata_pcl
 )

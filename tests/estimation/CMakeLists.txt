@@ -12,5 +12,7 @@ strata_add_test_suite(estimation
     preprocess_test.cpp
     cloud_readers_test.cpp
     derived_layers_test.cpp
-  DEPS strata::estimation strata::mapping strata::data
+    mapping_pipeline_test.cpp
+  DEPS strata::estimation strata::mapping strata::data strata::sim strata::robot
 )
+target_compile_definitions(estimation_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

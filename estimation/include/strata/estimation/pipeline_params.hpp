@@ -1,0 +1,108 @@
+#pragma once
+/// @file Parameters of the mapping pipeline (DESIGN.md section 7): one struct nesting those of
+/// every stage, each default living once, in its own struct.
+
+#include <cmath>
+#include <strata/estimation/mcl.hpp>
+#include <strata/estimation/pose_graph_solver.hpp>
+#include <strata/estimation/preprocess.hpp>
+#include <strata/estimation/registration_params.hpp>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/mls_params.hpp>
+#include <strata/mapping/traversability.hpp>
+#include <string>
+
+namespace strata::estimation {
+
+/// When a scan-to-map registration is used. In exploration a scan sees much that the map does
+/// not hold yet, so inlier ratio and fitness of correct registrations vary widely (on the
+/// simulated indoor and campus logs of tests/estimation/mapping_pipeline_test.cpp: inlier ratios
+/// 0.25 to 0.9, fitness up to 0.10 m^2); the limits below only catch registrations that found
+/// almost nothing to match. A wrong basin shows as a correction larger than the odometry can be
+/// off, which grows with the distance driven since the last accepted registration.
+struct AcceptanceParams {
+  double min_inlier_ratio = 0.15;  ///< Share of scan points within inlier_distance of the map.
+  double max_fitness = 0.15;       ///< Mean squared correspondence distance [m^2].
+  double max_translation = 0.3;    ///< Largest correction of the prediction [m], plus
+  double max_translation_per_metre = 0.1;  ///< this per metre driven since the last accepted one;
+  double max_rotation = 5.0 * M_PI / 180.0;  ///< [rad], plus
+  double max_rotation_per_metre = 2.0 * M_PI / 180.0;  ///< [rad/m].
+};
+
+/// Loop closures: scans near in space, far apart in the sequence, registered scan to scan.
+struct LoopClosureParams {
+  bool enabled = true;
+  double search_radius = 4.0;  ///< Candidates this close to the new scan, by the estimates [m].
+  int min_separation = 10;     ///< Candidates at least this many scans earlier.
+  int max_candidates = 1;      ///< Registrations tried per scan (the nearest first).
+  /// A pair is tried again only after this many scans (it failed, or it is already closed).
+  int retry_after = 20;
+  double voxel_size = 0.2;        ///< Both scans are downsampled to this first [m].
+  /// Verification of the scan-to-scan registration. Correct loop closures between scans up to
+  /// 4 m apart in the simulated logs: inlier ratios 0.70 to 0.93, fitness 0.015 to 0.05 m^2
+  /// (0.2 m voxels).
+  double min_inlier_ratio = 0.6;
+  double max_fitness = 0.06;      ///< [m^2]
+  double max_translation = 2.0;   ///< Largest correction of the estimated relative pose [m].
+  double max_rotation = 20.0 * M_PI / 180.0;  ///< [rad]
+};
+
+/// Uncertainty given to odometry edges: standard deviations growing with the motion.
+struct OdometryEdgeNoise {
+  double translation_per_metre = 0.05;  ///< [m/m]
+  double translation_floor = 0.01;      ///< [m]
+  double yaw_per_metre = 0.03;          ///< [rad/m]
+  double yaw_per_radian = 0.05;         ///< [rad/rad]
+  double rotation_floor = 0.005;        ///< [rad]
+  double vertical = 0.02;               ///< z, measured (an IMU, the wheels) [m]
+  double tilt = 0.01;                   ///< roll and pitch, measured [rad]
+};
+
+/// The pipeline's MCL defaults: kidnap detection and local reinjection off, since a growing map
+/// explains new territory poorly at first (which looks like a kidnapping).
+MclParams pipeline_mcl_defaults();
+
+/// The pipeline's registration defaults: no coarse stage (the MCL or odometry guess is within the
+/// refinement's basin, and a coarse ICP on 1.5 m voxels slides along corridors), and convergence
+/// at 2 mm / 0.2 mrad per round, since associating with cells jitters at that scale.
+RegistrationParams pipeline_registration_defaults();
+
+/// The pipeline's pose-graph defaults: the mahalanobis model from the current estimates (no
+/// chordal initialization: they are close), a Huber loss on loop closures.
+PoseGraphSolveParams pipeline_graph_defaults();
+
+struct MappingPipelineParams {
+  mapping::MlsParams map;
+  mapping::InsertParams insert;  ///< Range limits and sensor noise of insertion.
+  mapping::TraversabilityParams traversability;
+  /// Of the scans before registration (and MCL): range limits and voxel size.
+  PreprocessParams preprocess{0.0, 1e9, 0.15, false};
+  RegistrationParams registration = pipeline_registration_defaults();
+  bool register_scans = true;  ///< Off: every scan goes in at its MCL (or odometry) pose.
+  /// MCL between odometry and registration. Needs a ground robot standing on the mapped
+  /// terrain (a real T_base_sensor); sources that give sensor poses only turn it off.
+  bool use_mcl = true;
+  MclParams mcl = pipeline_mcl_defaults();
+  /// Height of the base frame's origin above the ground contact [m] (a Pioneer 2-AT's is
+  /// 0.11): MCL stands its particles on the mapped terrain.
+  double base_height = 0.0;
+  AcceptanceParams acceptance;
+  LoopClosureParams loops;
+  OdometryEdgeNoise odometry_noise;
+  /// Floors added to registration covariances in the pose graph (point counts make them
+  /// overconfident) [m], [rad].
+  double registration_sigma_translation = 0.01, registration_sigma_rotation = 0.002;
+  PoseGraphSolveParams graph = pipeline_graph_defaults();
+  /// The map is rebuilt from the stored scans when an optimisation moves a pose by more than
+  /// this [m] or [rad].
+  double rebuild_translation = 0.02;
+  double rebuild_rotation = 0.3 * M_PI / 180.0;
+  /// Where scans are kept; empty: a fresh folder under the system's temporary directory,
+  /// removed with the pipeline. A given folder is kept.
+  std::string scratch_dir;
+};
+
+/// Empty when usable, otherwise a one-line description of the first bad value.
+std::string validate(const MappingPipelineParams& params);
+
+}  // namespace strata::estimation

@@ -1,0 +1,313 @@
+#include <strata/estimation/mapping_pipeline.hpp>
+#include <strata/estimation/pose_graph_solver.hpp>
+#include <strata/estimation/preprocess.hpp>
+#include <strata/estimation/register_scan_to_map.hpp>
+#include <strata/mapping/insert_scan.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "graph_edges.hpp"
+#include "loop_closure.hpp"
+#include "scan_store.hpp"
+
+namespace strata::estimation {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+Eigen::Matrix3d rot_z(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
+
+// Translation and rotation angle of the difference of two poses.
+std::pair<double, double> difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const Eigen::Isometry3d d = a.inverse() * b;
+  return {d.translation().norm(), Eigen::AngleAxisd(d.linear()).angle()};
+}
+
+// The MCL estimate's planar pose with the prediction's height, roll and pitch: those come from
+// measurement (IMU, wheels) and are better than the terrain under a particle.
+Eigen::Isometry3d planar_update(const PoseEstimate& e, const Eigen::Isometry3d& T_pred) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear() = rot_z(e.yaw) * (rot_z(-yaw_of(T_pred)) * T_pred.linear());
+  T.translation() = Eigen::Vector3d(e.x, e.y, T_pred.translation().z());
+  return T;
+}
+
+}  // namespace
+
+struct MappingPipeline::Impl {
+  struct ScanMeta {
+    Eigen::Isometry3d T_odom_base, T_base_sensor;
+    double stamp = 0;
+    std::string name;
+  };
+  detail::ScanStore store;
+  std::vector<ScanMeta> scans;
+  std::vector<Eigen::Isometry3d> inserted_at;  // poses the current map was built with
+  detail::LoopTries tries;
+  std::size_t loops_since_optimization = 0;
+  double driven_since_registration = 0.0;  // [m] by odometry
+
+  explicit Impl(const std::string& dir) : store(dir) {}
+};
+
+MappingPipeline::MappingPipeline(const MappingPipelineParams& params)
+    : params_(params), map_(params.map), walls_(params.registration.refine.wall_search_cells) {
+  const std::string problem = validate(params);
+  if (!problem.empty()) throw std::invalid_argument("MappingPipeline: " + problem);
+  traversability_ = mapping::compute_traversability(map_, params_.traversability);
+  impl_ = std::make_unique<Impl>(params.scratch_dir);
+}
+
+MappingPipeline::~MappingPipeline() = default;
+
+const std::string& MappingPipeline::scratch_dir() const { return impl_->store.dir(); }
+
+std::vector<Eigen::Isometry3d> MappingPipeline::trajectory() const {
+  std::vector<Eigen::Isometry3d> out;
+  out.reserve(graph_.nodes.size());
+  for (const PoseGraphNode& n : graph_.nodes) out.push_back(n.T_world_node);
+  return out;
+}
+
+Eigen::Isometry3d MappingPipeline::T_map_odom() const {
+  if (graph_.nodes.empty()) return Eigen::Isometry3d::Identity();
+  return graph_.nodes.back().T_world_node * impl_->scans.back().T_odom_base.inverse();
+}
+
+void MappingPipeline::attach(mapping::MapLayer& layer) {
+  if (std::find(attached_.begin(), attached_.end(), &layer) != attached_.end()) return;
+  attached_.push_back(&layer);
+  layer.update(map_, mapping::full_delta(layer.revision(), map_.revision()));
+}
+
+void MappingPipeline::detach(mapping::MapLayer& layer) {
+  attached_.erase(std::remove(attached_.begin(), attached_.end(), &layer), attached_.end());
+}
+
+void MappingPipeline::update_layers(const mapping::MapDelta& delta) {
+  mapping::update_traversability(traversability_, map_, delta, params_.traversability);
+  walls_.update(map_, delta);
+  if (mcl_) mcl_->update(map_, delta);
+  for (mapping::MapLayer* layer : attached_) layer->update(map_, delta);
+}
+
+ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
+  if (!scan.T_odom_base.matrix().allFinite() || !scan.T_base_sensor.matrix().allFinite()) {
+    throw std::invalid_argument("MappingPipeline::add_scan: scan '" + scan.name + "' has a non-finite pose");
+  }
+  Impl& m = *impl_;
+  const auto t_start = Clock::now();
+  ScanReport r;
+  r.index = m.scans.size();
+  r.name = scan.name;
+  r.delta = mapping::MapDelta{};
+  r.delta.base_revision = r.delta.revision = map_.revision();
+
+  auto t = Clock::now();
+  const FilteredCloud pre = preprocess(scan.points_sensor, params_.preprocess);
+  m.store.put(r.index, scan.points_sensor);
+  r.seconds.preprocess = since(t);
+
+  const Eigen::Isometry3d& T_bs = scan.T_base_sensor;
+  // The base standing on the ground, for MCL: particles sit on patch tops.
+  const Eigen::Isometry3d T_ground_sensor = Eigen::Translation3d(0, 0, params_.base_height) * T_bs;
+  Eigen::Isometry3d T = scan.T_odom_base;  // the first scan defines the map frame
+  if (r.index > 0) {
+    const Impl::ScanMeta& prev = m.scans.back();
+    const Eigen::Isometry3d T_pred =
+        graph_.nodes.back().T_world_node * prev.T_odom_base.inverse() * scan.T_odom_base;
+    Eigen::Isometry3d init = T_pred;
+    t = Clock::now();
+    if (mcl_) {
+      mcl_->predict(prev.T_odom_base, scan.T_odom_base);
+      // Only beams ending in mapped cells: the rest say nothing about the pose yet.
+      std::vector<Eigen::Vector3f> beams;
+      const Eigen::Isometry3f T_map_sensor = (T_pred * T_bs).cast<float>();
+      for (const Eigen::Vector3f& p : pre.points) {
+        const Eigen::Vector3f q = T_map_sensor * p;
+        if (!map_.patches(map_.cell_at(q.x(), q.y())).empty()) beams.push_back(p);
+      }
+      if (!beams.empty()) mcl_->update(beams, T_ground_sensor);
+      const PoseEstimate e = mcl_->estimate();
+      const Eigen::Isometry3d T_mcl = planar_update(e, T_pred);
+      const auto [dt, dr] = difference(T_pred, T_mcl);
+      const double gate_t = params_.acceptance.max_translation +
+                            params_.acceptance.max_translation_per_metre * (m.driven_since_registration + 2.0);
+      if (e.converged && dt <= gate_t && dr <= params_.acceptance.max_rotation + 0.1) {
+        init = T_mcl;
+      }
+    }
+    r.seconds.mcl = since(t);
+    T = init;
+    r.verdict = ScanVerdict::unregistered;
+    if (params_.register_scans) {
+      t = Clock::now();
+      const RegistrationResult reg =
+          register_scan_to_map(pre.points, map_, walls_, init * T_bs, params_.registration);
+      r.seconds.registration = since(t);
+      r.inlier_ratio = reg.inlier_ratio;
+      r.fitness = reg.fitness;
+      const Eigen::Isometry3d T_reg = reg.T_target_source * T_bs.inverse();
+      const auto [dt, dr] = difference(T_pred, T_reg);
+      const AcceptanceParams& a = params_.acceptance;
+      const double driven = m.driven_since_registration + (prev.T_odom_base.inverse() * scan.T_odom_base).translation().norm();
+      const double max_t = a.max_translation + a.max_translation_per_metre * driven;
+      const double max_r = a.max_rotation + a.max_rotation_per_metre * driven;
+      if (!reg.ok()) {
+        r.reason = reg.reason;
+      } else if (reg.inlier_ratio < a.min_inlier_ratio) {
+        r.reason = "inlier ratio " + std::to_string(reg.inlier_ratio) + " below " + std::to_string(a.min_inlier_ratio);
+      } else if (reg.fitness > a.max_fitness) {
+        r.reason = "fitness " + std::to_string(reg.fitness) + " m^2 above " + std::to_string(a.max_fitness);
+      } else if (dt > max_t || dr > max_r) {
+        r.reason = "correction of " + std::to_string(dt) + " m, " + std::to_string(dr * 180.0 / M_PI) +
+                   " deg is larger than odometry can be off";
+      }
+      if (r.reason.empty()) {
+        T = T_reg;
+        r.verdict = ScanVerdict::registered;
+        r.covariance = reg.covariance;
+        ++counts_.registered;
+        m.driven_since_registration = 0.0;
+        if (mcl_) {
+          mcl_->init_gaussian(T.translation().x(), T.translation().y(), yaw_of(T),
+                              T.translation().z() - params_.base_height, 0.03, 0.5 * M_PI / 180.0);
+        }
+      } else {
+        r.verdict = ScanVerdict::rejected;
+        ++counts_.registration_failures;
+        m.driven_since_registration = driven;
+      }
+      if (r.verdict == ScanVerdict::registered) {
+        const Eigen::Isometry3d T_prev = graph_.nodes.back().T_world_node;
+        graph_.edges.push_back(detail::measured_edge(
+            r.index - 1, r.index, EdgeKind::registration, T_prev.inverse() * T,
+            detail::right_covariance_of_product(reg.covariance, T_prev.inverse(), T_prev.inverse() * T),
+            params_.registration_sigma_translation, params_.registration_sigma_rotation));
+      }
+    }
+  }
+
+  t = Clock::now();
+  data::Scan s;
+  s.points = scan.points_sensor;
+  s.T_world_sensor = T * T_bs;
+  s.stamp = scan.stamp;
+  const mapping::InsertStats st = mapping::insert_scan(map_, s, params_.insert);
+  r.points = st.inserted;
+  r.seconds.insertion = since(t);
+  t = Clock::now();
+  update_layers(st.delta);
+  if (params_.use_mcl && !mcl_ && map_.patch_count() > 0) {
+    try {
+      mcl_ = std::make_unique<MonteCarloLocalization>(map_, &traversability_, params_.mcl);
+      mcl_->init_gaussian(T.translation().x(), T.translation().y(), yaw_of(T),
+                          T.translation().z() - params_.base_height, 0.03, 0.5 * M_PI / 180.0);
+    } catch (const std::invalid_argument&) {
+      mcl_.reset();  // nothing to stand on yet: try again after the next scan
+    }
+  }
+  r.seconds.layers = since(t);
+  r.delta = st.delta;
+  r.T_map_base = T;
+
+  t = Clock::now();
+  graph_.nodes.push_back({static_cast<int>(r.index), T});
+  if (r.index > 0) {
+    graph_.edges.push_back(
+        detail::odometry_edge(r.index - 1, r.index, m.scans.back().T_odom_base, scan.T_odom_base, params_.odometry_noise));
+  }
+  m.scans.push_back({scan.T_odom_base, T_bs, scan.stamp, scan.name});
+  m.inserted_at.push_back(T);
+  r.seconds.graph = since(t);
+
+  if (params_.loops.enabled && params_.register_scans) {
+    t = Clock::now();
+    const detail::LoopContext ctx{m.store, graph_, [&](std::size_t k) { return m.scans[k].T_base_sensor; }};
+    const std::vector<PoseGraphEdge> loops = detail::close_loops(
+        ctx, r.index, params_.loops, params_.registration, params_.preprocess, params_.registration_sigma_translation,
+        params_.registration_sigma_rotation, m.tries, counts_.loop_candidates);
+    for (const PoseGraphEdge& e : loops) graph_.edges.push_back(e);
+    r.loop_closures = static_cast<int>(loops.size());
+    counts_.loop_closures += loops.size();
+    m.loops_since_optimization += loops.size();
+    r.seconds.loop_closure = since(t);
+  }
+  if (r.loop_closures > 0) {
+    const ScanReport o = finish();
+    r.optimized = o.optimized;
+    r.rebuilt = o.rebuilt;
+    r.seconds.optimization = o.seconds.optimization;
+    r.seconds.rebuild = o.seconds.rebuild;
+    if (o.rebuilt) r.delta = mapping::compose(r.delta, o.delta);
+    r.T_map_base = graph_.nodes.back().T_world_node;
+  }
+
+  r.seconds.total = since(t_start);
+  ++counts_.scans;
+  counts_.points += r.points;
+  StageSeconds add = r.seconds;
+  add.optimization = add.rebuild = 0;  // finish() counted them
+  counts_.seconds += add;
+  return r;
+}
+
+ScanReport MappingPipeline::finish() {
+  Impl& m = *impl_;
+  ScanReport r;
+  r.index = m.scans.size();
+  r.verdict = ScanVerdict::unregistered;
+  r.delta.base_revision = r.delta.revision = map_.revision();
+  if (m.loops_since_optimization == 0 || graph_.nodes.size() < 2) return r;
+  auto t = Clock::now();
+  const PoseGraphSolveResult solved = optimize_pose_graph(graph_, params_.graph);
+  r.seconds.optimization = since(t);
+  counts_.seconds.optimization += r.seconds.optimization;
+  if (solved.status == SolveStatus::failed) {
+    r.reason = "pose-graph optimisation failed: " + solved.message;
+    return r;
+  }
+  graph_ = solved.graph;
+  r.optimized = true;
+  ++counts_.optimizations;
+  m.loops_since_optimization = 0;
+  double moved_t = 0, moved_r = 0;
+  for (std::size_t k = 0; k < graph_.nodes.size(); ++k) {
+    const auto [dt, dr] = difference(m.inserted_at[k], graph_.nodes[k].T_world_node);
+    moved_t = std::max(moved_t, dt);
+    moved_r = std::max(moved_r, dr);
+  }
+  if (moved_t <= params_.rebuild_translation && moved_r <= params_.rebuild_rotation) return r;
+
+  t = Clock::now();
+  mapping::MlsMap rebuilt(params_.map);
+  mapping::InsertParams ip = params_.insert;
+  ip.record_delta = false;
+  for (std::size_t k = 0; k < graph_.nodes.size(); ++k) {
+    data::Scan s;
+    s.points = m.store.get(k);
+    s.T_world_sensor = graph_.nodes[k].T_world_node * m.scans[k].T_base_sensor;
+    s.stamp = m.scans[k].stamp;
+    mapping::insert_scan(rebuilt, s, ip);
+    m.inserted_at[k] = graph_.nodes[k].T_world_node;
+  }
+  r.delta = mapping::replace_map(map_, std::move(rebuilt));
+  update_layers(r.delta);
+  if (mcl_) {
+    const Eigen::Isometry3d& T = graph_.nodes.back().T_world_node;
+    mcl_->init_gaussian(T.translation().x(), T.translation().y(), yaw_of(T),
+                        T.translation().z() - params_.base_height, 0.03, 0.5 * M_PI / 180.0);
+  }
+  r.rebuilt = true;
+  ++counts_.rebuilds;
+  r.seconds.rebuild = since(t);
+  counts_.seconds.rebuild += r.seconds.rebuild;
+  return r;
+}
+
+}  // namespace strata::estimation

@@ -1,0 +1,104 @@
+#include <strata/estimation/mapping_pipeline.hpp>
+#include <strata/estimation/pipeline_params.hpp>
+
+namespace strata::estimation {
+namespace {
+
+bool positive(double v) { return v > 0.0 && std::isfinite(v); }
+bool non_negative(double v) { return v >= 0.0 && std::isfinite(v); }
+
+std::string prefixed(const std::string& where, const std::string& problem) {
+  return problem.empty() ? problem : where + ": " + problem;
+}
+
+}  // namespace
+
+MclParams pipeline_mcl_defaults() {
+  MclParams p;
+  p.kidnap_ratio = 0.0;
+  p.local_ratio = 0.0;
+  return p;
+}
+
+RegistrationParams pipeline_registration_defaults() {
+  RegistrationParams p;
+  p.coarse.method = CoarseMethod::none;
+  p.refine.translation_tolerance = 2e-3;
+  p.refine.rotation_tolerance = 2e-4;
+  return p;
+}
+
+PoseGraphSolveParams pipeline_graph_defaults() {
+  PoseGraphSolveParams p;
+  p.cost = CostModel::mahalanobis;
+  p.chordal_initialization = false;
+  p.loop_closure_loss = RobustLoss::huber;
+  p.max_iterations = 50;
+  return p;
+}
+
+std::string validate(const MappingPipelineParams& p) {
+  std::string s;
+  if (!(s = prefixed("map", validate(p.map))).empty()) return s;
+  if (!(s = prefixed("insert", validate(p.insert))).empty()) return s;
+  if (!(s = prefixed("traversability", validate(p.traversability))).empty()) return s;
+  if (!(s = prefixed("preprocess", validate(p.preprocess))).empty()) return s;
+  if (!(s = prefixed("registration", validate(p.registration))).empty()) return s;
+  if (!(s = prefixed("mcl", validate(p.mcl))).empty()) return s;
+  if (!(s = prefixed("graph", validate(p.graph))).empty()) return s;
+  const AcceptanceParams& a = p.acceptance;
+  if (!(a.min_inlier_ratio >= 0.0 && a.min_inlier_ratio <= 1.0)) return "acceptance.min_inlier_ratio must be in [0, 1]";
+  if (!positive(a.max_fitness)) return "acceptance.max_fitness must be > 0 m^2";
+  if (!positive(a.max_translation) || !positive(a.max_rotation) || !non_negative(a.max_translation_per_metre) ||
+      !non_negative(a.max_rotation_per_metre)) {
+    return "acceptance.max_translation and max_rotation must be > 0, their growth per metre >= 0";
+  }
+  const LoopClosureParams& l = p.loops;
+  if (!positive(l.search_radius)) return "loops.search_radius must be > 0 m";
+  if (l.min_separation < 1) return "loops.min_separation must be >= 1";
+  if (l.max_candidates < 0) return "loops.max_candidates must be >= 0";
+  if (l.retry_after < 1) return "loops.retry_after must be >= 1";
+  if (!positive(l.voxel_size)) return "loops.voxel_size must be > 0 m";
+  if (!(l.min_inlier_ratio >= 0.0 && l.min_inlier_ratio <= 1.0)) return "loops.min_inlier_ratio must be in [0, 1]";
+  if (!positive(l.max_fitness) || !positive(l.max_translation) || !positive(l.max_rotation)) {
+    return "loops.max_fitness, max_translation and max_rotation must be > 0";
+  }
+  const OdometryEdgeNoise& n = p.odometry_noise;
+  if (!non_negative(n.translation_per_metre) || !positive(n.translation_floor) || !non_negative(n.yaw_per_metre) ||
+      !non_negative(n.yaw_per_radian) || !positive(n.rotation_floor) || !positive(n.vertical) || !positive(n.tilt)) {
+    return "odometry_noise: the floors, vertical and tilt must be > 0, the rates >= 0";
+  }
+  if (!positive(p.registration_sigma_translation) || !positive(p.registration_sigma_rotation)) {
+    return "registration_sigma_translation and registration_sigma_rotation must be > 0";
+  }
+  if (!positive(p.rebuild_translation) || !positive(p.rebuild_rotation)) {
+    return "rebuild_translation and rebuild_rotation must be > 0";
+  }
+  return {};
+}
+
+const char* to_string(ScanVerdict v) {
+  switch (v) {
+    case ScanVerdict::first: return "first";
+    case ScanVerdict::registered: return "registered";
+    case ScanVerdict::rejected: return "rejected";
+    case ScanVerdict::unregistered: return "unregistered";
+  }
+  return "?";
+}
+
+StageSeconds& StageSeconds::operator+=(const StageSeconds& o) {
+  preprocess += o.preprocess;
+  mcl += o.mcl;
+  registration += o.registration;
+  insertion += o.insertion;
+  layers += o.layers;
+  graph += o.graph;
+  loop_closure += o.loop_closure;
+  optimization += o.optimization;
+  rebuild += o.rebuild;
+  total += o.total;
+  return *this;
+}
+
+}  // namespace strata::estimation

@@ -1,0 +1,34 @@
+#pragma once
+// Internal: the scans of a mapping run, kept on disk so that a log of thousands fits in memory.
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace strata::estimation::detail {
+
+/// One file per scan (raw float32 x y z in the sensor frame) in a scratch folder. Scratch: not
+/// synced, nothing depends on it surviving a crash.
+class ScanStore {
+ public:
+  /// `dir` empty: a fresh folder under the temporary directory, removed by the destructor.
+  /// @throws std::runtime_error when the folder cannot be made.
+  explicit ScanStore(const std::string& dir);
+  ~ScanStore();
+  ScanStore(const ScanStore&) = delete;
+  ScanStore& operator=(const ScanStore&) = delete;
+
+  /// @throws std::runtime_error naming the file when it cannot be written.
+  void put(std::size_t index, const std::vector<Eigen::Vector3f>& points) const;
+  /// @throws std::runtime_error naming the file when it is missing or damaged.
+  std::vector<Eigen::Vector3f> get(std::size_t index) const;
+  const std::string& dir() const { return dir_; }
+
+ private:
+  std::string path(std::size_t index) const;
+  std::string dir_;
+  bool owned_ = false;
+};
+
+}  // namespace strata::estimation::detail
