@@ -10,6 +10,9 @@ strata_add_module(data
     src/scan_log.cpp
     src/vtk_reader.cpp
     src/kitti_reader.cpp
+    src/indexed_source.cpp
+    src/scan_source.cpp
+    src/scan_log_source.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp
 )

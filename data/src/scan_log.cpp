@@ -8,6 +8,9 @@
 #include <strata/data/pcd_io.hpp>
 #include <strata/data/scan_log.hpp>
 
+#include "indexed_source.hpp"
+#include "scan_log_index.hpp"
+
 namespace strata::data {
 namespace {
 
@@ -124,12 +127,20 @@ void write_scan_log(const std::string& dir, const ScanLog& log) {
   write_file_atomically((root / "sensor.yaml").string(), std::string(y.c_str()) + "\n");
 }
 
-ScanLog read_scan_log(const std::string& dir) {
+namespace detail {
+
+std::string scan_log_scan_path(const std::string& dir, std::size_t i) {
+  return (fs::path(dir) / "scans" / scan_name(i)).string();
+}
+
+ScanLogIndex read_scan_log_index(const std::string& dir) {
   const fs::path root(dir);
   if (!fs::is_directory(root)) throw ParseError::in_file(dir, "not a scan log folder");
   const std::string yaml_path = (root / "sensor.yaml").string();
-  ScanLog log;
-  std::size_t count = 0;
+  require_file(yaml_path, "missing: not a strata scan log folder");
+  ScanLogIndex index;
+  ScanLogSensor& sensor = index.sensor;
+  std::size_t& count = index.scan_count;
   try {
     const YAML::Node y = YAML::Load(read_file(yaml_path));
     if (!y.IsMap() || !y["format"] || y["format"].as<std::string>() != "strata_scan_log") {
@@ -140,19 +151,19 @@ ScanLog read_scan_log(const std::string& dir) {
       throw ParseError::in_file(yaml_path, "unsupported version " + y["version"].as<std::string>());
     }
     count = y["scan_count"].as<std::size_t>();
-    log.sensor.robot = y["robot"] ? y["robot"].as<std::string>() : "";
-    log.sensor.range_sigma = y["range_sigma"].as<double>();
-    log.sensor.min_range = y["min_range"].as<double>();
-    log.sensor.max_range = y["max_range"].as<double>();
-    log.sensor.T_base_sensor.clear();
+    sensor.robot = y["robot"] ? y["robot"].as<std::string>() : "";
+    sensor.range_sigma = y["range_sigma"].as<double>();
+    sensor.min_range = y["min_range"].as<double>();
+    sensor.max_range = y["max_range"].as<double>();
+    sensor.T_base_sensor.clear();
     if (y["T_base_sensor"]) {
-      log.sensor.T_base_sensor.push_back(from_row_major(y["T_base_sensor"], yaml_path));
+      sensor.T_base_sensor.push_back(from_row_major(y["T_base_sensor"], yaml_path));
     } else if (y["T_base_sensor_per_scan"]) {
       for (const YAML::Node& t : y["T_base_sensor_per_scan"])
-        log.sensor.T_base_sensor.push_back(from_row_major(t, yaml_path));
-      if (log.sensor.T_base_sensor.size() != count) {
+        sensor.T_base_sensor.push_back(from_row_major(t, yaml_path));
+      if (sensor.T_base_sensor.size() != count) {
         throw ParseError::in_file(yaml_path, "T_base_sensor_per_scan has " +
-                                                 std::to_string(log.sensor.T_base_sensor.size()) +
+                                                 std::to_string(sensor.T_base_sensor.size()) +
                                                  " entries for " + std::to_string(count) +
                                                  " scans");
       }
@@ -163,20 +174,30 @@ ScanLog read_scan_log(const std::string& dir) {
     if (e.mark.line < 0) throw ParseError::in_file(yaml_path, e.msg);
     throw ParseError::at_line(yaml_path, static_cast<std::size_t>(e.mark.line + 1), e.msg);
   }
-  log.odometry = read_tum((root / "odometry.tum").string());
-  if (log.odometry.poses.size() != count) {
-    throw ParseError::in_file((root / "odometry.tum").string(),
-                              std::to_string(log.odometry.poses.size()) + " poses for " +
-                                  std::to_string(count) + " scans");
+  const std::string odometry_path = (root / "odometry.tum").string();
+  require_file(odometry_path, "missing: a scan log needs its odometry");
+  index.odometry = read_tum(odometry_path);
+  if (index.odometry.poses.size() != count) {
+    throw pose_count_error(odometry_path, index.odometry.poses.size(), count,
+                           "scan_count in sensor.yaml");
   }
-  if (fs::exists(root / "ground_truth.tum")) {
-    log.ground_truth = read_tum((root / "ground_truth.tum").string());
-    if (log.ground_truth->poses.size() != count) {
-      throw ParseError::in_file((root / "ground_truth.tum").string(),
-                                std::to_string(log.ground_truth->poses.size()) + " poses for " +
-                                    std::to_string(count) + " scans");
+  const std::string truth_path = (root / "ground_truth.tum").string();
+  if (fs::exists(truth_path)) {
+    index.ground_truth = read_tum(truth_path);
+    if (index.ground_truth->poses.size() != count) {
+      throw pose_count_error(truth_path, index.ground_truth->poses.size(), count,
+                             "scan_count in sensor.yaml");
     }
   }
+  return index;
+}
+
+}  // namespace detail
+
+ScanLog read_scan_log(const std::string& dir) {
+  detail::ScanLogIndex index = detail::read_scan_log_index(dir);
+  const fs::path root(dir);
+  const std::size_t count = index.scan_count;
   std::size_t files = 0;
   if (fs::is_directory(root / "scans")) {
     for (const auto& e : fs::directory_iterator(root / "scans"))
@@ -186,15 +207,19 @@ ScanLog read_scan_log(const std::string& dir) {
     throw ParseError::in_file((root / "scans").string(), std::to_string(files) + " PCD files for " +
                                                              std::to_string(count) + " scans");
   }
+  ScanLog log;
   for (std::size_t i = 0; i < count; ++i) {
-    const fs::path p = root / "scans" / scan_name(i);
-    if (!fs::exists(p)) throw ParseError::in_file(p.string(), "missing scan");
+    const std::string p = detail::scan_log_scan_path(dir, i);
+    if (!fs::exists(p)) throw ParseError::in_file(p, "missing scan");
     Scan s;
-    s.points = read_pcd(p.string()).points;
-    s.stamp = log.odometry.poses[i].stamp;
-    s.T_world_sensor = log.odometry.poses[i].T_world_body() * log.T_base_sensor(i);
+    s.points = read_pcd(p).points;
+    s.stamp = index.odometry.poses[i].stamp;
+    s.T_world_sensor = index.odometry.poses[i].T_world_body() * index.T_base_sensor(i);
     log.scans.push_back(std::move(s));
   }
+  log.odometry = std::move(index.odometry);
+  log.ground_truth = std::move(index.ground_truth);
+  log.sensor = std::move(index.sensor);
   return log;
 }
 

@@ -65,4 +65,13 @@ inline bool is_blank_or_comment(std::string_view line) {
   return true;
 }
 
+/// Line numbers (1-based) of the lines of `text` that hold data, i.e. are not blank or comments.
+inline std::vector<std::size_t> record_lines(std::string_view text) {
+  std::vector<std::size_t> lines;
+  for_each_line(text, [&](std::string_view line, std::size_t line_no) {
+    if (!is_blank_or_comment(line)) lines.push_back(line_no);
+  });
+  return lines;
+}
+
 }  // namespace strata::data::detail

@@ -5,5 +5,6 @@ strata_add_test_suite(data
     pcd_io_test.cpp
     analytic_scene_test.cpp
     atomic_file_test.cpp
+    scan_log_source_test.cpp
   DEPS strata::data
 )
