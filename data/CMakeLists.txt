@@ -13,6 +13,7 @@ strata_add_module(data
     src/indexed_source.cpp
     src/scan_source.cpp
     src/scan_log_source.cpp
+    src/threedtk_source.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp
 )

@@ -25,12 +25,6 @@ Eigen::Matrix3d axes_from_3dtk() {
 
 constexpr double kCentimetre = 0.01;
 
-std::string scan_name(int index, const char* ext) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "scan%03d.%s", index, ext);
-  return buf;
-}
-
 }  // namespace
 
 Eigen::Isometry3d from_3dtk_transform(const Eigen::Matrix4d& T_3dtk_cm) {
@@ -105,6 +99,12 @@ std::vector<Eigen::Vector3f> read_3dtk_points(const std::string& path) {
   return points;
 }
 
+std::string threedtk_file_name(int index, const std::string& ext) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "scan%03d.", index);
+  return buf + ext;
+}
+
 std::vector<int> list_3dtk_scans(const std::string& dir) {
   std::error_code ec;
   std::filesystem::directory_iterator it(dir, ec);
@@ -124,12 +124,13 @@ Scan read_3dtk_scan(const std::string& dir, int index, ThreeDtkPoseSource source
                     const std::string& frames_dir) {
   const std::filesystem::path base(dir);
   Scan scan;
-  scan.points = read_3dtk_points((base / scan_name(index, "3d")).string());
+  scan.points = read_3dtk_points((base / threedtk_file_name(index, "3d")).string());
   if (source == ThreeDtkPoseSource::initial_pose) {
-    scan.T_world_sensor = read_3dtk_pose((base / scan_name(index, "pose")).string());
+    scan.T_world_sensor = read_3dtk_pose((base / threedtk_file_name(index, "pose")).string());
   } else {
     const std::filesystem::path fdir = frames_dir.empty() ? base : std::filesystem::path(frames_dir);
-    scan.T_world_sensor = read_3dtk_last_frame((fdir / scan_name(index, "frames")).string());
+    scan.T_world_sensor =
+        read_3dtk_last_frame((fdir / threedtk_file_name(index, "frames")).string());
   }
   scan.stamp = static_cast<double>(index);  // 3DTK scans carry no time; order is all there is
   return scan;

@@ -6,5 +6,6 @@ strata_add_test_suite(data
     analytic_scene_test.cpp
     atomic_file_test.cpp
     scan_log_source_test.cpp
+    threedtk_source_test.cpp
   DEPS strata::data
 )

@@ -39,6 +39,9 @@ Eigen::Isometry3d read_3dtk_last_frame(const std::string& path);
 /// @throws ParseError naming file and line.
 std::vector<Eigen::Vector3f> read_3dtk_points(const std::string& path);
 
+/// File name of scan `index` with extension `ext`: threedtk_file_name(7, "pose") is "scan007.pose".
+std::string threedtk_file_name(int index, const std::string& ext);
+
 /// Indices NNN of the files scanNNN.3d in `dir`, ascending.
 /// @throws std::runtime_error when `dir` is not a readable folder.
 std::vector<int> list_3dtk_scans(const std::string& dir);
