@@ -10,10 +10,12 @@ strata_add_module(data
     src/scan_log.cpp
     src/vtk_reader.cpp
     src/kitti_reader.cpp
+    src/kitti_poses.cpp
     src/indexed_source.cpp
     src/scan_source.cpp
     src/scan_log_source.cpp
     src/threedtk_source.cpp
+    src/kitti_source.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp
 )

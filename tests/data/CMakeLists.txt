@@ -7,5 +7,6 @@ strata_add_test_suite(data
     atomic_file_test.cpp
     scan_log_source_test.cpp
     threedtk_source_test.cpp
+    kitti_source_test.cpp
   DEPS strata::data
 )
