@@ -16,6 +16,7 @@ strata_add_module(data
     src/scan_log_source.cpp
     src/threedtk_source.cpp
     src/kitti_source.cpp
+    src/pcd_folder_source.cpp
   PUBLIC_DEPS Eigen3::Eigen
   PRIVATE_DEPS yaml-cpp
 )

@@ -44,4 +44,28 @@ std::string validate(const PcdFolderSourceOptions& options) {
   return validate(options.sensor);
 }
 
+std::unique_ptr<ScanSource> open_scan_source(const std::string& dir,
+                                             const ScanSourceOptions& options) {
+  const bool wants_trajectory = options.format == SourceFormat::pcd_folder;
+  if (wants_trajectory && options.trajectory.empty()) {
+    throw std::invalid_argument("open_scan_source: a PCD folder needs a TUM trajectory");
+  }
+  if (!wants_trajectory && !options.trajectory.empty()) {
+    throw std::invalid_argument(std::string("open_scan_source: a trajectory goes with a PCD "
+                                            "folder only, not with format ") +
+                                to_string(options.format));
+  }
+  switch (options.format) {
+    case SourceFormat::scan_log:
+      return open_scan_log(dir);
+    case SourceFormat::threedtk:
+      return open_3dtk_folder(dir, options.threedtk);
+    case SourceFormat::kitti:
+      return open_kitti_folder(dir, options.kitti);
+    case SourceFormat::pcd_folder:
+      return open_pcd_folder(dir, options.trajectory, options.pcd);
+  }
+  throw std::invalid_argument("open_scan_source: unknown format");
+}
+
 }  // namespace strata::data
