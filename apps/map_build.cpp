@@ -1,6 +1,7 @@
 // strata map build: insert scans at their poses into a new MLS map and save it.
 
 #include <strata/data/analytic_scene.hpp>
+#include <strata/data/scan_source.hpp>
 #include <strata/data/threedtk_reader.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/mapping/insert_scan.hpp>
@@ -40,51 +41,55 @@ void run_build(const BuildOptions& o) {
   mapping::MlsMap map(mp);
   mapping::InsertParams ip;
 
-  std::vector<data::Scan> scans;
-  const auto t_read = std::chrono::steady_clock::now();
+  // The synthetic room is one scan in memory; 3DTK scans are read one at a time.
+  std::vector<data::Scan> synthetic;
+  std::unique_ptr<data::ScanSource> source;
   if (o.synthetic) {
     // An analytic room scanned with the paper's tilting-laser pattern: always available.
     const data::TiltScanPattern pattern;
     const auto directions = data::tilt_scan_directions(pattern);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = Eigen::Vector3d(0.0, 0.0, 0.6);
-    scans.push_back(data::simulate_scan(data::demo_room_scene(), pose, directions,
-                                        pattern.max_range, 0.01, 7));
+    synthetic.push_back(data::simulate_scan(data::demo_room_scene(), pose, directions,
+                                            pattern.max_range, 0.01, 7));
     ip.min_range = 0.1;
     ip.max_range = pattern.max_range;
   } else {
     if (o.poses != "initial" && o.poses != "frames") {
       throw std::invalid_argument("--poses must be 'initial' or 'frames', got '" + o.poses + "'");
     }
-    const auto source = o.poses == "frames" ? data::ThreeDtkPoseSource::last_frame
-                                            : data::ThreeDtkPoseSource::initial_pose;
-    const std::vector<int> indices = data::list_3dtk_scans(o.threedtk_dir);
-    if (indices.empty()) throw std::runtime_error("no scanNNN.3d files in " + o.threedtk_dir);
-    for (int i : indices) scans.push_back(data::read_3dtk_scan(o.threedtk_dir, i, source, o.frames_dir));
-    ip.min_range = data::kThreeDtkMinRange;
-    ip.max_range = data::kThreeDtkMaxRange;
+    data::ThreeDtkSourceOptions so;
+    so.poses = o.poses == "frames" ? data::ThreeDtkPoseSource::last_frame
+                                   : data::ThreeDtkPoseSource::initial_pose;
+    so.frames_dir = o.frames_dir;
+    source = data::open_3dtk_folder(o.threedtk_dir, so);
+    ip.min_range = source->info().sensor.min_range;
+    ip.max_range = source->info().sensor.max_range;
   }
   if (o.min_range >= 0.0) ip.min_range = o.min_range;
   if (o.max_range >= 0.0) ip.max_range = o.max_range;
 
-  const auto t_insert = std::chrono::steady_clock::now();
+  const std::size_t count = source ? source->size() : synthetic.size();
+  double read_s = 0.0, insert_s = 0.0;
   mapping::InsertStats total;
-  for (const data::Scan& s : scans) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const auto t_read = std::chrono::steady_clock::now();
+    const data::Scan s = source ? source->read(i).scan : synthetic[i];
+    const auto t_insert = std::chrono::steady_clock::now();
     const mapping::InsertStats st = mapping::insert_scan(map, s, ip);
+    insert_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t_insert).count();
+    read_s += std::chrono::duration<double>(t_insert - t_read).count();
     total.inserted += st.inserted;
     total.dropped_nonfinite += st.dropped_nonfinite;
     total.dropped_range += st.dropped_range;
     total.dropped_cell_full += st.dropped_cell_full;
   }
-  const auto t_done = std::chrono::steady_clock::now();
   map.shrink_to_fit();
   mapping::save_map(o.out, map);
   if (!o.ply.empty()) mapping::export_ply(map, o.ply);
   if (!o.png.empty()) mapping::export_height_png(map, o.png);
 
-  const double read_s = std::chrono::duration<double>(t_insert - t_read).count();
-  const double insert_s = std::chrono::duration<double>(t_done - t_insert).count();
-  std::printf("scans: %zu\n", scans.size());
+  std::printf("scans: %zu\n", count);
   std::printf("points inserted: %zu (dropped: %zu non-finite, %zu out of range [%g, %g) m, %zu in full cells)\n",
               total.inserted, total.dropped_nonfinite, total.dropped_range, ip.min_range,
               ip.max_range, total.dropped_cell_full);
