@@ -65,6 +65,29 @@ std::optional<std::size_t> frame_number(const fs::path& file) {
   return static_cast<std::size_t>(std::stoul(stem));
 }
 
+struct Frame {
+  std::size_t number;
+  fs::path file;
+};
+
+// Frame numbers from the names when every name is one (in number order), else the name order.
+std::vector<Frame> number_frames(const std::vector<fs::path>& files) {
+  std::vector<Frame> frames;
+  for (const fs::path& f : files) {
+    const auto n = frame_number(f);
+    if (!n) break;
+    frames.push_back({*n, f});
+  }
+  if (frames.size() == files.size()) {
+    std::stable_sort(frames.begin(), frames.end(),
+                     [](const Frame& a, const Frame& b) { return a.number < b.number; });
+    return frames;
+  }
+  frames.clear();
+  for (std::size_t i = 0; i < files.size(); ++i) frames.push_back({i, files[i]});
+  return frames;
+}
+
 }  // namespace
 
 std::unique_ptr<ScanSource> open_kitti_folder(const std::string& dir,
@@ -84,21 +107,10 @@ std::unique_ptr<ScanSource> open_kitti_folder(const std::string& dir,
   const std::vector<Eigen::Isometry3d> poses = read_kitti_poses(poses_path.string());
   const Eigen::Isometry3d T_cam_velo = read_kitti_velo_to_cam(calib_path.string());
 
-  // Frame numbers from the names when every name is one, else the order.
-  std::vector<std::size_t> frames(files.size());
-  bool numbered = true;
-  for (std::size_t i = 0; i < files.size() && numbered; ++i) {
-    const auto f = frame_number(files[i]);
-    numbered = f.has_value();
-    frames[i] = f.value_or(0);
-  }
-  if (!numbered) {
-    for (std::size_t i = 0; i < files.size(); ++i) frames[i] = i;
-  }
-  const auto last = std::max_element(frames.begin(), frames.end()) - frames.begin();
-  const std::size_t needed = frames[static_cast<std::size_t>(last)] + 1;
-  const std::string context = "scan " + files[static_cast<std::size_t>(last)].filename().string() +
-                              " is frame " + std::to_string(needed - 1);
+  const std::vector<Frame> frames = number_frames(files);
+  const std::size_t needed = frames.back().number + 1;
+  const std::string context =
+      "scan " + frames.back().file.filename().string() + " is frame " + std::to_string(needed - 1);
   if (poses.size() < needed) {
     throw detail::pose_count_error(poses_path.string(), poses.size(), needed, context);
   }
@@ -111,12 +123,13 @@ std::unique_ptr<ScanSource> open_kitti_folder(const std::string& dir,
     }
   }
 
-  std::vector<detail::IndexedScan> scans(files.size());
-  for (std::size_t i = 0; i < files.size(); ++i) {
+  std::vector<detail::IndexedScan> scans(frames.size());
+  for (std::size_t i = 0; i < frames.size(); ++i) {
+    const std::size_t n = frames[i].number;
     detail::IndexedScan& s = scans[i];
-    s.path = files[i];
-    s.stamp = times.empty() ? kFramePeriod * static_cast<double>(frames[i]) : times[frames[i]];
-    s.T_odom_base = kitti_velodyne_pose(poses[frames[i]], T_cam_velo);
+    s.path = frames[i].file;
+    s.stamp = times.empty() ? kFramePeriod * static_cast<double>(n) : times[n];
+    s.T_odom_base = kitti_velodyne_pose(poses[n], T_cam_velo);
     s.T_world_base_true = s.T_odom_base;  // the poses are KITTI's GPS/INS ground truth
   }
   SourceInfo info;

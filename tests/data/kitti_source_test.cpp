@@ -115,6 +115,32 @@ TEST(KittiSource, NumberedScansTakeTheirLineOfThePosesFile) {
                        "poses.txt:2: ends after 2 poses, but 6 are needed (scan 000005.bin"));
 }
 
+TEST(KittiSource, NumberedScansGoInNumberOrderAndOthersInNameOrder) {
+  const fs::path dir = write_kitti(test::temp_dir("kitti_source"), Layout::kitti_names);
+  fs::remove_all(dir / "velodyne");
+  fs::remove(dir / "times.txt");
+  fs::create_directories(dir / "velodyne");
+  std::string poses;  // frame k: the Velodyne k metres forward
+  for (int k = 0; k <= 10; ++k) {
+    poses += rows(T_cam_velo() * pose(k, 0, 0) * T_cam_velo().inverse());
+  }
+  write_file_atomically((dir / "poses.txt").string(), poses);
+  write_bin(dir / "velodyne" / "10.bin", {{1, 1, 1}});
+  write_bin(dir / "velodyne" / "9.bin", {{1, 1, 1}});
+  auto source = open_kitti_folder(dir.string());
+  ASSERT_EQ(source->size(), 2u);
+  EXPECT_EQ(source->name(0), "9.bin");  // by name, "10.bin" would come first
+  EXPECT_NEAR(source->read(0).T_odom_base.translation().x(), 9.0, 1e-9);
+  EXPECT_NEAR(source->read(1).T_odom_base.translation().x(), 10.0, 1e-9);
+  EXPECT_NEAR(source->read(1).scan.stamp, 1.0, 1e-12);    // no times.txt: 0.1 s per frame
+  write_bin(dir / "velodyne" / "last.bin", {{1, 1, 1}});  // not a number: all go in name order
+  source = open_kitti_folder(dir.string());
+  ASSERT_EQ(source->size(), 3u);
+  EXPECT_EQ(source->name(0), "10.bin");
+  EXPECT_NEAR(source->read(0).T_odom_base.translation().x(), 0.0, 1e-9);
+  EXPECT_NEAR(source->read(2).T_odom_base.translation().x(), 2.0, 1e-9);
+}
+
 TEST(KittiSource, MalformedFilesNameFileAndLine) {
   const fs::path dir = write_kitti(test::temp_dir("kitti_source"), Layout::kitti_names);
   write_file_atomically((dir / "poses.txt").string(),

@@ -98,11 +98,12 @@ struct KittiSourceOptions {
   SensorLimits sensor;
 };
 
-/// A KITTI odometry folder: `*.bin` scans in `velodyne/` or in the folder itself, sorted by name.
-/// Poses: `poses.txt`, `NN.txt` or `poses_*.txt` in the folder (exactly one of them), else
+/// A KITTI odometry folder: `*.bin` scans in `velodyne/` or in the folder itself. Poses:
+/// `poses.txt`, `NN.txt` or `poses_*.txt` in the folder (exactly one of them), else
 /// `../../poses/<folder name>.txt` (the KITTI `sequences/NN` layout). Calib: `calib.txt` or
-/// `calib_*.txt`. A scan named by a number (000123.bin) takes that line of the poses file, so a
-/// subset of a sequence works; other names take the poses in order. The poses are the camera's,
+/// `calib_*.txt`. When every scan is named by a number (000123.bin), scans go in number order
+/// and each takes its line of the poses file, so a subset of a sequence works; otherwise scans go
+/// in name order and take the poses in order. The poses are the camera's,
 /// so T_odom_velo = Tr^-1 * P_i * Tr: the Velodyne's pose in the frame of the Velodyne at frame 0.
 /// They are KITTI's ground truth (GPS/INS) and so also fill T_world_base_true. The base is the
 /// Velodyne. Stamps come from `times.txt` beside the calib when present, else 0.1 s per frame.
