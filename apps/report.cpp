@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <strata/data/trajectory.hpp>
@@ -38,7 +39,9 @@ void run_report(const ReportOptions& o) {
   params.solve.cost = estimation::cost_model_from_string(o.cost);
   params.solve.loop_closure_loss = loss_from_string(o.loop_loss);
   params.align_se3 = o.align;
-  const estimation::PoseGraph graph = estimation::read_g2o(o.graph);
+  std::vector<std::string> warnings;
+  const estimation::PoseGraph graph = estimation::read_g2o(o.graph, &warnings);
+  for (const std::string& w : warnings) std::cerr << "strata: warning: " << w << "\n";
   std::optional<std::vector<Eigen::Isometry3d>> truth;
   if (!o.ground_truth.empty()) {
     truth.emplace();

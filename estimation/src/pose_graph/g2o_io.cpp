@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <limits>
 #include <map>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <strata/data/atomic_file.hpp>
@@ -19,6 +20,17 @@ namespace strata::estimation {
 namespace {
 
 using data::ParseError;
+
+// Collects one-line warnings "file:line: treatment" (nothing when the caller passed no list).
+struct Warnings {
+  std::vector<std::string>* out = nullptr;
+  void operator()(const std::string& file, std::size_t line, const std::string& what) const {
+    if (out) out->push_back(file + ":" + std::to_string(line) + ": " + what);
+  }
+  void operator()(const std::string& file, const std::string& what) const {
+    if (out) out->push_back(file + ": " + what);
+  }
+};
 
 struct RawEdge {
   int from_id = 0;
@@ -44,6 +56,8 @@ class LineParser {
  public:
   LineParser(const std::string& file, std::size_t line) : file_(file), line_(line) {}
 
+  const std::string& file() const { return file_; }
+  std::size_t line() const { return line_; }
   [[noreturn]] void fail(const std::string& reason) const {
     throw ParseError::at_line(file_, line_, reason);
   }
@@ -100,9 +114,36 @@ Eigen::Matrix<double, 6, 6> upper_triangular(const std::vector<double>& v, std::
   return m;
 }
 
+// The treatment of an information matrix as published (DESIGN.md 7; README "Pose graphs as
+// published"): positive definite as it is; else its block-diagonal part when the translation and
+// rotation blocks are (what the chordal model uses anyway, as SE-Sync does); all zeros: the edge
+// says nothing and is dropped (nullopt); otherwise an error.
+bool is_pd(const Eigen::MatrixXd& m) {
+  return Eigen::LLT<Eigen::MatrixXd>(m).info() == Eigen::Success && m.isApprox(m.transpose(), 1e-9);
+}
+
+std::optional<Eigen::Matrix<double, 6, 6>> repaired_information(const Eigen::Matrix<double, 6, 6>& info, int dim,
+                                                                const LineParser& p, Warnings& warn) {
+  const int n = dim == 3 ? 6 : 3, nt = dim == 3 ? 3 : 2;
+  if (is_pd(info.topLeftCorner(n, n))) return info;
+  if (info.topLeftCorner(n, n).isZero(0.0)) {
+    warn(p.file(), p.line(), "the information matrix is zero: the edge constrains nothing and is dropped");
+    return std::nullopt;
+  }
+  if (is_pd(info.topLeftCorner(nt, nt)) && is_pd(info.block(nt, nt, n - nt, n - nt))) {
+    Eigen::Matrix<double, 6, 6> b = Eigen::Matrix<double, 6, 6>::Zero();
+    b.topLeftCorner(nt, nt) = info.topLeftCorner(nt, nt);
+    b.block(nt, nt, n - nt, n - nt) = info.block(nt, nt, n - nt, n - nt);
+    warn(p.file(), p.line(), "the information matrix is not positive definite, its translation and rotation blocks are: "
+            "its block-diagonal part is used");
+    return b;
+  }
+  p.fail("information matrix is not positive definite, and neither are its translation and rotation blocks");
+}
+
 void parse_line(const std::vector<std::string_view>& t, const LineParser& p, int& dimension,
                 std::map<int, Eigen::Isometry3d>& vertices, std::vector<RawEdge>& edges,
-                std::size_t line_no) {
+                std::size_t line_no, Warnings& warn) {
   const std::string_view tag = t[0];
   const int dim = (tag == "VERTEX_SE3:QUAT" || tag == "EDGE_SE3:QUAT") ? 3
                   : (tag == "VERTEX_SE2" || tag == "EDGE_SE2")         ? 2
@@ -122,34 +163,72 @@ void parse_line(const std::vector<std::string_view>& t, const LineParser& p, int
     if (!vertices.emplace(id, T).second) p.fail("duplicate vertex " + std::to_string(id));
     return;
   }
-  expect_count(p, t, dim == 3 ? 30 : 11);
+  // An edge without its information block (7 or 3 values) gets g2o's default, the identity.
+  const std::size_t with = dim == 3 ? 30 : 11, without = dim == 3 ? 9 : 5;
+  if (t.size() != without + 1) expect_count(p, t, with);
   RawEdge raw;
   raw.line = line_no;
   raw.from_id = p.id(t[1]);
   raw.to_id = p.id(t[2]);
-  if (raw.from_id == raw.to_id)
-    p.fail("edge connects vertex " + std::to_string(raw.from_id) + " to itself");
   const std::vector<double> v = p.numbers(t, 3);
   if (dim == 3) {
     raw.edge.T_from_to.linear() = p.quaternion(v[3], v[4], v[5], v[6]).toRotationMatrix();
     raw.edge.T_from_to.translation() = Eigen::Vector3d(v[0], v[1], v[2]);
-    raw.edge.information = upper_triangular(v, 7, 6);
   } else {
     raw.edge.T_from_to = planar_pose(v[0], v[1], v[2]);
-    raw.edge.information = upper_triangular(v, 3, 3);
   }
-  const int n = dim == 3 ? 6 : 3;
-  const Eigen::LLT<Eigen::MatrixXd> llt(raw.edge.information.topLeftCorner(n, n));
-  if (llt.info() != Eigen::Success) p.fail("information matrix is not positive definite");
+  if (raw.from_id == raw.to_id) {
+    warn(p.file(), p.line(), "the edge connects vertex " + std::to_string(raw.from_id) + " to itself: it constrains nothing and is dropped");
+    return;
+  }
+  if (t.size() == without + 1) {
+    warn(p.file(), p.line(), "the edge has no information matrix: the identity is used (g2o's default)");
+    raw.edge.information.setIdentity();
+    if (dim == 2) raw.edge.information.bottomRightCorner<3, 3>().setZero();
+  } else {
+    const auto info = repaired_information(upper_triangular(v, dim == 3 ? 7 : 3, dim == 3 ? 6 : 3), dim, p, warn);
+    if (!info) return;
+    raw.edge.information = *info;
+  }
   raw.edge.kind = std::abs(static_cast<long>(raw.to_id) - raw.from_id) == 1
                       ? EdgeKind::odometry
                       : EdgeKind::loop_closure;
   edges.push_back(raw);
 }
 
+// Warnings about the graph as a whole: edges measured twice, vertices nothing constrains, and
+// components that share no edge (each keeps its first vertex fixed).
+void note_structure(const std::string& path, const std::vector<RawEdge>& edges, const PoseGraph& graph,
+                    const Warnings& warn) {
+  std::map<std::pair<int, int>, std::size_t> first_line;
+  for (const RawEdge& e : edges) {
+    const auto key = std::minmax(e.from_id, e.to_id);
+    const auto [it, fresh] = first_line.emplace(key, e.line);
+    if (!fresh) {
+      warn(path, e.line, "the edge " + std::to_string(e.from_id) + "-" + std::to_string(e.to_id) +
+                             " repeats the one on line " + std::to_string(it->second) +
+                             ": both are kept as independent measurements");
+    }
+  }
+  std::vector<bool> linked(graph.nodes.size(), false);
+  for (const PoseGraphEdge& e : graph.edges) linked[e.from] = linked[e.to] = true;
+  const auto lone = static_cast<std::size_t>(std::count(linked.begin(), linked.end(), false));
+  if (lone > 0 && !graph.nodes.empty()) {
+    const auto first = static_cast<std::size_t>(std::find(linked.begin(), linked.end(), false) - linked.begin());
+    warn(path, std::to_string(lone) + " vertices have no edges (the first: id " +
+                   std::to_string(graph.nodes[first].id) + "): they keep their poses");
+  }
+  const GraphComponents c = connected_components(graph);
+  if (c.count() > 1 + lone) {
+    warn(path, "the graph has " + std::to_string(c.count() - lone) +
+                   " connected components with edges: each keeps its first vertex fixed");
+  }
+}
+
 }  // namespace
 
-PoseGraph read_g2o(const std::string& path) {
+PoseGraph read_g2o(const std::string& path, std::vector<std::string>* warnings) {
+  Warnings warn{warnings};
   const std::string text = data::read_file(path);
   int dimension = 0;
   std::map<int, Eigen::Isometry3d> vertices;
@@ -163,10 +242,11 @@ PoseGraph read_g2o(const std::string& path) {
         split(std::string_view(text).substr(start, end - start));
     start = end + 1;
     if (tokens.empty() || tokens[0].front() == '#') continue;
-    parse_line(tokens, LineParser(path, line_no), dimension, vertices, edges, line_no);
+    parse_line(tokens, LineParser(path, line_no), dimension, vertices, edges, line_no, warn);
   }
   if (edges.empty() && vertices.empty())
     throw ParseError::in_file(path, "no vertices and no edges");
+  if (dimension == 0) throw ParseError::in_file(path, "no usable vertices or edges");
 
   PoseGraph graph;
   graph.dimension = dimension;
@@ -193,6 +273,7 @@ PoseGraph read_g2o(const std::string& path) {
     e.edge.to = b->second;
     graph.edges.push_back(e.edge);
   }
+  note_structure(path, edges, graph, warn);
   if (!has_vertices) {
     const std::vector<Eigen::Isometry3d> guess = spanning_tree_guess(graph);
     for (std::size_t i = 0; i < guess.size(); ++i) graph.nodes[i].T_world_node = guess[i];
