@@ -11,6 +11,7 @@ option(STRATA_BUILD_APPS "Build the strata command-line program" ON)
 option(STRATA_BUILD_BENCH "Build the benchmarks (need liboctomap-dev)" ON)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(StrataTarget)
 include(StrataDependencies)
 
@@ -23,6 +24,18 @@ add_subdirectory(robot)
 if(STRATA_BUILD_APPS)
   add_subdirectory(apps)
 endif()
+
+# `cmake --install` gives the libraries, their headers and strataConfig.cmake: another project
+# finds them with find_package(strata) and links strata::mapping, strata::planning, ...
+include(CMakePackageConfigHelpers)
+set(STRATA_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/strata)
+install(EXPORT strataTargets NAMESPACE strata:: DESTINATION ${STRATA_CMAKE_DIR})
+configure_package_config_file(cmake/strataConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/strataConfig.cmake
+  INSTALL_DESTINATION ${STRATA_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/strataConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/strataConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/strataConfigVersion.cmake
+  cmake/StrataLibraryDependencies.cmake DESTINATION ${STRATA_CMAKE_DIR})
 if(STRATA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -12,3 +12,4 @@ add_executable(strata
 )
 target_link_libraries(strata PRIVATE strata::mapping strata::planning strata::estimation strata::data strata::robot strata::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 strata_configure_target(strata)
+install(TARGETS strata RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

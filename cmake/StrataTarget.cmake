@@ -7,7 +7,8 @@ function(strata_configure_target target)
 endfunction()
 
 # strata_add_module(<name> SOURCES ... [PUBLIC_DEPS ...] [PRIVATE_DEPS ...])
-# Declares strata_<name> with alias strata::<name> and its public include/ folder.
+# Declares strata_<name> with alias strata::<name> and its public include/ folder, and installs
+# both into the strataTargets export set (exported as strata::<name>).
 function(strata_add_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(strata_${name})
@@ -17,4 +18,9 @@ function(strata_add_module name)
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
   target_link_libraries(strata_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   strata_configure_target(strata_${name})
+  set_target_properties(strata_${name} PROPERTIES EXPORT_NAME ${name})
+  install(TARGETS strata_${name} EXPORT strataTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()

@@ -22,3 +22,9 @@ add_subdirectory(robot)
 if(STRATA_BUILD_APPS)
   add_subdirectory(apps)
 endif()
+
+# The installed libraries, used by a project of their own (find_package(strata)).
+add_test(NAME install.consumer
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.sh ${PROJECT_BINARY_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/consumer_work)
+set_tests_properties(install.consumer PROPERTIES TIMEOUT 600)
