@@ -1,0 +1,9 @@
+# Exploration (DESIGN.md section 5): the explored / frontier layer, frontier clusters, candidate
+# viewpoints, travel costs, information gain and utility; the loop builds on these.
+strata_add_module(exploration
+  SOURCES
+    src/exploration_layer.cpp
+    src/frontier_clusters.cpp
+  PUBLIC_DEPS strata::planning strata::mapping strata::robot strata::data Eigen3::Eigen
+  PRIVATE_DEPS strata::estimation Threads::Threads
+)

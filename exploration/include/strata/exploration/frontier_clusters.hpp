@@ -1,0 +1,40 @@
+#pragma once
+/// @file Frontier patches grouped by the neighbour relation (DESIGN.md section 5): small groups
+/// are dropped so that exploration ends reliably (paper section 3.1).
+
+#include <strata/exploration/exploration_layer.hpp>
+#include <strata/exploration/frontier_params.hpp>
+#include <strata/mapping/mls_map.hpp>
+#include <strata/mapping/neighbours.hpp>
+
+#include <Eigen/Core>
+#include <cstddef>
+#include <vector>
+
+namespace strata::exploration {
+
+struct FrontierCluster {
+  /// Ordered as ExplorationLayer::frontier_patches orders them.
+  std::vector<mapping::PatchRef> patches;
+  /// Mean of the patches' cell centres at their tops, map frame [m].
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+};
+
+struct FrontierClusters {
+  /// Clusters of at least min_frontier_cluster patches, largest first (ties: the one whose first
+  /// patch comes first).
+  std::vector<FrontierCluster> clusters;
+  std::size_t dropped_clusters = 0;  ///< Smaller clusters left out.
+  std::size_t dropped_patches = 0;   ///< Their patches.
+
+  std::size_t patches() const;  ///< Patches in the kept clusters.
+};
+
+/// Connected components of the frontier patches of `layer` under the neighbour relation of
+/// `map` (mapping::neighbours8, taken both ways), keeping those of at least
+/// params.min_frontier_cluster patches. `layer` must reflect `map`.
+/// @throws std::invalid_argument when validate(params) reports a problem.
+FrontierClusters cluster_frontiers(const mapping::MlsMap& map, const ExplorationLayer& layer,
+                                   const FrontierParams& params = {});
+
+}  // namespace strata::exploration

@@ -1,0 +1,48 @@
+#pragma once
+// The explored rule and the stagnation bookkeeping of one patch (DESIGN.md section 5), shared by
+// the incremental and the full path of ExplorationLayer so that both give the same answer.
+
+#include <strata/exploration/exploration_layer.hpp>
+#include <strata/mapping/patch_index.hpp>
+#include <strata/mapping/patch_math.hpp>
+
+#include <algorithm>
+
+namespace strata::exploration::detail {
+
+/// Neighbours of flat patch i that exist (all tiles indexed).
+inline int indexed_neighbours(const mapping::PatchIndex& index, std::size_t i) {
+  int n = 0;
+  for (const std::int32_t nb : index.neighbours[i]) n += nb != mapping::kNoNeighbour;
+  return n;
+}
+
+/// Explored: 8 neighbours and entropy (paper eq. 2) below the threshold, or stagnated.
+inline bool is_explored(const mapping::Patch& p, int neighbours, const PatchHistory& h,
+                        const FrontierParams& params) {
+  if (neighbours == 8 && mapping::patch_entropy(p.variance) < params.explored_entropy) return true;
+  return params.stagnation_observations > 0 && h.stagnation >= params.stagnation_observations;
+}
+
+/// One observation of patch `p`, which now has `neighbours` neighbours; `first` when the patch
+/// is new. Improvement: more neighbours, or an entropy that fell by min_entropy_decrease while it
+/// was still at or above explored_entropy.
+inline void observe(PatchHistory& h, bool first, const mapping::Patch& p, int neighbours,
+                    const FrontierParams& params) {
+  const double entropy = mapping::patch_entropy(p.variance);
+  if (first) {
+    h = PatchHistory{};
+  } else {
+    const bool more_neighbours = neighbours > h.neighbours;
+    const bool lower_entropy = h.entropy >= params.explored_entropy &&
+                               entropy <= static_cast<double>(h.entropy) - params.min_entropy_decrease;
+    h.stagnation = more_neighbours || lower_entropy
+                       ? std::uint8_t{0}
+                       : static_cast<std::uint8_t>(std::min(255, h.stagnation + 1));
+  }
+  h.entropy = static_cast<float>(entropy);
+  h.neighbours = static_cast<std::uint8_t>(neighbours);
+  h.observations = static_cast<std::uint16_t>(std::min(65535, h.observations + 1));
+}
+
+}  // namespace strata::exploration::detail
