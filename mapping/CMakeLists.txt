@@ -7,6 +7,7 @@ strata_add_module(mapping
     src/map_delta.cpp
     src/insert_scan.cpp
     src/raycast.cpp
+    src/raycast_grid.cpp
     src/neighbours.cpp
     src/patch_index.cpp
     src/traversability.cpp

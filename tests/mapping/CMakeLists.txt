@@ -3,6 +3,7 @@ strata_add_test_suite(mapping
     cell_update_test.cpp
     insert_scan_test.cpp
     raycast_test.cpp
+    raycast_grid_test.cpp
     neighbours_test.cpp
     map_file_test.cpp
     map_export_test.cpp

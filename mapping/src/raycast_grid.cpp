@@ -1,0 +1,317 @@
+#include <strata/mapping/raycast_grid.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+
+namespace strata::mapping {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Margin of the per-tile skip test [m]: far above the rounding of the per-cell heights, far below
+// anything a patch test could distinguish.
+constexpr double kSkipMargin = 1e-4;
+
+// As in raycast.cpp: the parameter interval in which o + t d lies inside [lo, hi] on one axis.
+void clip_axis(double o, double d, double lo, double hi, double& enter, double& exit) {
+  if (d == 0.0) {
+    if (o < lo || o > hi) {
+      enter = kInf;
+      exit = -kInf;
+    }
+    return;
+  }
+  double a = (lo - o) / d, b = (hi - o) / d;
+  if (a > b) std::swap(a, b);
+  enter = std::max(enter, a);
+  exit = std::min(exit, b);
+}
+
+}  // namespace
+
+RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
+    : map_(&map), params_(params), revision_(map.revision()) {
+  const std::string problem = validate(params);
+  if (!problem.empty()) throw std::invalid_argument("RaycastGrid: " + problem);
+  const auto bounds = map.tile_bounds();
+  if (!bounds) return;
+  tile_x0_ = bounds->min.x;
+  tile_y0_ = bounds->min.y;
+  tiles_x_ = bounds->max.x - bounds->min.x + 1;
+  tiles_y_ = bounds->max.y - bounds->min.y + 1;
+  std::vector<TileIndex> order;
+  map.for_each_tile([&](TileIndex t, const Tile&) { order.push_back(t); });
+  std::sort(order.begin(), order.end(), [](TileIndex a, TileIndex b) { return tile_key(a) < tile_key(b); });
+  infos_.resize(order.size());
+  const int cells = 1 << (2 * map.tile_log2());
+  std::uint32_t next_id = 0;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    TileInfo& ti = infos_[i];
+    ti.tile = map.find_tile(order[i]);
+    ti.id_base = next_id;
+    ti.first.resize(static_cast<std::size_t>(cells) + 1);
+    const int size = 1 << map.tile_log2();
+    const int blocks_per_side = size >> kBlockLog2;
+    ti.blocks.assign(static_cast<std::size_t>(blocks_per_side * blocks_per_side), Block{});
+    ti.empty.assign((static_cast<std::size_t>(cells) + 63) / 64, 0);
+    std::uint32_t n = 0;
+    for (int c = 0; c < cells; ++c) {
+      ti.first[static_cast<std::size_t>(c)] = n;
+      const PatchRange r = ti.tile->patches(c);
+      n += static_cast<std::uint32_t>(r.size());
+      const int bx = (c & (size - 1)) >> kBlockLog2, by = (c >> map.tile_log2()) >> kBlockLog2;
+      Block& b = ti.blocks[static_cast<std::size_t>(by * blocks_per_side + bx)];
+      if (r.empty()) {
+        ++b.empty;
+        ti.empty[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
+        continue;
+      }
+      b.max_top = std::max(b.max_top, r[r.size() - 1].mean);
+      for (const Patch& p : r) b.min_bottom = std::min(b.min_bottom, p.bottom());
+    }
+    ti.first[static_cast<std::size_t>(cells)] = n;
+    next_id += n;
+  }
+  patch_count_ = next_id;
+  table_.assign(static_cast<std::size_t>(tiles_x_) * static_cast<std::size_t>(tiles_y_), nullptr);
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    table_[static_cast<std::size_t>(order[i].y - tile_y0_) * static_cast<std::size_t>(tiles_x_) +
+           static_cast<std::size_t>(order[i].x - tile_x0_)] = &infos_[i];
+  }
+}
+
+std::int64_t RaycastGrid::patch_id(CellIndex cell, int index) const {
+  const int log2 = map_->tile_log2();
+  const TileInfo* ti = info(cell.x >> log2, cell.y >> log2);
+  if (!ti || index < 0) return -1;
+  const auto local = static_cast<std::size_t>(map_->local_index(cell));
+  const std::uint32_t k = ti->first[local] + static_cast<std::uint32_t>(index);
+  if (k >= ti->first[local + 1]) return -1;
+  return static_cast<std::int64_t>(ti->id_base) + k;
+}
+
+PatchRange RaycastGrid::patches(CellIndex cell) const {
+  const int log2 = map_->tile_log2();
+  const TileInfo* ti = info(cell.x >> log2, cell.y >> log2);
+  return ti ? ti->tile->patches(map_->local_index(cell)) : PatchRange{};
+}
+
+RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const {
+  return cast(origin, direction, params_.max_range);
+}
+
+namespace {
+
+// How a block is walked.
+enum class Mode : std::uint8_t {
+  test,        // patches may be hit: step cell by cell, testing them (raycast's body)
+  empty_only,  // nothing can be hit, some cells are empty: step, counting the empty ones
+  none,        // nothing can be hit, no cell is empty: jump, counting nothing
+  all_empty,   // no patch at all: jump, counting every cell
+};
+
+// Crossings k = 0, 1, ... at times next + k delta before T (strictly when `strict`), at most cap.
+std::int64_t crossings_before(double next, double delta, double T, bool strict, std::int64_t cap) {
+  if (next > T || (strict && next == T) || cap <= 0) return 0;
+  const double q = (T - next) / delta;
+  std::int64_t k = static_cast<std::int64_t>(std::floor(q)) + 1;
+  if (strict && std::floor(q) == q) --k;
+  return std::clamp<std::int64_t>(k, 0, cap);
+}
+
+}  // namespace
+
+// The walk of raycast() (raycast.cpp), block by block: blocks where nothing can be hit and that
+// are wholly known or wholly unknown are jumped over (a monotone 4-connected walk from cell a to
+// cell b crosses |b.x - a.x| + |b.y - a.y| + 1 cells), the others are stepped through cell by
+// cell, testing patches only where the ray's heights reach them.
+RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                double range) const {
+  const double norm = direction.norm();
+  if (!origin.allFinite() || !(norm > 0.0) || !std::isfinite(norm)) {
+    throw std::invalid_argument("RaycastGrid::cast: origin must be finite and direction non-zero");
+  }
+  const Eigen::Vector3d d = direction / norm;
+  const double res = map_->resolution();
+  const double inv_res = 1.0 / res;
+  const float thickness = static_cast<float>(params_.horizontal_thickness);
+  const bool count_unknown = params_.count_unknown;
+  const int log2 = map_->tile_log2();
+  const std::int32_t mask = (1 << log2) - 1;
+  const std::int32_t s = 1 << log2;
+  const int blocks_per_side = s >> kBlockLog2;
+  constexpr std::int32_t kB = 1 << kBlockLog2;
+
+  RaycastResult result;
+  std::uint32_t unknown = 0, visited = 0;
+  const auto hb = map_->height_bounds();
+
+  const double gx = origin.x() * inv_res, gy = origin.y() * inv_res;
+  auto ix = static_cast<std::int32_t>(std::floor(gx));
+  auto iy = static_cast<std::int32_t>(std::floor(gy));
+  const auto ex = static_cast<std::int32_t>(std::floor((origin.x() + d.x() * range) * inv_res));
+  const auto ey = static_cast<std::int32_t>(std::floor((origin.y() + d.y() * range) * inv_res));
+  const std::int32_t step_x = d.x() > 0 ? 1 : (d.x() < 0 ? -1 : 0);
+  const std::int32_t step_y = d.y() > 0 ? 1 : (d.y() < 0 ? -1 : 0);
+  const double delta_x = step_x ? res / std::abs(d.x()) : kInf;
+  const double delta_y = step_y ? res / std::abs(d.y()) : kInf;
+  double next_x = step_x > 0 ? (ix + 1 - gx) * delta_x : (step_x < 0 ? (gx - ix) * delta_x : kInf);
+  double next_y = step_y > 0 ? (iy + 1 - gy) * delta_y : (step_y < 0 ? (gy - iy) * delta_y : kInf);
+
+  double box_exit = -kInf;
+  if (!infos_.empty()) {
+    double enter = 0.0, exit = range;
+    clip_axis(origin.x(), d.x(), tile_x0_ * s * res, (tile_x0_ + tiles_x_) * s * res, enter, exit);
+    clip_axis(origin.y(), d.y(), tile_y0_ * s * res, (tile_y0_ + tiles_y_) * s * res, enter, exit);
+    box_exit = enter <= exit ? exit : -kInf;
+  }
+  const float top_bound = hb ? hb->second : -INFINITY;
+  const float bottom_bound = hb ? hb->first - thickness : INFINITY;
+  const std::int64_t kNever = std::numeric_limits<std::int32_t>::max();
+
+  const TileInfo* tile = nullptr;
+  std::int32_t tile_ix = std::numeric_limits<std::int32_t>::min(), tile_iy = tile_ix;
+  double t0 = 0.0;
+  for (;;) {
+    // Entering a block: how the ray leaves it, and how it is walked.
+    const std::int32_t bx = ix >> kBlockLog2, by = iy >> kBlockLog2;
+    const std::int64_t nx = step_x > 0 ? bx * kB + kB - ix : (step_x < 0 ? ix - bx * kB + 1 : kNever);
+    const std::int64_t ny = step_y > 0 ? by * kB + kB - iy : (step_y < 0 ? iy - by * kB + 1 : kNever);
+    const double tx = step_x ? next_x + static_cast<double>(nx - 1) * delta_x : kInf;
+    const double ty = step_y ? next_y + static_cast<double>(ny - 1) * delta_y : kInf;
+    if ((ix >> log2) != tile_ix || (iy >> log2) != tile_iy) {
+      tile_ix = ix >> log2;
+      tile_iy = iy >> log2;
+      tile = info(tile_ix, tile_iy);
+    }
+    Mode mode = Mode::all_empty;
+    if (tile) {
+      const Block& b = tile->blocks[static_cast<std::size_t>(((iy & mask) >> kBlockLog2) * blocks_per_side +
+                                                             ((ix & mask) >> kBlockLog2))];
+      if (b.empty != kB * kB) {
+        const double za = origin.z() + d.z() * t0;
+        const double zb = origin.z() + d.z() * std::min(std::max(std::min(tx, ty), t0), range);
+        const double lo = std::min(za, zb), hi = std::max(za, zb);
+        const bool clear = lo > b.max_top + kSkipMargin || hi < b.min_bottom - thickness - kSkipMargin;
+        mode = !clear ? Mode::test : (b.empty == 0 ? Mode::none : Mode::empty_only);
+      }
+    }
+
+    if (count_unknown && (mode == Mode::none || mode == Mode::all_empty)) {
+      // Jump to the block's last cell on the ray; the next step leaves the block.
+      const double t_leave = std::min(tx, ty);
+      const bool ends = t_leave >= range;
+      const bool via_x = tx < ty;  // on a tie the walk steps y first
+      std::int64_t kx, ky;
+      if (ends) {
+        kx = crossings_before(next_x, delta_x, range, true, nx - 1);
+        ky = crossings_before(next_y, delta_y, range, true, ny - 1);
+      } else if (via_x) {
+        kx = nx - 1;
+        ky = crossings_before(next_y, delta_y, tx, false, ny - 1);
+      } else {
+        ky = ny - 1;
+        kx = crossings_before(next_x, delta_x, ty, true, nx - 1);
+      }
+      const auto cells = static_cast<std::uint32_t>(1 + kx + ky);
+      visited += cells;
+      if (mode == Mode::all_empty) unknown += cells;
+      ix += static_cast<std::int32_t>(kx) * step_x;
+      iy += static_cast<std::int32_t>(ky) * step_y;
+      if (ends) break;
+      if (t_leave >= box_exit) {
+        unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
+        break;
+      }
+      // (k > 0 only: an axis the ray does not step along has delta = inf, and 0 * inf is NaN.)
+      if (via_x) {
+        ix += step_x;
+        next_x += static_cast<double>(nx) * delta_x;
+        if (ky > 0) next_y += static_cast<double>(ky) * delta_y;
+      } else {
+        iy += step_y;
+        next_y += static_cast<double>(ny) * delta_y;
+        if (kx > 0) next_x += static_cast<double>(kx) * delta_x;
+      }
+      t0 = t_leave;
+      continue;
+    }
+
+    // Cell by cell through the block, as raycast() walks.
+    const Tile* cells = tile ? tile->tile : nullptr;
+    const std::uint64_t* empty = tile ? tile->empty.data() : nullptr;
+    std::int64_t rx = nx, ry = ny;  // steps left before the block is left
+    for (;;) {
+      double t1 = std::min(next_x, next_y);
+      const bool last = t1 >= range;
+      if (last) t1 = range;
+      ++visited;
+      const int local = ((iy & mask) << log2) | (ix & mask);
+      if (mode == Mode::test) {
+        const PatchRange patches = cells->patches(local);
+        if (patches.empty()) {
+          ++unknown;
+        } else {
+          const double z0 = origin.z() + d.z() * t0, z1 = origin.z() + d.z() * t1;
+          const float lo = static_cast<float>(std::min(z0, z1));
+          const float hi = static_cast<float>(std::max(z0, z1));
+          double best = kInf;
+          int best_i = -1;
+          for (int i = 0; i < patches.size(); ++i) {
+            const Patch& p = patches[i];
+            const float top = p.mean;
+            const float bottom = p.mean - std::max(p.depth, thickness);
+            if (hi < bottom || lo > top) continue;
+            double th;
+            if (z0 >= bottom && z0 <= top) {
+              th = t0;
+            } else if (z0 > top) {
+              th = (top - origin.z()) / d.z();
+            } else {
+              th = (bottom - origin.z()) / d.z();
+            }
+            if (th < best) {
+              best = th;
+              best_i = i;
+            }
+          }
+          if (best_i >= 0) {
+            result.hit = RayHit{{ix, iy}, best_i, std::clamp(best, t0, t1)};
+            result.unknown_cells = unknown;
+            result.cells_visited = visited;
+            return result;
+          }
+        }
+      } else {
+        unknown += empty ? static_cast<std::uint32_t>((empty[local >> 6] >> (local & 63)) & 1u) : 1u;
+      }
+      if (last) goto done;
+      if (t1 >= box_exit) {
+        if (count_unknown) unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
+        goto done;
+      }
+      if (!count_unknown) {
+        const double z1 = origin.z() + d.z() * t1;
+        if ((d.z() >= 0 && z1 > top_bound) || (d.z() <= 0 && z1 < bottom_bound)) goto done;
+      }
+      // The step, without a branch on the (unpredictable) axis.
+      const bool along_x = next_x < next_y;
+      ix += along_x ? step_x : 0;
+      iy += along_x ? 0 : step_y;
+      next_x += along_x ? delta_x : 0.0;
+      next_y += along_x ? 0.0 : delta_y;
+      rx -= along_x;
+      ry -= !along_x;
+      t0 = t1;
+      if (rx == 0 || ry == 0) break;
+    }
+  }
+done:
+  result.unknown_cells = unknown;
+  result.cells_visited = visited;
+  return result;
+}
+
+}  // namespace strata::mapping
