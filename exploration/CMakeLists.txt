@@ -4,6 +4,12 @@ strata_add_module(exploration
   SOURCES
     src/exploration_layer.cpp
     src/frontier_clusters.cpp
+    src/scan_rays.cpp
+    src/information_gain.cpp
+    src/travel_costs.cpp
+    src/candidates.cpp
+    src/utility.cpp
+    src/viewpoint_selector.cpp
   PUBLIC_DEPS strata::planning strata::mapping strata::robot strata::data Eigen3::Eigen
   PRIVATE_DEPS strata::estimation Threads::Threads
 )

@@ -99,7 +99,12 @@ PatchRange RaycastGrid::patches(CellIndex cell) const {
 }
 
 RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const {
-  return cast(origin, direction, params_.max_range);
+  return cast(origin, direction, params_.max_range, params_.max_range);
+}
+
+RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                                double max_range) const {
+  return cast(origin, direction, max_range, max_range);
 }
 
 namespace {
@@ -128,7 +133,7 @@ std::int64_t crossings_before(double next, double delta, double T, bool strict, 
 // cell b crosses |b.x - a.x| + |b.y - a.y| + 1 cells), the others are stepped through cell by
 // cell, testing patches only where the ray's heights reach them.
 RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-                                double range) const {
+                                double range, double unknown_range) const {
   const double norm = direction.norm();
   if (!origin.allFinite() || !(norm > 0.0) || !std::isfinite(norm)) {
     throw std::invalid_argument("RaycastGrid::cast: origin must be finite and direction non-zero");
@@ -151,8 +156,12 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
   const double gx = origin.x() * inv_res, gy = origin.y() * inv_res;
   auto ix = static_cast<std::int32_t>(std::floor(gx));
   auto iy = static_cast<std::int32_t>(std::floor(gy));
-  const auto ex = static_cast<std::int32_t>(std::floor((origin.x() + d.x() * range) * inv_res));
-  const auto ey = static_cast<std::int32_t>(std::floor((origin.y() + d.y() * range) * inv_res));
+  // Unknown cells count in the cells entered before count_end; after it (count_unknown on) the
+  // walk only looks for a hit. With count_unknown off they count until the walk ends, as in
+  // raycast(). (ex, ey): the cell at count_end.
+  const double count_end = count_unknown ? std::min(range, unknown_range) : range;
+  const auto ex = static_cast<std::int32_t>(std::floor((origin.x() + d.x() * count_end) * inv_res));
+  const auto ey = static_cast<std::int32_t>(std::floor((origin.y() + d.y() * count_end) * inv_res));
   const std::int32_t step_x = d.x() > 0 ? 1 : (d.x() < 0 ? -1 : 0);
   const std::int32_t step_y = d.y() > 0 ? 1 : (d.y() < 0 ? -1 : 0);
   const double delta_x = step_x ? res / std::abs(d.x()) : kInf;
@@ -201,6 +210,7 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
 
     if (count_unknown && (mode == Mode::none || mode == Mode::all_empty)) {
       // Jump to the block's last cell on the ray; the next step leaves the block.
+      const bool counting = t0 < count_end;
       const double t_leave = std::min(tx, ty);
       const bool ends = t_leave >= range;
       const bool via_x = tx < ty;  // on a tie the walk steps y first
@@ -217,13 +227,24 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
       }
       const auto cells = static_cast<std::uint32_t>(1 + kx + ky);
       visited += cells;
-      if (mode == Mode::all_empty) unknown += cells;
+      if (mode == Mode::all_empty && counting) {
+        if ((ends ? range : t_leave) <= count_end) {
+          unknown += cells;
+        } else {  // counting ends inside the block: the cells entered before count_end
+          unknown += static_cast<std::uint32_t>(1 + crossings_before(next_x, delta_x, count_end, true, kx) +
+                                                crossings_before(next_y, delta_y, count_end, true, ky));
+        }
+      }
       ix += static_cast<std::int32_t>(kx) * step_x;
       iy += static_cast<std::int32_t>(ky) * step_y;
       if (ends) break;
       if (t_leave >= box_exit) {
-        unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
+        if (t_leave < count_end) unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
         break;
+      }
+      if (t_leave >= count_end) {  // past counting: nothing to find above or below every patch
+        const double z1 = origin.z() + d.z() * t_leave;
+        if ((d.z() >= 0 && z1 > top_bound) || (d.z() <= 0 && z1 < bottom_bound)) break;
       }
       // (k > 0 only: an axis the ray does not step along has delta = inf, and 0 * inf is NaN.)
       if (via_x) {
@@ -248,11 +269,12 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
       const bool last = t1 >= range;
       if (last) t1 = range;
       ++visited;
+      const bool counting = !count_unknown || t0 < count_end;
       const int local = ((iy & mask) << log2) | (ix & mask);
       if (mode == Mode::test) {
         const PatchRange patches = cells->patches(local);
         if (patches.empty()) {
-          ++unknown;
+          unknown += counting;
         } else {
           const double z0 = origin.z() + d.z() * t0, z1 = origin.z() + d.z() * t1;
           const float lo = static_cast<float>(std::min(z0, z1));
@@ -284,15 +306,15 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
             return result;
           }
         }
-      } else {
+      } else if (counting) {
         unknown += empty ? static_cast<std::uint32_t>((empty[local >> 6] >> (local & 63)) & 1u) : 1u;
       }
       if (last) goto done;
       if (t1 >= box_exit) {
-        if (count_unknown) unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
+        if (count_unknown && t1 < count_end) unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
         goto done;
       }
-      if (!count_unknown) {
+      if (!count_unknown || t1 >= count_end) {
         const double z1 = origin.z() + d.z() * t1;
         if ((d.z() >= 0 && z1 > top_bound) || (d.z() <= 0 && z1 < bottom_bound)) goto done;
       }

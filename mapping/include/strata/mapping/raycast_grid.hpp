@@ -36,6 +36,12 @@ class RaycastGrid {
   /// The same with another max range [m] (> 0, finite; not checked).
   RaycastResult cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                      double max_range) const;
+  /// The same, counting unknown cells only in the cells the ray enters before `unknown_range`
+  /// [m] (when the grid counts them at all); beyond it the walk only looks for the first hit and
+  /// ends where none is possible any more (above the highest top going up, below the lowest
+  /// bottom going down, past the map). unknown_range >= max_range: as above.
+  RaycastResult cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                     double max_range, double unknown_range) const;
 
   /// Dense number in [0, patch_count()) of patch `index` of `cell`; -1 when there is no such patch.
   std::int64_t patch_id(CellIndex cell, int index) const;

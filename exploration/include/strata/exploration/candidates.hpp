@@ -1,0 +1,103 @@
+#pragma once
+/// @file Candidate viewpoints from virtual beams cast from the frontier patches (DESIGN.md
+/// section 5, paper section 3.1).
+
+#include <strata/exploration/frontier_clusters.hpp>
+#include <strata/exploration/travel_costs.hpp>
+#include <strata/mapping/neighbours.hpp>
+#include <strata/mapping/raycast_grid.hpp>
+#include <strata/mapping/traversability.hpp>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace strata::exploration {
+
+struct CandidateParams {
+  /// Virtual beams per frontier patch: this many azimuths, equally spaced...
+  int beam_azimuths = 16;
+  /// ...at each of these elevations above the horizontal [rad]. A beam leaves the frontier
+  /// patch's top and rises (or falls) towards where the sensor could be: a sensor h above the
+  /// ground sees a frontier on its own level d away at atan(h / d) (0.45 m: 24 deg at 1 m,
+  /// 5 deg at 5 m); negative elevations find viewpoints below a frontier (a deck's edge).
+  std::vector<double> beam_elevations = {-10.0 * M_PI / 180, 3.0 * M_PI / 180, 6.0 * M_PI / 180,
+                                         12.0 * M_PI / 180, 24.0 * M_PI / 180, 40.0 * M_PI / 180};
+  double min_beam_distance = 0.5;  ///< Closer sensor positions are skipped [m].
+  double max_beam_distance = 6.0;  ///< Farther ones too [m].
+  /// A patch becomes a candidate when its top plus the sensor height is within this of the
+  /// beam's height over its cell [m].
+  double sensor_height_tolerance = 0.08;
+  /// Every k-th frontier patch of a cluster (in its order) emits beams; 1: all of them.
+  int frontier_stride = 1;
+  /// Candidates from which less unseen area is visible are dropped [m^2] (0.5 m^2: 50 cells of
+  /// 0.1 m). Unseen area: the distinct unknown cells crossed by a fan of downward rays from the
+  /// candidate's sensor position (below: the ground the robot would see), times the cell area.
+  double min_unseen_area = 0.5;
+  int unseen_azimuths = 90;  ///< Rays of that fan around the vertical...
+  /// ...at each of these elevations [rad], negative: downwards.
+  std::vector<double> unseen_elevations = {-3.0 * M_PI / 180, -6.0 * M_PI / 180, -12.0 * M_PI / 180,
+                                           -24.0 * M_PI / 180, -40.0 * M_PI / 180};
+  double unseen_range = 8.0;  ///< Length of those rays [m].
+  /// Candidates evaluated per decision, sampled uniformly without replacement (all when fewer).
+  int samples = 50;
+  std::uint64_t seed = 1;  ///< Of that sampling; the loop varies it per decision.
+};
+
+/// Empty when usable, otherwise a one-line description of the first bad value.
+std::string validate(const CandidateParams& params);
+
+/// A place the robot could scan from.
+struct Candidate {
+  mapping::PatchRef patch;  ///< The traversable, reachable patch the robot would stand on.
+  /// Sensor position: the cell centre at the patch top plus the sensor height, map frame [m].
+  Eigen::Vector3d sensor = Eigen::Vector3d::Zero();
+  mapping::PatchRef frontier;  ///< A frontier patch in free line of sight from `sensor`.
+  std::size_t cluster = 0;     ///< Index of that patch's cluster in FrontierClusters::clusters.
+  std::uint32_t beams = 0;     ///< Virtual beams that found this patch (merged per cell and level).
+  /// Unseen area visible from `sensor` [m^2], counted until min_unseen_area was reached (so
+  /// at least that much; the full figure is not needed).
+  double unseen_area = 0.0;
+  double travel_cost = 0.0;  ///< T(v): accumulated step cost from the robot (paper eq. 1).
+};
+
+struct CandidateStats {
+  std::size_t sources = 0;          ///< Frontier patches that emitted beams.
+  std::size_t beams = 0;            ///< Virtual beams cast.
+  std::size_t merged = 0;           ///< Distinct patches the beams found.
+  std::size_t no_line_of_sight = 0; ///< Dropped: no frontier visible from the sensor position.
+  std::size_t too_little_unseen = 0;///< Dropped: below min_unseen_area.
+};
+
+struct CandidateSet {
+  /// Ordered by tile key, cell and level (deterministic).
+  std::vector<Candidate> candidates;
+  CandidateStats stats;
+};
+
+/// The candidate viewpoints of the frontier `clusters` on `grid`'s map.
+///
+/// From every frontier patch (every frontier_stride-th of each cluster) virtual beams leave the
+/// patch's top at beam_azimuths x beam_elevations and are cast through the map up to
+/// max_beam_distance or their first hit; along the free part, a patch in the cell below whose
+/// top plus `sensor_height` [m] matches the beam's height (within sensor_height_tolerance) and
+/// that is traversable and reachable (finite travel cost) is a candidate. Candidates are merged
+/// per cell and level; each keeps a frontier patch to which a ray from its own sensor position
+/// (the cell centre, not the beam's point) is free, or is dropped; then those seeing less than
+/// min_unseen_area of unseen area are dropped. A map with no frontier gives none.
+/// `grid` must count unknown cells (the default) and reflect the map `traversability` and
+/// `costs` were computed on.
+/// @throws std::invalid_argument when validate(params) reports a problem.
+CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
+                                 const mapping::TraversabilityMap& traversability,
+                                 const TravelCosts& costs, double sensor_height,
+                                 const CandidateParams& params = {});
+
+/// Indices of `count` of `n` candidates drawn uniformly without replacement from `seed` (all of
+/// them, in order, when n <= count), sorted.
+std::vector<std::size_t> sample_candidates(std::size_t n, std::size_t count, std::uint64_t seed);
+
+}  // namespace strata::exploration

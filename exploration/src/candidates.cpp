@@ -1,0 +1,213 @@
+#include <strata/exploration/candidates.hpp>
+#include <strata/mapping/raycast.hpp>
+
+#include <algorithm>
+#include <map>
+#include <random>
+#include <stdexcept>
+#include <unordered_set>
+
+namespace strata::exploration {
+namespace {
+
+using mapping::CellIndex;
+using mapping::PatchRef;
+
+std::uint64_t cell_key(CellIndex c) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) |
+         static_cast<std::uint32_t>(c.y);
+}
+
+// Candidate order: tile key, then cell, then level (deterministic, whatever the beams' order).
+struct RefLess {
+  int log2;
+  bool operator()(const PatchRef& a, const PatchRef& b) const {
+    const std::uint64_t ta = mapping::tile_key({a.cell.x >> log2, a.cell.y >> log2});
+    const std::uint64_t tb = mapping::tile_key({b.cell.x >> log2, b.cell.y >> log2});
+    if (ta != tb) return ta < tb;
+    if (a.cell.y != b.cell.y) return a.cell.y < b.cell.y;
+    if (a.cell.x != b.cell.x) return a.cell.x < b.cell.x;
+    return a.index < b.index;
+  }
+};
+
+// What the beams found at one patch: the frontier patches whose beams reached it, in order.
+struct Found {
+  std::vector<std::pair<PatchRef, std::size_t>> frontiers;  // (frontier patch, cluster)
+  std::uint32_t beams = 0;
+};
+
+Eigen::Vector3d top_of(const mapping::RaycastGrid& grid, const PatchRef& ref) {
+  const Eigen::Vector2d c = grid.map().cell_center(ref.cell);
+  return {c.x(), c.y(), grid.patches(ref.cell)[ref.index].mean};
+}
+
+// A free line from the sensor position to the frontier patch's top: nothing is hit before it,
+// or what is hit is the frontier's own cell.
+bool line_of_sight(const mapping::RaycastGrid& grid, const Eigen::Vector3d& sensor, const PatchRef& frontier) {
+  const Eigen::Vector3d target = top_of(grid, frontier) + Eigen::Vector3d(0, 0, 0.02);
+  const Eigen::Vector3d v = target - sensor;
+  const double dist = v.norm();
+  if (!(dist > 1e-9)) return true;
+  const mapping::RaycastResult r = grid.cast(sensor, v, dist);
+  return !r.hit || r.hit->cell == frontier.cell || r.hit->distance >= dist - 0.5 * grid.map().resolution();
+}
+
+// Distinct unknown cells seen by the downward fan from `sensor`, counted up to `needed`.
+std::size_t unseen_cells(const mapping::MlsMap& map, const Eigen::Vector3d& sensor, const CandidateParams& p,
+                         std::size_t needed, std::vector<CellIndex>& cells) {
+  mapping::RaycastParams rp;
+  rp.max_range = p.unseen_range;
+  std::unordered_set<std::uint64_t> seen;
+  seen.reserve(2 * needed);
+  for (const double el : p.unseen_elevations) {
+    for (int a = 0; a < p.unseen_azimuths; ++a) {
+      const double az = 2.0 * M_PI * a / p.unseen_azimuths;
+      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      cells.clear();
+      mapping::raycast(map, sensor, d, rp, &cells);
+      for (const CellIndex c : cells) {
+        seen.insert(cell_key(c));
+        if (seen.size() >= needed) return seen.size();
+      }
+    }
+  }
+  return seen.size();
+}
+
+}  // namespace
+
+std::string validate(const CandidateParams& p) {
+  if (p.beam_azimuths < 1) return "beam_azimuths must be >= 1, got " + std::to_string(p.beam_azimuths);
+  if (p.beam_elevations.empty()) return "beam_elevations must not be empty";
+  for (const double e : p.beam_elevations) {
+    if (!(std::abs(e) < M_PI / 2)) return "beam_elevations must lie in (-pi/2, pi/2) rad, got " + std::to_string(e);
+  }
+  if (!(p.min_beam_distance >= 0.0) || !(p.max_beam_distance > p.min_beam_distance) ||
+      !std::isfinite(p.max_beam_distance)) {
+    return "need 0 <= min_beam_distance < max_beam_distance (finite) [m], got " +
+           std::to_string(p.min_beam_distance) + " and " + std::to_string(p.max_beam_distance);
+  }
+  if (!(p.sensor_height_tolerance > 0.0) || !std::isfinite(p.sensor_height_tolerance)) {
+    return "sensor_height_tolerance must be > 0 m, got " + std::to_string(p.sensor_height_tolerance);
+  }
+  if (p.frontier_stride < 1) return "frontier_stride must be >= 1, got " + std::to_string(p.frontier_stride);
+  if (!(p.min_unseen_area >= 0.0) || !std::isfinite(p.min_unseen_area)) {
+    return "min_unseen_area must be >= 0 m^2, got " + std::to_string(p.min_unseen_area);
+  }
+  if (p.unseen_azimuths < 1) return "unseen_azimuths must be >= 1, got " + std::to_string(p.unseen_azimuths);
+  if (p.unseen_elevations.empty()) return "unseen_elevations must not be empty";
+  for (const double e : p.unseen_elevations) {
+    if (!(std::abs(e) <= M_PI / 2)) return "unseen_elevations must lie in [-pi/2, pi/2] rad, got " + std::to_string(e);
+  }
+  if (!(p.unseen_range > 0.0) || !std::isfinite(p.unseen_range)) {
+    return "unseen_range must be > 0 m, got " + std::to_string(p.unseen_range);
+  }
+  if (p.samples < 1) return "samples must be >= 1, got " + std::to_string(p.samples);
+  return {};
+}
+
+CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
+                                 const mapping::TraversabilityMap& traversability, const TravelCosts& costs,
+                                 double sensor_height, const CandidateParams& p) {
+  const std::string problem = validate(p);
+  if (!problem.empty()) throw std::invalid_argument("generate_candidates: " + problem);
+  if (!std::isfinite(sensor_height)) {
+    throw std::invalid_argument("generate_candidates: sensor_height must be finite, got " +
+                                std::to_string(sensor_height));
+  }
+  const mapping::MlsMap& map = grid.map();
+  const double res = map.resolution();
+  const float tol = static_cast<float>(p.sensor_height_tolerance);
+  CandidateSet out;
+  std::map<PatchRef, Found, RefLess> found(RefLess{map.tile_log2()});
+
+  // Virtual beams from the frontier patches.
+  std::vector<Eigen::Vector3d> dirs;
+  for (const double el : p.beam_elevations) {
+    for (int a = 0; a < p.beam_azimuths; ++a) {
+      const double az = 2.0 * M_PI * a / p.beam_azimuths;
+      dirs.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+    }
+  }
+  for (std::size_t k = 0; k < clusters.clusters.size(); ++k) {
+    const std::vector<PatchRef>& patches = clusters.clusters[k].patches;
+    for (std::size_t s = 0; s < patches.size(); s += static_cast<std::size_t>(p.frontier_stride)) {
+      const PatchRef f = patches[s];
+      ++out.stats.sources;
+      // Just above the frontier's top, so that the beam does not hit the patch it leaves.
+      const Eigen::Vector3d from = top_of(grid, f) + Eigen::Vector3d(0, 0, 0.02);
+      for (const Eigen::Vector3d& d : dirs) {
+        ++out.stats.beams;
+        const mapping::RaycastResult r = grid.cast(from, d, p.max_beam_distance);
+        const double free = r.hit ? r.hit->distance : p.max_beam_distance;
+        CellIndex last{std::numeric_limits<std::int32_t>::min(), 0};
+        for (double t = p.min_beam_distance; t < free; t += 0.5 * res) {
+          const Eigen::Vector3d x = from + t * d;
+          const CellIndex c = map.cell_at(x.x(), x.y());
+          if (c == last) continue;
+          last = c;
+          const auto level = mapping::closest_level(grid.patches(c), static_cast<float>(x.z() - sensor_height), tol);
+          if (!level) continue;
+          const PatchRef ref{c, *level};
+          const auto t_ref = traversability.value(ref);
+          if (!t_ref || *t_ref <= 0.0f || !costs.reachable(ref)) continue;
+          Found& entry = found[ref];
+          ++entry.beams;
+          if (entry.frontiers.empty() || !(entry.frontiers.back().first == f)) entry.frontiers.push_back({f, k});
+        }
+      }
+    }
+  }
+  out.stats.merged = found.size();
+
+  // Line of sight from the candidate's own sensor position, then the unseen area.
+  const double cell_area = res * res;
+  const auto needed = static_cast<std::size_t>(std::ceil(p.min_unseen_area / cell_area - 1e-9));
+  std::vector<CellIndex> scratch;
+  for (const auto& [ref, entry] : found) {
+    Candidate c;
+    c.patch = ref;
+    c.sensor = top_of(grid, ref) + Eigen::Vector3d(0, 0, sensor_height);
+    c.beams = entry.beams;
+    bool visible = false;
+    for (const auto& [frontier, cluster] : entry.frontiers) {
+      if (line_of_sight(grid, c.sensor, frontier)) {
+        c.frontier = frontier;
+        c.cluster = cluster;
+        visible = true;
+        break;
+      }
+    }
+    if (!visible) {
+      ++out.stats.no_line_of_sight;
+      continue;
+    }
+    const std::size_t unseen = needed == 0 ? 0 : unseen_cells(map, c.sensor, p, needed, scratch);
+    c.unseen_area = static_cast<double>(unseen) * cell_area;
+    if (unseen < needed) {
+      ++out.stats.too_little_unseen;
+      continue;
+    }
+    c.travel_cost = *costs.cost(ref);
+    out.candidates.push_back(c);
+  }
+  return out;
+}
+
+std::vector<std::size_t> sample_candidates(std::size_t n, std::size_t count, std::uint64_t seed) {
+  std::vector<std::size_t> idx(n);
+  for (std::size_t i = 0; i < n; ++i) idx[i] = i;
+  if (n <= count) return idx;
+  // Partial Fisher-Yates with a fixed generator: the same seed gives the same sample anywhere.
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t j = i + static_cast<std::size_t>(rng() % (n - i));
+    std::swap(idx[i], idx[j]);
+  }
+  idx.resize(count);
+  std::sort(idx.begin(), idx.end());
+  return idx;
+}
+
+}  // namespace strata::exploration

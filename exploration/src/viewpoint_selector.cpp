@@ -1,0 +1,129 @@
+#include <strata/exploration/scan_rays.hpp>
+#include <strata/exploration/travel_costs.hpp>
+#include <strata/exploration/viewpoint_selector.hpp>
+#include <strata/robot/scan_pattern.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+namespace strata::exploration {
+namespace {
+
+std::string prefixed(const char* name, const std::string& problem) {
+  return problem.empty() ? problem : std::string(name) + "." + problem;
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Heading from the robot to a candidate; the robot's own heading when they coincide.
+double heading_to(const Eigen::Isometry3d& T_world_base, const Eigen::Vector3d& target) {
+  const Eigen::Vector2d v = target.head<2>() - T_world_base.translation().head<2>();
+  if (v.norm() > 1e-6) return std::atan2(v.y(), v.x());
+  const Eigen::Vector3d x = T_world_base.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+}  // namespace
+
+const ExplorationParams& ViewpointSelector::checked(const ExplorationParams& params) {
+  const std::string problem = validate(params);
+  if (!problem.empty()) throw std::invalid_argument("ViewpointSelector: " + problem);
+  return params;
+}
+
+std::string validate(const ExplorationParams& p) {
+  for (const std::string& problem :
+       {prefixed("frontier", validate(p.frontier)), prefixed("travel", validate(p.travel)),
+        prefixed("candidates", validate(p.candidates)), prefixed("gain", validate(p.gain)),
+        prefixed("utility", validate(p.utility))}) {
+    if (!problem.empty()) return problem;
+  }
+  if (p.scan_pattern.pan_count < 1) return "scan_pattern.pan_count must be >= 1";
+  if (!(p.scan_pattern.tilt_step > 0.0) || !(p.scan_pattern.tilt_max >= p.scan_pattern.tilt_min)) {
+    return "scan_pattern needs tilt_step > 0 and tilt_max >= tilt_min";
+  }
+  return {};
+}
+
+ViewpointSelector::ViewpointSelector(const robot::RobotModel& model, const ExplorationParams& params)
+    : model_(model),
+      params_(checked(params)),
+      gain_(scan_rays(model, params.scan_pattern), params.gain),
+      sensor_height_(exploration::sensor_height(model)) {}
+
+std::optional<GainResult> ViewpointSelector::gain_at(const mapping::RaycastGrid& grid,
+                                                     const mapping::PatchRef& patch, double yaw) {
+  const auto T = standing_pose(grid.map(), patch, yaw, model_);
+  if (!T) return std::nullopt;
+  return gain_.evaluate(grid, *T);
+}
+
+Decision ViewpointSelector::decide(const mapping::MlsMap& map, const ExplorationLayer& layer,
+                                   const mapping::TraversabilityMap& traversability,
+                                   const Eigen::Isometry3d& T_world_base, std::uint64_t decision) {
+  if (!T_world_base.matrix().allFinite()) {
+    throw std::invalid_argument("ViewpointSelector::decide: the robot pose is not finite");
+  }
+  const auto t_start = std::chrono::steady_clock::now();
+  Decision out;
+
+  auto t0 = std::chrono::steady_clock::now();
+  out.frontiers = cluster_frontiers(map, layer, params_.frontier);
+  out.seconds.frontiers = seconds_since(t0);
+
+  t0 = std::chrono::steady_clock::now();
+  const Eigen::Vector3d ground = T_world_base * Eigen::Vector3d(0.0, 0.0, model_.ground_z());
+  const std::optional<TravelCosts> costs = compute_travel_costs(map, traversability, ground, params_.travel);
+  out.seconds.travel = seconds_since(t0);
+  if (!costs) {
+    out.seconds.total = seconds_since(t_start);
+    return out;
+  }
+  out.start = costs->start();
+
+  t0 = std::chrono::steady_clock::now();
+  const mapping::RaycastGrid grid(map);
+  out.candidates = generate_candidates(grid, out.frontiers, traversability, *costs, sensor_height_, params_.candidates);
+  out.seconds.candidates = seconds_since(t0);
+  const std::vector<Candidate>& cands = out.candidates.candidates;
+  if (cands.empty()) {
+    out.seconds.total = seconds_since(t_start);
+    return out;
+  }
+
+  // Evaluation: every candidate's cost for nearest-frontier (Yamauchi: the cheapest of all),
+  // otherwise the gain and cost of a uniform sample.
+  t0 = std::chrono::steady_clock::now();
+  const bool nearest = params_.utility.strategy == Strategy::nearest_frontier;
+  const std::uint64_t seed = params_.candidates.seed + 0x9E3779B97F4A7C15ull * decision;
+  const std::vector<std::size_t> picked =
+      nearest ? sample_candidates(cands.size(), cands.size(), seed)
+              : sample_candidates(cands.size(), static_cast<std::size_t>(params_.candidates.samples), seed);
+  for (const std::size_t i : picked) {
+    Evaluation e;
+    e.candidate = i;
+    e.cost = cands[i].travel_cost;
+    if (!nearest) {
+      const auto g = gain_at(grid, cands[i].patch, heading_to(T_world_base, cands[i].sensor));
+      e.gain = g ? g->gain : 0.0;
+    }
+    out.evaluated.push_back(e);
+  }
+  out.chosen = score(out.evaluated, strategy_alpha(params_.utility));
+  const Candidate& best = cands[out.evaluated[*out.chosen].candidate];
+  const double yaw = heading_to(T_world_base, best.sensor);
+  if (nearest) {
+    const auto g = gain_at(grid, best.patch, yaw);
+    out.evaluated[*out.chosen].gain = g ? g->gain : 0.0;
+  }
+  out.seconds.gain = seconds_since(t0);
+  out.T_world_goal = standing_pose(map, best.patch, yaw, model_).value_or(Eigen::Isometry3d::Identity());
+  out.path = costs->path(best.patch);
+  out.seconds.total = seconds_since(t_start);
+  return out;
+}
+
+}  // namespace strata::exploration
