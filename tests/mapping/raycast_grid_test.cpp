@@ -70,6 +70,41 @@ TEST(RaycastGrid, GivesExactlyWhatRaycastGives) {
   }
 }
 
+TEST(RaycastGrid, CountsUnknownCellsOnlyUpToTheUnknownRange) {
+  // Counting up to U is raycast() with range U (when it hits nothing before U); the hit is the
+  // one within the full range.
+  const MlsMap map = room_map();
+  const RaycastGrid grid(map);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> x(-7.0, 7.0), y(-5.0, 5.0), u(-1.0, 1.0), r(0.5, 15.0);
+  int checked = 0;
+  for (int i = 0; i < 5000; ++i) {
+    const Eigen::Vector3d o(x(rng), y(rng), 0.6 + 2.0 * u(rng) * u(rng));
+    const Eigen::Vector3d d(u(rng), u(rng), 0.5 * u(rng));
+    const double U = r(rng);
+    RaycastParams full, prefix;
+    full.max_range = 20.0;
+    prefix.max_range = U;
+    const RaycastResult got = grid.cast(o, d, 20.0, U);
+    const RaycastResult want_hit = raycast(map, o, d, full);
+    const RaycastResult want_unknown = raycast(map, o, d, prefix);
+    ASSERT_EQ(got.hit.has_value(), want_hit.hit.has_value()) << i;
+    if (got.hit) {
+      EXPECT_EQ(got.hit->cell, want_hit.hit->cell) << i;
+      EXPECT_NEAR(got.hit->distance, want_hit.hit->distance, 1e-9) << i;
+    }
+    if (!want_unknown.hit) {
+      EXPECT_EQ(got.unknown_cells, want_unknown.unknown_cells) << i;
+      ++checked;
+    }
+    if (::testing::Test::HasFailure()) return;
+  }
+  EXPECT_GT(checked, 1000);
+  // U beyond the range changes nothing.
+  const Eigen::Vector3d o(-2.0, 0.5, 0.6), d(1.0, 0.3, 0.2);
+  EXPECT_EQ(grid.cast(o, d, 12.0, 50.0).unknown_cells, grid.cast(o, d).unknown_cells);
+}
+
 TEST(RaycastGrid, NumbersEveryPatchOnce) {
   const MlsMap map = room_map();
   const RaycastGrid grid(map);
