@@ -1,0 +1,128 @@
+#include <gtest/gtest.h>
+
+#include <strata/exploration/candidates.hpp>
+#include <strata/exploration/scan_rays.hpp>
+#include <strata/mapping/raycast.hpp>
+
+#include <set>
+
+#include "exploration/exploration_fixtures.hpp"
+
+namespace strata::exploration {
+namespace {
+
+struct Generated {
+  FrontierClusters clusters;
+  std::optional<TravelCosts> costs;
+  CandidateSet set;
+};
+
+Generated generate(const test::ScannedWorld& w, const Eigen::Isometry3d& robot, const CandidateParams& p = {}) {
+  Generated g;
+  g.clusters = cluster_frontiers(w.map, w.layer);
+  g.costs = compute_travel_costs(w.map, w.traversability,
+                                 robot * Eigen::Vector3d(0, 0, test::pioneer().ground_z()));
+  EXPECT_TRUE(g.costs.has_value());
+  if (!g.costs) return g;
+  const mapping::RaycastGrid grid(w.map);
+  g.set = generate_candidates(grid, g.clusters, w.traversability, *g.costs, sensor_height(test::pioneer()), p);
+  return g;
+}
+
+TEST(Candidates, LieOnReachableTraversablePatchesWithLineOfSightAndSeeUnseenArea) {
+  const test::ScannedWorld& w = test::room_with_door();
+  const Generated g = generate(w, test::on_floor(0.5, 0.2));
+  ASSERT_FALSE(g.clusters.clusters.empty());
+  const std::vector<Candidate>& cands = g.set.candidates;
+  ASSERT_GT(cands.size(), 10u);
+  const double h = sensor_height(test::pioneer());
+  bool near_door = false;
+  std::size_t corners = 0;
+  for (const Candidate& c : cands) {
+    const mapping::Patch& p = w.map.patches(c.patch.cell)[c.patch.index];
+    EXPECT_GT(*w.traversability.value(c.patch), 0.0f);
+    ASSERT_TRUE(g.costs->cost(c.patch));
+    EXPECT_DOUBLE_EQ(c.travel_cost, *g.costs->cost(c.patch));
+    EXPECT_NEAR(c.sensor.z(), p.mean + h, 1e-6);
+    EXPECT_NEAR((c.sensor.head<2>() - w.map.cell_center(c.patch.cell)).norm(), 0.0, 1e-9);
+    EXPECT_GE(c.unseen_area, 0.5 - 1e-9);
+    EXPECT_GE(c.beams, 1u);
+    // Its frontier patch is frontier, belongs to the stated cluster, and is in sight.
+    EXPECT_EQ(w.layer.state(c.frontier), PatchState::frontier);
+    ASSERT_LT(c.cluster, g.clusters.clusters.size());
+    const auto& members = g.clusters.clusters[c.cluster].patches;
+    EXPECT_NE(std::find(members.begin(), members.end(), c.frontier), members.end());
+    const Eigen::Vector2d fxy = w.map.cell_center(c.frontier.cell);
+    const Eigen::Vector3d target(fxy.x(), fxy.y(), w.map.patches(c.frontier.cell)[c.frontier.index].mean + 0.02);
+    mapping::RaycastParams rp;
+    rp.max_range = (target - c.sensor).norm();
+    const Eigen::Vector3d v = target - c.sensor;
+    const mapping::RaycastResult r = mapping::raycast(w.map, c.sensor, v, rp);
+    const bool free = !r.hit || r.hit->cell == c.frontier.cell || r.hit->distance >= rp.max_range - 0.05;
+    // Lines between cell centres at exactly 45 degrees pass through cell corners, where
+    // raycast() may take either neighbour (its documentation); the grid's walk decides there.
+    const bool corner = std::abs(std::abs(v.x()) - std::abs(v.y())) < 1e-9;
+    EXPECT_TRUE(free || corner) << "candidate " << c.sensor.transpose();
+    if (!free && corner) {
+      const auto gr = mapping::RaycastGrid(w.map).cast(c.sensor, v, rp.max_range);
+      EXPECT_TRUE(!gr.hit || gr.hit->cell == c.frontier.cell || gr.hit->distance >= rp.max_range - 0.05);
+      ++corners;
+    }
+    near_door = near_door || (c.sensor.head<2>() - Eigen::Vector2d(3.1, 0.0)).norm() < 1.5;
+  }
+  EXPECT_TRUE(near_door);
+  EXPECT_LT(corners, cands.size() / 10 + 1);
+  // Merged per cell and level: no patch twice, and deterministic order.
+  std::set<std::tuple<int, int, int>> seen;
+  for (const Candidate& c : cands) EXPECT_TRUE(seen.insert({c.patch.cell.x, c.patch.cell.y, c.patch.index}).second);
+  const Generated again = generate(w, test::on_floor(0.5, 0.2));
+  ASSERT_EQ(again.set.candidates.size(), cands.size());
+  EXPECT_EQ(again.set.candidates.front().patch, cands.front().patch);
+  EXPECT_EQ(g.set.stats.merged, cands.size() + g.set.stats.no_line_of_sight + g.set.stats.too_little_unseen);
+  EXPECT_EQ(g.set.stats.beams, g.set.stats.sources * 16u * 6u);
+}
+
+TEST(Candidates, AMapWithNothingLeftToSeeGivesNone) {
+  const test::ScannedWorld& w = test::closed_room();
+  const Generated g = generate(w, test::on_floor(1.5, 1.0));
+  EXPECT_TRUE(g.set.candidates.empty()) << g.set.candidates.size() << " candidates";
+}
+
+TEST(Candidates, UnseenAreaThresholdAndStrideThinThem) {
+  const test::ScannedWorld& w = test::room_with_door();
+  const Generated all = generate(w, test::on_floor(0.5, 0.2));
+  CandidateParams strict;
+  strict.min_unseen_area = 1e4;  // more than the fans can ever see
+  strict.unseen_azimuths = 8;
+  const Generated none = generate(w, test::on_floor(0.5, 0.2), strict);
+  EXPECT_TRUE(none.set.candidates.empty());
+  EXPECT_EQ(none.set.stats.too_little_unseen, none.set.stats.merged - none.set.stats.no_line_of_sight);
+  CandidateParams sparse;
+  sparse.frontier_stride = 4;
+  const Generated fewer = generate(w, test::on_floor(0.5, 0.2), sparse);
+  EXPECT_LT(fewer.set.stats.sources, all.set.stats.sources / 3 + 2 * all.clusters.clusters.size());
+  EXPECT_LE(fewer.set.candidates.size(), all.set.candidates.size());
+  CandidateParams bad;
+  bad.beam_elevations.clear();
+  EXPECT_THROW(generate(w, test::on_floor(0.5, 0.2), bad), std::invalid_argument);
+}
+
+TEST(Candidates, SamplingIsUniformWithoutReplacementAndSeeded) {
+  EXPECT_EQ(sample_candidates(5, 50, 1), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
+  const auto a = sample_candidates(200, 50, 7), b = sample_candidates(200, 50, 7), c = sample_candidates(200, 50, 8);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  ASSERT_EQ(a.size(), 50u);
+  EXPECT_TRUE(std::is_sorted(a.begin(), a.end()));
+  EXPECT_EQ(std::set<std::size_t>(a.begin(), a.end()).size(), 50u);
+  EXPECT_LT(a.back(), 200u);
+  // Each of 20 candidates is picked in about half of 4000 samples of 10.
+  std::vector<int> picked(20, 0);
+  for (std::uint64_t s = 0; s < 4000; ++s) {
+    for (const std::size_t i : sample_candidates(20, 10, s)) ++picked[i];
+  }
+  for (const int n : picked) EXPECT_NEAR(n, 2000, 150);
+}
+
+}  // namespace
+}  // namespace strata::exploration
