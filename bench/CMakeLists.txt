@@ -20,6 +20,8 @@ strata_add_bench(pose_graph_bench SOURCES pose_graph_bench.cpp
   DEPS strata::estimation strata::data)
 strata_add_bench(sim_bench SOURCES sim_bench.cpp
   DEPS strata::sim strata::robot strata::mapping strata::data)
+strata_add_bench(exploration_bench SOURCES exploration_bench.cpp
+  DEPS strata::exploration strata::sim strata::robot strata::mapping strata::data)
 strata_add_bench(mcl_bench SOURCES mcl_bench.cpp
   DEPS strata::estimation strata::mapping strata::data)
 strata_add_bench(registration_bench SOURCES registration_bench.cpp

@@ -1,4 +1,5 @@
 #include <strata/exploration/candidates.hpp>
+#include <strata/mapping/parallel_for.hpp>
 #include <strata/mapping/raycast.hpp>
 
 #include <algorithm>
@@ -120,9 +121,9 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Frontie
   const double res = map.resolution();
   const float tol = static_cast<float>(p.sensor_height_tolerance);
   CandidateSet out;
-  std::map<PatchRef, Found, RefLess> found(RefLess{map.tile_log2()});
 
-  // Virtual beams from the frontier patches.
+  // Virtual beams from the frontier patches, the sources in parallel, each listing what its
+  // beams found; merged in source order below, so the result does not depend on the threads.
   std::vector<Eigen::Vector3d> dirs;
   for (const double el : p.beam_elevations) {
     for (int a = 0; a < p.beam_azimuths; ++a) {
@@ -130,48 +131,76 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Frontie
       dirs.emplace_back(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
     }
   }
+  std::vector<std::pair<PatchRef, std::size_t>> sources;  // (frontier patch, cluster)
   for (std::size_t k = 0; k < clusters.clusters.size(); ++k) {
     const std::vector<PatchRef>& patches = clusters.clusters[k].patches;
     for (std::size_t s = 0; s < patches.size(); s += static_cast<std::size_t>(p.frontier_stride)) {
-      const PatchRef f = patches[s];
-      ++out.stats.sources;
-      // Just above the frontier's top, so that the beam does not hit the patch it leaves.
-      const Eigen::Vector3d from = top_of(grid, f) + Eigen::Vector3d(0, 0, 0.02);
-      for (const Eigen::Vector3d& d : dirs) {
-        ++out.stats.beams;
-        const mapping::RaycastResult r = grid.cast(from, d, p.max_beam_distance);
-        const double free = r.hit ? r.hit->distance : p.max_beam_distance;
-        CellIndex last{std::numeric_limits<std::int32_t>::min(), 0};
-        for (double t = p.min_beam_distance; t < free; t += 0.5 * res) {
-          const Eigen::Vector3d x = from + t * d;
-          const CellIndex c = map.cell_at(x.x(), x.y());
-          if (c == last) continue;
-          last = c;
-          const auto level = mapping::closest_level(grid.patches(c), static_cast<float>(x.z() - sensor_height), tol);
-          if (!level) continue;
-          const PatchRef ref{c, *level};
-          const auto t_ref = traversability.value(ref);
-          if (!t_ref || *t_ref <= 0.0f || !costs.reachable(ref)) continue;
-          Found& entry = found[ref];
-          ++entry.beams;
-          if (entry.frontiers.empty() || !(entry.frontiers.back().first == f)) entry.frontiers.push_back({f, k});
-        }
+      sources.push_back({patches[s], k});
+    }
+  }
+  out.stats.sources = sources.size();
+  out.stats.beams = sources.size() * dirs.size();
+  std::vector<std::vector<PatchRef>> hits(sources.size());
+  const auto heights = map.height_bounds();
+  const double z_low = heights ? heights->first + sensor_height - tol : 0.0;
+  const double z_high = heights ? heights->second + sensor_height + tol : 0.0;
+  mapping::parallel_for(sources.size(), [&](std::size_t i) {
+    // Just above the frontier's top, so that the beam does not hit the patch it leaves.
+    const Eigen::Vector3d from = top_of(grid, sources[i].first) + Eigen::Vector3d(0, 0, 0.02);
+    for (const Eigen::Vector3d& d : dirs) {
+      // No unknown cells to count: the walk ends at the first hit or where none is possible.
+      const mapping::RaycastResult r = grid.cast(from, d, p.max_beam_distance, 0.0);
+      // Where the sensor height above some patch top of the map can match the beam's height.
+      double t_begin = p.min_beam_distance, t_end = r.hit ? r.hit->distance : p.max_beam_distance;
+      if (std::abs(d.z()) > 1e-9) {
+        const double ta = (z_low - from.z()) / d.z(), tb = (z_high - from.z()) / d.z();
+        t_begin = std::max(t_begin, std::min(ta, tb));
+        t_end = std::min(t_end, std::max(ta, tb));
+      }
+      CellIndex last{std::numeric_limits<std::int32_t>::min(), 0};
+      for (double t = t_begin; t < t_end; t += res) {
+        const Eigen::Vector3d x = from + t * d;
+        const CellIndex c = map.cell_at(x.x(), x.y());
+        if (c == last) continue;
+        last = c;
+        const auto level = mapping::closest_level(grid.patches(c), static_cast<float>(x.z() - sensor_height), tol);
+        if (!level) continue;
+        const PatchRef ref{c, *level};
+        const auto t_ref = traversability.value(ref);
+        if (!t_ref || *t_ref <= 0.0f || !costs.reachable(ref)) continue;
+        hits[i].push_back(ref);
+      }
+    }
+  }, 8);
+  std::map<PatchRef, Found, RefLess> found(RefLess{map.tile_log2()});
+  for (std::size_t i = 0; i < sources.size(); ++i) {
+    for (const PatchRef& ref : hits[i]) {
+      Found& entry = found[ref];
+      ++entry.beams;
+      if (entry.frontiers.empty() || !(entry.frontiers.back().first == sources[i].first)) {
+        entry.frontiers.push_back(sources[i]);
       }
     }
   }
   out.stats.merged = found.size();
 
-  // Line of sight from the candidate's own sensor position, then the unseen area.
+  // Line of sight from each candidate's own sensor position, then its unseen area, in parallel.
+  std::vector<std::pair<PatchRef, const Found*>> merged;
+  merged.reserve(found.size());
+  for (const auto& [ref, entry] : found) merged.push_back({ref, &entry});
   const double cell_area = res * res;
   const auto needed = static_cast<std::size_t>(std::ceil(p.min_unseen_area / cell_area - 1e-9));
-  std::vector<CellIndex> scratch;
-  for (const auto& [ref, entry] : found) {
-    Candidate c;
+  enum Verdict : std::uint8_t { kKept, kNoSight, kTooLittle };
+  std::vector<Candidate> cands(merged.size());
+  std::vector<Verdict> verdict(merged.size(), kKept);
+  mapping::parallel_for(merged.size(), [&](std::size_t i) {
+    const auto& [ref, entry] = merged[i];
+    Candidate& c = cands[i];
     c.patch = ref;
     c.sensor = top_of(grid, ref) + Eigen::Vector3d(0, 0, sensor_height);
-    c.beams = entry.beams;
+    c.beams = entry->beams;
     bool visible = false;
-    for (const auto& [frontier, cluster] : entry.frontiers) {
+    for (const auto& [frontier, cluster] : entry->frontiers) {
       if (line_of_sight(grid, c.sensor, frontier)) {
         c.frontier = frontier;
         c.cluster = cluster;
@@ -180,17 +209,22 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Frontie
       }
     }
     if (!visible) {
-      ++out.stats.no_line_of_sight;
-      continue;
+      verdict[i] = kNoSight;
+      return;
     }
+    std::vector<CellIndex> scratch;
     const std::size_t unseen = needed == 0 ? 0 : unseen_cells(map, c.sensor, p, needed, scratch);
     c.unseen_area = static_cast<double>(unseen) * cell_area;
     if (unseen < needed) {
-      ++out.stats.too_little_unseen;
-      continue;
+      verdict[i] = kTooLittle;
+      return;
     }
     c.travel_cost = *costs.cost(ref);
-    out.candidates.push_back(c);
+  }, 8);
+  for (std::size_t i = 0; i < cands.size(); ++i) {
+    if (verdict[i] == kKept) out.candidates.push_back(cands[i]);
+    out.stats.no_line_of_sight += verdict[i] == kNoSight;
+    out.stats.too_little_unseen += verdict[i] == kTooLittle;
   }
   return out;
 }

@@ -1,9 +1,11 @@
 #include <strata/exploration/information_gain.hpp>
-#include <strata/mapping/parallel_for.hpp>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
+#include <thread>
+#include <vector>
 
 namespace strata::exploration {
 
@@ -39,15 +41,16 @@ GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid, const Eigen
     throw std::invalid_argument("GainEvaluator::evaluate: the pose is not finite");
   }
   const Eigen::Matrix3d R = T_world_base.linear();
-  const Eigen::Vector3d t = T_world_base.translation();
+  const Eigen::Vector3d translation = T_world_base.translation();
   const double min_range = rays_.min_range, max_range = rays_.max_range;
   const mapping::SensorNoise noise = params_.noise;
   const double ground = (T_world_base * Eigen::Vector3d(0.0, 0.0, rays_.ground_z)).z();
   const double band_top = ground + params_.unknown_band, band_bottom = ground - params_.unknown_band;
 
-  // The rays, in parallel: each writes its own outcome.
-  mapping::parallel_for(rays_.size(), [&](std::size_t i) {
-    const Eigen::Vector3d o = R * rays_.origin[i].cast<double>() + t;
+  // The rays, in parallel: each writes its own outcome. Chunks are handed out as threads become
+  // free, since rays differ in cost by direction (and a busy machine slows one thread).
+  const auto cast_ray = [&](std::size_t i) {
+    const Eigen::Vector3d o = R * rays_.origin[i].cast<double>() + translation;
     const Eigen::Vector3d d = R * rays_.direction[i].cast<double>();
     // Where the ray leaves the height band in which unknown cells count (it starts inside).
     double unknown_range = max_range;
@@ -66,7 +69,21 @@ GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid, const Eigen
       out.variance = grid.patches(r.hit->cell)[r.hit->patch].variance;
       out.var_m = static_cast<float>(noise.variance(r.hit->distance));
     }
-  }, 2048);
+  };
+  constexpr std::size_t kChunk = 512;
+  const std::size_t n = rays_.size();
+  std::atomic<std::size_t> next{0};
+  const auto worker = [&] {
+    for (std::size_t begin = next.fetch_add(kChunk); begin < n; begin = next.fetch_add(kChunk)) {
+      const std::size_t end = std::min(n, begin + kChunk);
+      for (std::size_t i = begin; i < end; ++i) cast_ray(i);
+    }
+  };
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  std::vector<std::thread> pool;
+  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (std::thread& t : pool) t.join();
 
   // Sum of the per-ray gains. Sequential Kalman updates of a patch's scratch variance,
   //   1 / var_k = 1 / var_{k-1} + 1 / var_m,k,

@@ -10,6 +10,7 @@ namespace strata::mapping {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNoStep = 1e300;
 // Margin of the per-tile skip test [m]: far above the rounding of the per-cell heights, far below
 // anything a patch test could distinguish.
 constexpr double kSkipMargin = 1e-4;
@@ -117,10 +118,11 @@ enum class Mode : std::uint8_t {
   all_empty,   // no patch at all: jump, counting every cell
 };
 
-// Crossings k = 0, 1, ... at times next + k delta before T (strictly when `strict`), at most cap.
-std::int64_t crossings_before(double next, double delta, double T, bool strict, std::int64_t cap) {
+// Crossings k = 0, 1, ... at times next + k delta before T (strictly when `strict`), at most cap;
+// inv_delta = 1 / delta.
+std::int64_t crossings_before(double next, double inv_delta, double T, bool strict, std::int64_t cap) {
   if (next > T || (strict && next == T) || cap <= 0) return 0;
-  const double q = (T - next) / delta;
+  const double q = (T - next) * inv_delta;
   std::int64_t k = static_cast<std::int64_t>(std::floor(q)) + 1;
   if (strict && std::floor(q) == q) --k;
   return std::clamp<std::int64_t>(k, 0, cap);
@@ -164,10 +166,13 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
   const auto ey = static_cast<std::int32_t>(std::floor((origin.y() + d.y() * count_end) * inv_res));
   const std::int32_t step_x = d.x() > 0 ? 1 : (d.x() < 0 ? -1 : 0);
   const std::int32_t step_y = d.y() > 0 ? 1 : (d.y() < 0 ? -1 : 0);
-  const double delta_x = step_x ? res / std::abs(d.x()) : kInf;
-  const double delta_y = step_y ? res / std::abs(d.y()) : kInf;
-  double next_x = step_x > 0 ? (ix + 1 - gx) * delta_x : (step_x < 0 ? (gx - ix) * delta_x : kInf);
-  double next_y = step_y > 0 ? (iy + 1 - gy) * delta_y : (step_y < 0 ? (gy - iy) * delta_y : kInf);
+  // A far but finite time for an axis the ray does not step along, so that the branch-free step
+  // below can multiply by 0 (raycast() uses infinity there; both compare the same).
+  const double delta_x = step_x ? res / std::abs(d.x()) : kNoStep;
+  const double delta_y = step_y ? res / std::abs(d.y()) : kNoStep;
+  const double inv_delta_x = std::abs(d.x()) * inv_res, inv_delta_y = std::abs(d.y()) * inv_res;
+  double next_x = step_x > 0 ? (ix + 1 - gx) * delta_x : (step_x < 0 ? (gx - ix) * delta_x : kNoStep);
+  double next_y = step_y > 0 ? (iy + 1 - gy) * delta_y : (step_y < 0 ? (gy - iy) * delta_y : kNoStep);
 
   double box_exit = -kInf;
   if (!infos_.empty()) {
@@ -216,14 +221,14 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
       const bool via_x = tx < ty;  // on a tie the walk steps y first
       std::int64_t kx, ky;
       if (ends) {
-        kx = crossings_before(next_x, delta_x, range, true, nx - 1);
-        ky = crossings_before(next_y, delta_y, range, true, ny - 1);
+        kx = crossings_before(next_x, inv_delta_x, range, true, nx - 1);
+        ky = crossings_before(next_y, inv_delta_y, range, true, ny - 1);
       } else if (via_x) {
         kx = nx - 1;
-        ky = crossings_before(next_y, delta_y, tx, false, ny - 1);
+        ky = crossings_before(next_y, inv_delta_y, tx, false, ny - 1);
       } else {
         ky = ny - 1;
-        kx = crossings_before(next_x, delta_x, ty, true, nx - 1);
+        kx = crossings_before(next_x, inv_delta_x, ty, true, nx - 1);
       }
       const auto cells = static_cast<std::uint32_t>(1 + kx + ky);
       visited += cells;
@@ -231,8 +236,8 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
         if ((ends ? range : t_leave) <= count_end) {
           unknown += cells;
         } else {  // counting ends inside the block: the cells entered before count_end
-          unknown += static_cast<std::uint32_t>(1 + crossings_before(next_x, delta_x, count_end, true, kx) +
-                                                crossings_before(next_y, delta_y, count_end, true, ky));
+          unknown += static_cast<std::uint32_t>(1 + crossings_before(next_x, inv_delta_x, count_end, true, kx) +
+                                                crossings_before(next_y, inv_delta_y, count_end, true, ky));
         }
       }
       ix += static_cast<std::int32_t>(kx) * step_x;
@@ -264,6 +269,32 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
     const Tile* cells = tile ? tile->tile : nullptr;
     const std::uint64_t* empty = tile ? tile->empty.data() : nullptr;
     std::int64_t rx = nx, ry = ny;  // steps left before the block is left
+    if (mode == Mode::empty_only && count_unknown) {
+      // Nothing can be hit: count the empty cells for as long as no limit (range, map, counting)
+      // is reached; the general walk below takes the cell where one is.
+      const double t_limit = std::min(std::min(range, box_exit), count_end);
+      bool left = false;
+      for (;;) {
+        const double t1 = std::min(next_x, next_y);
+        if (t1 >= t_limit) break;
+        ++visited;
+        const int local = ((iy & mask) << log2) | (ix & mask);
+        unknown += static_cast<std::uint32_t>((empty[local >> 6] >> (local & 63)) & 1u);
+        const std::int32_t ax = next_x < next_y, ay = 1 - ax;
+        ix += ax * step_x;
+        iy += ay * step_y;
+        next_x += static_cast<double>(ax) * delta_x;
+        next_y += static_cast<double>(ay) * delta_y;
+        rx -= ax;
+        ry -= ay;
+        t0 = t1;
+        if (rx == 0 || ry == 0) {
+          left = true;
+          break;
+        }
+      }
+      if (left) continue;
+    }
     for (;;) {
       double t1 = std::min(next_x, next_y);
       const bool last = t1 >= range;
@@ -318,14 +349,14 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
         const double z1 = origin.z() + d.z() * t1;
         if ((d.z() >= 0 && z1 > top_bound) || (d.z() <= 0 && z1 < bottom_bound)) goto done;
       }
-      // The step, without a branch on the (unpredictable) axis.
-      const bool along_x = next_x < next_y;
-      ix += along_x ? step_x : 0;
-      iy += along_x ? 0 : step_y;
-      next_x += along_x ? delta_x : 0.0;
-      next_y += along_x ? 0.0 : delta_y;
-      rx -= along_x;
-      ry -= !along_x;
+      // The step, without a branch on the axis (which alternates unpredictably).
+      const std::int32_t ax = next_x < next_y, ay = 1 - ax;
+      ix += ax * step_x;
+      iy += ay * step_y;
+      next_x += static_cast<double>(ax) * delta_x;
+      next_y += static_cast<double>(ay) * delta_y;
+      rx -= ax;
+      ry -= ay;
       t0 = t1;
       if (rx == 0 || ry == 0) break;
     }

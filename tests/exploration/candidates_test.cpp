@@ -80,6 +80,9 @@ TEST(Candidates, LieOnReachableTraversablePatchesWithLineOfSightAndSeeUnseenArea
   EXPECT_EQ(again.set.candidates.front().patch, cands.front().patch);
   EXPECT_EQ(g.set.stats.merged, cands.size() + g.set.stats.no_line_of_sight + g.set.stats.too_little_unseen);
   EXPECT_EQ(g.set.stats.beams, g.set.stats.sources * 16u * 6u);
+  std::size_t every_other = 0;  // frontier_stride 2: patches 0, 2, 4, ... of each cluster
+  for (const auto& cl : g.clusters.clusters) every_other += (cl.patches.size() + 1) / 2;
+  EXPECT_EQ(g.set.stats.sources, every_other);
 }
 
 TEST(Candidates, AMapWithNothingLeftToSeeGivesNone) {
@@ -90,7 +93,9 @@ TEST(Candidates, AMapWithNothingLeftToSeeGivesNone) {
 
 TEST(Candidates, UnseenAreaThresholdAndStrideThinThem) {
   const test::ScannedWorld& w = test::room_with_door();
-  const Generated all = generate(w, test::on_floor(0.5, 0.2));
+  CandidateParams every;
+  every.frontier_stride = 1;
+  const Generated all = generate(w, test::on_floor(0.5, 0.2), every);
   CandidateParams strict;
   strict.min_unseen_area = 1e4;  // more than the fans can ever see
   strict.unseen_azimuths = 8;

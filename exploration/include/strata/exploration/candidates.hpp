@@ -32,7 +32,9 @@ struct CandidateParams {
   /// beam's height over its cell [m].
   double sensor_height_tolerance = 0.08;
   /// Every k-th frontier patch of a cluster (in its order) emits beams; 1: all of them.
-  int frontier_stride = 1;
+  /// Neighbouring frontier patches find nearly the same viewpoints, so 2 halves the work for
+  /// little loss.
+  int frontier_stride = 2;
   /// Candidates from which less unseen area is visible are dropped [m^2] (0.5 m^2: 50 cells of
   /// 0.1 m). Unseen area: the distinct unknown cells crossed by a fan of downward rays from the
   /// candidate's sensor position (below: the ground the robot would see), times the cell area.
@@ -82,9 +84,10 @@ struct CandidateSet {
 ///
 /// From every frontier patch (every frontier_stride-th of each cluster) virtual beams leave the
 /// patch's top at beam_azimuths x beam_elevations and are cast through the map up to
-/// max_beam_distance or their first hit; along the free part, a patch in the cell below whose
-/// top plus `sensor_height` [m] matches the beam's height (within sensor_height_tolerance) and
-/// that is traversable and reachable (finite travel cost) is a candidate. Candidates are merged
+/// max_beam_distance or their first hit; along the free part (sampled every cell side), a patch
+/// in the cell below whose top plus `sensor_height` [m] matches the beam's height (within
+/// sensor_height_tolerance) and that is traversable and reachable (finite travel cost) is a
+/// candidate. Runs on all hardware threads; the result does not depend on them. Candidates are merged
 /// per cell and level; each keeps a frontier patch to which a ray from its own sensor position
 /// (the cell centre, not the beam's point) is free, or is dropped; then those seeing less than
 /// min_unseen_area of unseen area are dropped. A map with no frontier gives none.

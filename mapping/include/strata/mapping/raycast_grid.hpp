@@ -13,7 +13,7 @@
 namespace strata::mapping {
 
 /// A read-only view of a map for repeated ray casting. It keeps the map's tiles in a dense table
-/// over their bounding box (no hash lookup per cell) and summarises blocks of 4 x 4 cells by
+/// over their bounding box (no hash lookup per cell) and summarises blocks of 8 x 8 cells by
 /// their highest top, lowest bottom and number of empty cells. Where a ray crosses a block above
 /// or below all its patches, and the block is wholly known or wholly unknown, the walk jumps to
 /// the block's exit and counts its unknown cells in closed form; elsewhere it steps cell by cell
@@ -56,7 +56,7 @@ class RaycastGrid {
   std::uint64_t revision() const { return revision_; }
 
  private:
-  static constexpr int kBlockLog2 = 2;  // blocks of 4 x 4 cells
+  static constexpr int kBlockLog2 = 3;  // blocks of 8 x 8 cells
   struct Block {
     float max_top = -INFINITY;    // highest patch top [m]
     float min_bottom = INFINITY;  // lowest patch bottom [m]
@@ -66,7 +66,7 @@ class RaycastGrid {
     const Tile* tile = nullptr;
     std::uint32_t id_base = 0;         // dense number of the tile's first patch
     std::vector<std::uint32_t> first;  // per cell: offset of its first patch (cells + 1)
-    std::vector<Block> blocks;         // row-major, (size / 4)^2
+    std::vector<Block> blocks;         // row-major, (size / 8)^2
     std::vector<std::uint64_t> empty;  // bit per cell: holds no patch
   };
   const TileInfo* info(std::int32_t tx, std::int32_t ty) const {
