@@ -1,6 +1,7 @@
 #include <strata/mapping/raycast_grid.hpp>
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -66,6 +67,7 @@ RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
       Block& b = ti.blocks[static_cast<std::size_t>(by * blocks_per_side + bx)];
       if (r.empty()) {
         ++b.empty;
+        b.empty_bits |= std::uint64_t{1} << ((((c >> map.tile_log2()) & 7) << 3) | (c & 7));
         ti.empty[static_cast<std::size_t>(c) >> 6] |= std::uint64_t{1} << (c & 63);
         continue;
       }
@@ -272,17 +274,23 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
     if (mode == Mode::empty_only && count_unknown) {
       // Nothing can be hit: count the empty cells for as long as no limit (range, map, counting)
       // is reached; the general walk below takes the cell where one is.
+      // The cells are collected as bits of the block and counted against its empty cells.
       const double t_limit = std::min(std::min(range, box_exit), count_end);
+      const Block& b = tile->blocks[static_cast<std::size_t>(((iy & mask) >> kBlockLog2) * blocks_per_side +
+                                                             ((ix & mask) >> kBlockLog2))];
+      std::uint64_t path = 0;
+      int bit = ((iy & (kB - 1)) << kBlockLog2) | (ix & (kB - 1));
+      const int bit_x = step_x, bit_y = step_y * kB;
       bool left = false;
       for (;;) {
         const double t1 = std::min(next_x, next_y);
         if (t1 >= t_limit) break;
         ++visited;
-        const int local = ((iy & mask) << log2) | (ix & mask);
-        unknown += static_cast<std::uint32_t>((empty[local >> 6] >> (local & 63)) & 1u);
+        path |= std::uint64_t{1} << bit;
         const std::int32_t ax = next_x < next_y, ay = 1 - ax;
         ix += ax * step_x;
         iy += ay * step_y;
+        bit += ax * bit_x + ay * bit_y;
         next_x += static_cast<double>(ax) * delta_x;
         next_y += static_cast<double>(ay) * delta_y;
         rx -= ax;
@@ -293,6 +301,7 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
           break;
         }
       }
+      unknown += static_cast<std::uint32_t>(std::bitset<64>(path & b.empty_bits).count());
       if (left) continue;
     }
     for (;;) {

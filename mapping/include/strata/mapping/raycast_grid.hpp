@@ -61,6 +61,7 @@ class RaycastGrid {
     float max_top = -INFINITY;    // highest patch top [m]
     float min_bottom = INFINITY;  // lowest patch bottom [m]
     std::uint16_t empty = 0;      // cells holding no patch
+    std::uint64_t empty_bits = 0; // bit (y % 8) * 8 + (x % 8): cell (x, y) holds no patch
   };
   struct TileInfo {
     const Tile* tile = nullptr;
