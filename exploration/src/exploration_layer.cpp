@@ -207,7 +207,7 @@ void ExplorationLayer::apply_delta(const mapping::MlsMap& map, const mapping::Ma
         throw std::logic_error("ExplorationLayer::update: the delta's old patches do not match the layer");
       }
       const CellIndex cell{ti.x * size + (c & (size - 1)), ti.y * size + (c >> tile_log2_)};
-      const mapping::PatchRange now = tile->patches(c);
+      const mapping::PatchRange now = tile ? tile->patches(c) : mapping::PatchRange{};  // cleared cells
       for (std::uint32_t j = 0; j < count; ++j) {
         int sources = 0;
         const int top = top_source(delta, di, static_cast<int>(j), sources);

@@ -160,6 +160,21 @@ TEST(ExplorationLayer, FallingEntropyAboveTheThresholdIsAnImprovement) {
   EXPECT_EQ(state_at(layer, 2, 0), PatchState::explored);
 }
 
+TEST(ExplorationLayer, ClearedCellsAndCellsOfNewTilesFollowTheirDeltas) {
+  MlsMap map = terrain(0, 10, 0, 10, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
+  ExplorationLayer layer = layer_for(map);
+  // Clearing a cell (and one that never held a patch, in a tile that does not exist) and
+  // filling one in a new tile: the cleared cell's neighbours lose one neighbour.
+  layer.update(map, mapping::apply_edits(map, {{{5, 5}, {}}, {{40, 40}, {}}, {{-20, 3}, {surface_patch(0)}}}));
+  EXPECT_FALSE(layer.state({{5, 5}, 0}).has_value());
+  EXPECT_EQ(state_at(layer, 4, 4), PatchState::frontier);  // 7 neighbours now, next to explored
+  EXPECT_EQ(state_at(layer, -20, 3), PatchState::unexplored);
+  EXPECT_EQ(layer.size(), map.patch_count());
+  ExplorationLayer full = layer;
+  full.recompute(map);
+  EXPECT_TRUE(full == layer);
+}
+
 TEST(ExplorationLayer, MergedPatchesKeepTheHistoryOfTheUpperOne) {
   // Cell (5, 0) holds patches at 0 and 0.6 m; an edit merges them into one vertical patch.
   MlsMap map = terrain(0, 10, 0, 5, [](int x, int) {
