@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <strata/data/atomic_file.hpp>
@@ -123,14 +124,18 @@ int main(int argc, char** argv) {
     mapping::RaycastGrid grid(map);
     const Timing t_grid = time_it(repeat, [] {}, [&] { grid = mapping::RaycastGrid(map); });
     report["raycast_grid_build_s"] = t_grid.best_s;
-    std::printf("%-18s %10s %8s %10s %9s %9s %12s\n", "viewpoint", "gain", "hits", "unknown", "best",
-                "median", "raycast, 1c");
-    std::printf("%-18s %10s %8s %10s %9s %9s %12s\n", "", "[nat]", "", "[cells]", "[ms]", "[ms]", "[ms]");
+    std::printf("%-18s %10s %8s %10s %9s %9s %9s %12s\n", "viewpoint", "gain", "hits", "unknown", "best",
+                "median", "cpu", "raycast, 1c");
+    std::printf("%-18s %10s %8s %10s %9s %9s %9s %12s\n", "", "[nat]", "", "[cells]", "[ms]", "[ms]", "[ms]", "[ms]");
     double worst_best = 0.0;
     for (const Site& s : kViewpoints) {
       const auto T = exploration::standing_pose(map, floor_patch(map, s.x, s.y), s.yaw, model);
       exploration::GainResult g;
+      const std::clock_t c0 = std::clock();
       const Timing t = time_it(repeat, [] {}, [&] { g = gain.evaluate(grid, *T); });
+      // Processor time of both threads per evaluation: what the evaluation costs, whatever else
+      // runs on the machine (wall time on a shared machine depends on it).
+      const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / repeat;
       std::size_t ref_hits = 0;
       const Timing t_ref = time_it(std::max(1, repeat / 5), [] {}, [&] {
         ref_hits = 0;
@@ -150,9 +155,10 @@ int main(int argc, char** argv) {
                                       {"best_s", t.best_s},
                                       {"median_s", t.median_s},
                                       {"rays_per_s", static_cast<double>(rays.size()) / t.best_s},
+                                      {"cpu_s", cpu},
                                       {"raycast_one_core_s", t_ref.best_s}});
-      std::printf("%-18s %10.1f %8zu %10zu %9.2f %9.2f %12.2f\n", s.name, g.gain, g.hits, g.unknown_cells,
-                  t.best_s * 1e3, t.median_s * 1e3, t_ref.best_s * 1e3);
+      std::printf("%-18s %10.1f %8zu %10zu %9.2f %9.2f %9.2f %12.2f\n", s.name, g.gain, g.hits, g.unknown_cells,
+                  t.best_s * 1e3, t.median_s * 1e3, cpu * 1e3, t_ref.best_s * 1e3);
     }
     report["rays"] = rays.size();
     report["viewpoint_worst_best_s"] = worst_best;
