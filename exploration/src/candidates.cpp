@@ -163,9 +163,21 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Frontie
         const CellIndex c = map.cell_at(x.x(), x.y());
         if (c == last) continue;
         last = c;
-        const auto level = mapping::closest_level(grid.patches(c), static_cast<float>(x.z() - sensor_height), tol);
-        if (!level) continue;
-        const PatchRef ref{c, *level};
+        // mapping::closest_level, inline: the patch whose top is closest to the ground the
+        // sensor would stand on here, within the tolerance (ties: the higher).
+        const mapping::PatchRange patches = grid.patches(c);
+        const float ground = static_cast<float>(x.z() - sensor_height);
+        int level = -1;
+        float best = tol;
+        for (int j = 0; j < patches.size(); ++j) {
+          const float dz = std::abs(patches[j].mean - ground);
+          if (dz <= best) {
+            best = dz;
+            level = j;
+          }
+        }
+        if (level < 0) continue;
+        const PatchRef ref{c, level};
         const auto t_ref = traversability.value(ref);
         if (!t_ref || *t_ref <= 0.0f || !costs.reachable(ref)) continue;
         hits[i].push_back(ref);

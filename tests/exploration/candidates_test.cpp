@@ -79,7 +79,7 @@ TEST(Candidates, LieOnReachableTraversablePatchesWithLineOfSightAndSeeUnseenArea
   ASSERT_EQ(again.set.candidates.size(), cands.size());
   EXPECT_EQ(again.set.candidates.front().patch, cands.front().patch);
   EXPECT_EQ(g.set.stats.merged, cands.size() + g.set.stats.no_line_of_sight + g.set.stats.too_little_unseen);
-  EXPECT_EQ(g.set.stats.beams, g.set.stats.sources * 16u * 6u);
+  EXPECT_EQ(g.set.stats.beams, g.set.stats.sources * 16u * 5u);
   std::size_t every_other = 0;  // frontier_stride 2: patches 0, 2, 4, ... of each cluster
   for (const auto& cl : g.clusters.clusters) every_other += (cl.patches.size() + 1) / 2;
   EXPECT_EQ(g.set.stats.sources, every_other);
