@@ -22,9 +22,9 @@ struct CandidateParams {
   int beam_azimuths = 16;
   /// ...at each of these elevations above the horizontal [rad]. A beam leaves the frontier
   /// patch's top and rises (or falls) towards where the sensor could be: a sensor h above the
-  /// ground sees a frontier on its own level d away at atan(h / d) (0.45 m: 24 deg at 1 m,
-  /// 5 deg at 5 m, so 5, 10, 20, 35 deg find viewpoints about 5, 2.5, 1.2 and 0.6 m away on flat
-  /// ground); negative elevations find viewpoints below a frontier (a deck's edge).
+  /// ground sees a frontier on its own level d away at atan(h / d) (the Pioneer's 0.48 m: 26 deg
+  /// at 1 m, 5 deg at 5 m; so 5, 10, 20 and 35 deg find viewpoints about 5, 2.6, 1.3 and 0.7 m
+  /// away on flat ground); negative elevations find viewpoints below a frontier (a deck's edge).
   std::vector<double> beam_elevations = {-10.0 * M_PI / 180, 5.0 * M_PI / 180, 10.0 * M_PI / 180,
                                          20.0 * M_PI / 180, 35.0 * M_PI / 180};
   double min_beam_distance = 0.5;  ///< Closer sensor positions are skipped [m].
