@@ -60,7 +60,7 @@ std::size_t unseen_cells(const mapping::MlsMap& map, const Eigen::Vector3d& sens
   mapping::RaycastParams rp;
   rp.max_range = p.unseen_range;
   std::unordered_set<std::uint64_t> seen;
-  seen.reserve(2 * needed);
+  seen.reserve(std::min<std::size_t>(2 * needed, 4096));
   for (const double el : p.unseen_elevations) {
     for (int a = 0; a < p.unseen_azimuths; ++a) {
       const double az = 2.0 * M_PI * a / p.unseen_azimuths;

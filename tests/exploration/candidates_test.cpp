@@ -93,9 +93,7 @@ TEST(Candidates, AMapWithNothingLeftToSeeGivesNone) {
 
 TEST(Candidates, UnseenAreaThresholdAndStrideThinThem) {
   const test::ScannedWorld& w = test::room_with_door();
-  CandidateParams every;
-  every.frontier_stride = 1;
-  const Generated all = generate(w, test::on_floor(0.5, 0.2), every);
+  const Generated all = generate(w, test::on_floor(0.5, 0.2));  // every other frontier patch
   CandidateParams strict;
   strict.min_unseen_area = 1e4;  // more than the fans can ever see
   strict.unseen_azimuths = 8;
@@ -105,7 +103,8 @@ TEST(Candidates, UnseenAreaThresholdAndStrideThinThem) {
   CandidateParams sparse;
   sparse.frontier_stride = 4;
   const Generated fewer = generate(w, test::on_floor(0.5, 0.2), sparse);
-  EXPECT_LT(fewer.set.stats.sources, all.set.stats.sources / 3 + 2 * all.clusters.clusters.size());
+  EXPECT_LE(fewer.set.stats.sources, all.set.stats.sources / 2 + all.clusters.clusters.size());
+  EXPECT_LT(fewer.set.stats.sources, all.set.stats.sources);
   EXPECT_LE(fewer.set.candidates.size(), all.set.candidates.size());
   CandidateParams bad;
   bad.beam_elevations.clear();

@@ -196,7 +196,7 @@ TEST(ExplorationLayer, MergedPatchesKeepTheHistoryOfTheUpperOne) {
 }
 
 // Scans of the analytic room from a short walk, each inserted with its delta.
-class RoomScans : public ::testing::Test {
+class ExplorationRoomScans : public ::testing::Test {
  protected:
   static std::vector<Eigen::Isometry3d> poses() {
     std::vector<Eigen::Isometry3d> out;
@@ -215,7 +215,7 @@ class RoomScans : public ::testing::Test {
   }
 };
 
-TEST_F(RoomScans, DeltaUpdatedLayerEqualsRecomputation) {
+TEST_F(ExplorationRoomScans, DeltaUpdatedLayerEqualsRecomputation) {
   MlsMap map;
   ExplorationLayer layer;
   std::uint64_t seed = 1;
@@ -244,7 +244,7 @@ TEST_F(RoomScans, DeltaUpdatedLayerEqualsRecomputation) {
   EXPECT_GT(stagnated, 0u);
 }
 
-TEST_F(RoomScans, WithoutTheStagnationRuleTheStateIsAFunctionOfTheMap) {
+TEST_F(ExplorationRoomScans, WithoutTheStagnationRuleTheStateIsAFunctionOfTheMap) {
   FrontierParams off;
   off.stagnation_observations = 0;
   MlsMap map;
@@ -263,7 +263,7 @@ TEST_F(RoomScans, WithoutTheStagnationRuleTheStateIsAFunctionOfTheMap) {
   EXPECT_TRUE(same);
 }
 
-TEST_F(RoomScans, MissedOrFullDeltasRecomputeAndKeepTheHistories) {
+TEST_F(ExplorationRoomScans, MissedOrFullDeltasRecomputeAndKeepTheHistories) {
   MlsMap map;
   ExplorationLayer layer;
   std::uint64_t seed = 1;
