@@ -8,6 +8,7 @@ strata_add_module(mapping
     src/cell_region.cpp
     src/insert_scan.cpp
     src/raycast.cpp
+    src/raycast_grid.cpp
     src/neighbours.cpp
     src/patch_index.cpp
     src/traversability.cpp
