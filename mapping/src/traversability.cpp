@@ -24,7 +24,9 @@ float base_value(const MlsMap& map, const PatchIndex& index, std::size_t i,
   const PatchRef ref = index.refs[i];
   const PatchRange cell = map.patches(ref.cell);
   const Patch& patch = cell[ref.index];
-  if (patch.is_vertical()) return 0.0f;
+  // A vertical patch is judged by its top like any other (DESIGN.md 3): where the top is level
+  // with all 8 neighbours (a deck or landing resting on a wall or abutment) the rules below pass
+  // it; a wall, pole or step face fails them, its neighbours on either side lying far below.
   // Clearance: the robot must fit under the next surface up in the cell (a table, a bridge deck).
   if (ref.index + 1 < cell.size() &&
       cell[ref.index + 1].bottom() - patch.mean < static_cast<float>(p.robot_height)) {

@@ -51,23 +51,26 @@ ob::StateSpacePtr make_surface_space(const mapping::MlsMap& map, double margin) 
   return space;
 }
 
-TraversableSampler::TraversableSampler(const ob::StateSpace* space,
-                                       const std::shared_ptr<const SamplingSet>* set, std::uint32_t seed)
-    : ob::StateSampler(space), set_(set) {
+TraversableSampler::TraversableSampler(const ob::StateSpace* space, const PatchGraph* graph, std::uint32_t seed)
+    : ob::StateSampler(space), graph_(graph) {
   rng_.setLocalSeed(seed);
 }
 
 void TraversableSampler::sampleUniform(ob::State* state) {
-  const SamplingSet& set = **set_;
-  if (set.traversable.empty()) {
-    space_->allocDefaultStateSampler()->sampleUniform(state);
-    return;
+  const PatchGraph& g = *graph_;
+  if (g.traversable_nodes > 0) {
+    const int last = static_cast<int>(g.nodes()) - 1;
+    for (int tries = 0; tries < 100000; ++tries) {
+      const auto id = static_cast<std::uint32_t>(rng_.uniformInt(0, last));
+      if (!g.traversable(id)) continue;
+      const Eigen::Vector3f& c = g.centre[id];
+      const double h = 0.5 * g.resolution * 0.999;
+      write_state(state, {c.x() + rng_.uniformReal(-h, h), c.y() + rng_.uniformReal(-h, h),
+                          rng_.uniformReal(-M_PI, M_PI), c.z()});
+      return;
+    }
   }
-  const auto k = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(set.traversable.size()) - 1));
-  const Eigen::Vector3f& c = set.graph->centre[set.traversable[k]];
-  const double h = 0.5 * set.graph->resolution * 0.999;
-  write_state(state, {c.x() + rng_.uniformReal(-h, h), c.y() + rng_.uniformReal(-h, h),
-                      rng_.uniformReal(-M_PI, M_PI), c.z()});
+  space_->allocDefaultStateSampler()->sampleUniform(state);
 }
 
 void TraversableSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
@@ -85,17 +88,29 @@ void TraversableSampler::sampleGaussian(ob::State* state, const ob::State* mean,
 bool SurfaceValidityChecker::isValid(const ob::State* state) const {
   const SurfaceState s = read_state(state);
   const auto ref = patch_near(surface_, s.x, s.y, s.z);
-  return ref && traversability(surface_, *ref) > 0.0f &&
-         footprint_clear(surface_, *ref, s.x, s.y, s.yaw);
+  if (!ref || traversability(surface_, *ref) <= 0.0f) return false;
+  if (turning_room(surface_, *ref, s.x, s.y)) return true;
+  return (ends_.is_start(s) || ends_.is_goal(s)) && footprint_clear(surface_, *ref, s.x, s.y, s.yaw);
+}
+
+bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b,
+                        std::optional<double> start_yaw) {
+  const auto from = patch_near(s, a.x, a.y, a.z);
+  const auto to = patch_near(s, b.x, b.y, b.z);
+  if (!from || !to) return false;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  if (std::hypot(dx, dy) < 1e-9) return *from == *to;
+  const double heading = std::atan2(dy, dx);
+  if (start_yaw && !turning_room(s, *from, a.x, a.y) && !turn_clear(s, *from, a.x, a.y, *start_yaw, heading)) {
+    return false;
+  }
+  const WalkResult w = walk_segment(s, *from, {a.x, a.y}, {b.x, b.y}, heading, heading, true);
+  return w.valid && w.end == *to;
 }
 
 bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   const SurfaceState a = read_state(s1), b = read_state(s2);
-  const auto from = patch_near(surface_, a.x, a.y, a.z);
-  const auto to = patch_near(surface_, b.x, b.y, b.z);
-  if (!from || !to) return false;
-  const WalkResult w = walk_segment(surface_, *from, {a.x, a.y}, {b.x, b.y}, a.yaw, b.yaw, true);
-  return w.valid && w.end == *to;
+  return robot_motion_valid(surface_, a, b, ends_.is_start(a) ? std::optional<double>(a.yaw) : std::nullopt);
 }
 
 bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,

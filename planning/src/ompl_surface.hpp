@@ -14,6 +14,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace strata::planning::detail {
@@ -30,50 +31,59 @@ void write_state(ob::State* s, const SurfaceState& v);
 /// SE2 (yaw weighted 0: the robot turns on the spot) x R (z). Bounds: the map's, plus `margin` [m].
 ob::StateSpacePtr make_surface_space(const mapping::MlsMap& map, double margin);
 
-/// What the sampler draws from; replaced (not mutated) when the map changes, so samplers that
-/// the planners allocated earlier see the current set through the pointer.
-struct SamplingSet {
-  std::shared_ptr<const PatchGraph> graph;
-  std::vector<std::uint32_t> traversable;  ///< Nodes with t > 0.
-};
-
-/// Samples uniformly over the traversable patches.
+/// Samples uniformly over the traversable patches of the graph (rejection over its node ids).
 class TraversableSampler : public ob::StateSampler {
  public:
-  TraversableSampler(const ob::StateSpace* space, const std::shared_ptr<const SamplingSet>* set,
-                     std::uint32_t seed);
+  TraversableSampler(const ob::StateSpace* space, const PatchGraph* graph, std::uint32_t seed);
   void sampleUniform(ob::State* state) override;
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override;
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override;
 
  private:
-  const std::shared_ptr<const SamplingSet>* set_;
+  const PatchGraph* graph_;
 };
 
-/// Valid: the state stands on a traversable patch and the footprint fits.
+/// The ends of the current query: they may lack room to turn (the robot stands there aligned,
+/// or stops there), all other states need it.
+struct QueryEnds {
+  bool active = false;
+  SurfaceState start, goal;
+  bool is_start(const SurfaceState& s) const { return active && s.x == start.x && s.y == start.y && s.z == start.z; }
+  bool is_goal(const SurfaceState& s) const { return active && s.x == goal.x && s.y == goal.y && s.z == goal.z; }
+};
+
+/// Valid: the state stands on a traversable patch with room to turn in place (a query's start or
+/// goal: the footprint fits at its yaw).
 class SurfaceValidityChecker : public ob::StateValidityChecker {
  public:
-  SurfaceValidityChecker(const ob::SpaceInformationPtr& si, const Surface& surface)
-      : ob::StateValidityChecker(si), surface_(surface) {}
+  SurfaceValidityChecker(const ob::SpaceInformationPtr& si, const Surface& surface, const QueryEnds& ends)
+      : ob::StateValidityChecker(si), surface_(surface), ends_(ends) {}
   bool isValid(const ob::State* state) const override;
 
  private:
   const Surface& surface_;
+  const QueryEnds& ends_;
 };
 
-/// A motion is valid when walk_segment (footprint included) reaches the end state's own patch:
-/// no level jumps, no steps above the limit, no non-traversable patch on the way.
+/// The robot's motion between two states: turn in place at the first to the heading of the
+/// segment (checked where the state has no room to turn), drive straight with that heading
+/// (walk_segment with the footprint at every cell) and reach the second state's own patch.
 class SurfaceMotionValidator : public ob::MotionValidator {
  public:
-  SurfaceMotionValidator(const ob::SpaceInformationPtr& si, const Surface& surface)
-      : ob::MotionValidator(si), surface_(surface) {}
+  SurfaceMotionValidator(const ob::SpaceInformationPtr& si, const Surface& surface, const QueryEnds& ends)
+      : ob::MotionValidator(si), surface_(surface), ends_(ends) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override;
   bool checkMotion(const ob::State* s1, const ob::State* s2,
                    std::pair<ob::State*, double>& last_valid) const override;
 
  private:
   const Surface& surface_;
+  const QueryEnds& ends_;
 };
+
+/// The motion from a to b as the robot drives it; `start_yaw` set: turn from it first.
+bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b,
+                        std::optional<double> start_yaw);
 
 /// Integrates paper eq. (1) along a motion (walk_segment's cost). A motion that cannot be walked
 /// costs kBrokenMotion more than its length, so that lazy planners try it last.

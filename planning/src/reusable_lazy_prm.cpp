@@ -4,6 +4,7 @@
 
 #include <boost/graph/adjacency_list.hpp>
 
+
 namespace strata::planning::detail {
 
 void ReusableLazyPrmStar::grow(const ompl::base::PlannerTerminationCondition& ptc) {
@@ -14,6 +15,14 @@ void ReusableLazyPrmStar::grow(const ompl::base::PlannerTerminationCondition& pt
     addMilestone(si_->cloneState(work));  // lazily: checked when a query's path uses it
   }
   si_->freeState(work);
+}
+
+void ReusableLazyPrmStar::forget_query() {
+  // The ends were valid under the query's exemption (no room to turn needed there): make later
+  // queries check them again as ordinary vertices, which removes those without room to turn.
+  for (const Vertex v : startM_) vertexValidityProperty_[v] = VALIDITY_UNKNOWN;
+  for (const Vertex v : goalM_) vertexValidityProperty_[v] = VALIDITY_UNKNOWN;
+  clearQuery();
 }
 
 std::size_t ReusableLazyPrmStar::invalidate(

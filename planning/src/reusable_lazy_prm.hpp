@@ -23,6 +23,10 @@ class ReusableLazyPrmStar : public ompl::geometric::LazyPRMstar {
                          const std::function<bool(const ompl::base::State*, const ompl::base::State*)>&
                              edge_affected);
 
+  /// Ends the query like clearQuery; the query's start and goal vertices stay in the roadmap with
+  /// their validity unknown (they may lack room to turn, which later queries then find out).
+  void forget_query();
+
   std::size_t vertex_count() const { return milestoneCount(); }
 };
 

@@ -18,6 +18,29 @@ float traversability(const Surface& s, const mapping::PatchRef& ref) {
   return t ? *t : 0.0f;
 }
 
+namespace {
+
+// The per-cell test of the footprint: cell (cx, cy), at horizontal distance `d` from the centre,
+// holds a patch on the centre's level that the robot can stand over.
+bool cell_clear(const Surface& s, const mapping::Patch& base, mapping::CellIndex q, double d, double slope) {
+  const mapping::PatchRange patches = s.map->patches(q);
+  const auto level = mapping::closest_level(patches, base.mean, static_cast<float>(s.level_tolerance));
+  if (!level) return false;  // unknown ground or a drop under the robot
+  const int best = *level;
+  const mapping::Patch& p = patches[best];
+  if (p.is_vertical()) {
+    // Judged by its top (DESIGN.md 3): only a top level with all its neighbours passes.
+    const auto b = s.traversability->base({q, best});
+    if (!b || *b <= 0.0f) return false;
+  }
+  if (best + 1 < patches.size() && patches[best + 1].bottom() - p.mean < static_cast<float>(s.footprint.robot_height)) {
+    return false;
+  }
+  return std::abs(p.mean - base.mean) <= s.cost.max_step + d * slope;
+}
+
+}  // namespace
+
 bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x, double y, double yaw) {
   const mapping::MlsMap& map = *s.map;
   const mapping::Patch& base = map.patches(centre.cell)[centre.index];
@@ -32,19 +55,35 @@ bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x
       const double dx = p.x() - x, dy = p.y() - y;
       const double along = c * dx + sn * dy, across = -sn * dx + c * dy;
       if (std::abs(along) > hl || std::abs(across) > hw) continue;
-      const mapping::PatchRange patches = map.patches({cx, cy});
-      const auto level = mapping::closest_level(patches, base.mean, static_cast<float>(s.level_tolerance));
-      if (!level) return false;  // unknown ground or a drop under the robot
-      const int best = *level;
-      const mapping::Patch& q = patches[best];
-      const float best_dz = std::abs(q.mean - base.mean);
-      if (q.is_vertical()) return false;
-      if (best + 1 < patches.size() &&
-          patches[best + 1].bottom() - q.mean < static_cast<float>(s.footprint.robot_height)) {
-        return false;
-      }
-      if (best_dz > s.cost.max_step + std::hypot(dx, dy) * slope) return false;
+      if (!cell_clear(s, base, {cx, cy}, std::hypot(dx, dy), slope)) return false;
     }
+  }
+  return true;
+}
+
+bool turning_room(const Surface& s, const mapping::PatchRef& centre, double x, double y) {
+  const mapping::MlsMap& map = *s.map;
+  const mapping::Patch& base = map.patches(centre.cell)[centre.index];
+  const double reach = 0.5 * std::hypot(s.footprint.length, s.footprint.width);
+  const double slope = std::tan(s.footprint.max_slope);
+  const mapping::CellIndex lo = map.cell_at(x - reach, y - reach), hi = map.cell_at(x + reach, y + reach);
+  for (int cy = lo.y; cy <= hi.y; ++cy) {
+    for (int cx = lo.x; cx <= hi.x; ++cx) {
+      const Eigen::Vector2d p = map.cell_center({cx, cy});
+      const double d = std::hypot(p.x() - x, p.y() - y);
+      if (d > reach) continue;
+      if (!cell_clear(s, base, {cx, cy}, d, slope)) return false;
+    }
+  }
+  return true;
+}
+
+bool turn_clear(const Surface& s, const mapping::PatchRef& centre, double x, double y, double yaw_from,
+                double yaw_to) {
+  const double turn = std::remainder(yaw_to - yaw_from, 2.0 * M_PI);
+  const int n = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / (5.0 * M_PI / 180.0))));
+  for (int k = 0; k <= n; ++k) {
+    if (!footprint_clear(s, centre, x, y, yaw_from + turn * k / n)) return false;
   }
   return true;
 }

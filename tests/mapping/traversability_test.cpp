@@ -97,10 +97,70 @@ TEST(Traversability, VerticalPatchesAndLowCeilingsAreNotTraversable) {
   const TraversabilityMap t = compute_traversability(map);
   EXPECT_FLOAT_EQ(base_at(t, 5, 5, 0), 0.0f);  // 0.5 m of free space < 0.6 m robot height
   EXPECT_GT(base_at(t, 7, 5, 0), 0.0f);        // under the table there is room
-  const MlsMap wall = terrain(0, 10, 0, 10, [](int x, int) {
-    return std::vector<Patch>{x == 5 ? test::wall_patch(0.0f, 0.05f) : surface_patch(0.0f)};
+}
+
+// DESIGN.md 3: a patch is judged by its top, vertical or not. Walls, poles and step faces fail
+// because their neighbours lie far below the top on at least one side.
+TEST(Traversability, WallsPolesAndStepFacesStayNonTraversable) {
+  // A thin wall 2 m high along y at x = 10.
+  const MlsMap thin = terrain(0, 20, 0, 20, [](int x, int) {
+    return std::vector<Patch>{x == 10 ? test::wall_patch(0.0f, 2.0f) : surface_patch(0.0f)};
   });
-  EXPECT_FLOAT_EQ(base_at(compute_traversability(wall), 5, 5), 0.0f);
+  const TraversabilityMap tt = compute_traversability(thin);
+  for (int y = 2; y < 18; ++y) EXPECT_FLOAT_EQ(base_at(tt, 10, y), 0.0f) << y;
+  // A wall 4 cells thick seen only from its sides: its two faces are vertical patches topped at
+  // the highest point seen (1.2 m), its inside is unknown.
+  const MlsMap thick = terrain(0, 20, 0, 20, [](int x, int) {
+    if (x == 8 || x == 11) return std::vector<Patch>{test::wall_patch(0.0f, 1.2f)};
+    if (x == 9 || x == 10) return std::vector<Patch>{};
+    return std::vector<Patch>{surface_patch(0.0f)};
+  });
+  const TraversabilityMap tk = compute_traversability(thick);
+  for (int y = 2; y < 18; ++y) {
+    EXPECT_FLOAT_EQ(base_at(tk, 8, y), 0.0f) << y;
+    EXPECT_FLOAT_EQ(base_at(tk, 11, y), 0.0f) << y;
+  }
+  // The same wall two cells thick, faces adjacent: each face is level with the other and along
+  // the wall, but the floor on its outer side lies 1.2 m below.
+  const MlsMap pair = terrain(0, 20, 0, 20, [](int x, int) {
+    if (x == 9 || x == 10) return std::vector<Patch>{test::wall_patch(0.0f, 1.2f)};
+    return std::vector<Patch>{surface_patch(0.0f)};
+  });
+  const TraversabilityMap tp = compute_traversability(pair);
+  for (int y = 2; y < 18; ++y) EXPECT_FLOAT_EQ(base_at(tp, 9, y), 0.0f) << y;
+  // A pole: one cell, 1.5 m.
+  const MlsMap pole = terrain(0, 20, 0, 20, [](int x, int y) {
+    return std::vector<Patch>{x == 10 && y == 10 ? test::wall_patch(0.0f, 1.5f) : surface_patch(0.0f)};
+  });
+  EXPECT_FLOAT_EQ(base_at(compute_traversability(pole), 10, 10), 0.0f);
+  // A 0.15 m step: the face cell is vertical with its top level with the upper floor, 0.15 m
+  // above the lower one.
+  const MlsMap step = terrain(0, 20, 0, 20, [](int x, int) {
+    if (x == 10) return std::vector<Patch>{test::wall_patch(0.0f, 0.15f)};
+    return std::vector<Patch>{surface_patch(x > 10 ? 0.15f : 0.0f)};
+  });
+  const TraversabilityMap ts = compute_traversability(step);
+  for (int y = 2; y < 18; ++y) EXPECT_FLOAT_EQ(base_at(ts, 10, y), 0.0f) << y;
+  EXPECT_FLOAT_EQ(base_at(ts, 13, 10), 1.0f);  // the upper floor itself is fine
+}
+
+TEST(Traversability, AVerticalPatchLevelWithAllItsNeighboursIsJudgedByItsTop) {
+  // A deck at 0.8 m over x >= 10 whose edge rests on a wall: the edge cells (x = 10) are
+  // vertical patches from the floor to the deck's top; a level platform continues at x < 10
+  // (where a ramp would land), so the edge's top is level with all 8 neighbours.
+  const MlsMap deck = terrain(0, 20, 0, 20, [](int x, int) {
+    if (x == 10) return std::vector<Patch>{test::wall_patch(0.0f, 0.8f)};
+    return std::vector<Patch>{surface_patch(0.8f)};
+  });
+  const TraversabilityMap t = compute_traversability(deck);
+  for (int y = 2; y < 18; ++y) EXPECT_FLOAT_EQ(base_at(t, 10, y), 1.0f) << y;
+  EXPECT_FLOAT_EQ(t_at(t, 10, 10), 1.0f);
+  // The same edge with open ground 0.8 m below on one side is a wall top, not a landing.
+  const MlsMap open = terrain(0, 20, 0, 20, [](int x, int) {
+    if (x == 10) return std::vector<Patch>{test::wall_patch(0.0f, 0.8f)};
+    return std::vector<Patch>{surface_patch(x > 10 ? 0.8f : 0.0f)};
+  });
+  EXPECT_FLOAT_EQ(base_at(compute_traversability(open), 10, 10), 0.0f);
 }
 
 TEST(Traversability, PropagationKeepsTheAbysmEdgeAtZero) {

@@ -44,7 +44,7 @@ struct Scene {
   std::uint32_t node(const Eigen::Vector3d& p) const {
     const auto ref = locate_patch(map, layer, p.x(), p.y(), p.z());
     EXPECT_TRUE(ref.has_value());
-    return *graph.node(*ref, map.tile_log2());
+    return *graph.node(*ref);
   }
   double dijkstra_cost(const Eigen::Vector3d& a, const Eigen::Vector3d& b) const {
     return dijkstra(graph, node(a)).cost[node(b)];
@@ -52,9 +52,12 @@ struct Scene {
   float t(int x, int y, int i = 0) const { return *layer.value({{x, y}, i}); }
 };
 
-/// Every segment of an exact plan walks the surface (no level jump, steps within the limit,
-/// traversable patches) and its cost is within 10 % of the Dijkstra optimum.
-inline void expect_valid_and_near_optimal(const Scene& s, MlsPlanner& planner, const PlanResult& r) {
+/// Every segment of an exact plan is one the robot can drive (the planner's own check: footprint
+/// at every cell, steps within the limit, room to turn at the waypoints), every waypoint stands
+/// on a traversable patch, and the cost is within 10 % of the Dijkstra optimum between the ends
+/// (any-angle paths may cost up to 8 % less than 8-connected ones).
+inline void expect_valid_and_near_optimal(const Scene& s, MlsPlanner& planner, const PlanResult& r,
+                                          const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
   ASSERT_EQ(r.status, PlanStatus::exact) << to_string(r.status) << ": " << r.message;
   ASSERT_GE(r.waypoints.size(), 2u);
   EXPECT_TRUE(planner.check_path(r.waypoints).valid) << planner.check_path(r.waypoints).reason;
@@ -63,8 +66,9 @@ inline void expect_valid_and_near_optimal(const Scene& s, MlsPlanner& planner, c
     ASSERT_TRUE(ref);
     EXPECT_GT(*s.layer.value(*ref), 0.0f);
   }
-  EXPECT_LE(r.cost, 1.10 * r.dijkstra_cost) << "OMPL " << r.cost << " vs Dijkstra " << r.dijkstra_cost;
-  EXPECT_GE(r.cost, 0.90 * r.dijkstra_cost) << "OMPL " << r.cost << " vs Dijkstra " << r.dijkstra_cost;
+  const double optimum = s.dijkstra_cost(start, goal);
+  EXPECT_LE(r.cost, 1.10 * optimum) << "OMPL " << r.cost << " vs Dijkstra " << optimum;
+  EXPECT_GE(r.cost, 0.90 * optimum) << "OMPL " << r.cost << " vs Dijkstra " << optimum;
 }
 
 }  // namespace strata::planning::test

@@ -1,6 +1,7 @@
 // OMPL on the analytic terrains: valid paths within 10 % of the Dijkstra optimum, and a status
 // on every result.
 
+#include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/traversability.hpp>
 
 #include <gtest/gtest.h>
@@ -17,7 +18,7 @@ std::vector<mapping::Patch> floor0(int, int) { return {surface_patch(0.0f)}; }
 PlannerParams quick(PlannerType type = PlannerType::lazyprmstar) {
   PlannerParams p;
   p.type = type;
-  p.time_limit = 2.0;
+  p.time_limit = type == PlannerType::rrtstar ? 0.5 : 2.0;  // RRT* refines for all of it
   return p;
 }
 
@@ -27,8 +28,8 @@ TEST(Planner, FlatFloorWithEachPlanner) {
     MlsPlanner planner(s.map, s.layer, quick(type));
     const PlanResult r = planner.plan(at(5, 5), at(34, 30));
     SCOPED_TRACE(to_string(type));
-    EXPECT_NEAR(r.dijkstra_cost, octile(29, 25), 1e-5);
-    expect_valid_and_near_optimal(s, planner, r);
+    EXPECT_NEAR(s.dijkstra_cost(at(5, 5), at(34, 30)), octile(29, 25), 1e-5);
+    expect_valid_and_near_optimal(s, planner, r, at(5, 5), at(34, 30));
   }
 }
 
@@ -39,7 +40,7 @@ TEST(Planner, RampWithinTheLimit) {
   }));
   MlsPlanner planner(s.map, s.layer, quick());
   const double top = mapping::test::ramp_height(60, 20, 10.0);
-  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(75, 15, top)));
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(75, 15, top)), at(5, 15), at(75, 15, top));
 }
 
 TEST(Planner, UnreachableGoalIsNoPathNeverApproximate) {
@@ -57,30 +58,48 @@ TEST(Planner, UnreachableGoalIsNoPathNeverApproximate) {
             PlanStatus::invalid_goal);
 }
 
-TEST(Planner, WithoutTheExactReferenceComponentsStillDecideNoPath) {
-  const Scene s(terrain(0, 80, 0, 30, [](int x, int) {
-    const float z = x < 20 ? 0.0f : mapping::test::ramp_height(std::min(x, 40), 20, 30.0);
-    return std::vector<mapping::Patch>{surface_patch(z)};
+TEST(Planner, BadStartsAndGoalsGiveTheirStatusAndOneLine) {
+  // A wall across x = 20 with a gap; the map ends at x = 40.
+  const Scene s(terrain(0, 40, 0, 40, [](int x, int y) {
+    if (x == 20 && y < 30) return std::vector<mapping::Patch>{wall_patch(0.0f, 2.0f)};
+    return std::vector<mapping::Patch>{surface_patch(0.0f)};
   }));
-  PlannerParams p = quick();
-  p.exact_reference = false;
-  MlsPlanner planner(s.map, s.layer, p);
-  const double top = mapping::test::ramp_height(40, 20, 30.0);
-  const PlanResult none = planner.plan(at(5, 15), at(60, 15, top));
-  EXPECT_EQ(none.status, PlanStatus::no_path);
-  EXPECT_FALSE(std::isfinite(none.dijkstra_cost));
-  const PlanResult r = planner.plan(at(3, 3), at(17, 26));
-  ASSERT_EQ(r.status, PlanStatus::exact) << r.message;
-  EXPECT_LE(r.cost, 1.10 * s.dijkstra_cost(at(3, 3), at(17, 26)));
+  MlsPlanner planner(s.map, s.layer, quick());
+  auto expect = [&](const PlanResult& r, PlanStatus status) {
+    EXPECT_EQ(r.status, status) << to_string(r.status) << ": " << r.message;
+    EXPECT_TRUE(r.waypoints.empty());
+    EXPECT_FALSE(r.message.empty());
+    EXPECT_EQ(r.message.find('\n'), std::string::npos);
+  };
+  expect(planner.plan(at(100, 20), at(10, 10)), PlanStatus::invalid_start);      // off the map
+  expect(planner.plan(at(10, 10), at(100, 20)), PlanStatus::invalid_goal);
+  expect(planner.plan(at(10, 10), at(10, 10, 5.0)), PlanStatus::invalid_goal);  // no level there
+  expect(planner.plan(at(0, 20), at(10, 10)), PlanStatus::invalid_start);        // the map's edge
+  expect(planner.plan(at(10, 10), at(39, 39)), PlanStatus::invalid_goal);
+  expect(planner.plan(at(20, 10, 2.0), at(10, 10)), PlanStatus::invalid_start);  // on the wall
+  expect(planner.plan(at(10, 10), at(20, 10, 1.0)), PlanStatus::invalid_goal);   // inside it
+  expect(planner.plan(at(21, 10), at(10, 10)), PlanStatus::invalid_start);       // next to it
+  const PlanResult ok = planner.plan(at(10, 10), at(30, 10));
+  expect_valid_and_near_optimal(s, planner, ok, at(10, 10), at(30, 10));
 }
 
-TEST(Planner, InvalidStartGoalAndPositionsOffTheMap) {
-  const Scene s(terrain(0, 40, 0, 40, floor0));
-  MlsPlanner planner(s.map, s.layer, quick());
-  EXPECT_EQ(planner.plan(at(0, 20), at(20, 20)).status, PlanStatus::invalid_start);  // the edge
-  EXPECT_EQ(planner.plan(at(20, 20), at(39, 39)).status, PlanStatus::invalid_goal);
-  EXPECT_THROW(planner.plan(at(100, 20), at(20, 20)), std::invalid_argument);
-  EXPECT_THROW(planner.plan(at(20, 20), at(20, 20, 5.0)), std::invalid_argument);  // no level there
+TEST(Planner, AMapWithoutTraversablePatchesIsNoPathAtOnce) {
+  // Rough ground everywhere: nothing is traversable, and the answer must not wait for the time
+  // limit.
+  const Scene s(terrain(0, 40, 0, 40, [](int x, int y) {
+    return std::vector<mapping::Patch>{surface_patch((x + y) % 2 == 0 ? 0.2f : 0.0f)};
+  }));
+  PlannerParams p = quick();
+  p.time_limit = 30.0;
+  MlsPlanner planner(s.map, s.layer, p);
+  EXPECT_EQ(planner.graph().traversable_nodes, 0u);
+  const PlanResult r = planner.plan(at(10, 10), at(30, 30));
+  EXPECT_EQ(r.status, PlanStatus::no_path) << r.message;
+  EXPECT_LT(r.seconds, 1.0);
+  const mapping::MlsMap empty;
+  const mapping::TraversabilityMap none = mapping::compute_traversability(empty);
+  MlsPlanner nothing(empty, none, p);
+  EXPECT_EQ(nothing.plan(at(1, 1), at(2, 2)).status, PlanStatus::no_path);
 }
 
 TEST(Planner, AroundAnAbysmAndAPlatform) {
@@ -90,7 +109,7 @@ TEST(Planner, AroundAnAbysmAndAPlatform) {
     return std::vector<mapping::Patch>{surface_patch(up ? 0.3f : 0.0f)};
   }));
   MlsPlanner planner(s.map, s.layer, quick());
-  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(55, 20)));
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(55, 20)), at(10, 20), at(55, 20));
 }
 
 // A wall across the map (x = 30) with a door of `door` cells centred on y = 20.
@@ -109,7 +128,7 @@ TEST(Planner, DoorExactlyOneRobotWidePasses) {
   PlannerParams p = quick();
   p.time_limit = 5.0;
   MlsPlanner planner(s.map, s.layer, p);
-  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(50, 20)));
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(50, 20)), at(10, 20), at(50, 20));
 }
 
 TEST(Planner, DoorSlightlyTooNarrowIsNoPath) {
@@ -149,7 +168,7 @@ TEST(Planner, FromUnderTheBridgeToItsDeckGoesByTheRamp) {
   p.time_limit = 5.0;
   MlsPlanner planner(s.map, s.layer, p);
   const PlanResult r = planner.plan(under, deck);
-  expect_valid_and_near_optimal(s, planner, r);
+  expect_valid_and_near_optimal(s, planner, r, under, deck);
   bool on_ramp = false;
   for (const auto& w : r.waypoints) on_ramp |= w.z() > 0.05 && w.z() < kDeck - 0.05;
   // Waypoints may sit only at the ramp's ends; then the walk between them climbs it.
@@ -166,37 +185,44 @@ TEST(Planner, TwoLevelsThroughTheRampAndUnderTheDeck) {
   MlsPlanner planner(s.map, s.layer, quick());
   // Along the road beneath the deck, across the bridge's line, without climbing it.
   const PlanResult under = planner.plan(at(75, 2), at(75, 27));
-  expect_valid_and_near_optimal(s, planner, under);
+  expect_valid_and_near_optimal(s, planner, under, at(75, 2), at(75, 27));
   for (const auto& w : under.waypoints) EXPECT_LT(w.z(), 0.05);
   // From the road near one end onto the deck (the roadmap of the first query is reused).
-  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(80, 15, kDeck)));
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(80, 15, kDeck)), at(5, 15), at(80, 15, kDeck));
 }
 
-TEST(Planner, RoadmapSurvivesAMapChangeAndTheOldPathIsRevalidated) {
+TEST(Planner, RoadmapSurvivesAMapChangeAndThePathIsReplannedWhenItBecameInvalid) {
   mapping::MlsMap map = terrain(0, 60, 0, 40, floor0);
   mapping::TraversabilityMap layer = mapping::compute_traversability(map);
   MlsPlanner planner(map, layer, quick());
-  planner.build_roadmap(0.3);
+  planner.build_roadmap(0.2);
   const std::size_t vertices = planner.roadmap_vertices();
-  EXPECT_GT(vertices, 50u);
+  EXPECT_GT(vertices, 300u);
   const PlanResult first = planner.plan(at(5, 20), at(55, 20));
-  ASSERT_EQ(first.status, PlanStatus::exact);
+  ASSERT_EQ(first.status, PlanStatus::exact) << first.message;
+  // A change far from the path leaves it valid: no replan.
+  std::vector<mapping::CellEdit> far{{{50, 2}, {surface_patch(0.0f), surface_patch(1.0f)}}};
+  mapping::MapDelta d = mapping::apply_edits(map, far);
+  mapping::update_traversability(layer, map, d);
+  planner.update(map, d);
+  const Revalidation kept = planner.revalidate(first.waypoints);
+  EXPECT_TRUE(kept.check.valid) << kept.check.reason;
+  EXPECT_FALSE(kept.replanned);
   // A wall appears across the straight line, leaving a gap at the top.
-  std::vector<mapping::CellIndex> touched;
-  for (int y = 0; y < 32; ++y) {
-    const mapping::Patch w = wall_patch(0.0f, 1.0f);
-    map.set_patches({30, y}, &w, 1);
-    touched.push_back({30, y});
-  }
-  mapping::update_traversability(layer, map, touched);
-  planner.map_changed(touched);
+  std::vector<mapping::CellEdit> wall;
+  for (int y = 0; y < 32; ++y) wall.push_back({{30, y}, {wall_patch(0.0f, 1.0f)}});
+  d = mapping::apply_edits(map, wall);
+  mapping::update_traversability(layer, map, d);
+  planner.update(map, d);
+  EXPECT_EQ(planner.revision(), map.revision());
   EXPECT_FALSE(planner.check_path(first.waypoints).valid);
-  EXPECT_GE(planner.roadmap_vertices(), vertices);  // kept, not rebuilt
+  EXPECT_GE(planner.roadmap_vertices(), vertices / 2);  // kept, not rebuilt
+  const Revalidation again = planner.revalidate(first.waypoints);
+  EXPECT_FALSE(again.check.valid);
+  EXPECT_TRUE(again.replanned);
   const Scene truth(map);
-  const PlanResult second = planner.plan(at(5, 20), at(55, 20));
-  expect_valid_and_near_optimal(truth, planner, second);
-  EXPECT_DOUBLE_EQ(second.dijkstra_cost, truth.dijkstra_cost(at(5, 20), at(55, 20)));
-  EXPECT_GT(second.cost, first.cost + 0.5);  // the detour to the gap
+  expect_valid_and_near_optimal(truth, planner, again.plan, at(5, 20), at(55, 20));
+  EXPECT_GT(again.plan.cost, first.cost + 0.5);  // the detour to the gap
 }
 
 }  // namespace

@@ -1,11 +1,15 @@
 #pragma once
-/// @file Planning on the MLS surface with OMPL (DESIGN.md section 4): a roadmap kept between
-/// queries and map updates, paper eq. (1) as the objective, and a status on every result.
+/// @file Planning on the MLS surface with OMPL (DESIGN.md section 4): a derived layer of the map
+/// (patch graph and roadmap, kept current from map deltas), paper eq. (1) as the objective,
+/// paths a robot that turns in place and drives straight can follow, and a status on every result.
 
+#include <strata/mapping/map_layer.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/traversability.hpp>
+#include <strata/planning/patch_graph.hpp>
 #include <strata/planning/step_cost.hpp>
 #include <strata/planning/surface_walk.hpp>
+#include <strata/planning/travel_costs.hpp>
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -26,19 +30,20 @@ const char* to_string(PlanStatus status);
 
 struct PlannerParams {
   PlannerType type = PlannerType::lazyprmstar;
-  double time_limit = 1.0;       ///< Per query [s].
-  /// Compute the exact optimum of every query (A* over the patch graph): it decides "no path"
-  /// exactly, reports dijkstra_cost and lets the query stop within cost_tolerance of it. Off,
-  /// "no path" comes from the graph's connected components and the query returns its first
-  /// solution, which saves the A* time (on a 60 x 60 m map, about half of a query).
-  bool exact_reference = true;
-  /// With exact_reference: stop as soon as the path costs at most (1 + cost_tolerance) times the
-  /// optimum; a negative value uses the whole time limit.
-  double cost_tolerance = 0.10;
-  bool simplify = true;          ///< Shortcut the path (only changes that stay valid and cheaper).
+  /// Per query [s]. LazyPRM* and PRM* stop at their first solution on the kept roadmap (its
+  /// cheapest path that validates), or here; RRT* refines its tree for the whole time.
+  double time_limit = 1.0;
+  /// The roadmap (PRM*, LazyPRM*) is grown to this many vertices per m^2 of traversable ground
+  /// when the planner is made and after map updates; denser gives cheaper paths, slower queries.
+  double roadmap_density = 2.5;
+  std::size_t roadmap_min_vertices = 300;  ///< On small maps, at least this many.
+  bool simplify = true;          ///< Drop waypoints where the straight motion is valid and no dearer.
   std::uint32_t seed = 1;        ///< For the planner's sampling, so runs repeat.
   CostParams cost;
   Footprint footprint;
+  /// The parameters the traversability layer is computed with: how far a map change moves
+  /// traversability (K + 1 cells) sets what an update recomputes.
+  mapping::TraversabilityParams traversability;
 };
 
 /// Empty when usable, otherwise a one-line description of the first bad value.
@@ -46,10 +51,13 @@ std::string validate(const PlannerParams& params);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::no_path;
-  std::vector<Eigen::Vector3d> waypoints;  ///< x, y and the patch top z [m]; empty unless exact/approximate.
-  double cost = std::numeric_limits<double>::infinity();           ///< Paper eq. (1) along the path.
-  double length = 0.0;                                              ///< 3D length [m].
-  double dijkstra_cost = std::numeric_limits<double>::infinity();  ///< The exact optimum (with exact_reference).
+  /// x, y and the patch top z [m, map frame]; empty unless exact or approximate. The robot
+  /// follows it by turning in place at each waypoint and driving straight to the next: every
+  /// segment is checked with the footprint at every cell and the step rule, and every waypoint
+  /// between the ends has room to turn.
+  std::vector<Eigen::Vector3d> waypoints;
+  double cost = std::numeric_limits<double>::infinity();  ///< Paper eq. (1) along the path.
+  double length = 0.0;                                     ///< 3D length [m].
   double seconds = 0.0;
   std::string message;  ///< Why, for every status but exact.
 };
@@ -61,36 +69,67 @@ struct PathCheck {
   std::string reason;
 };
 
-/// Plans on one map. Keeps references to `map` and `layer`: after changing them (a new scan and
-/// update_traversability), call map_changed with the touched cells before the next query.
-/// The roadmap (PRM*, LazyPRM*) persists between queries; LazyPRM* also keeps it across map
-/// changes, rechecking only what lies near the change; PRM* rebuilds it then; RRT* plans afresh
-/// each query.
-class MlsPlanner {
+/// What revalidate did.
+struct Revalidation {
+  PathCheck check;      ///< Of the path handed in.
+  bool replanned = false;
+  PlanResult plan;      ///< The path to follow: the one handed in when valid, else a new plan.
+};
+
+/// Plans on one map: a layer derived from it (DESIGN.md 2). Holds references to `map` and
+/// `layer`; the map's owner calls update(map, delta) after every change of the map, once the
+/// traversability layer has followed it. A planner that missed changes (its revision is not the
+/// map's) recomputes in full before its next query; no patch index is kept across an update,
+/// so merges of patches leave nothing dangling. The roadmap (PRM*, LazyPRM*) persists between
+/// queries; LazyPRM* also keeps it across map changes, rechecking only what lies near the change;
+/// PRM* rebuilds it then; RRT* plans afresh each query. Not thread-safe.
+class MlsPlanner final : public mapping::MapLayer {
  public:
+  /// Builds the patch graph and grows the roadmap.
   /// @throws std::invalid_argument on invalid params or a layer that does not cover the map.
   MlsPlanner(const mapping::MlsMap& map, const mapping::TraversabilityMap& layer,
              const PlannerParams& params = {});
-  ~MlsPlanner();
+  ~MlsPlanner() override;
   MlsPlanner(const MlsPlanner&) = delete;
   MlsPlanner& operator=(const MlsPlanner&) = delete;
 
-  /// Plans from `start` to `goal` (x, y, and z selecting the level: the patch whose top is closest).
-  /// @throws std::invalid_argument when start or goal has no patch within the level tolerance.
-  PlanResult plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal);
+  /// Follows the change `delta` of the map (see mapping::MapLayer): updates the patch graph in
+  /// the region it touched and invalidates the roadmap there, or recomputes both when the delta
+  /// does not follow revision(). Grows the roadmap where the traversable ground grew.
+  /// @throws std::invalid_argument when `map` is not the planner's map; std::logic_error when the
+  /// traversability layer does not reflect map.revision().
+  void update(const mapping::MlsMap& map, const mapping::MapDelta& delta) override;
+  std::uint64_t revision() const override;
 
-  /// Grows the roadmap for `seconds` ahead of queries (no-op for RRT*).
+  /// Plans from `start` to `goal` (x, y, and z selecting the level: the patch whose top is
+  /// closest, within the map's neighbour limit). `start_yaw`: the robot's heading [rad], when
+  /// known; where the robot has no room to turn the first turn is checked from it. Runs no exact
+  /// search: "no path" comes from the components of the patch graph.
+  PlanResult plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                  std::optional<double> start_yaw = std::nullopt);
+
+  /// Re-validates `waypoints` (from the robot's position to the goal) against the current map and
+  /// replans from its first to its last point when it became invalid.
+  Revalidation revalidate(const std::vector<Eigen::Vector3d>& waypoints,
+                          std::optional<double> start_yaw = std::nullopt);
+
+  /// Re-validates a path as the robot drives it: each segment straight with its heading and the
+  /// footprint at every cell, room to turn at the waypoints between the ends (at the start, the
+  /// turn from `start_yaw` when given).
+  PathCheck check_path(const std::vector<Eigen::Vector3d>& waypoints,
+                       std::optional<double> start_yaw = std::nullopt) const;
+
+  /// Travel costs from the patch at `from` to every patch (one Dijkstra; DESIGN.md 4).
+  /// @throws std::invalid_argument when `from` is on no patch of the map.
+  TravelCosts travel_costs(const Eigen::Vector3d& from) const;
+  /// The patch a position stands on (closest top within the map's neighbour limit).
+  std::optional<mapping::PatchRef> patch_at(const Eigen::Vector3d& position) const;
+  /// The patch graph of the current map revision.
+  const PatchGraph& graph() const;
+
+  /// Grows the roadmap for `seconds` more (no-op for RRT*).
   void build_roadmap(double seconds);
   std::size_t roadmap_vertices() const;
-
-  /// The map and layer changed in (at most) these cells.
-  void map_changed(const std::vector<mapping::CellIndex>& cells);
-
-  /// Re-validates a path (as returned by plan) against the current map.
-  PathCheck check_path(const std::vector<Eigen::Vector3d>& waypoints) const;
-
-  /// Exact cost of the cheapest patch path (paper eq. 1) between two positions; infinity if none.
-  double dijkstra_cost(const Eigen::Vector3d& start, const Eigen::Vector3d& goal) const;
 
  private:
   struct Impl;

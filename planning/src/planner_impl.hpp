@@ -1,0 +1,64 @@
+#pragma once
+// Internal: the state of an MlsPlanner, shared by its query, update and path-check files.
+
+#include <strata/planning/mls_planner.hpp>
+
+#include <ompl/base/Planner.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "ompl_surface.hpp"
+#include "reusable_lazy_prm.hpp"
+
+namespace strata::planning {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+struct MlsPlanner::Impl {
+  const mapping::MlsMap& map;
+  const mapping::TraversabilityMap& layer;
+  PlannerParams params;
+  Surface surface;
+  detail::QueryEnds ends;
+  std::unique_ptr<PatchGraph> graph;  // stable address: the sampler reads it
+  std::uint64_t revision = 0;
+  ob::StateSpacePtr space;
+  ob::SpaceInformationPtr si;
+  std::shared_ptr<detail::StepCostObjective> objective;
+  ob::PlannerPtr planner;
+  std::shared_ptr<detail::ReusableLazyPrmStar> lazy;  // planner, when it is LazyPRM*
+  bool planner_ready = false;
+
+  Impl(const mapping::MlsMap& m, const mapping::TraversabilityMap& l, const PlannerParams& p);
+
+  /// The layer must follow the map; a planner that missed changes recomputes in full.
+  void ensure_current();
+  /// Graph from scratch, a new state space and an empty roadmap grown to its density.
+  void recompute();
+  void build_space();
+  void make_planner();
+  void ensure_ready(const ob::ProblemDefinitionPtr& pdef);
+  ob::ProblemDefinitionPtr problem() const;
+  /// Grows the roadmap to roadmap_density over the traversable ground (PRM*, LazyPRM*).
+  void grow_to_density();
+  /// True when the map's tiles have outgrown the state space's bounds.
+  bool outgrew_space() const;
+
+  /// A yaw at which the footprint fits at a position, trying `preferred` first.
+  std::optional<double> fitting_yaw(const mapping::PatchRef& ref, double x, double y, double preferred) const;
+
+  // Paths (planner_paths.cpp).
+  bool path_valid(const og::PathGeometric& path) const;
+  double motion_cost(const ob::State* a, const ob::State* b) const;
+  /// Drops waypoints where the straight motion over them is valid and no dearer.
+  void shorten(og::PathGeometric& path) const;
+  /// Waypoints snapped to the patch tops the walk stands on, with the path's cost and length.
+  void describe(const og::PathGeometric& path, PlanResult& r) const;
+};
+
+}  // namespace strata::planning

@@ -1,0 +1,128 @@
+// Paths as the robot drives them: shortening, description, re-validation and replanning.
+
+#include <strata/planning/mls_planner.hpp>
+
+#include <cmath>
+
+#include "planner_impl.hpp"
+
+namespace strata::planning {
+
+using detail::read_state;
+using detail::SurfaceState;
+
+bool MlsPlanner::Impl::path_valid(const og::PathGeometric& path) const {
+  for (std::size_t i = 0; i < path.getStateCount(); ++i) {
+    if (!si->isValid(path.getState(i))) return false;
+    if (i + 1 < path.getStateCount() && !si->checkMotion(path.getState(i), path.getState(i + 1))) return false;
+  }
+  return true;
+}
+
+double MlsPlanner::Impl::motion_cost(const ob::State* a, const ob::State* b) const {
+  return objective->motionCost(a, b).value();
+}
+
+void MlsPlanner::Impl::shorten(og::PathGeometric& path) const {
+  std::vector<ob::State*>& states = path.getStates();
+  const std::size_t n = states.size();
+  if (n < 3) return;
+  // Cost along the path up to each state, to compare a shortcut with what it replaces.
+  std::vector<double> along(n, 0.0);
+  for (std::size_t i = 1; i < n; ++i) along[i] = along[i - 1] + motion_cost(states[i - 1], states[i]);
+  std::vector<std::size_t> keep{0};
+  std::size_t i = 0;
+  while (i + 1 < n) {
+    std::size_t next = i + 1;
+    // The farthest state reachable straight, for no more than the path costs to it. The cost (a
+    // walk without the footprint) is checked first: it rules out most shortcuts cheaply.
+    for (std::size_t j = n - 1; j > i + 1; --j) {
+      if (motion_cost(states[i], states[j]) > along[j] - along[i] + 1e-9) continue;
+      if (si->checkMotion(states[i], states[j])) {
+        next = j;
+        break;
+      }
+    }
+    keep.push_back(next);
+    i = next;
+  }
+  if (keep.size() == n) return;
+  og::PathGeometric shorter(si);
+  for (const std::size_t k : keep) shorter.append(states[k]);
+  path = shorter;
+}
+
+void MlsPlanner::Impl::describe(const og::PathGeometric& path, PlanResult& r) const {
+  r.waypoints.clear();
+  r.cost = 0.0;
+  r.length = 0.0;
+  SurfaceState a = read_state(path.getState(0));
+  auto ref = patch_near(surface, a.x, a.y, a.z);
+  r.waypoints.emplace_back(a.x, a.y, map.patches(ref->cell)[ref->index].mean);
+  for (std::size_t i = 1; i < path.getStateCount(); ++i) {
+    const SurfaceState b = read_state(path.getState(i));
+    const WalkResult w = walk_segment(surface, *ref, {a.x, a.y}, {b.x, b.y}, 0.0, 0.0, false);
+    r.cost += w.cost;
+    r.length += w.length;
+    ref = w.end;
+    r.waypoints.emplace_back(b.x, b.y, map.patches(ref->cell)[ref->index].mean);
+    a = b;
+  }
+}
+
+PathCheck MlsPlanner::check_path(const std::vector<Eigen::Vector3d>& waypoints, std::optional<double> start_yaw) const {
+  const Impl& m = *impl_;
+  PathCheck check;
+  auto fail = [&](std::size_t segment, std::string reason) {
+    check.valid = false;
+    check.first_invalid_segment = static_cast<int>(segment);
+    check.reason = std::move(reason);
+    return check;
+  };
+  if (m.layer.revision != m.map.revision()) {
+    return fail(0, "the traversability layer does not reflect the current map");
+  }
+  for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
+    const Eigen::Vector3d& a = waypoints[i];
+    const Eigen::Vector3d& b = waypoints[i + 1];
+    const auto from = patch_near(m.surface, a.x(), a.y(), a.z());
+    const auto to = patch_near(m.surface, b.x(), b.y(), b.z());
+    if (!from || !to) return fail(i, "a waypoint is on no patch any more");
+    if (traversability(m.surface, *from) <= 0.0f) return fail(i, "a waypoint is not traversable any more");
+    if (i > 0 && !turning_room(m.surface, *from, a.x(), a.y())) {
+      return fail(i, "no room to turn at a waypoint any more");
+    }
+    const SurfaceState sa{a.x(), a.y(), 0.0, a.z()}, sb{b.x(), b.y(), 0.0, b.z()};
+    if (!detail::robot_motion_valid(m.surface, sa, sb, i == 0 ? start_yaw : std::nullopt)) {
+      const double heading = std::atan2(b.y() - a.y(), b.x() - a.x());
+      const WalkResult w = walk_segment(m.surface, *from, a.head<2>(), b.head<2>(), heading, heading, true);
+      return fail(i, w.valid ? (w.end == *to ? "no room for the turn at the start" : "the segment ends on another level")
+                             : w.reason);
+    }
+  }
+  return check;
+}
+
+Revalidation MlsPlanner::revalidate(const std::vector<Eigen::Vector3d>& waypoints, std::optional<double> start_yaw) {
+  Revalidation r;
+  impl_->ensure_current();
+  r.check = check_path(waypoints, start_yaw);
+  if (r.check.valid) {
+    r.plan.status = PlanStatus::exact;
+    r.plan.waypoints = waypoints;
+    og::PathGeometric p(impl_->si);
+    ob::ScopedState<> st(impl_->space);
+    for (const Eigen::Vector3d& w : waypoints) {
+      detail::write_state(st.get(), {w.x(), w.y(), 0.0, w.z()});
+      p.append(st.get());
+    }
+    if (!waypoints.empty()) impl_->describe(p, r.plan);
+    return r;
+  }
+  if (waypoints.size() < 2) return r;
+  r.replanned = true;
+  r.plan = plan(waypoints.front(), waypoints.back(), start_yaw);
+  return r;
+}
+
+}  // namespace strata::planning
