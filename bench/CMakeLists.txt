@@ -14,8 +14,8 @@ endfunction()
 
 strata_add_bench(mapping_bench SOURCES mapping_bench.cpp
   DEPS strata::mapping strata::data strata_octomap)
-strata_add_bench(planning_bench SOURCES planning_bench.cpp
-  DEPS strata::planning strata::mapping strata::data)
+strata_add_bench(planning_bench SOURCES planning_bench.cpp planning_bench_maps.hpp
+  DEPS strata::planning strata::sim strata::mapping strata::data)
 strata_add_bench(pose_graph_bench SOURCES pose_graph_bench.cpp
   DEPS strata::estimation strata::data)
 strata_add_bench(sim_bench SOURCES sim_bench.cpp

@@ -1,21 +1,27 @@
-// Planning benchmark on a map of about 200,000 patches: full and incremental traversability,
-// Dijkstra to all patches, OMPL roadmap construction and queries against the Dijkstra optimum.
-// Usage: planning_bench [--map FILE.mls] [--repeat N] [--roadmap-seconds S] [--json FILE]
-// Without --map it builds a synthetic 450 x 450-cell terrain (hills, obstacles, a bridge).
+// Planning benchmark (issue 10, and the planner's share of issue 8), on the campus ground truth
+// and on a synthetic map of about 200,000 patches, side by side: traversability, the patch graph
+// built in full and updated from one scan's delta, Dijkstra to all patches, the roadmap, OMPL
+// queries between random pairs on the kept roadmap against the exact optimum (A*, computed after
+// each query and never inside it), and a replan after a change of 5 % of the cells.
+// Usage: planning_bench [--map FILE.mls] [--maps both|campus|synthetic] [--repeat N]
+//                       [--queries N] [--json FILE]
+// Without --map the campus ground truth is computed from data/worlds/campus.sdf.
 
 #include <strata/data/atomic_file.hpp>
+#include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/map_file.hpp>
 #include <strata/mapping/traversability.hpp>
 #include <strata/planning/dijkstra.hpp>
-#include <strata/planning/locate.hpp>
 #include <strata/planning/mls_planner.hpp>
+#include <strata/sim/ground_truth.hpp>
+#include <strata/sim/ray_caster.hpp>
+#include <strata/sim/world.hpp>
 
 #include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <iostream>
 #include <random>
 #include <string>
@@ -23,159 +29,262 @@
 
 #include "bench_flags.hpp"
 #include "bench_timer.hpp"
+#include "planning_bench_maps.hpp"
 
 namespace {
 
 using namespace strata;
 
-mapping::Patch patch_at(float z) {
-  mapping::Patch p;
-  p.mean = z;
-  p.variance = 1e-4f;
-  p.count = 10;
-  return p;
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Gentle hills, a grid of box obstacles and a bridge: 450 x 450 cells of 0.1 m, multi-level
-// under the bridge deck.
-mapping::MlsMap synthetic_terrain() {
-  mapping::MlsMap map;
-  for (int x = 0; x < 450; ++x) {
-    for (int y = 0; y < 450; ++y) {
-      const double wx = x * 0.1, wy = y * 0.1;
-      const float ground = static_cast<float>(0.4 * std::sin(wx / 6.0) * std::cos(wy / 7.0));
-      std::vector<mapping::Patch> cell{patch_at(ground)};
-      const bool box = (x % 60 >= 20 && x % 60 < 28) && (y % 60 >= 30 && y % 60 < 38);
-      if (box) {
-        cell[0].depth = 1.0f;
-        cell[0].mean = ground + 1.0f;
-        cell[0].set_vertical(true);
-      }
-      if (y >= 200 && y < 220 && x >= 100 && x < 300) cell.push_back(patch_at(ground + 2.5f));
-      map.set_patches({x, y}, cell.data(), static_cast<int>(cell.size()));
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())) - 1));
+  return v[q <= 0.0 ? 0 : k];
+}
+
+// A traversable node whose footprint has room to turn, drawn at random.
+std::uint32_t draw_node(const planning::PatchGraph& g, std::mt19937& rng) {
+  std::uniform_int_distribution<std::uint32_t> pick(0, static_cast<std::uint32_t>(g.nodes() - 1));
+  for (;;) {
+    const std::uint32_t id = pick(rng);
+    if (g.traversable(id) && g.traversability[id] > 0.5f) return id;
+  }
+}
+
+nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int queries) {
+  nlohmann::json j = {{"map", name}, {"patches", map.patch_count()}};
+  const mapping::TraversabilityParams tp;
+  mapping::TraversabilityMap layer;
+  j["traversability_full_ms"] = bench::time_it(repeat, [] {}, [&] { layer = mapping::compute_traversability(map, tp); }).best_s * 1e3;
+  planning::PatchGraph graph;
+  const double graph_full = bench::time_it(repeat, [] {}, [&] { graph = planning::build_patch_graph(map, layer); }).best_s;
+  j["graph_full_ms"] = graph_full * 1e3;
+  j["traversable_patches"] = graph.traversable_nodes;
+
+  std::mt19937 rng(7);
+  // Dijkstra from a patch near the middle of the traversable ground.
+  Eigen::Vector3f mid = Eigen::Vector3f::Zero();
+  for (std::uint32_t i = 0; i < graph.nodes(); ++i) {
+    if (graph.traversable(i)) mid += graph.centre[i] / static_cast<float>(graph.traversable_nodes);
+  }
+  std::uint32_t source = draw_node(graph, rng);
+  for (int k = 0; k < 2000; ++k) {
+    const std::uint32_t c = draw_node(graph, rng);
+    if ((graph.centre[c] - mid).head<2>().norm() < (graph.centre[source] - mid).head<2>().norm()) source = c;
+  }
+  planning::DijkstraResult dj;
+  j["dijkstra_all_ms"] = bench::time_it(repeat, [] {}, [&] { dj = planning::dijkstra(graph, source); }).best_s * 1e3;
+  j["dijkstra_settled"] = dj.settled;
+  planning::TravelCosts tc;
+  j["travel_costs_ms"] = bench::time_it(repeat, [] {}, [&] { tc = planning::travel_costs(graph, graph.ref(source)); }).best_s * 1e3;
+
+  // The planner: graph plus roadmap grown to its density.
+  planning::PlannerParams params;
+  params.time_limit = 1.0;
+  auto t0 = std::chrono::steady_clock::now();
+  planning::MlsPlanner planner(map, layer, params);
+  j["planner_build_s"] = seconds_since(t0);
+  j["roadmap_vertices"] = planner.roadmap_vertices();
+
+  // Queries between random pairs at least 10 m apart in one component, on the kept roadmap.
+  std::vector<double> query_ms, ratio;
+  int exact = 0, other = 0, invalid = 0;
+  while (static_cast<int>(query_ms.size()) < queries) {
+    const std::uint32_t a = draw_node(graph, rng), b = draw_node(graph, rng);
+    if (graph.component(a) != graph.component(b) || (graph.centre[a] - graph.centre[b]).head<2>().norm() < 10.0f) continue;
+    const planning::PlanResult r = planner.plan(graph.centre[a].cast<double>(), graph.centre[b].cast<double>());
+    if (r.status == planning::PlanStatus::invalid_start || r.status == planning::PlanStatus::invalid_goal) {
+      ++invalid;  // the footprint does not fit there: not a query
+      continue;
+    }
+    query_ms.push_back(r.seconds * 1e3);
+    if (r.status != planning::PlanStatus::exact) {
+      ++other;
+      continue;
+    }
+    ++exact;
+    ratio.push_back(r.cost / planning::astar(graph, a, b).cost);  // the reference, after the query
+  }
+  j["queries"] = query_ms.size();
+  j["queries_exact"] = exact;
+  j["queries_not_exact"] = other;
+  j["pairs_redrawn_footprint"] = invalid;
+  j["query_median_ms"] = quantile(query_ms, 0.5);
+  j["query_p95_ms"] = quantile(query_ms, 0.95);
+  j["query_max_ms"] = quantile(query_ms, 1.0);
+  j["cost_ratio_median"] = quantile(ratio, 0.5);
+  j["cost_ratio_max"] = quantile(ratio, 1.0);
+
+  // One scan at the source: the delta updates of traversability, the graph and the planner.
+  const Eigen::Vector3d sensor = graph.centre[source].cast<double>() + Eigen::Vector3d(0, 0, 0.6);
+  const mapping::InsertStats scan = mapping::insert_scan(map, bench::scan_of_map(map, sensor, 1));
+  j["scan_touched_cells"] = scan.delta.size();
+  const mapping::TraversabilityMap before = layer;
+  j["traversability_delta_ms"] = bench::time_it(repeat, [&] { layer = before; },
+                                                [&] { mapping::update_traversability(layer, map, scan.delta, tp); }).best_s * 1e3;
+  const planning::PatchGraph graph_before = graph;
+  planning::PatchGraph updated;
+  const double graph_delta = bench::time_it(repeat, [&] { updated = graph_before; },
+                                            [&] { planning::update_patch_graph(updated, map, layer, scan.delta, tp); }).best_s;
+  j["graph_delta_ms"] = graph_delta * 1e3;
+  j["graph_delta_share"] = graph_delta / graph_full;
+  j["graph_delta_equals_full"] = updated == planning::build_patch_graph(map, layer);
+  t0 = std::chrono::steady_clock::now();
+  planner.update(map, scan.delta);
+  j["planner_delta_ms"] = seconds_since(t0) * 1e3;
+
+  // A change of 5 % of the cells (scans around the path, and a wall across it), then the replan.
+  std::uint32_t a = 0, b = 0;
+  planning::PlanResult current;
+  while (current.status != planning::PlanStatus::exact) {
+    a = draw_node(planner.graph(), rng);
+    b = draw_node(planner.graph(), rng);
+    if ((planner.graph().centre[a] - planner.graph().centre[b]).head<2>().norm() < 20.0f) continue;
+    current = planner.plan(planner.graph().centre[a].cast<double>(), planner.graph().centre[b].cast<double>());
+  }
+  std::size_t cells = 0;
+  map.for_each_cell([&](mapping::CellIndex, mapping::PatchRange) { ++cells; });
+  mapping::MapDelta change = mapping::full_delta(0, 0);
+  bool first = true;
+  double length = 0.0;
+  for (std::size_t i = 0; i + 1 < current.waypoints.size(); ++i) length += (current.waypoints[i + 1] - current.waypoints[i]).norm();
+  for (std::uint32_t k = 0; first || change.size() < cells / 20; ++k) {
+    // Scans from points along the path (ground the robot drives on), 2.7 m apart.
+    double s = std::fmod(2.7 * k, length);
+    std::size_t i = 0;
+    while ((current.waypoints[i + 1] - current.waypoints[i]).norm() < s) s -= (current.waypoints[i + 1] - current.waypoints[i]).norm(), ++i;
+    const Eigen::Vector3d w = current.waypoints[i] + s * (current.waypoints[i + 1] - current.waypoints[i]).normalized();
+    const Eigen::Vector3d at = w + Eigen::Vector3d(0, 0, 0.6);
+    const mapping::InsertStats st = mapping::insert_scan(map, bench::scan_of_map(map, at, 10 + k));
+    change = first ? st.delta : mapping::compose(change, st.delta);
+    first = false;
+  }
+  // The wall: across the middle of the path's longest segment, 3 m wide.
+  std::size_t longest = 0;
+  for (std::size_t i = 0; i + 1 < current.waypoints.size(); ++i) {
+    if ((current.waypoints[i + 1] - current.waypoints[i]).norm() >
+        (current.waypoints[longest + 1] - current.waypoints[longest]).norm()) {
+      longest = i;
     }
   }
-  return map;
+  const Eigen::Vector3d p = 0.5 * (current.waypoints[longest] + current.waypoints[longest + 1]);
+  const Eigen::Vector2d along = (current.waypoints[longest + 1] - current.waypoints[longest]).head<2>().normalized();
+  std::vector<mapping::CellEdit> wall;
+  for (double s = -1.5; s <= 1.5; s += 0.05) {
+    const mapping::CellIndex c = map.cell_at(p.x() - along.y() * s, p.y() + along.x() * s);
+    wall.push_back({c, {bench::patch_at(static_cast<float>(p.z()) + 1.0f)}});
+    wall.back().patches[0].depth = 1.5f;
+    wall.back().patches[0].set_vertical(true);
+  }
+  change = mapping::compose(change, mapping::apply_edits(map, wall));
+  j["change_cells"] = change.size();
+  j["change_share"] = static_cast<double>(change.size()) / static_cast<double>(cells);
+  t0 = std::chrono::steady_clock::now();
+  mapping::update_traversability(layer, map, change, tp);
+  const double trav_s = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  planner.update(map, change);
+  const double update_s = seconds_since(t0);
+  t0 = std::chrono::steady_clock::now();
+  const planning::Revalidation rv = planner.revalidate(current.waypoints);
+  const double replan_s = seconds_since(t0);
+  j["change_traversability_ms"] = trav_s * 1e3;
+  j["change_planner_update_ms"] = update_s * 1e3;
+  j["change_revalidate_replan_ms"] = replan_s * 1e3;
+  j["change_replan_ms"] = (update_s + replan_s) * 1e3;
+  j["change_path_was_invalid"] = !rv.check.valid;
+  j["change_replan_status"] = planning::to_string(rv.plan.status);
+  return j;
 }
 
-double now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+void print(const nlohmann::json& a, const nlohmann::json& b) {
+  auto num = [](const nlohmann::json& j, const char* key, const char* fmt) {
+    char buf[64];
+    if (!j.contains(key) || !j[key].is_number()) return std::string("-");
+    std::snprintf(buf, sizeof buf, fmt, j[key].get<double>());
+    return std::string(buf);
+  };
+  const struct {
+    const char *label, *key, *fmt, *target;
+  } rows[] = {
+      {"patches", "patches", "%.0f", ""},
+      {"traversability, full [ms]", "traversability_full_ms", "%.1f", ""},
+      {"traversability, one scan's delta [ms]", "traversability_delta_ms", "%.1f", ""},
+      {"  cells the scan touched", "scan_touched_cells", "%.0f", ""},
+      {"patch graph, full [ms]", "graph_full_ms", "%.1f", ""},
+      {"patch graph, one scan's delta [ms]", "graph_delta_ms", "%.2f", ""},
+      {"  delta / full", "graph_delta_share", "%.3f", "<= 0.10"},
+      {"planner update (graph + roadmap), one scan [ms]", "planner_delta_ms", "%.1f", ""},
+      {"Dijkstra to all patches [ms]", "dijkstra_all_ms", "%.1f", "<= 30 (campus)"},
+      {"travel_costs (Dijkstra + numbering) [ms]", "travel_costs_ms", "%.1f", ""},
+      {"planner construction, graph + roadmap [s]", "planner_build_s", "%.2f", ""},
+      {"roadmap vertices", "roadmap_vertices", "%.0f", ""},
+      {"query median [ms]", "query_median_ms", "%.1f", ""},
+      {"query p95 [ms]", "query_p95_ms", "%.1f", "<= 20"},
+      {"query max [ms]", "query_max_ms", "%.1f", "<= 40"},
+      {"queries exact (of those run)", "queries_exact", "%.0f", ""},
+      {"OMPL cost / optimum, median", "cost_ratio_median", "%.3f", "<= 1.05"},
+      {"OMPL cost / optimum, max", "cost_ratio_max", "%.3f", "<= 1.10"},
+      {"5 % change: cells changed", "change_cells", "%.0f", ""},
+      {"  share of the map's cells", "change_share", "%.3f", ""},
+      {"  traversability update [ms]", "change_traversability_ms", "%.1f", ""},
+      {"  planner update [ms]", "change_planner_update_ms", "%.1f", ""},
+      {"  revalidate + replan [ms]", "change_revalidate_replan_ms", "%.1f", ""},
+      {"  replan total (update + replan) [ms]", "change_replan_ms", "%.1f", "<= 30"},
+  };
+  std::printf("%-50s %14s %14s   %s\n", "", "synthetic", "campus", "target");
+  for (const auto& r : rows) {
+    std::printf("%-50s %14s %14s   %s\n", r.label, num(a, r.key, r.fmt).c_str(), num(b, r.key, r.fmt).c_str(), r.target);
+  }
+  for (const nlohmann::json* j : {&a, &b}) {
+    if (j->is_null()) continue;
+    std::printf("%s: graph delta equals full build: %s; path invalid after the change: %s, replan: %s\n",
+                (*j)["map"].get<std::string>().c_str(), (*j)["graph_delta_equals_full"].get<bool>() ? "yes" : "NO",
+                (*j)["change_path_was_invalid"].get<bool>() ? "yes" : "no",
+                (*j)["change_replan_status"].get<std::string>().c_str());
+  }
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const bench::Flags flags(argc, argv,
-                           {{"--map", ""}, {"--repeat", "5"}, {"--roadmap-seconds", "0.5"}, {"--json", "planning_bench.json"}});
+                           {{"--map", ""}, {"--maps", "both"}, {"--repeat", "5"}, {"--queries", "50"},
+                            {"--json", "planning_bench.json"}});
   if (!flags.ok()) {
     std::cerr << flags.usage("planning_bench") << "\n";
     return 2;
   }
-  const std::string map_path = flags.text("--map"), json_path = flags.text("--json");
-  const int repeat = std::max(1, flags.integer("--repeat"));
-  const double roadmap_seconds = flags.real("--roadmap-seconds");
-  mapping::MlsMap map = map_path.empty() ? synthetic_terrain() : mapping::load_map(map_path);
-  const std::string map_name = map_path.empty() ? "synthetic 45 x 45 m terrain" : map_path;
-  const std::size_t patches = map.patch_count();
-
-  // Full traversability.
-  mapping::TraversabilityMap layer;
-  const bench::Timing full = bench::time_it(repeat, [] {}, [&] { layer = mapping::compute_traversability(map); });
-
-  // Incremental update after "one scan": every cell within 5 m of a point is rewritten.
-  std::vector<mapping::CellIndex> touched;
-  const mapping::CellIndex centre = map.cell_at(map_path.empty() ? 15.0 : 0.0, map_path.empty() ? 15.0 : 0.0);
-  map.for_each_cell([&](mapping::CellIndex c, mapping::PatchRange) {
-    if (std::hypot(c.x - centre.x, c.y - centre.y) * map.resolution() <= 5.0) touched.push_back(c);
-  });
-  for (const mapping::CellIndex c : touched) {
-    std::vector<mapping::Patch> cell(map.patches(c).begin(), map.patches(c).end());
-    cell[0].variance *= 0.5f;  // a new measurement: same surfaces, less uncertain
-    map.set_patches(c, cell.data(), static_cast<int>(cell.size()));
-  }
-  mapping::TraversabilityMap updated = layer;
-  const bench::Timing incremental = bench::time_it(
-      repeat, [&] { updated = layer; }, [&] { mapping::update_traversability(updated, map, touched); });
-  layer = updated;
-
-  // Dijkstra to all patches.
-  planning::PatchGraph graph;
-  const bench::Timing graph_time = bench::time_it(repeat, [] {}, [&] { graph = planning::build_patch_graph(map, layer); });
-  std::vector<std::uint32_t> traversable;
-  for (std::uint32_t i = 0; i < graph.nodes(); ++i) {
-    if (graph.traversability[i] > 0.0f) traversable.push_back(i);
-  }
-  if (traversable.empty()) {
-    std::cerr << "planning_bench: the map has no traversable patch\n";
+  const std::string which = flags.text("--maps"), map_path = flags.text("--map");
+  const int repeat = std::max(1, flags.integer("--repeat")), queries = std::max(1, flags.integer("--queries"));
+  try {
+    nlohmann::json synthetic, campus;
+    if (which == "both" || which == "synthetic") {
+      synthetic = run(bench::synthetic_terrain(), "synthetic 45 x 45 m terrain", repeat, queries);
+    }
+    if (which == "both" || which == "campus") {
+      mapping::MlsMap truth;
+      if (map_path.empty()) {
+        const sim::RayCaster world(sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/campus.sdf"));
+        truth = sim::ground_truth_map(world);
+      } else {
+        truth = mapping::load_map(map_path);
+      }
+      campus = run(std::move(truth), map_path.empty() ? "campus ground truth" : map_path, repeat, queries);
+    }
+    std::printf("strata planning benchmark, %u threads, best of %d, %d queries per map\n\n",
+                std::thread::hardware_concurrency(), repeat, queries);
+    print(synthetic, campus);
+    const nlohmann::json j = {{"threads", std::thread::hardware_concurrency()}, {"synthetic", synthetic}, {"campus", campus}};
+    data::write_file_atomically(flags.text("--json"), j.dump(2) + "\n");
+    std::printf("\nwrote %s\n", flags.text("--json").c_str());
+  } catch (const std::exception& e) {
+    std::cerr << "planning_bench: " << e.what() << "\n";
     return 1;
   }
-  std::mt19937 rng(7);
-  const std::uint32_t source = traversable[traversable.size() / 2];
-  planning::DijkstraResult dj;
-  const bench::Timing dijkstra = bench::time_it(repeat, [] {}, [&] { dj = planning::dijkstra(graph, source); });
-
-  // OMPL: roadmap construction, then queries between random reachable patches.
-  planning::PlannerParams params;
-  params.time_limit = 2.0;
-  params.exact_reference = false;  // the query alone is timed; its optimum is computed below
-  planning::MlsPlanner planner(map, layer, params);
-  const double t0 = now_s();
-  planner.build_roadmap(roadmap_seconds);
-  const double roadmap_s = now_s() - t0;
-  const std::size_t vertices = planner.roadmap_vertices();
-  std::vector<double> query_s, ratio;
-  int exact = 0, queries = 0;
-  std::uniform_int_distribution<std::size_t> pick(0, traversable.size() - 1);
-  const Eigen::Vector3f s3 = graph.centre[source];
-  while (queries < 20) {
-    const std::uint32_t goal = traversable[pick(rng)];
-    if (!dj.reachable(goal)) continue;
-    const Eigen::Vector3f g3 = graph.centre[goal];
-    if ((g3 - s3).head<2>().norm() < 10.0f) continue;  // long queries only
-    ++queries;
-    const planning::PlanResult r = planner.plan(s3.cast<double>(), g3.cast<double>());
-    query_s.push_back(r.seconds);
-    if (r.status == planning::PlanStatus::exact) {
-      ++exact;
-      ratio.push_back(r.cost / planning::astar(graph, source, goal).cost);
-    }
-  }
-  std::sort(query_s.begin(), query_s.end());
-  std::sort(ratio.begin(), ratio.end());
-  const double q_median = query_s[query_s.size() / 2];
-  const double r_median = ratio.empty() ? NAN : ratio[ratio.size() / 2];
-  const double r_max = ratio.empty() ? NAN : ratio.back();
-
-  nlohmann::json j = {{"map", map_name},
-                      {"patches", patches},
-                      {"threads", std::thread::hardware_concurrency()},
-                      {"traversability_full_ms", full.best_s * 1e3},
-                      {"traversability_incremental_ms", incremental.best_s * 1e3},
-                      {"incremental_touched_cells", touched.size()},
-                      {"graph_build_ms", graph_time.best_s * 1e3},
-                      {"dijkstra_all_ms", dijkstra.best_s * 1e3},
-                      {"roadmap_build_s", roadmap_s},
-                      {"roadmap_vertices", vertices},
-                      {"queries", queries},
-                      {"queries_exact", exact},
-                      {"query_median_ms", q_median * 1e3},
-                      {"query_max_ms", query_s.back() * 1e3},
-                      {"cost_ratio_median", r_median},
-                      {"cost_ratio_max", r_max}};
-  std::printf("strata planning benchmark on %s: %zu patches, %u threads, best of %d\n\n", map_name.c_str(),
-              patches, std::thread::hardware_concurrency(), repeat);
-  std::printf("%-46s %10s %10s\n", "step", "measured", "target");
-  std::printf("%-46s %8.1f ms %7s ms\n", "traversability, full", full.best_s * 1e3, "<= 50");
-  std::printf("%-46s %8.1f ms\n", ("traversability, incremental (" + std::to_string(touched.size()) + " cells)").c_str(),
-              incremental.best_s * 1e3);
-  std::printf("%-46s %8.1f ms\n", "patch graph", graph_time.best_s * 1e3);
-  std::printf("%-46s %8.1f ms %7s ms\n", "Dijkstra to all patches", dijkstra.best_s * 1e3, "<= 50");
-  std::printf("%-46s %8.2f s  (%zu vertices)\n", "LazyPRM* roadmap construction", roadmap_s, vertices);
-  std::printf("%-46s %8.1f ms %7s ms  (max %.1f ms)\n", "query on the roadmap, median of 20", q_median * 1e3,
-              "<= 20", query_s.back() * 1e3);
-  std::printf("%-46s %9.3f  %9s   (max %.3f; %d of %d exact)\n", "OMPL cost / Dijkstra cost, median", r_median,
-              "<= 1.10", r_max, exact, queries);
-  data::write_file_atomically(json_path, j.dump(2) + "\n");
-  std::printf("\nwrote %s\n", json_path.c_str());
   return 0;
 }

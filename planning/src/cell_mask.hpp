@@ -3,6 +3,7 @@
 
 #include <strata/mapping/cell_index.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <unordered_map>
@@ -10,7 +11,7 @@
 
 namespace strata::planning::detail {
 
-// One byte per cell of each tile near the change: 1 where nodes must be recomputed.
+// One byte per cell of each tile it reaches (1: in the set), for sets spread over a few tiles.
 class CellMask {
  public:
   explicit CellMask(int tile_log2) : log2_(tile_log2), size_(1 << tile_log2) {}
@@ -60,6 +61,46 @@ class CellMask {
   std::unordered_map<std::uint64_t, std::vector<std::uint8_t>> tiles_;
   std::uint64_t last_key_ = 0;
   std::uint8_t* last_ = nullptr;
+};
+
+/// The same as one dense byte grid over the bounding box of the set: constant-time lookups for
+/// the many tests of a roadmap's vertices and edges.
+class DenseCellMask {
+ public:
+  /// The cells within `r` (Chebyshev) of each of `cells`.
+  DenseCellMask(const std::vector<mapping::CellIndex>& cells, int r) {
+    if (cells.empty()) return;
+    lo_ = hi_ = cells.front();
+    for (const mapping::CellIndex c : cells) {
+      lo_ = {std::min(lo_.x, c.x), std::min(lo_.y, c.y)};
+      hi_ = {std::max(hi_.x, c.x), std::max(hi_.y, c.y)};
+    }
+    lo_ = {lo_.x - r, lo_.y - r};
+    hi_ = {hi_.x + r, hi_.y + r};
+    width_ = static_cast<std::size_t>(hi_.x - lo_.x + 1);
+    cells_.assign(width_ * static_cast<std::size_t>(hi_.y - lo_.y + 1), 0);
+    for (const mapping::CellIndex c : cells) {
+      for (int y = c.y - r; y <= c.y + r; ++y) {
+        std::memset(&cells_[static_cast<std::size_t>(y - lo_.y) * width_ + static_cast<std::size_t>(c.x - r - lo_.x)], 1,
+                    static_cast<std::size_t>(2 * r + 1));
+      }
+    }
+  }
+  bool empty() const { return cells_.empty(); }
+  bool contains(mapping::CellIndex c) const {
+    if (cells_.empty() || c.x < lo_.x || c.y < lo_.y || c.x > hi_.x || c.y > hi_.y) return false;
+    return cells_[static_cast<std::size_t>(c.y - lo_.y) * width_ + static_cast<std::size_t>(c.x - lo_.x)] != 0;
+  }
+  /// Whether the box [a, b] (any corner order) misses the set's bounding box.
+  bool box_outside(mapping::CellIndex a, mapping::CellIndex b) const {
+    return cells_.empty() || std::max(a.x, b.x) < lo_.x || std::min(a.x, b.x) > hi_.x || std::max(a.y, b.y) < lo_.y ||
+           std::min(a.y, b.y) > hi_.y;
+  }
+
+ private:
+  mapping::CellIndex lo_, hi_;
+  std::size_t width_ = 0;
+  std::vector<std::uint8_t> cells_;
 };
 
 }  // namespace strata::planning::detail

@@ -108,8 +108,9 @@ void MlsPlanner::Impl::build_space() {
   space = detail::make_surface_space(map, kSpaceMargin);
   const std::uint32_t seed = params.seed;
   const PatchGraph* g = graph.get();
-  space->setStateSamplerAllocator([g, seed](const ob::StateSpace* s) {
-    return std::make_shared<detail::TraversableSampler>(s, g, seed);
+  const Surface* surf = &surface;
+  space->setStateSamplerAllocator([g, surf, seed](const ob::StateSpace* s) {
+    return std::make_shared<detail::TraversableSampler>(s, g, surf, seed);
   });
   si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<detail::SurfaceValidityChecker>(si, surface, ends));
@@ -124,10 +125,18 @@ void MlsPlanner::Impl::make_planner() {
   switch (params.type) {
     case PlannerType::prmstar: planner = std::make_shared<og::PRMstar>(si); break;
     case PlannerType::rrtstar: planner = std::make_shared<og::RRTstar>(si); break;
-    case PlannerType::lazyprmstar:
-      lazy = std::make_shared<detail::ReusableLazyPrmStar>(si);
+    case PlannerType::lazyprmstar: {
+      lazy = std::make_shared<detail::ReusableLazyPrmStar>(si, params.roadmap_neighbours);
+      // Edges that cannot be walked at all (a level jump, a step, an obstacle on the line) are
+      // never added: only the footprint is checked lazily.
+      const std::shared_ptr<detail::StepCostObjective> opt = objective;
+      const detail::ReusableLazyPrmStar* prm = lazy.get();
+      lazy->setConnectionFilter([opt, prm](const og::LazyPRM::Vertex& a, const og::LazyPRM::Vertex& b) {
+        return opt->walkable(prm->state_of(a), prm->state_of(b));
+      });
       planner = lazy;
       break;
+    }
   }
   planner_ready = false;
 }

@@ -51,13 +51,15 @@ ob::StateSpacePtr make_surface_space(const mapping::MlsMap& map, double margin) 
   return space;
 }
 
-TraversableSampler::TraversableSampler(const ob::StateSpace* space, const PatchGraph* graph, std::uint32_t seed)
-    : ob::StateSampler(space), graph_(graph) {
+TraversableSampler::TraversableSampler(const ob::StateSpace* space, const PatchGraph* graph,
+                                       const Surface* surface, std::uint32_t seed)
+    : ob::StateSampler(space), graph_(graph), surface_(surface) {
   rng_.setLocalSeed(seed);
 }
 
 void TraversableSampler::sampleUniform(ob::State* state) {
   const PatchGraph& g = *graph_;
+  bool written = false;
   if (g.traversable_nodes > 0) {
     const int last = static_cast<int>(g.nodes()) - 1;
     for (int tries = 0; tries < 100000; ++tries) {
@@ -65,12 +67,15 @@ void TraversableSampler::sampleUniform(ob::State* state) {
       if (!g.traversable(id)) continue;
       const Eigen::Vector3f& c = g.centre[id];
       const double h = 0.5 * g.resolution * 0.999;
-      write_state(state, {c.x() + rng_.uniformReal(-h, h), c.y() + rng_.uniformReal(-h, h),
-                          rng_.uniformReal(-M_PI, M_PI), c.z()});
-      return;
+      const SurfaceState s{c.x() + rng_.uniformReal(-h, h), c.y() + rng_.uniformReal(-h, h),
+                           rng_.uniformReal(-M_PI, M_PI), c.z()};
+      write_state(state, s);
+      written = true;
+      const auto ref = patch_near(*surface_, s.x, s.y, s.z);
+      if (ref && turning_room(*surface_, *ref, s.x, s.y)) return;
     }
   }
-  space_->allocDefaultStateSampler()->sampleUniform(state);
+  if (!written) space_->allocDefaultStateSampler()->sampleUniform(state);
 }
 
 void TraversableSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
@@ -135,12 +140,26 @@ StepCostObjective::StepCostObjective(const ob::SpaceInformationPtr& si, const Su
 }
 
 ob::Cost StepCostObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+  if (s1 == cached_from_ && s2 == cached_to_) {
+    cached_from_ = cached_to_ = nullptr;
+    return ob::Cost(cached_cost_);
+  }
   const SurfaceState a = read_state(s1), b = read_state(s2);
   const double straight = std::hypot(b.x - a.x, b.y - a.y);
   const auto from = patch_near(surface_, a.x, a.y, a.z);
   if (!from) return ob::Cost(kBrokenMotion + straight);
   const WalkResult w = walk_segment(surface_, *from, {a.x, a.y}, {b.x, b.y}, a.yaw, b.yaw, false);
-  return ob::Cost(w.valid ? w.cost : kBrokenMotion + straight);
+  const auto to = patch_near(surface_, b.x, b.y, b.z);
+  return ob::Cost(w.valid && to && w.end == *to ? w.cost : kBrokenMotion + straight);
+}
+
+bool StepCostObjective::walkable(const ob::State* s1, const ob::State* s2) const {
+  cached_from_ = cached_to_ = nullptr;
+  const double c = motionCost(s1, s2).value();
+  cached_from_ = s1;
+  cached_to_ = s2;
+  cached_cost_ = c;
+  return c < kBrokenMotion;
 }
 
 ob::Cost StepCostObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const {

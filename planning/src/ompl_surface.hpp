@@ -31,16 +31,19 @@ void write_state(ob::State* s, const SurfaceState& v);
 /// SE2 (yaw weighted 0: the robot turns on the spot) x R (z). Bounds: the map's, plus `margin` [m].
 ob::StateSpacePtr make_surface_space(const mapping::MlsMap& map, double margin);
 
-/// Samples uniformly over the traversable patches of the graph (rejection over its node ids).
+/// Samples uniformly over the traversable patches of the graph (rejection over its node ids),
+/// keeping only positions with room to turn, where a roadmap vertex can be valid.
 class TraversableSampler : public ob::StateSampler {
  public:
-  TraversableSampler(const ob::StateSpace* space, const PatchGraph* graph, std::uint32_t seed);
+  TraversableSampler(const ob::StateSpace* space, const PatchGraph* graph, const Surface* surface,
+                     std::uint32_t seed);
   void sampleUniform(ob::State* state) override;
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override;
   void sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) override;
 
  private:
   const PatchGraph* graph_;
+  const Surface* surface_;
 };
 
 /// The ends of the current query: they may lack room to turn (the robot stands there aligned,
@@ -95,9 +98,16 @@ class StepCostObjective : public ob::OptimizationObjective {
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override;
   /// The straight xy distance: never above the true cost.
   ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override;
+  /// True when the walk from s1 to s2 exists (no level jump, no step over the limit, only
+  /// traversable patches): the roadmap's connection filter. Its cost is kept for the
+  /// motionCost call on the same pair that follows.
+  bool walkable(const ob::State* s1, const ob::State* s2) const;
 
  private:
   const Surface& surface_;
+  mutable const ob::State* cached_from_ = nullptr;
+  mutable const ob::State* cached_to_ = nullptr;
+  mutable double cached_cost_ = 0.0;
 };
 
 }  // namespace strata::planning::detail

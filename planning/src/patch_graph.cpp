@@ -245,6 +245,14 @@ PatchGraph build_patch_graph(const mapping::MlsMap& map, const mapping::Traversa
     g.block_of.emplace(mapping::tile_key(t), static_cast<std::uint32_t>(g.blocks.size()));
     g.blocks.push_back(std::move(b));
   }
+  // Room for tiles that outgrow their blocks, so that updates rarely move the arrays.
+  const std::size_t room = total + total / 4;
+  g.traversability.reserve(room);
+  g.centre.reserve(room);
+  g.edge_target.reserve(8 * room);
+  g.edge_cost.reserve(8 * room);
+  g.node_block.reserve(room);
+  g.local_component.reserve(room);
   g.traversability.assign(total, 0.0f);
   g.centre.assign(total, Eigen::Vector3f::Zero());
   g.edge_target.assign(8 * std::size_t{total}, PatchGraph::kNoEdge);

@@ -1,8 +1,10 @@
 // update_patch_graph: the patch graph as a layer that follows map deltas (DESIGN.md 2).
 
+#include <strata/mapping/parallel_for.hpp>
 #include <strata/planning/patch_graph.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
@@ -151,8 +153,10 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
       v = off == PatchGraph::kNoEdge ? PatchGraph::kNoEdge : it->second->new_first + off;
     }
   };
+  // Each source once: a ring cell may border two renumbered tiles.
+  std::vector<std::uint32_t> sources;
   for (const Renumbering& r : moves) {
-    for (std::uint32_t id = r.old_first; id < r.old_first + r.old_count; ++id) remap_node(id);
+    for (std::uint32_t id = r.old_first; id < r.old_first + r.old_count; ++id) sources.push_back(id);
     const mapping::TileIndex t = g.blocks[r.block].tile;
     for (int y = -1; y <= size; ++y) {
       const bool full_row = y == -1 || y == size;
@@ -163,11 +167,14 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
         const PatchGraph::Block& nb = g.blocks[bt->second];
         const auto l = static_cast<std::size_t>(map.local_index(c));
         for (std::uint32_t id = nb.first + (*nb.cell_first)[l]; id < nb.first + (*nb.cell_first)[l + 1]; ++id) {
-          remap_node(id);
+          sources.push_back(id);
         }
       }
     }
   }
+  std::sort(sources.begin(), sources.end());
+  sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
+  for (const std::uint32_t id : sources) remap_node(id);
 
   // 4. Move each renumbered tile's node data to its new ids.
   if (next_free > g.nodes()) grow_arrays(g, next_free);
@@ -199,18 +206,48 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
     ++u.tiles_renumbered;
   }
 
-  // 5. Recompute the nodes of the dirty cells, tile by tile.
-  std::vector<std::uint32_t> relabel;
+  // 5. Recompute the nodes of the dirty cells, tile by tile (tiles write disjoint id ranges: in
+  //    parallel), noting how much each cell's values moved.
+  std::vector<std::pair<std::uint64_t, const std::vector<std::uint8_t>*>> work;
   for (const auto& [key, mask] : dirty.tiles()) {
-    const auto bt = g.block_of.find(key);
-    if (bt == g.block_of.end() || !map.find_tile(mapping::tile_from_key(key))) continue;
-    const detail::TileContext ctx = detail::tile_context(g, map, layer, bt->second);
+    if (g.block_of.count(key) && map.find_tile(mapping::tile_from_key(key))) work.emplace_back(key, &mask);
+  }
+  std::vector<std::vector<CellChange>> changes(work.size());
+  std::vector<std::size_t> recomputed(work.size(), 0);
+  mapping::parallel_for(work.size(), [&](std::size_t w) {
+    const std::uint32_t b = g.block_of.at(work[w].first);
+    const detail::TileContext ctx = detail::tile_context(g, map, layer, b);
+    const PatchGraph::Block& block = g.blocks[b];
+    float old_t[256], old_z[256];
     for (int local = 0; local < cells; ++local) {
-      if (!mask[static_cast<std::size_t>(local)]) continue;
+      if (!(*work[w].second)[static_cast<std::size_t>(local)]) continue;
+      const int n = ctx.map[1][1]->patch_count(local);
+      const std::uint32_t base = block.first + (*block.cell_first)[static_cast<std::size_t>(local)];
+      for (int i = 0; i < n; ++i) {
+        old_t[i] = g.traversability[base + static_cast<std::uint32_t>(i)];
+        old_z[i] = g.centre[base + static_cast<std::uint32_t>(i)].z();
+      }
       detail::compute_cell(g, map, ctx, local);
-      u.nodes_recomputed += static_cast<std::size_t>(ctx.map[1][1]->patch_count(local));
+      recomputed[w] += static_cast<std::size_t>(n);
+      const mapping::CellIndex cell{block.tile.x * size + (local & (size - 1)), block.tile.y * size + (local >> log2)};
+      CellChange c{cell, 0.0f, 0.0f};
+      const auto t = touched.find(cell_key(cell));
+      if (t != touched.end() && delta.old_count(t->second) != delta.new_count[t->second]) {
+        c.traversability = c.height = INFINITY;  // patches appeared, vanished or merged
+      } else {
+        for (int i = 0; i < n; ++i) {
+          c.traversability = std::max(c.traversability, std::abs(g.traversability[base + static_cast<std::uint32_t>(i)] - old_t[i]));
+          c.height = std::max(c.height, std::abs(g.centre[base + static_cast<std::uint32_t>(i)].z() - old_z[i]));
+        }
+      }
+      if (c.traversability > 0.0f || c.height > 0.0f) changes[w].push_back(c);
     }
-    relabel.push_back(bt->second);
+  }, 1);
+  std::vector<std::uint32_t> relabel;
+  for (std::size_t w = 0; w < work.size(); ++w) {
+    relabel.push_back(g.block_of.at(work[w].first));
+    u.nodes_recomputed += recomputed[w];
+    u.changes.insert(u.changes.end(), changes[w].begin(), changes[w].end());
   }
   for (const Renumbering& r : moves) relabel.push_back(r.block);
   std::sort(relabel.begin(), relabel.end());
@@ -219,6 +256,16 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
   // 6. Components: local ones of the changed tiles, then the join over all tiles.
   for (const std::uint32_t b : relabel) detail::label_local_components(g, b);
   detail::label_global_components(g);
+  // Blocks that moved left their old ids unused: past half the id range, number afresh (the same
+  // graph; ids are not kept across updates anyway).
+  std::size_t used = 0;
+  for (const PatchGraph::Block& b : g.blocks) used += b.capacity;
+  if (g.nodes() > 2 * used + 4096) {
+    const std::uint64_t revision = g.revision;
+    g = build_patch_graph(map, layer, g.cost);
+    g.revision = revision;
+    u.compacted = true;
+  }
   return u;
 }
 

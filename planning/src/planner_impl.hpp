@@ -46,6 +46,10 @@ struct MlsPlanner::Impl {
   ob::ProblemDefinitionPtr problem() const;
   /// Grows the roadmap to roadmap_density over the traversable ground (PRM*, LazyPRM*).
   void grow_to_density();
+  /// After a graph update: vertices and edges whose verdict a change can alter (the footprint
+  /// within its reach of a changed cell) become unchecked; edges whose walk crosses a changed
+  /// cell get new weights (planner_update.cpp).
+  void invalidate_roadmap(const std::vector<CellChange>& changes);
   /// True when the map's tiles have outgrown the state space's bounds.
   bool outgrew_space() const;
 

@@ -14,6 +14,46 @@ namespace strata::planning {
 using detail::read_state;
 using detail::SurfaceState;
 
+namespace {
+
+// Changes smaller than these leave the roadmap's verdicts and weights as they are: a rescan of
+// known ground moves tops by millimetres. Weights only guide the roadmap search; every path a
+// query returns is validated and costed on the current map.
+constexpr float kRoadmapTraversabilityChange = 0.02f;
+constexpr float kRoadmapHeightChange = 0.02f;  // [m]
+
+}  // namespace
+
+void MlsPlanner::Impl::invalidate_roadmap(const std::vector<CellChange>& changes) {
+  Impl& m = *this;
+  const int reach = 1 + static_cast<int>(std::ceil(0.5 * std::hypot(m.params.footprint.length, m.params.footprint.width) /
+                                                   map.resolution()));
+  std::vector<mapping::CellIndex> changed;
+  for (const CellChange& c : changes) {
+    if (c.traversability > kRoadmapTraversabilityChange || c.height > kRoadmapHeightChange) changed.push_back(c.cell);
+  }
+  if (changed.empty()) return;
+  const detail::DenseCellMask near(changed, reach), crossed(changed, 1);
+  auto on_segment = [&](const detail::DenseCellMask& mask, const ob::State* a, const ob::State* b) {
+    const SurfaceState u = read_state(a), v = read_state(b);
+    const mapping::CellIndex cu = map.cell_at(u.x, u.y), cv = map.cell_at(v.x, v.y);
+    if (mask.box_outside(cu, cv)) return false;
+    const int n = std::max(1, std::max(std::abs(cv.x - cu.x), std::abs(cv.y - cu.y)));
+    for (int k = 0; k <= n; ++k) {
+      const double f = static_cast<double>(k) / n;
+      if (mask.contains(map.cell_at(u.x + f * (v.x - u.x), u.y + f * (v.y - u.y)))) return true;
+    }
+    return false;
+  };
+  m.lazy->invalidate(
+      [&](const ob::State* st) {
+        const SurfaceState v = read_state(st);
+        return near.contains(map.cell_at(v.x, v.y));
+      },
+      [&](const ob::State* a, const ob::State* b) { return on_segment(near, a, b); },
+      [&](const ob::State* a, const ob::State* b) { return on_segment(crossed, a, b); });
+}
+
 void MlsPlanner::update(const mapping::MlsMap& map, const mapping::MapDelta& delta) {
   Impl& m = *impl_;
   if (&map != &m.map) throw std::invalid_argument("MlsPlanner::update: the map is not the one the planner plans on");
@@ -26,10 +66,10 @@ void MlsPlanner::update(const mapping::MlsMap& map, const mapping::MapDelta& del
     m.recompute();
     return;
   }
-  update_patch_graph(*m.graph, map, m.layer, delta, m.params.traversability);
+  const GraphUpdate g = update_patch_graph(*m.graph, map, m.layer, delta, m.params.traversability);
   m.revision = map.revision();
   if (delta.cells.empty()) return;
-  if (m.outgrew_space()) {  // the space's bounds must hold the map: new space, new roadmap
+  if (g.full || m.outgrew_space()) {  // the space's bounds must hold the map: new space, new roadmap
     m.build_space();
     m.grow_to_density();
     return;
@@ -39,37 +79,7 @@ void MlsPlanner::update(const mapping::MlsMap& map, const mapping::MapDelta& del
     m.grow_to_density();
     return;
   }
-  if (m.planner_ready) {
-    // Cells whose change can reach a vertex or an edge: traversability moves K + 1 cells from a
-    // touched one, an edge's walk reads the next cell, and the footprint reaches half its diagonal.
-    const int margin = mapping::propagation_iterations(m.params.traversability, map.resolution()) + 2 +
-                       static_cast<int>(std::ceil(0.5 * std::hypot(m.params.footprint.length, m.params.footprint.width) /
-                                                  map.resolution()));
-    detail::CellMask near(map.tile_log2());
-    for (const mapping::CellIndex c : delta.cells) near.mark_square(c, margin);
-    auto affected_at = [&](double x, double y) { return near.contains(map.cell_at(x, y)); };
-    m.lazy->invalidate(
-        [&](const ob::State* st) {
-          const SurfaceState v = read_state(st);
-          return affected_at(v.x, v.y);
-        },
-        [&](const ob::State* a, const ob::State* b) {
-          const SurfaceState u = read_state(a), v = read_state(b);
-          const mapping::CellIndex cu = map.cell_at(u.x, u.y), cv = map.cell_at(v.x, v.y);
-          // Most edges lie in tiles the change did not reach.
-          const mapping::TileIndex tu = map.tile_of(cu), tv = map.tile_of(cv);
-          if (std::abs(tu.x - tv.x) <= 1 && std::abs(tu.y - tv.y) <= 1 && !near.touches_tile(tu) &&
-              !near.touches_tile(tv) && !near.touches_tile({tu.x, tv.y}) && !near.touches_tile({tv.x, tu.y})) {
-            return false;
-          }
-          const int n = std::max(1, std::max(std::abs(cv.x - cu.x), std::abs(cv.y - cu.y)));
-          for (int k = 0; k <= n; ++k) {
-            const double f = static_cast<double>(k) / n;
-            if (affected_at(u.x + f * (v.x - u.x), u.y + f * (v.y - u.y))) return true;
-          }
-          return false;
-        });
-  }
+  if (m.planner_ready) m.invalidate_roadmap(g.changes);
   m.grow_to_density();
 }
 

@@ -2,10 +2,22 @@
 
 #include <ompl/base/OptimizationObjective.h>
 
+#include <ompl/geometric/planners/prm/ConnectionStrategy.h>
+
 #include <boost/graph/adjacency_list.hpp>
 
 
 namespace strata::planning::detail {
+
+ReusableLazyPrmStar::ReusableLazyPrmStar(const ompl::base::SpaceInformationPtr& si, unsigned neighbours)
+    : ompl::geometric::LazyPRM(si, neighbours == 0), neighbours_(neighbours) {
+  setName(neighbours == 0 ? "LazyPRMstar" : "LazyPRM");
+}
+
+void ReusableLazyPrmStar::setup() {
+  ompl::geometric::LazyPRM::setup();
+  if (neighbours_ > 0) connectionStrategy_ = ompl::geometric::KStrategy<Vertex>(neighbours_, nn_);
+}
 
 void ReusableLazyPrmStar::grow(const ompl::base::PlannerTerminationCondition& ptc) {
   if (!sampler_) sampler_ = si_->allocStateSampler();
@@ -27,20 +39,23 @@ void ReusableLazyPrmStar::forget_query() {
 
 std::size_t ReusableLazyPrmStar::invalidate(
     const std::function<bool(const ompl::base::State*)>& vertex_affected,
-    const std::function<bool(const ompl::base::State*, const ompl::base::State*)>& edge_affected) {
+    const std::function<bool(const ompl::base::State*, const ompl::base::State*)>& edge_affected,
+    const std::function<bool(const ompl::base::State*, const ompl::base::State*)>& cost_affected) {
   for (const Vertex v : boost::make_iterator_range(boost::vertices(g_))) {
     if (vertex_affected(stateProperty_[v])) vertexValidityProperty_[v] = VALIDITY_UNKNOWN;
   }
-  std::size_t touched = 0;
+  std::size_t recosted = 0;
   for (const Edge e : boost::make_iterator_range(boost::edges(g_))) {
     const ompl::base::State* a = stateProperty_[boost::source(e, g_)];
     const ompl::base::State* b = stateProperty_[boost::target(e, g_)];
     if (!edge_affected(a, b)) continue;
     edgeValidityProperty_[e] = VALIDITY_UNKNOWN;
-    if (opt_) weightProperty_[e] = opt_->motionCost(a, b);
-    ++touched;
+    if (opt_ && cost_affected(a, b)) {
+      weightProperty_[e] = opt_->motionCost(a, b);
+      ++recosted;
+    }
   }
-  return touched;
+  return recosted;
 }
 
 }  // namespace strata::planning::detail

@@ -85,11 +85,20 @@ struct PatchGraph {
 PatchGraph build_patch_graph(const mapping::MlsMap& map, const mapping::TraversabilityMap& layer,
                              const CostParams& params = {});
 
+/// How much the nodes of one cell changed in an update.
+struct CellChange {
+  mapping::CellIndex cell;
+  float traversability = 0.0f;  ///< Largest change of t of a patch (infinite: patches came or went).
+  float height = 0.0f;          ///< Largest change of a patch top [m] (infinite likewise).
+};
+
 /// What update_patch_graph did.
 struct GraphUpdate {
   bool full = false;              ///< Rebuilt from scratch (a full delta or a missed revision).
   std::size_t nodes_recomputed = 0;
   std::size_t tiles_renumbered = 0;
+  bool compacted = false;         ///< Numbered afresh, the unused ids of moved blocks dropped.
+  std::vector<CellChange> changes;  ///< Cells whose nodes changed at all (not when full).
 };
 
 /// Brings `graph` (reflecting an earlier revision of `map`) up to date after the change `delta`,
