@@ -278,7 +278,11 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   std::string message = "no path found within " + std::to_string(m.params.time_limit) + " s";
   if (status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     og::PathGeometric p(*std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath()));
-    if (exact && m.params.simplify) m.shorten(p);
+    if (exact && m.params.simplify) {
+      m.shorten(p);
+      m.refine(p);
+      m.shorten(p);
+    }
     if (exact && !m.path_valid(p)) {
       message = "the planner returned a path that does not validate";
     } else {

@@ -61,6 +61,8 @@ struct MlsPlanner::Impl {
   double motion_cost(const ob::State* a, const ob::State* b) const;
   /// Drops waypoints where the straight motion over them is valid and no dearer.
   void shorten(og::PathGeometric& path) const;
+  /// Moves waypoints between the ends where their segments get cheaper and stay valid.
+  void refine(og::PathGeometric& path) const;
   /// Waypoints snapped to the patch tops the walk stands on, with the path's cost and length.
   void describe(const og::PathGeometric& path, PlanResult& r) const;
 };

@@ -52,6 +52,43 @@ void MlsPlanner::Impl::shorten(og::PathGeometric& path) const {
   path = shorter;
 }
 
+void MlsPlanner::Impl::refine(og::PathGeometric& path) const {
+  std::vector<ob::State*>& states = path.getStates();
+  if (states.size() < 3) return;
+  ob::State* trial = si->allocState();
+  constexpr int kDirections = 8;
+  // Moves each waypoint between the ends where that makes its two segments cheaper and both stay
+  // valid, in shrinking steps: the roadmap's vertices lie where they were sampled, not where the
+  // cheapest path bends.
+  for (const double step : {0.8, 0.4, 0.2, 0.1}) {
+    for (int round = 0; round < 2; ++round) {
+      bool moved = false;
+      for (std::size_t i = 1; i + 1 < states.size(); ++i) {
+        double best = motion_cost(states[i - 1], states[i]) + motion_cost(states[i], states[i + 1]);
+        for (int d = 0; d < kDirections; ++d) {
+          const SurfaceState w = read_state(states[i]);
+          const double a = 2.0 * M_PI * d / kDirections;
+          detail::write_state(trial, {w.x + step * std::cos(a), w.y + step * std::sin(a), w.yaw, w.z});
+          const auto ref = patch_near(surface, read_state(trial).x, read_state(trial).y, w.z);
+          if (!ref) continue;
+          detail::write_state(trial, {w.x + step * std::cos(a), w.y + step * std::sin(a), w.yaw,
+                                      map.patches(ref->cell)[ref->index].mean});
+          const double c = motion_cost(states[i - 1], trial) + motion_cost(trial, states[i + 1]);
+          if (c >= best - 1e-9 || !si->isValid(trial) || !si->checkMotion(states[i - 1], trial) ||
+              !si->checkMotion(trial, states[i + 1])) {
+            continue;
+          }
+          best = c;
+          si->copyState(states[i], trial);
+          moved = true;
+        }
+      }
+      if (!moved) break;
+    }
+  }
+  si->freeState(trial);
+}
+
 void MlsPlanner::Impl::describe(const og::PathGeometric& path, PlanResult& r) const {
   r.waypoints.clear();
   r.cost = 0.0;
