@@ -134,6 +134,8 @@ void MlsPlanner::Impl::make_planner() {
       lazy->setConnectionFilter([opt, prm](const og::LazyPRM::Vertex& a, const og::LazyPRM::Vertex& b) {
         return opt->walkable(prm->state_of(a), prm->state_of(b));
       });
+      const detail::QueryEnds* e = &ends;
+      lazy->set_goal_test([e](const ob::State* st) { return e->is_goal(detail::read_state(st)); });
       planner = lazy;
       break;
     }

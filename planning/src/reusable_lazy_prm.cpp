@@ -16,7 +16,13 @@ ReusableLazyPrmStar::ReusableLazyPrmStar(const ompl::base::SpaceInformationPtr& 
 
 void ReusableLazyPrmStar::setup() {
   ompl::geometric::LazyPRM::setup();
-  if (neighbours_ > 0) connectionStrategy_ = ompl::geometric::KStrategy<Vertex>(neighbours_, nn_);
+  ConnectionStrategy nearest = connectionStrategy_;
+  if (neighbours_ > 0) nearest = ompl::geometric::KStrategy<Vertex>(neighbours_, nn_);
+  connectionStrategy_ = [this, nearest](const Vertex m) -> const std::vector<Vertex>& {
+    connect_ = nearest(m);
+    if (is_goal_ && !startM_.empty() && is_goal_(stateProperty_[m])) connect_.push_back(startM_.front());
+    return connect_;
+  };
 }
 
 void ReusableLazyPrmStar::grow(const ompl::base::PlannerTerminationCondition& ptc) {

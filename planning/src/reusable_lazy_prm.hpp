@@ -16,6 +16,11 @@ class ReusableLazyPrmStar : public ompl::geometric::LazyPRM {
   ReusableLazyPrmStar(const ompl::base::SpaceInformationPtr& si, unsigned neighbours);
   void setup() override;
 
+  /// While set, the query's goal is connected to the query's start too (besides its nearest
+  /// vertices), so that a straight motion between them is always among the candidates: through
+  /// a door barely wider than the robot, random vertices never line up.
+  void set_goal_test(std::function<bool(const ompl::base::State*)> is_goal) { is_goal_ = std::move(is_goal); }
+
   /// Adds sampled milestones until `ptc` (the roadmap a later query starts from). Needs setup().
   void grow(const ompl::base::PlannerTerminationCondition& ptc);
 
@@ -35,6 +40,8 @@ class ReusableLazyPrmStar : public ompl::geometric::LazyPRM {
 
  private:
   unsigned neighbours_;
+  std::function<bool(const ompl::base::State*)> is_goal_;
+  std::vector<Vertex> connect_;  // what the connection strategy returns
 };
 
 }  // namespace strata::planning::detail

@@ -46,15 +46,23 @@ bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x
   const mapping::Patch& base = map.patches(centre.cell)[centre.index];
   const double c = std::cos(yaw), sn = std::sin(yaw);
   const double hl = 0.5 * s.footprint.length, hw = 0.5 * s.footprint.width;
-  const double reach = std::hypot(hl, hw);
+  const double h = 0.5 * map.resolution();
+  // Half extents of the rectangle along x and y, and of a cell along the rectangle's axes.
+  const double ex = hl * std::abs(c) + hw * std::abs(sn), ey = hl * std::abs(sn) + hw * std::abs(c);
+  const double ecell = h * (std::abs(c) + std::abs(sn));
   const double slope = std::tan(s.footprint.max_slope);
-  const mapping::CellIndex lo = map.cell_at(x - reach, y - reach), hi = map.cell_at(x + reach, y + reach);
+  const mapping::CellIndex lo = map.cell_at(x - ex, y - ey), hi = map.cell_at(x + ex, y + ey);
   for (int cy = lo.y; cy <= hi.y; ++cy) {
     for (int cx = lo.x; cx <= hi.x; ++cx) {
       const Eigen::Vector2d p = map.cell_center({cx, cy});
       const double dx = p.x() - x, dy = p.y() - y;
+      // Every cell whose square the rectangle overlaps (separating axes: x, y and the
+      // rectangle's own two), not only those whose centre it covers.
       const double along = c * dx + sn * dy, across = -sn * dx + c * dy;
-      if (std::abs(along) > hl || std::abs(across) > hw) continue;
+      if (std::abs(dx) >= ex + h || std::abs(dy) >= ey + h || std::abs(along) >= hl + ecell ||
+          std::abs(across) >= hw + ecell) {
+        continue;
+      }
       if (!cell_clear(s, base, {cx, cy}, std::hypot(dx, dy), slope)) return false;
     }
   }
@@ -65,14 +73,16 @@ bool turning_room(const Surface& s, const mapping::PatchRef& centre, double x, d
   const mapping::MlsMap& map = *s.map;
   const mapping::Patch& base = map.patches(centre.cell)[centre.index];
   const double reach = 0.5 * std::hypot(s.footprint.length, s.footprint.width);
+  const double h = 0.5 * map.resolution();
   const double slope = std::tan(s.footprint.max_slope);
   const mapping::CellIndex lo = map.cell_at(x - reach, y - reach), hi = map.cell_at(x + reach, y + reach);
   for (int cy = lo.y; cy <= hi.y; ++cy) {
     for (int cx = lo.x; cx <= hi.x; ++cx) {
       const Eigen::Vector2d p = map.cell_center({cx, cy});
-      const double d = std::hypot(p.x() - x, p.y() - y);
-      if (d > reach) continue;
-      if (!cell_clear(s, base, {cx, cy}, d, slope)) return false;
+      // Every cell whose square the disc overlaps: its nearest point lies within the reach.
+      const double qx = std::max(0.0, std::abs(p.x() - x) - h), qy = std::max(0.0, std::abs(p.y() - y) - h);
+      if (qx * qx + qy * qy >= reach * reach) continue;
+      if (!cell_clear(s, base, {cx, cy}, std::hypot(p.x() - x, p.y() - y), slope)) return false;
     }
   }
   return true;

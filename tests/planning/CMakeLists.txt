@@ -5,5 +5,8 @@ strata_add_test_suite(planning
     travel_costs_test.cpp
     planner_test.cpp
     planner_update_test.cpp
-  DEPS strata::planning strata::mapping strata::data
+    vertical_top_test.cpp
+    world_drive_test.cpp
+  DEPS strata::planning strata::sim strata::robot strata::mapping strata::data
 )
+target_compile_definitions(planning_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

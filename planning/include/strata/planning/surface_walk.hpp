@@ -38,16 +38,16 @@ std::optional<mapping::PatchRef> patch_near(const Surface& s, double x, double y
 /// Traversability of a patch (0 when unknown to the layer).
 float traversability(const Surface& s, const mapping::PatchRef& ref);
 
-/// True when every cell whose centre lies inside the footprint at (x, y, yaw) holds a patch on
+/// True when every cell whose square the footprint at (x, y, yaw) overlaps holds a patch on
 /// the level of `centre` that is no wall (a vertical patch passes only where its top is level
 /// with its neighbours, i.e. its base traversability is above 0: a landing on an abutment),
 /// leaves robot_height of free space and whose height differs from the centre's by at most
 /// max_step + distance * tan(max_slope).
 bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x, double y, double yaw);
 
-/// True when the footprint fits at every yaw at (x, y): the same test over the disc of the
-/// footprint's half diagonal, which every rotation of the rectangle covers. Where it holds the
-/// robot can turn in place.
+/// True when the footprint fits at every yaw at (x, y): the same test over the cells the disc of
+/// the footprint's half diagonal overlaps, which every rotation of the rectangle covers. Where it
+/// holds the robot can turn in place.
 bool turning_room(const Surface& s, const mapping::PatchRef& centre, double x, double y);
 
 /// True when the footprint fits at (x, y) at every yaw swept by turning in place from `yaw_from`
