@@ -1,11 +1,12 @@
 // strata plan: a path between two positions of a saved map, with the exact Dijkstra optimum
-// printed beside the OMPL result.
+// (computed separately, after the query, which runs no exact search) printed beside it.
 
 #include <strata/data/atomic_file.hpp>
 #include <strata/mapping/map_export.hpp>
 #include <strata/mapping/map_file.hpp>
 #include <strata/mapping/traversability.hpp>
 #include <strata/planning/locate.hpp>
+#include <strata/planning/travel_costs.hpp>
 #include <strata/planning/mls_planner.hpp>
 
 #include <nlohmann/json.hpp>
@@ -64,6 +65,10 @@ void run_plan(const PlanOptions& o) {
   params.time_limit = o.time;
   planning::MlsPlanner planner(map, layer, params);
   const planning::PlanResult r = planner.plan(start, goal);
+  // The exact optimum for comparison: one Dijkstra over the patch graph, outside the query.
+  double dijkstra = planning::TravelCosts::kUnreachable;
+  const auto sref = planner.patch_at(start), gref = planner.patch_at(goal);
+  if (sref && gref) dijkstra = planning::travel_costs(planner.graph(), *sref).cost(*gref);
 
   std::filesystem::create_directories(o.out);
   nlohmann::json j = {{"status", planning::to_string(r.status)},
@@ -71,8 +76,7 @@ void run_plan(const PlanOptions& o) {
                       {"planner", planning::to_string(*type)},
                       {"cost", std::isfinite(r.cost) ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
                       {"length", r.length},
-                      {"dijkstra_cost", std::isfinite(r.dijkstra_cost) ? nlohmann::json(r.dijkstra_cost)
-                                                                       : nlohmann::json(nullptr)},
+                      {"dijkstra_cost", std::isfinite(dijkstra) ? nlohmann::json(dijkstra) : nlohmann::json(nullptr)},
                       {"seconds", r.seconds},
                       {"from", {start.x(), start.y(), start.z()}},
                       {"to", {goal.x(), goal.y(), goal.z()}},
@@ -97,15 +101,15 @@ void run_plan(const PlanOptions& o) {
 
   std::printf("status: %s%s%s\n", planning::to_string(r.status), r.message.empty() ? "" : ": ",
               r.message.c_str());
-  if (std::isfinite(r.dijkstra_cost)) {
-    std::printf("dijkstra %.3f\n", r.dijkstra_cost);
+  if (std::isfinite(dijkstra)) {
+    std::printf("dijkstra %.3f\n", dijkstra);
   } else {
     std::printf("dijkstra unreachable\n");
   }
   if (!r.waypoints.empty()) {
     std::printf("ompl %.3f (%s, %.3f s, %zu waypoints, %.2f m, %+.1f%% vs dijkstra)\n", r.cost,
                 planning::to_string(*type), r.seconds, r.waypoints.size(), r.length,
-                100.0 * (r.cost / r.dijkstra_cost - 1.0));
+                100.0 * (r.cost / dijkstra - 1.0));
   }
   std::printf("wrote %s and %s\n", json_path.c_str(), png_path.c_str());
   if (r.status != planning::PlanStatus::exact) exit_code() = 3;
