@@ -72,46 +72,15 @@ void grow_arrays(PatchGraph& g, std::size_t n) {
   g.local_component.resize(n, PatchGraph::kNoComponent);
 }
 
-}  // namespace
 
-GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const mapping::TraversabilityMap& layer,
-                               const mapping::MapDelta& delta, const mapping::TraversabilityParams& trav) {
-  if (layer.revision != map.revision()) {
-    throw std::logic_error("update_patch_graph: the traversability layer reflects map revision " +
-                           std::to_string(layer.revision) + ", the map is at " + std::to_string(map.revision()) +
-                           "; update it first");
-  }
-  GraphUpdate u;
-  if (!delta.follows(g.revision) || delta.revision != map.revision() || g.tile_log2 != map.tile_log2() ||
-      g.resolution != map.resolution()) {
-    g = build_patch_graph(map, layer, g.cost);
-    u.full = true;
-    u.nodes_recomputed = g.nodes();
-    return u;
-  }
-  g.revision = map.revision();
-  if (delta.cells.empty()) return u;
-  const int log2 = g.tile_log2, size = 1 << log2, cells = size * size;
+using Touched = std::unordered_map<std::uint64_t, std::size_t>;  // cell key -> index in the delta
 
-  // 1. The cells whose nodes change: traversability moves within K + 1 of the touched cells and
-  //    an edge reads the neighbour's value, so K + 2.
-  const int reach = mapping::propagation_iterations(trav, map.resolution()) + 2;
-  detail::CellMask dirty(log2);
-  std::unordered_map<std::uint64_t, std::size_t> touched;
-  touched.reserve(delta.size());
-  std::unordered_set<std::uint64_t> recount;  // tiles whose patch counts changed, or new tiles
-  for (std::size_t i = 0; i < delta.size(); ++i) {
-    const mapping::CellIndex c = delta.cells[i];
-    touched.emplace(cell_key(c), i);
-    dirty.mark_square(c, reach);
-    const mapping::TileIndex t = map.tile_of(c);
-    if (!map.find_tile(t)) continue;
-    if (delta.old_count(i) != delta.new_count[i] || !g.block_of.count(mapping::tile_key(t))) {
-      recount.insert(mapping::tile_key(t));
-    }
-  }
-
-  // 2. Renumber the recounted tiles. New tiles get an empty block first.
+// The renumberings of the recounted tiles (new tiles get an empty block first) and their new
+// ranges: in place when the tile still fits its block, else past the end of the ids, which then
+// end at `next_free`.
+std::vector<Renumbering> plan_moves(PatchGraph& g, const mapping::MlsMap& map, const std::unordered_set<std::uint64_t>& recount,
+                                    const Touched& touched, const mapping::MapDelta& delta, std::size_t& next_free) {
+  const int cells = 1 << (2 * g.tile_log2);
   std::vector<Renumbering> moves;
   for (const std::uint64_t key : recount) {
     if (!g.block_of.count(key)) {
@@ -124,8 +93,7 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
     }
     moves.push_back(renumber(g, map, g.block_of.at(key), touched, delta));
   }
-  // New ranges: in place when the tile still fits its block, else at the end of the ids.
-  std::size_t next_free = g.nodes();
+  next_free = g.nodes();
   for (Renumbering& r : moves) {
     const PatchGraph::Block& block = g.blocks[r.block];
     const std::uint32_t count = r.cell_first->back();
@@ -137,22 +105,16 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
       next_free += r.new_capacity;
     }
   }
+  return moves;
+}
+
+// Edges into renumbered tiles come from the tiles themselves and from the ring of cells around
+// them: point them at the new ids (edges into vanished patches start next to a touched cell, in
+// a dirty cell, and are recomputed afterwards).
+void remap_edges(PatchGraph& g, const mapping::MlsMap& map, const std::vector<Renumbering>& moves) {
+  const int size = 1 << g.tile_log2;
   std::unordered_map<std::uint32_t, const Renumbering*> moved;  // block -> its renumbering
   for (const Renumbering& r : moves) moved.emplace(r.block, &r);
-
-  // 3. Edges into renumbered tiles come from the tiles themselves and from the ring of cells
-  //    around them: point them at the new ids (edges into vanished patches start next to a
-  //    touched cell, i.e. in a dirty cell, and are recomputed below).
-  auto remap_node = [&](std::uint32_t id) {
-    for (std::size_t k = 0; k < 8; ++k) {
-      std::uint32_t& v = g.edge_target[8 * std::size_t{id} + k];
-      if (v == PatchGraph::kNoEdge) continue;
-      const auto it = moved.find(g.node_block[v]);
-      if (it == moved.end()) continue;
-      const std::uint32_t off = it->second->new_offset[v - it->second->old_first];
-      v = off == PatchGraph::kNoEdge ? PatchGraph::kNoEdge : it->second->new_first + off;
-    }
-  };
   // Each source once: a ring cell may border two renumbered tiles.
   std::vector<std::uint32_t> sources;
   for (const Renumbering& r : moves) {
@@ -174,9 +136,20 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
   }
   std::sort(sources.begin(), sources.end());
   sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
-  for (const std::uint32_t id : sources) remap_node(id);
+  for (const std::uint32_t id : sources) {
+    for (std::size_t k = 0; k < 8; ++k) {
+      std::uint32_t& v = g.edge_target[8 * std::size_t{id} + k];
+      if (v == PatchGraph::kNoEdge) continue;
+      const auto it = moved.find(g.node_block[v]);
+      if (it == moved.end()) continue;
+      const std::uint32_t off = it->second->new_offset[v - it->second->old_first];
+      v = off == PatchGraph::kNoEdge ? PatchGraph::kNoEdge : it->second->new_first + off;
+    }
+  }
+}
 
-  // 4. Move each renumbered tile's node data to its new ids.
+// Moves each renumbered tile's node data to its new ids.
+void move_blocks(PatchGraph& g, const std::vector<Renumbering>& moves, std::size_t next_free) {
   if (next_free > g.nodes()) grow_arrays(g, next_free);
   for (const Renumbering& r : moves) {
     PatchGraph::Block& block = g.blocks[r.block];
@@ -203,11 +176,31 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
     std::copy(c.begin(), c.end(), g.centre.begin() + block.first);
     std::copy(et.begin(), et.end(), g.edge_target.begin() + 8 * std::size_t{block.first});
     std::copy(ec.begin(), ec.end(), g.edge_cost.begin() + 8 * std::size_t{block.first});
-    ++u.tiles_renumbered;
   }
+}
 
-  // 5. Recompute the nodes of the dirty cells, tile by tile (tiles write disjoint id ranges: in
-  //    parallel), noting how much each cell's values moved.
+// How much the values of one recomputed cell moved (old values at the same ids).
+CellChange cell_change(const PatchGraph& g, mapping::CellIndex cell, std::uint32_t base, int n, const float* old_t,
+                       const float* old_z, bool recounted) {
+  CellChange c{cell, 0.0f, 0.0f};
+  if (recounted) {
+    c.traversability = c.height = INFINITY;  // patches appeared, vanished or merged
+    return c;
+  }
+  for (int i = 0; i < n; ++i) {
+    const std::uint32_t id = base + static_cast<std::uint32_t>(i);
+    c.traversability = std::max(c.traversability, std::abs(g.traversability[id] - old_t[i]));
+    c.height = std::max(c.height, std::abs(g.centre[id].z() - old_z[i]));
+  }
+  return c;
+}
+
+// Recomputes the nodes of the dirty cells, tile by tile (tiles write disjoint id ranges: in
+// parallel), noting in `u` how much each cell's values moved. Returns the blocks it touched.
+std::vector<std::uint32_t> recompute_dirty(PatchGraph& g, const mapping::MlsMap& map, const mapping::TraversabilityMap& layer,
+                                           const detail::CellMask& dirty, const Touched& touched,
+                                           const mapping::MapDelta& delta, GraphUpdate& u) {
+  const int log2 = g.tile_log2, size = 1 << log2, cells = size * size;
   std::vector<std::pair<std::uint64_t, const std::vector<std::uint8_t>*>> work;
   for (const auto& [key, mask] : dirty.tiles()) {
     if (g.block_of.count(key) && map.find_tile(mapping::tile_from_key(key))) work.emplace_back(key, &mask);
@@ -230,30 +223,68 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
       detail::compute_cell(g, map, ctx, local);
       recomputed[w] += static_cast<std::size_t>(n);
       const mapping::CellIndex cell{block.tile.x * size + (local & (size - 1)), block.tile.y * size + (local >> log2)};
-      CellChange c{cell, 0.0f, 0.0f};
       const auto t = touched.find(cell_key(cell));
-      if (t != touched.end() && delta.old_count(t->second) != delta.new_count[t->second]) {
-        c.traversability = c.height = INFINITY;  // patches appeared, vanished or merged
-      } else {
-        for (int i = 0; i < n; ++i) {
-          c.traversability = std::max(c.traversability, std::abs(g.traversability[base + static_cast<std::uint32_t>(i)] - old_t[i]));
-          c.height = std::max(c.height, std::abs(g.centre[base + static_cast<std::uint32_t>(i)].z() - old_z[i]));
-        }
-      }
+      const bool recounted = t != touched.end() && delta.old_count(t->second) != delta.new_count[t->second];
+      const CellChange c = cell_change(g, cell, base, n, old_t, old_z, recounted);
       if (c.traversability > 0.0f || c.height > 0.0f) changes[w].push_back(c);
     }
   }, 1);
-  std::vector<std::uint32_t> relabel;
+  std::vector<std::uint32_t> blocks;
   for (std::size_t w = 0; w < work.size(); ++w) {
-    relabel.push_back(g.block_of.at(work[w].first));
+    blocks.push_back(g.block_of.at(work[w].first));
     u.nodes_recomputed += recomputed[w];
     u.changes.insert(u.changes.end(), changes[w].begin(), changes[w].end());
   }
+  return blocks;
+}
+
+}  // namespace
+
+GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const mapping::TraversabilityMap& layer,
+                               const mapping::MapDelta& delta, const mapping::TraversabilityParams& trav) {
+  if (layer.revision != map.revision()) {
+    throw std::logic_error("update_patch_graph: the traversability layer reflects map revision " +
+                           std::to_string(layer.revision) + ", the map is at " + std::to_string(map.revision()) +
+                           "; update it first");
+  }
+  GraphUpdate u;
+  if (!delta.follows(g.revision) || delta.revision != map.revision() || g.tile_log2 != map.tile_log2() ||
+      g.resolution != map.resolution()) {
+    g = build_patch_graph(map, layer, g.cost);
+    u.full = true;
+    u.nodes_recomputed = g.nodes();
+    return u;
+  }
+  g.revision = map.revision();
+  if (delta.cells.empty()) return u;
+  // The cells whose nodes change: traversability moves within K + 1 of the touched cells and an
+  // edge reads the neighbour's value, so K + 2.
+  const int reach = mapping::propagation_iterations(trav, map.resolution()) + 2;
+  detail::CellMask dirty(g.tile_log2);
+  Touched touched;
+  touched.reserve(delta.size());
+  std::unordered_set<std::uint64_t> recount;  // tiles whose patch counts changed, or new tiles
+  for (std::size_t i = 0; i < delta.size(); ++i) {
+    const mapping::CellIndex c = delta.cells[i];
+    touched.emplace(cell_key(c), i);
+    dirty.mark_square(c, reach);
+    const mapping::TileIndex t = map.tile_of(c);
+    if (!map.find_tile(t)) continue;
+    if (delta.old_count(i) != delta.new_count[i] || !g.block_of.count(mapping::tile_key(t))) {
+      recount.insert(mapping::tile_key(t));
+    }
+  }
+  std::size_t next_free = 0;
+  const std::vector<Renumbering> moves = plan_moves(g, map, recount, touched, delta, next_free);
+  remap_edges(g, map, moves);
+  move_blocks(g, moves, next_free);
+  u.tiles_renumbered = moves.size();
+  std::vector<std::uint32_t> relabel = recompute_dirty(g, map, layer, dirty, touched, delta, u);
   for (const Renumbering& r : moves) relabel.push_back(r.block);
   std::sort(relabel.begin(), relabel.end());
   relabel.erase(std::unique(relabel.begin(), relabel.end()), relabel.end());
 
-  // 6. Components: local ones of the changed tiles, then the join over all tiles.
+  // Components: local ones of the changed tiles, then the join over all tiles.
   for (const std::uint32_t b : relabel) detail::label_local_components(g, b);
   detail::label_global_components(g);
   // Blocks that moved left their old ids unused: past half the id range, number afresh (the same
