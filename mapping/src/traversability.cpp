@@ -12,10 +12,29 @@ namespace strata::mapping {
 namespace {
 
 constexpr std::uint8_t kFar = 255;  // farther from the touched cells than any window
+// Rings of neighbours a base value reads: a vertical patch's neighbours must stand level too.
+constexpr int kBaseReach = 2;
 
 std::uint64_t cell_key(CellIndex c) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) |
          static_cast<std::uint32_t>(c.y);
+}
+
+// Whether the neighbour of `from` in `cell` (flat index n, or kNeighbourNotIndexed) stands level
+// itself: all 8 of its neighbours exist and lie within max_step of its top.
+bool stands_level(const MlsMap& map, const PatchIndex& index, std::int32_t n, const Patch& from, CellIndex cell,
+                  double max_step) {
+  PatchRef ref;
+  if (n == kNeighbourNotIndexed) {
+    ref = {cell, *neighbour_in(map, from, cell)};
+  } else {
+    ref = index.refs[static_cast<std::size_t>(n)];
+  }
+  const float top = map.patches(ref.cell)[ref.index].mean;
+  for (const std::optional<PatchRef>& m : neighbours8(map, ref)) {
+    if (!m || std::abs(map.patches(m->cell)[m->index].mean - top) > max_step) return false;
+  }
+  return true;
 }
 
 // t_s * t_r * t_o of one patch (DESIGN.md section 3, steps 1-5).
@@ -47,6 +66,16 @@ float base_value(const MlsMap& map, const PatchIndex& index, std::size_t i,
     }
     dz[k] = static_cast<double>(top) - static_cast<double>(patch.mean);
     if (dz[k] * dz[k] > p.max_step * p.max_step) return 0.0f;  // step: positive or negative
+  }
+  if (patch.is_vertical()) {
+    // Its top is a surface only where that surface goes on level around it: a landing between a
+    // ramp and a deck. Where a neighbour stands next to unknown ground or a drop (the unseen
+    // inside of a wall under a ceiling, a step's face spilling into the next cell) it stays a
+    // wall, and the margin the robot keeps from the edge starts at it.
+    for (std::size_t k = 0; k < 8; ++k) {
+      const CellIndex c{ref.cell.x + kNeighbourOffsets[k][0], ref.cell.y + kNeighbourOffsets[k][1]};
+      if (!stands_level(map, index, index.neighbours[i][k], patch, c, p.max_step)) return 0.0f;
+    }
   }
   // Least-squares plane z = a x + b y + c through the patch and its 8 neighbours, heights relative
   // to the patch. With all 8 present the normal equations are diagonal: sum x = sum y = sum xy = 0,
@@ -97,8 +126,9 @@ float propagate(const std::vector<float>& prev, const PatchIndex& index, std::si
   return sum / weight;
 }
 
-// Computes base values where dist <= 1 and propagated values where dist <= K + 1, reading the
-// stored base elsewhere, and writes them into the layer (DESIGN.md section 3, incremental form).
+// Computes base values where dist <= kBaseReach and propagated values where dist <= kBaseReach +
+// K, reading the stored base elsewhere, and writes them into the layer (DESIGN.md section 3,
+// incremental form).
 void compute_region(TraversabilityMap& layer, const MlsMap& map, const PatchIndex& index,
                     const std::vector<std::uint8_t>& dist, const TraversabilityParams& p) {
   const int K = propagation_iterations(p, map.resolution());
@@ -109,11 +139,11 @@ void compute_region(TraversabilityMap& layer, const MlsMap& map, const PatchInde
     return v ? *v : 0.0f;
   };
   parallel_for(n, [&](std::size_t i) {
-    prev[i] = dist[i] <= 1 ? base_value(map, index, i, p) : old_base(i);
+    prev[i] = dist[i] <= kBaseReach ? base_value(map, index, i, p) : old_base(i);
   });
   const std::vector<float> base = prev;
   const Kernel w = make_kernel(p.kernel_sigma);
-  const int window = 2 * K + 1;
+  const int window = kBaseReach + 2 * K;
   for (int j = 1; j <= K; ++j) {
     parallel_for(n, [&](std::size_t i) {
       next[i] = dist[i] <= window - j ? propagate(prev, index, i, w) : prev[i];
@@ -133,7 +163,7 @@ void compute_region(TraversabilityMap& layer, const MlsMap& map, const PatchInde
     for (std::size_t c = 0; c < static_cast<std::size_t>(cells); ++c) {
       for (std::uint32_t k = fresh.first[c]; k < fresh.first[c + 1]; ++k) {
         const std::size_t i = index.tile_start[s] + k;
-        const bool recomputed = dist[i] <= K + 1;
+        const bool recomputed = dist[i] <= kBaseReach + K;
         if (recomputed || old == layer.tiles.end()) {
           fresh.base[k] = base[i];
           fresh.value[k] = prev[i];
@@ -170,6 +200,10 @@ std::string validate(const TraversabilityParams& p) {
   if (!positive(p.kernel_sigma)) return "kernel_sigma must be > 0 cells";
   if (p.iterations < -1 || p.iterations > 50) return "iterations must be -1 (automatic) or 0..50";
   return {};
+}
+
+int change_reach(const TraversabilityParams& p, double resolution) {
+  return kBaseReach + propagation_iterations(p, resolution);
 }
 
 int propagation_iterations(const TraversabilityParams& p, double resolution) {
@@ -238,7 +272,7 @@ void update_traversability(TraversabilityMap& layer, const MlsMap& map,
   layer.revision = map.revision();
   if (touched.empty()) return;
   const int K = propagation_iterations(params, map.resolution());
-  const int window = 2 * K + 1;
+  const int window = kBaseReach + 2 * K;
   // Chebyshev distance to the touched cells, up to the window.
   std::unordered_map<std::uint64_t, std::uint8_t> dist;
   std::vector<TileIndex> tiles;

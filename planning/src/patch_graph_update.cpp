@@ -257,9 +257,9 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
   }
   g.revision = map.revision();
   if (delta.cells.empty()) return u;
-  // The cells whose nodes change: traversability moves within K + 1 of the touched cells and an
-  // edge reads the neighbour's value, so K + 2.
-  const int reach = mapping::propagation_iterations(trav, map.resolution()) + 2;
+  // The cells whose nodes change: traversability moves within change_reach of the touched cells
+  // and an edge reads the neighbour's value, one more.
+  const int reach = mapping::change_reach(trav, map.resolution()) + 1;
   detail::CellMask dirty(g.tile_log2);
   Touched touched;
   touched.reserve(delta.size());

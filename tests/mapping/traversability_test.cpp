@@ -161,6 +161,28 @@ TEST(Traversability, AVerticalPatchLevelWithAllItsNeighboursIsJudgedByItsTop) {
     return std::vector<Patch>{surface_patch(x > 10 ? 0.8f : 0.0f)};
   });
   EXPECT_FLOAT_EQ(base_at(compute_traversability(open), 10, 10), 0.0f);
+  // A 0.15 m step whose face spilled into the cell below it (two vertical cells): the face cell
+  // is level with the step top and the spill, but the spill stands next to the lower floor, so
+  // the face stays an edge and the robot keeps its margin from it.
+  const MlsMap spill = terrain(0, 20, 0, 20, [](int x, int) {
+    if (x == 10 || x == 11) return std::vector<Patch>{test::wall_patch(0.0f, 0.15f)};
+    return std::vector<Patch>{surface_patch(x < 10 ? 0.15f : 0.0f)};
+  });
+  const TraversabilityMap ts = compute_traversability(spill);
+  EXPECT_FLOAT_EQ(base_at(ts, 10, 10), 0.0f);
+  EXPECT_FLOAT_EQ(t_at(ts, 9, 10), 0.0f);  // grown from the face
+  EXPECT_GT(t_at(ts, 8, 10), 0.0f);
+  // A wall under a ceiling: the floor cell next to the wall holds the wall's face up to the
+  // ceiling, level with the ceiling patches of the room; the wall's inside is unknown. The face
+  // stays a wall and the ceiling's rim stays at zero.
+  const MlsMap room = terrain(0, 20, 0, 20, [](int x, int) {
+    if (x == 10 || x == 11) return std::vector<Patch>{test::wall_patch(0.0f, 2.5f)};
+    if (x > 11) return std::vector<Patch>{};
+    return std::vector<Patch>{surface_patch(0.0f), surface_patch(2.5f)};
+  });
+  const TraversabilityMap tr = compute_traversability(room);
+  EXPECT_FLOAT_EQ(base_at(tr, 10, 10), 0.0f);
+  EXPECT_FLOAT_EQ(t_at(tr, 9, 10, 1), 0.0f);
 }
 
 TEST(Traversability, PropagationKeepsTheAbysmEdgeAtZero) {

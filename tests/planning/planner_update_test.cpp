@@ -35,14 +35,18 @@ TEST(PlannerUpdate, AfterRealScansTheGraphEqualsAFreshOneAndPlansStayCorrect) {
     EXPECT_EQ(planner.revision(), map.revision());
     EXPECT_TRUE(planner.graph() == build_patch_graph(map, layer)) << "after scan " << k;
   }
-  // Plans between far apart patches of the scanned floor: valid and near the optimum.
+  // Plans between far apart patches of the scanned floor (the ceiling, seen from below, looks
+  // like a floor to traversability too): valid and near the optimum.
   const Scene truth(map);
   const PatchGraph& g = truth.graph;
   std::uint32_t a = 0, b = 0;
   double best = 0.0;
   for (std::uint32_t u = 0; u < g.nodes(); u += 97) {
     for (std::uint32_t v = 0; v < g.nodes(); v += 89) {
-      if (g.traversability[u] < 0.8f || g.traversability[v] < 0.8f || g.component(u) != g.component(v)) continue;
+      if (g.traversability[u] < 0.8f || g.traversability[v] < 0.8f || g.component(u) != g.component(v) ||
+          std::abs(g.centre[u].z()) > 0.3f || std::abs(g.centre[v].z()) > 0.3f) {
+        continue;
+      }
       const double d = (g.centre[u] - g.centre[v]).head<2>().norm();
       if (d > best) best = d, a = u, b = v;
     }
@@ -53,10 +57,11 @@ TEST(PlannerUpdate, AfterRealScansTheGraphEqualsAFreshOneAndPlansStayCorrect) {
 }
 
 TEST(PlannerUpdate, FollowsTheCallersTraversabilityParameters) {
-  // A wider robot: K = 3 propagation passes, so a change reaches 4 cells and the graph 5.
+  // A wider robot: K = 3 propagation passes, so a change reaches 5 cells and the graph 6.
   mapping::TraversabilityParams tp;
   tp.robot_radius = 0.45;
   ASSERT_EQ(mapping::propagation_iterations(tp, kRes), 3);
+  ASSERT_EQ(mapping::change_reach(tp, kRes), 5);
   mapping::MlsMap map = terrain(0, 80, 0, 60, [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; });
   mapping::TraversabilityMap layer = mapping::compute_traversability(map, tp);
   PlannerParams p;

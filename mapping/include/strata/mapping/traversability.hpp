@@ -35,6 +35,11 @@ std::string validate(const TraversabilityParams& params);
 /// A door exactly one robot wide keeps its middle cell.
 int propagation_iterations(const TraversabilityParams& params, double resolution);
 
+/// How far a change of one cell moves traversability [cells]: a base value reads two rings of
+/// neighbours (a vertical patch passes only where its neighbours stand level too), then K
+/// propagation passes spread it K more.
+int change_reach(const TraversabilityParams& params, double resolution);
+
 /// t(p) in [0, 1] for every patch of a map: `base` is t_s t_r t_o before propagation, `value`
 /// after it. Laid out like the map's tiles; a value type.
 class TraversabilityMap {
@@ -70,7 +75,8 @@ class TraversabilityMap {
 TraversabilityMap compute_traversability(const MlsMap& map, const TraversabilityParams& params = {});
 
 /// Brings `layer` (computed for the map before a scan) up to date after the scan changed the cells
-/// `touched`: recomputes the cells within K + 1 of them, from the base values within 2K + 1, and
+/// `touched`: recomputes the cells within change_reach of them, from the base values within
+/// change_reach + K, and
 /// gives exactly what compute_traversability gives on the new map.
 void update_traversability(TraversabilityMap& layer, const MlsMap& map,
                            const std::vector<CellIndex>& touched,

@@ -46,7 +46,7 @@ struct PlannerParams {
   CostParams cost;
   Footprint footprint;
   /// The parameters the traversability layer is computed with: how far a map change moves
-  /// traversability (K + 1 cells) sets what an update recomputes.
+  /// traversability (mapping::change_reach) sets what an update recomputes.
   mapping::TraversabilityParams traversability;
 };
 

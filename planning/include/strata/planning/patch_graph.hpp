@@ -103,8 +103,8 @@ struct GraphUpdate {
 
 /// Brings `graph` (reflecting an earlier revision of `map`) up to date after the change `delta`,
 /// with `layer` already updated for it (update_traversability). Recomputes the nodes within
-/// K + 2 cells of the touched ones (K from `trav`: traversability changes within K + 1, an edge
-/// reads its neighbour), renumbers the tiles whose patch counts changed (old patch indices map
+/// change_reach(trav) + 1 cells of the touched ones (traversability changes within
+/// change_reach, an edge reads its neighbour), renumbers the tiles whose patch counts changed (old patch indices map
 /// through the delta, so no id survives a merge) and relabels components. A delta that does not
 /// follow graph.revision, or a full one, rebuilds the graph. The result equals
 /// build_patch_graph(map, layer, graph.cost).
