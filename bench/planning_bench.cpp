@@ -4,7 +4,7 @@
 // queries between random pairs on the kept roadmap against the exact optimum (A*, computed after
 // each query and never inside it), and a replan after a change of 5 % of the cells.
 // Usage: planning_bench [--map FILE.mls] [--maps both|campus|synthetic] [--repeat N]
-//                       [--queries N] [--json FILE]
+//                       [--queries N] [--roadmap-neighbours K] [--json FILE]
 // Without --map the campus ground truth is computed from data/worlds/campus.sdf.
 
 #include <strata/data/atomic_file.hpp>
@@ -55,7 +55,7 @@ std::uint32_t draw_node(const planning::PatchGraph& g, std::mt19937& rng) {
   }
 }
 
-nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int queries) {
+nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int queries, const planning::PlannerParams& params) {
   nlohmann::json j = {{"map", name}, {"patches", map.patch_count()}};
   const mapping::TraversabilityParams tp;
   mapping::TraversabilityMap layer;
@@ -83,8 +83,6 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
   j["travel_costs_ms"] = bench::time_it(repeat, [] {}, [&] { tc = planning::travel_costs(graph, graph.ref(source)); }).best_s * 1e3;
 
   // The planner: graph plus roadmap grown to its density.
-  planning::PlannerParams params;
-  params.time_limit = 1.0;
   auto t0 = std::chrono::steady_clock::now();
   planning::MlsPlanner planner(map, layer, params);
   j["planner_build_s"] = seconds_since(t0);
@@ -153,8 +151,9 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
   double length = 0.0;
   for (std::size_t i = 0; i + 1 < current.waypoints.size(); ++i) length += (current.waypoints[i + 1] - current.waypoints[i]).norm();
   for (std::uint32_t k = 0; first || change.size() < cells / 20; ++k) {
-    // Scans from points along the path (ground the robot drives on), 2.7 m apart.
-    double s = std::fmod(2.7 * k, length);
+    // Scans from points along the path ahead of the robot (ground it will drive on), 2.7 m
+    // apart, from 2 m past its position on.
+    double s = 2.0 + std::fmod(2.7 * k, std::max(0.1, length - 2.0));
     std::size_t i = 0;
     while ((current.waypoints[i + 1] - current.waypoints[i]).norm() < s) s -= (current.waypoints[i + 1] - current.waypoints[i]).norm(), ++i;
     const Eigen::Vector3d w = current.waypoints[i] + s * (current.waypoints[i + 1] - current.waypoints[i]).normalized();
@@ -198,6 +197,8 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
   j["change_replan_ms"] = (update_s + replan_s) * 1e3;
   j["change_path_was_invalid"] = !rv.check.valid;
   j["change_replan_status"] = planning::to_string(rv.plan.status);
+  j["change_replan_message"] = rv.plan.message;
+  j["change_check_reason"] = rv.check.reason;
   return j;
 }
 
@@ -254,17 +255,19 @@ void print(const nlohmann::json& a, const nlohmann::json& b) {
 int main(int argc, char** argv) {
   const bench::Flags flags(argc, argv,
                            {{"--map", ""}, {"--maps", "both"}, {"--repeat", "5"}, {"--queries", "50"},
-                            {"--json", "planning_bench.json"}});
+                            {"--json", "planning_bench.json"}, {"--roadmap-neighbours", "0"}});
   if (!flags.ok()) {
     std::cerr << flags.usage("planning_bench") << "\n";
     return 2;
   }
   const std::string which = flags.text("--maps"), map_path = flags.text("--map");
   const int repeat = std::max(1, flags.integer("--repeat")), queries = std::max(1, flags.integer("--queries"));
+  planning::PlannerParams params;  // the defaults, a 1 s time limit per query
+  params.roadmap_neighbours = static_cast<unsigned>(std::max(0, flags.integer("--roadmap-neighbours")));
   try {
     nlohmann::json synthetic, campus;
     if (which == "both" || which == "synthetic") {
-      synthetic = run(bench::synthetic_terrain(), "synthetic 45 x 45 m terrain", repeat, queries);
+      synthetic = run(bench::synthetic_terrain(), "synthetic 45 x 45 m terrain", repeat, queries, params);
     }
     if (which == "both" || which == "campus") {
       mapping::MlsMap truth;
@@ -274,10 +277,10 @@ int main(int argc, char** argv) {
       } else {
         truth = mapping::load_map(map_path);
       }
-      campus = run(std::move(truth), map_path.empty() ? "campus ground truth" : map_path, repeat, queries);
+      campus = run(std::move(truth), map_path.empty() ? "campus ground truth" : map_path, repeat, queries, params);
     }
-    std::printf("strata planning benchmark, %u threads, best of %d, %d queries per map\n\n",
-                std::thread::hardware_concurrency(), repeat, queries);
+    std::printf("strata planning benchmark, %u threads, best of %d, %d queries per map, roadmap neighbours %u\n\n",
+                std::thread::hardware_concurrency(), repeat, queries, params.roadmap_neighbours);
     print(synthetic, campus);
     const nlohmann::json j = {{"threads", std::thread::hardware_concurrency()}, {"synthetic", synthetic}, {"campus", campus}};
     data::write_file_atomically(flags.text("--json"), j.dump(2) + "\n");

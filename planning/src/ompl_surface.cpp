@@ -62,7 +62,7 @@ void TraversableSampler::sampleUniform(ob::State* state) {
   bool written = false;
   if (g.traversable_nodes > 0) {
     const int last = static_cast<int>(g.nodes()) - 1;
-    for (int tries = 0; tries < 100000; ++tries) {
+    for (int tries = 0; tries < 1000; ++tries) {
       const auto id = static_cast<std::uint32_t>(rng_.uniformInt(0, last));
       if (!g.traversable(id)) continue;
       const Eigen::Vector3f& c = g.centre[id];

@@ -37,10 +37,10 @@ struct PlannerParams {
   /// when the planner is made and after map updates; denser gives cheaper paths, slower queries.
   double roadmap_density = 2.5;
   std::size_t roadmap_min_vertices = 300;  ///< On small maps, at least this many.
-  /// LazyPRM*: each new roadmap vertex connects to this many nearest vertices; 0 uses PRM*'s
-  /// e (1 + 1/d) log n (about 30 on a 60 x 60 m map), which costs each query a search over
-  /// three times as many roadmap edges.
-  unsigned roadmap_neighbours = 0;
+  /// LazyPRM*: each new roadmap vertex connects to this many nearest vertices (LazyPRM's fixed-k
+  /// rule); 0 uses PRM*'s e (1 + 1/d) log n, about 30 on a 60 x 60 m map, for paths no cheaper in
+  /// the bench and queries about twice as slow (each searches three times as many edges).
+  unsigned roadmap_neighbours = 10;
   bool simplify = true;          ///< Drop waypoints where the straight motion is valid and no dearer.
   std::uint32_t seed = 1;        ///< For the planner's sampling, so runs repeat.
   CostParams cost;
