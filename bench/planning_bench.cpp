@@ -188,14 +188,23 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
   t0 = std::chrono::steady_clock::now();
   planner.update(map, change);
   const double update_s = seconds_since(t0);
+  // The robot goes on from the first waypoint the change left on traversable ground (the noisy
+  // scans may have made the very start too rough to stand on).
+  std::vector<Eigen::Vector3d> rest = current.waypoints;
+  while (rest.size() > 2) {
+    const auto ref = planner.patch_at(rest.front());
+    if (ref && planner.graph().traversable(*planner.graph().node(*ref))) break;
+    rest.erase(rest.begin());
+  }
   t0 = std::chrono::steady_clock::now();
-  const planning::Revalidation rv = planner.revalidate(current.waypoints);
+  const planning::Revalidation rv = planner.revalidate(rest);
   const double replan_s = seconds_since(t0);
   j["change_traversability_ms"] = trav_s * 1e3;
   j["change_planner_update_ms"] = update_s * 1e3;
   j["change_revalidate_replan_ms"] = replan_s * 1e3;
   j["change_replan_ms"] = (update_s + replan_s) * 1e3;
   j["change_path_was_invalid"] = !rv.check.valid;
+  j["change_waypoints_skipped"] = current.waypoints.size() - rest.size();
   j["change_replan_status"] = planning::to_string(rv.plan.status);
   j["change_replan_message"] = rv.plan.message;
   j["change_check_reason"] = rv.check.reason;
@@ -255,7 +264,7 @@ void print(const nlohmann::json& a, const nlohmann::json& b) {
 int main(int argc, char** argv) {
   const bench::Flags flags(argc, argv,
                            {{"--map", ""}, {"--maps", "both"}, {"--repeat", "5"}, {"--queries", "50"},
-                            {"--json", "planning_bench.json"}, {"--roadmap-neighbours", "0"}});
+                            {"--json", "planning_bench.json"}, {"--roadmap-neighbours", "-1"}});
   if (!flags.ok()) {
     std::cerr << flags.usage("planning_bench") << "\n";
     return 2;
@@ -263,7 +272,9 @@ int main(int argc, char** argv) {
   const std::string which = flags.text("--maps"), map_path = flags.text("--map");
   const int repeat = std::max(1, flags.integer("--repeat")), queries = std::max(1, flags.integer("--queries"));
   planning::PlannerParams params;  // the defaults, a 1 s time limit per query
-  params.roadmap_neighbours = static_cast<unsigned>(std::max(0, flags.integer("--roadmap-neighbours")));
+  if (flags.integer("--roadmap-neighbours") >= 0) {  // -1: the planner's default
+    params.roadmap_neighbours = static_cast<unsigned>(flags.integer("--roadmap-neighbours"));
+  }
   try {
     nlohmann::json synthetic, campus;
     if (which == "both" || which == "synthetic") {

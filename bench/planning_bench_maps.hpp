@@ -44,8 +44,9 @@ inline mapping::MlsMap synthetic_terrain() {
 }
 
 /// A scan of the map itself: the paper's tilting-laser pattern (58,644 beams, 30 m) cast into the
-/// MLS from `sensor` [m], each first hit returned with 1 cm of range noise. Inserted, it updates
-/// the patches it hits the way a real scan of that surface would.
+/// MLS from `sensor` [m], each first hit returned with 1 cm of range noise; a hit on a horizontal
+/// patch lies on its top (the ray caster treats it as a 5 cm slab, whose sides are no surface).
+/// Inserted, it updates the patches it hits the way a real scan of that surface would.
 inline data::Scan scan_of_map(const mapping::MlsMap& map, const Eigen::Vector3d& sensor, std::uint32_t seed) {
   static const std::vector<Eigen::Vector3f> dirs = data::tilt_scan_directions(data::TiltScanPattern{});
   std::mt19937 rng(seed);
@@ -57,7 +58,10 @@ inline data::Scan scan_of_map(const mapping::MlsMap& map, const Eigen::Vector3d&
   for (const Eigen::Vector3f& d : dirs) {
     const mapping::RaycastResult r = mapping::raycast(map, sensor, d.cast<double>(), rp);
     if (!r.hit) continue;
-    scan.points.push_back(d * (static_cast<float>(r.hit->distance) + noise(rng)));
+    Eigen::Vector3f p = d * static_cast<float>(r.hit->distance);
+    const mapping::Patch& hit = map.patches(r.hit->cell)[r.hit->patch];
+    if (!hit.is_vertical()) p.z() = hit.mean - static_cast<float>(sensor.z());
+    scan.points.push_back(p + d * noise(rng));
   }
   return scan;
 }
