@@ -102,6 +102,7 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
     query_ms.push_back(r.seconds * 1e3);
     if (r.status != planning::PlanStatus::exact) {
       ++other;
+      j["queries_not_exact_said"].push_back(std::string(planning::to_string(r.status)) + ": " + r.message);
       continue;
     }
     ++exact;

@@ -278,6 +278,13 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && !pdef->hasApproximateSolution();
   PlanStatus result = PlanStatus::timeout;
   std::string message = "no path found within " + std::to_string(m.params.time_limit) + " s";
+  if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL) {
+    result = status == ob::PlannerStatus::INVALID_START ? PlanStatus::invalid_start : PlanStatus::invalid_goal;
+    message = std::string("OMPL rejected the ") + (result == PlanStatus::invalid_start ? "start" : "goal") + " state";
+  } else if (status != ob::PlannerStatus::TIMEOUT && status != ob::PlannerStatus::EXACT_SOLUTION &&
+             status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+    message = "OMPL ended with " + status.asString();
+  }
   if (status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     og::PathGeometric p(*std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath()));
     if (exact && m.params.simplify) {

@@ -140,52 +140,61 @@ void label_local_components(PatchGraph& g, std::uint32_t b) {
       if (v >= first && v < first + n) unite(parent, u, v - first);
     }
   }
-  std::uint32_t labels = 0;
+  std::uint32_t labels = 0, traversable = 0;
   std::vector<std::uint32_t> label(n, PatchGraph::kNoComponent);
   for (std::uint32_t u = 0; u < n; ++u) {
     if (!g.traversable(first + u)) {
       g.local_component[first + u] = PatchGraph::kNoComponent;
       continue;
     }
+    ++traversable;
     const std::uint32_t r = find_root(parent, u);
     if (label[r] == PatchGraph::kNoComponent) label[r] = labels++;
     g.local_component[first + u] = label[r];
   }
   block.components = labels;
+  block.traversable = traversable;
+}
+
+void collect_links(PatchGraph& g, std::uint32_t bi) {
+  PatchGraph::Block& b = g.blocks[bi];
+  b.links.clear();
+  const std::vector<std::uint32_t>& cf = *b.cell_first;
+  const std::uint32_t first = b.first, n = b.count();
+  const int size = 1 << g.tile_log2;
+  // Only the border cells have edges that leave the tile.
+  for (int ly = 0; ly < size; ++ly) {
+    const bool edge_row = ly == 0 || ly == size - 1;
+    for (int lx = 0; lx < size; lx += (edge_row || lx == size - 1) ? 1 : size - 1) {
+      const auto local = static_cast<std::size_t>((ly << g.tile_log2) | lx);
+      for (std::uint32_t u = first + cf[local]; u < first + cf[local + 1]; ++u) {
+        const std::uint32_t lu = g.local_component[u];
+        if (lu == PatchGraph::kNoComponent) continue;
+        for (std::size_t k = 0; k < 8; ++k) {
+          const std::uint32_t v = g.edge_target[8 * std::size_t{u} + k];
+          if (v == PatchGraph::kNoEdge || (v >= first && v < first + n)) continue;
+          const std::uint32_t lv = g.local_component[v];
+          if (lv != PatchGraph::kNoComponent) b.links.push_back({lu, g.node_block[v], lv});
+        }
+      }
+    }
+  }
+  std::sort(b.links.begin(), b.links.end());
+  b.links.erase(std::unique(b.links.begin(), b.links.end()), b.links.end());
 }
 
 void label_global_components(PatchGraph& g) {
   std::uint32_t slots = 0;
+  std::size_t traversable = 0;
   for (PatchGraph::Block& b : g.blocks) {
     b.component_base = slots;
     slots += b.components;
+    traversable += b.traversable;
   }
   std::vector<std::uint32_t> parent(slots);
   std::iota(parent.begin(), parent.end(), 0u);
-  const int size = 1 << g.tile_log2;
-  std::size_t traversable = 0;
   for (const PatchGraph::Block& b : g.blocks) {
-    const std::vector<std::uint32_t>& cf = *b.cell_first;
-    const std::uint32_t first = b.first, n = b.count();
-    for (std::uint32_t u = first; u < first + n; ++u) traversable += g.traversable(u);
-    // Only the border cells have edges that leave the tile.
-    for (int ly = 0; ly < size; ++ly) {
-      const bool edge_row = ly == 0 || ly == size - 1;
-      for (int lx = 0; lx < size; lx += (edge_row || lx == size - 1) ? 1 : size - 1) {
-        const auto local = static_cast<std::size_t>((ly << g.tile_log2) | lx);
-        for (std::uint32_t u = first + cf[local]; u < first + cf[local + 1]; ++u) {
-          const std::uint32_t lu = g.local_component[u];
-          if (lu == PatchGraph::kNoComponent) continue;
-          for (std::size_t k = 0; k < 8; ++k) {
-            const std::uint32_t v = g.edge_target[8 * std::size_t{u} + k];
-            if (v == PatchGraph::kNoEdge || (v >= first && v < first + n)) continue;
-            const std::uint32_t lv = g.local_component[v];
-            if (lv == PatchGraph::kNoComponent) continue;
-            unite(parent, b.component_base + lu, g.blocks[g.node_block[v]].component_base + lv);
-          }
-        }
-      }
-    }
+    for (const auto& [lu, other, lv] : b.links) unite(parent, b.component_base + lu, g.blocks[other].component_base + lv);
   }
   g.component_root.resize(slots);
   for (std::uint32_t s = 0; s < slots; ++s) g.component_root[s] = find_root(parent, s);
@@ -268,6 +277,7 @@ PatchGraph build_patch_graph(const mapping::MlsMap& map, const mapping::Traversa
     for (int local = 0; local < cells; ++local) detail::compute_cell(g, map, ctx, local);
     detail::label_local_components(g, b);
   }, 4);
+  mapping::parallel_for(g.blocks.size(), [&](std::size_t b) { detail::collect_links(g, static_cast<std::uint32_t>(b)); }, 4);
   detail::label_global_components(g);
   return g;
 }

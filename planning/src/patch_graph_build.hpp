@@ -39,7 +39,11 @@ std::vector<std::uint32_t> cell_offsets(const mapping::Tile* tile, int cells);
 /// Labels the components of block b's traversable nodes along edges inside the block.
 void label_local_components(PatchGraph& g, std::uint32_t b);
 
-/// Joins the local components along edges between blocks: fills component_root and
+/// Block b's links to other blocks (local components joined by an edge across its border), from
+/// the current local labels of b and of its neighbours.
+void collect_links(PatchGraph& g, std::uint32_t b);
+
+/// Joins the local components along the blocks' links: fills component_root and
 /// traversable_nodes.
 void label_global_components(PatchGraph& g);
 

@@ -284,8 +284,22 @@ GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const 
   std::sort(relabel.begin(), relabel.end());
   relabel.erase(std::unique(relabel.begin(), relabel.end()), relabel.end());
 
-  // Components: local ones of the changed tiles, then the join over all tiles.
+  // Components: local ones of the changed tiles, their links and those of the tiles around them
+  // (which name their local labels), then the join over all tiles' links.
   for (const std::uint32_t b : relabel) detail::label_local_components(g, b);
+  std::vector<std::uint32_t> relink;
+  for (const std::uint32_t b : relabel) {
+    const mapping::TileIndex t = g.blocks[b].tile;
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        const auto it = g.block_of.find(mapping::tile_key({t.x + dx, t.y + dy}));
+        if (it != g.block_of.end()) relink.push_back(it->second);
+      }
+    }
+  }
+  std::sort(relink.begin(), relink.end());
+  relink.erase(std::unique(relink.begin(), relink.end()), relink.end());
+  for (const std::uint32_t b : relink) detail::collect_links(g, b);
   detail::label_global_components(g);
   // Blocks that moved left their old ids unused: past half the id range, number afresh (the same
   // graph; ids are not kept across updates anyway).

@@ -10,6 +10,7 @@
 #include <strata/planning/step_cost.hpp>
 
 #include <Eigen/Core>
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -37,6 +38,10 @@ struct PatchGraph {
     std::shared_ptr<const std::vector<std::uint32_t>> cell_first;
     std::uint32_t components = 0;       ///< Local components of the tile's traversable nodes.
     std::uint32_t component_base = 0;   ///< Their first slot in component_root.
+    std::uint32_t traversable = 0;      ///< Traversable nodes of the tile.
+    /// (local component, other block, its local component) for each pair an edge across the
+    /// tile's border joins; sorted, unique.
+    std::vector<std::array<std::uint32_t, 3>> links;
     std::uint32_t count() const { return cell_first->back(); }
   };
 
