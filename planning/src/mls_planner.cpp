@@ -266,7 +266,7 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   ob::ScopedState<> s(m.space), g(m.space);
   write_state(s.get(), s_state);
   write_state(g.get(), g_state);
-  m.ends = {true, s_state, g_state};
+  m.ends = {true, s_state, g_state, start_yaw.has_value()};
   auto pdef = m.problem();
   pdef->setStartAndGoalStates(s, g, 1e-6);
   // The roadmap planners end with their first solution (the cheapest roadmap path that

@@ -98,7 +98,7 @@ bool SurfaceValidityChecker::isValid(const ob::State* state) const {
   return (ends_.is_start(s) || ends_.is_goal(s)) && footprint_clear(surface_, *ref, s.x, s.y, s.yaw);
 }
 
-bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b,
+bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b, bool at_start,
                         std::optional<double> start_yaw) {
   const auto from = patch_near(s, a.x, a.y, a.z);
   const auto to = patch_near(s, b.x, b.y, b.z);
@@ -106,7 +106,10 @@ bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceSt
   const double dx = b.x - a.x, dy = b.y - a.y;
   if (std::hypot(dx, dy) < 1e-9) return *from == *to;
   const double heading = std::atan2(dy, dx);
-  if (start_yaw && !turning_room(s, *from, a.x, a.y) && !turn_clear(s, *from, a.x, a.y, *start_yaw, heading)) {
+  // Between the ends a state has room to turn; at the start the turn to the heading is checked
+  // from the robot's heading, or, not knowing it, the footprint along the heading.
+  if (at_start && !turning_room(s, *from, a.x, a.y) &&
+      !(start_yaw ? turn_clear(s, *from, a.x, a.y, *start_yaw, heading) : footprint_clear(s, *from, a.x, a.y, heading))) {
     return false;
   }
   const WalkResult w = walk_segment(s, *from, {a.x, a.y}, {b.x, b.y}, heading, heading, true);
@@ -115,7 +118,8 @@ bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceSt
 
 bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   const SurfaceState a = read_state(s1), b = read_state(s2);
-  return robot_motion_valid(surface_, a, b, ends_.is_start(a) ? std::optional<double>(a.yaw) : std::nullopt);
+  const bool start = ends_.is_start(a);
+  return robot_motion_valid(surface_, a, b, start, start && ends_.yaw_known ? std::optional<double>(a.yaw) : std::nullopt);
 }
 
 bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,

@@ -51,6 +51,7 @@ class TraversableSampler : public ob::StateSampler {
 struct QueryEnds {
   bool active = false;
   SurfaceState start, goal;
+  bool yaw_known = false;  ///< The start's yaw is the robot's heading (else one that fits).
   bool is_start(const SurfaceState& s) const { return active && s.x == start.x && s.y == start.y && s.z == start.z; }
   bool is_goal(const SurfaceState& s) const { return active && s.x == goal.x && s.y == goal.y && s.z == goal.z; }
 };
@@ -84,8 +85,10 @@ class SurfaceMotionValidator : public ob::MotionValidator {
   const QueryEnds& ends_;
 };
 
-/// The motion from a to b as the robot drives it; `start_yaw` set: turn from it first.
-bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b,
+/// The motion from a to b as the robot drives it. `at_start`: a is where the robot stands, maybe
+/// without room to turn: the turn from `start_yaw` to the heading is checked (not knowing it, the
+/// footprint along the heading).
+bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b, bool at_start,
                         std::optional<double> start_yaw);
 
 /// Integrates paper eq. (1) along a motion (walk_segment's cost). A motion that cannot be walked

@@ -130,7 +130,7 @@ PathCheck MlsPlanner::check_path(const std::vector<Eigen::Vector3d>& waypoints, 
       return fail(i, "no room to turn at a waypoint any more");
     }
     const SurfaceState sa{a.x(), a.y(), 0.0, a.z()}, sb{b.x(), b.y(), 0.0, b.z()};
-    if (!detail::robot_motion_valid(m.surface, sa, sb, i == 0 ? start_yaw : std::nullopt)) {
+    if (!detail::robot_motion_valid(m.surface, sa, sb, i == 0, i == 0 ? start_yaw : std::nullopt)) {
       const double heading = std::atan2(b.y() - a.y(), b.x() - a.x());
       const WalkResult w = walk_segment(m.surface, *from, a.head<2>(), b.head<2>(), heading, heading, true);
       return fail(i, w.valid ? (w.end == *to ? "no room for the turn at the start" : "the segment ends on another level")

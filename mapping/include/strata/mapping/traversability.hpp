@@ -76,8 +76,7 @@ TraversabilityMap compute_traversability(const MlsMap& map, const Traversability
 
 /// Brings `layer` (computed for the map before a scan) up to date after the scan changed the cells
 /// `touched`: recomputes the cells within change_reach of them, from the base values within
-/// change_reach + K, and
-/// gives exactly what compute_traversability gives on the new map.
+/// change_reach + K, and gives exactly what compute_traversability gives on the new map.
 void update_traversability(TraversabilityMap& layer, const MlsMap& map,
                            const std::vector<CellIndex>& touched,
                            const TraversabilityParams& params = {});
