@@ -2,7 +2,8 @@
 // and on a synthetic map of about 200,000 patches, side by side: traversability, the patch graph
 // built in full and updated from one scan's delta, Dijkstra to all patches, the roadmap, OMPL
 // queries between random pairs on the kept roadmap against the exact optimum (A*, computed after
-// each query and never inside it), and a replan after a change of 5 % of the cells.
+// each query and never inside it), a 2 x 2 m change, and a replan after a change of 5 % of the
+// cells.
 // Usage: planning_bench [--map FILE.mls] [--maps both|campus|synthetic] [--repeat N]
 //                       [--queries N] [--roadmap-neighbours K] [--json FILE]
 // Without --map the campus ground truth is computed from data/worlds/campus.sdf.
@@ -136,6 +137,32 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
   planner.update(map, scan.delta);
   j["planner_delta_ms"] = seconds_since(t0) * 1e3;
 
+  // A local change for comparison: 2 x 2 m of cells near the source raised by 1 cm.
+  {
+    const mapping::CellIndex c0 = map.cell_at(sensor.x() - 1.0, sensor.y() - 1.0);
+    std::vector<mapping::CellEdit> edit;
+    for (int dy = 0; dy < 20; ++dy) {
+      for (int dx = 0; dx < 20; ++dx) {
+        const mapping::CellIndex c{c0.x + dx, c0.y + dy};
+        std::vector<mapping::Patch> cell(map.patches(c).begin(), map.patches(c).end());
+        if (cell.empty()) continue;
+        cell.front().mean += 0.01f;
+        edit.push_back({c, cell});
+      }
+    }
+    const mapping::MapDelta local = mapping::apply_edits(map, edit);
+    const mapping::TraversabilityMap layer_before = layer;
+    j["local_traversability_ms"] = bench::time_it(repeat, [&] { layer = layer_before; },
+                                                  [&] { mapping::update_traversability(layer, map, local, tp); }).best_s * 1e3;
+    const planning::PatchGraph g_before = planner.graph();
+    planning::PatchGraph g_local;
+    j["local_graph_ms"] = bench::time_it(repeat, [&] { g_local = g_before; },
+                                         [&] { planning::update_patch_graph(g_local, map, layer, local, tp); }).best_s * 1e3;
+    t0 = std::chrono::steady_clock::now();
+    planner.update(map, local);
+    j["local_planner_ms"] = seconds_since(t0) * 1e3;
+  }
+
   // A change of 5 % of the cells (scans around the path, and a wall across it), then the replan.
   std::uint32_t a = 0, b = 0;
   planning::PlanResult current;
@@ -230,6 +257,9 @@ void print(const nlohmann::json& a, const nlohmann::json& b) {
       {"patch graph, one scan's delta [ms]", "graph_delta_ms", "%.2f", ""},
       {"  delta / full", "graph_delta_share", "%.3f", "<= 0.10"},
       {"planner update (graph + roadmap), one scan [ms]", "planner_delta_ms", "%.1f", ""},
+      {"2 x 2 m change: traversability update [ms]", "local_traversability_ms", "%.2f", ""},
+      {"2 x 2 m change: patch graph update [ms]", "local_graph_ms", "%.2f", ""},
+      {"2 x 2 m change: planner update [ms]", "local_planner_ms", "%.2f", ""},
       {"Dijkstra to all patches [ms]", "dijkstra_all_ms", "%.1f", "<= 30 (campus)"},
       {"travel_costs (Dijkstra + numbering) [ms]", "travel_costs_ms", "%.1f", ""},
       {"planner construction, graph + roadmap [s]", "planner_build_s", "%.2f", ""},
