@@ -51,23 +51,31 @@ ob::StateSpacePtr make_surface_space(const mapping::MlsMap& map, double margin) 
   return space;
 }
 
-TraversableSampler::TraversableSampler(const ob::StateSpace* space,
-                                       const std::shared_ptr<const SamplingSet>* set, std::uint32_t seed)
-    : ob::StateSampler(space), set_(set) {
+TraversableSampler::TraversableSampler(const ob::StateSpace* space, const PatchGraph* graph,
+                                       const Surface* surface, std::uint32_t seed)
+    : ob::StateSampler(space), graph_(graph), surface_(surface) {
   rng_.setLocalSeed(seed);
 }
 
 void TraversableSampler::sampleUniform(ob::State* state) {
-  const SamplingSet& set = **set_;
-  if (set.traversable.empty()) {
-    space_->allocDefaultStateSampler()->sampleUniform(state);
-    return;
+  const PatchGraph& g = *graph_;
+  bool written = false;
+  if (g.traversable_nodes > 0) {
+    const int last = static_cast<int>(g.nodes()) - 1;
+    for (int tries = 0; tries < 1000; ++tries) {
+      const auto id = static_cast<std::uint32_t>(rng_.uniformInt(0, last));
+      if (!g.traversable(id)) continue;
+      const Eigen::Vector3f& c = g.centre[id];
+      const double h = 0.5 * g.resolution * 0.999;
+      const SurfaceState s{c.x() + rng_.uniformReal(-h, h), c.y() + rng_.uniformReal(-h, h),
+                           rng_.uniformReal(-M_PI, M_PI), c.z()};
+      write_state(state, s);
+      written = true;
+      const auto ref = patch_near(*surface_, s.x, s.y, s.z);
+      if (ref && turning_room(*surface_, *ref, s.x, s.y)) return;
+    }
   }
-  const auto k = static_cast<std::size_t>(rng_.uniformInt(0, static_cast<int>(set.traversable.size()) - 1));
-  const Eigen::Vector3f& c = set.graph->centre[set.traversable[k]];
-  const double h = 0.5 * set.graph->resolution * 0.999;
-  write_state(state, {c.x() + rng_.uniformReal(-h, h), c.y() + rng_.uniformReal(-h, h),
-                      rng_.uniformReal(-M_PI, M_PI), c.z()});
+  if (!written) space_->allocDefaultStateSampler()->sampleUniform(state);
 }
 
 void TraversableSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
@@ -85,17 +93,33 @@ void TraversableSampler::sampleGaussian(ob::State* state, const ob::State* mean,
 bool SurfaceValidityChecker::isValid(const ob::State* state) const {
   const SurfaceState s = read_state(state);
   const auto ref = patch_near(surface_, s.x, s.y, s.z);
-  return ref && traversability(surface_, *ref) > 0.0f &&
-         footprint_clear(surface_, *ref, s.x, s.y, s.yaw);
+  if (!ref || traversability(surface_, *ref) <= 0.0f) return false;
+  if (turning_room(surface_, *ref, s.x, s.y)) return true;
+  return (ends_.is_start(s) || ends_.is_goal(s)) && footprint_clear(surface_, *ref, s.x, s.y, s.yaw);
+}
+
+bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b, bool at_start,
+                        std::optional<double> start_yaw) {
+  const auto from = patch_near(s, a.x, a.y, a.z);
+  const auto to = patch_near(s, b.x, b.y, b.z);
+  if (!from || !to) return false;
+  const double dx = b.x - a.x, dy = b.y - a.y;
+  if (std::hypot(dx, dy) < 1e-9) return *from == *to;
+  const double heading = std::atan2(dy, dx);
+  // Between the ends a state has room to turn; at the start the turn to the heading is checked
+  // from the robot's heading, or, not knowing it, the footprint along the heading.
+  if (at_start && !turning_room(s, *from, a.x, a.y) &&
+      !(start_yaw ? turn_clear(s, *from, a.x, a.y, *start_yaw, heading) : footprint_clear(s, *from, a.x, a.y, heading))) {
+    return false;
+  }
+  const WalkResult w = walk_segment(s, *from, {a.x, a.y}, {b.x, b.y}, heading, heading, true);
+  return w.valid && w.end == *to;
 }
 
 bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   const SurfaceState a = read_state(s1), b = read_state(s2);
-  const auto from = patch_near(surface_, a.x, a.y, a.z);
-  const auto to = patch_near(surface_, b.x, b.y, b.z);
-  if (!from || !to) return false;
-  const WalkResult w = walk_segment(surface_, *from, {a.x, a.y}, {b.x, b.y}, a.yaw, b.yaw, true);
-  return w.valid && w.end == *to;
+  const bool start = ends_.is_start(a);
+  return robot_motion_valid(surface_, a, b, start, start && ends_.yaw_known ? std::optional<double>(a.yaw) : std::nullopt);
 }
 
 bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,
@@ -120,12 +144,26 @@ StepCostObjective::StepCostObjective(const ob::SpaceInformationPtr& si, const Su
 }
 
 ob::Cost StepCostObjective::motionCost(const ob::State* s1, const ob::State* s2) const {
+  if (s1 == cached_from_ && s2 == cached_to_) {
+    cached_from_ = cached_to_ = nullptr;
+    return ob::Cost(cached_cost_);
+  }
   const SurfaceState a = read_state(s1), b = read_state(s2);
   const double straight = std::hypot(b.x - a.x, b.y - a.y);
   const auto from = patch_near(surface_, a.x, a.y, a.z);
   if (!from) return ob::Cost(kBrokenMotion + straight);
   const WalkResult w = walk_segment(surface_, *from, {a.x, a.y}, {b.x, b.y}, a.yaw, b.yaw, false);
-  return ob::Cost(w.valid ? w.cost : kBrokenMotion + straight);
+  const auto to = patch_near(surface_, b.x, b.y, b.z);
+  return ob::Cost(w.valid && to && w.end == *to ? w.cost : kBrokenMotion + straight);
+}
+
+bool StepCostObjective::walkable(const ob::State* s1, const ob::State* s2) const {
+  cached_from_ = cached_to_ = nullptr;
+  const double c = motionCost(s1, s2).value();
+  cached_from_ = s1;
+  cached_to_ = s2;
+  cached_cost_ = c;
+  return c < kBrokenMotion;
 }
 
 ob::Cost StepCostObjective::motionCostHeuristic(const ob::State* s1, const ob::State* s2) const {
