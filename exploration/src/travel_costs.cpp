@@ -51,43 +51,23 @@ std::string validate(const TravelParams& p) {
   return {};
 }
 
-TravelCosts::TravelCosts(planning::PatchGraph graph, planning::DijkstraResult result, int tile_log2)
-    : graph_(std::move(graph)), result_(std::move(result)), tile_log2_(tile_log2) {}
-
-mapping::PatchRef TravelCosts::start() const { return graph_.index.refs[result_.source]; }
-
 std::optional<double> TravelCosts::cost(const mapping::PatchRef& ref) const {
-  const auto node = graph_.node(ref, tile_log2_);
-  if (!node || !result_.reachable(*node)) return std::nullopt;
-  return result_.cost[*node];
-}
-
-std::vector<mapping::PatchRef> TravelCosts::path(const mapping::PatchRef& ref) const {
-  std::vector<mapping::PatchRef> out;
-  const auto node = graph_.node(ref, tile_log2_);
-  if (!node) return out;
-  for (const std::uint32_t n : planning::extract_path(result_, *node)) out.push_back(graph_.index.refs[n]);
-  return out;
-}
-
-std::size_t TravelCosts::reachable_count() const {
-  std::size_t n = 0;
-  for (const double c : result_.cost) n += c < planning::DijkstraResult::kUnreachable;
-  return n;
+  const double c = costs_.cost(ref);
+  if (!(c < planning::TravelCosts::kUnreachable)) return std::nullopt;
+  return c;
 }
 
 std::optional<TravelCosts> compute_travel_costs(const mapping::MlsMap& map,
                                                 const mapping::TraversabilityMap& traversability,
-                                                const Eigen::Vector3d& ground, const TravelParams& params) {
+                                                const Eigen::Vector3d& ground, const TravelParams& params,
+                                                const planning::PatchGraph* graph) {
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("compute_travel_costs: " + problem);
   const auto start = start_patch(map, traversability, ground, params.start_search_radius);
   if (!start) return std::nullopt;
-  planning::PatchGraph graph = planning::build_patch_graph(map, traversability, params.cost);
-  const auto node = graph.node(*start, map.tile_log2());
-  if (!node) return std::nullopt;
-  planning::DijkstraResult result = planning::dijkstra(graph, *node);
-  return TravelCosts(std::move(graph), std::move(result), map.tile_log2());
+  if (graph) return TravelCosts(planning::travel_costs(*graph, *start));
+  const planning::PatchGraph built = planning::build_patch_graph(map, traversability, params.cost);
+  return TravelCosts(planning::travel_costs(built, *start));
 }
 
 }  // namespace strata::exploration

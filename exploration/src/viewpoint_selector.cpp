@@ -63,7 +63,8 @@ std::optional<GainResult> ViewpointSelector::gain_at(const mapping::RaycastGrid&
 
 Decision ViewpointSelector::decide(const mapping::MlsMap& map, const ExplorationLayer& layer,
                                    const mapping::TraversabilityMap& traversability,
-                                   const Eigen::Isometry3d& T_world_base, std::uint64_t decision) {
+                                   const Eigen::Isometry3d& T_world_base, std::uint64_t decision,
+                                   const planning::PatchGraph* graph) {
   if (!T_world_base.matrix().allFinite()) {
     throw std::invalid_argument("ViewpointSelector::decide: the robot pose is not finite");
   }
@@ -76,7 +77,7 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
 
   t0 = std::chrono::steady_clock::now();
   const Eigen::Vector3d ground = T_world_base * Eigen::Vector3d(0.0, 0.0, model_.ground_z());
-  const std::optional<TravelCosts> costs = compute_travel_costs(map, traversability, ground, params_.travel);
+  const std::optional<TravelCosts> costs = compute_travel_costs(map, traversability, ground, params_.travel, graph);
   out.seconds.travel = seconds_since(t0);
   if (!costs) {
     out.seconds.total = seconds_since(t_start);

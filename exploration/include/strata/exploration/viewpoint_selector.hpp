@@ -9,6 +9,7 @@
 #include <strata/exploration/frontier_clusters.hpp>
 #include <strata/exploration/information_gain.hpp>
 #include <strata/exploration/utility.hpp>
+#include <strata/planning/patch_graph.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/raycast_grid.hpp>
 #include <strata/mapping/traversability.hpp>
@@ -59,11 +60,13 @@ class ViewpointSelector {
 
   /// The next viewpoint for the robot at T_world_base on `map`, whose explored / frontier state
   /// is `layer` and traversability `traversability` (both reflecting `map`). `decision` (a
-  /// counter of the loop) varies the sampling seed from one decision to the next.
+  /// counter of the loop) varies the sampling seed from one decision to the next. `graph`: the
+  /// patch graph of this map revision when the caller keeps one (the planner's).
   /// @throws std::invalid_argument when the pose is not finite.
   Decision decide(const mapping::MlsMap& map, const ExplorationLayer& layer,
                   const mapping::TraversabilityMap& traversability,
-                  const Eigen::Isometry3d& T_world_base, std::uint64_t decision = 0);
+                  const Eigen::Isometry3d& T_world_base, std::uint64_t decision = 0,
+                  const planning::PatchGraph* graph = nullptr);
 
   /// I(v) of the robot standing on `patch` heading `yaw` [rad] (standing_pose), on `grid`'s
   /// map; nullopt when the map has no such patch.
