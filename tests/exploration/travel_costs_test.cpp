@@ -33,10 +33,10 @@ TEST(TravelCosts, AreThoseOfOneDijkstraFromTheRobotsPatch) {
 
   // The reference: the planning graph and Dijkstra directly.
   const planning::PatchGraph g = planning::build_patch_graph(map, trav);
-  const planning::DijkstraResult d = planning::dijkstra(g, *g.node({{15, 15}, 0}, map.tile_log2()));
+  const planning::DijkstraResult d = planning::dijkstra(g, *g.node({{15, 15}, 0}));
   const mapping::PatchRef goal{{15, 25}, 0};
   ASSERT_TRUE(costs->cost(goal));
-  EXPECT_DOUBLE_EQ(*costs->cost(goal), d.cost[*g.node(goal, map.tile_log2())]);
+  EXPECT_DOUBLE_EQ(*costs->cost(goal), d.cost[*g.node(goal)]);
   EXPECT_NEAR(*costs->cost(goal), 1.0, 1e-5);  // 10 cells straight on perfect floor
   const auto path = costs->path(goal);
   ASSERT_EQ(path.size(), 11u);
