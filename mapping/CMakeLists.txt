@@ -14,6 +14,10 @@ strata_add_module(mapping
     src/map_stats.cpp
     src/map_file.cpp
     src/map_export.cpp
+    src/colour_scale.cpp
+    src/picture/image.cpp
+    src/picture/bitmap_font.cpp
+    src/picture/map_picture.cpp
   PUBLIC_DEPS strata::data Eigen3::Eigen
   PRIVATE_DEPS ZLIB::ZLIB PNG::PNG Threads::Threads
 )

@@ -182,7 +182,7 @@ TEST(Traversability, IncrementalUpdateOfASmallChangeInALargeMap) {
   EXPECT_GT(t_at(layer, 90, 64), 0.0f);
 }
 
-TEST(Traversability, PngOfTheLayerHasOnePixelPerCell) {
+TEST(Traversability, PngOfTheLayerIsWritten) {
   const MlsMap map = terrain(0, 12, 0, 7, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
   const std::string path = (strata::test::temp_dir("trav") / "t.png").string();
   export_traversability_png(map, compute_traversability(map), path);
