@@ -19,6 +19,7 @@ add_subdirectory(mapping)
 add_subdirectory(estimation)
 add_subdirectory(planning)
 add_subdirectory(robot)
+add_subdirectory(viewer)
 
 if(STRATA_BUILD_APPS)
   add_subdirectory(apps)

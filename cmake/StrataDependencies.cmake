@@ -20,16 +20,16 @@ if(NOT TARGET strata_ompl)
   target_link_libraries(strata_ompl INTERFACE ${OMPL_LIBRARIES})
 endif()
 
+# viewer/ reads paths.json of exploration runs; apps/ and bench/ write JSON.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 if(STRATA_BUILD_APPS)
   find_package(CLI11 CONFIG REQUIRED)
-  find_package(nlohmann_json 3 CONFIG REQUIRED)
 endif()
 if(STRATA_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 if(STRATA_BUILD_BENCH)
   find_package(octomap CONFIG REQUIRED)
-  find_package(nlohmann_json 3 CONFIG REQUIRED)
   # octomap 1.9 exports plain variables; wrap them once in an imported target.
   if(NOT TARGET strata_octomap)
     add_library(strata_octomap INTERFACE IMPORTED)
@@ -69,3 +69,9 @@ if(NOT TARGET strata_pcl)
   target_compile_definitions(strata_pcl INTERFACE ${PCL_DEFINITIONS})
   target_link_libraries(strata_pcl INTERFACE ${PCL_LIBRARIES})
 endif()
+
+# viewer/ (issue 13): three.js r111 (UMD build) and its OrbitControls from Debian's libjs-three,
+# compiled into strata and inlined into every page `strata view` writes, so pages need no network.
+find_file(STRATA_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH REQUIRED)
+find_file(STRATA_THREE_ORBIT_CONTROLS_JS OrbitControls.js
+  PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH REQUIRED)

@@ -1,0 +1,25 @@
+# cmake -DINPUT=<file> -DOUTPUT=<file.cpp> -DNAME=<function> -P embed_text.cmake
+# Writes a C++ source defining `std::string strata::viewer::detail::<NAME>()` that returns the text
+# of INPUT. The text goes in as raw string literals of at most 60,000 characters each, below the
+# 65,536 that ISO C++ compilers must accept (-Woverlength-strings), joined at run time.
+file(READ "${INPUT}" text)
+string(FIND "${text}" ")strata_asset\"" clash)
+if(NOT clash EQUAL -1)
+  message(FATAL_ERROR "${INPUT} contains the raw-string delimiter )strata_asset\"")
+endif()
+string(LENGTH "${text}" length)
+set(out "// Generated from ${INPUT} by viewer/cmake/embed_text.cmake; do not edit.\n")
+string(APPEND out "#include <string>\n\nnamespace strata::viewer::detail {\n\n")
+string(APPEND out "std::string ${NAME}() {\n  static const char* const kParts[] = {\n")
+set(chunk 60000)
+set(at 0)
+while(at LESS length)
+  string(SUBSTRING "${text}" ${at} ${chunk} part)
+  string(APPEND out "R\"strata_asset(${part})strata_asset\",\n")
+  math(EXPR at "${at} + ${chunk}")
+endwhile()
+string(APPEND out "      nullptr};\n  std::string s;\n  s.reserve(${length});\n")
+string(APPEND out "  for (const char* const* p = kParts; *p; ++p) s += *p;\n  return s;\n}\n\n")
+string(APPEND out "}  // namespace strata::viewer::detail\n")
+file(WRITE "${OUTPUT}.tmp" "${out}")
+file(RENAME "${OUTPUT}.tmp" "${OUTPUT}")
