@@ -8,7 +8,8 @@ add_executable(strata
   sim.cpp
   plan.cpp
   register.cpp
+  view.cpp
   parse_position.hpp
 )
-target_link_libraries(strata PRIVATE strata::mapping strata::planning strata::estimation strata::data strata::robot strata::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(strata PRIVATE strata::mapping strata::planning strata::estimation strata::data strata::robot strata::sim strata::viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
 strata_configure_target(strata)

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   strata::apps::add_sim(app);
   strata::apps::add_plan(app);
   strata::apps::add_register(app);
+  strata::apps::add_view(app);
 
   try {
     app.parse(argc, argv);
