@@ -27,9 +27,11 @@ void add_view(CLI::App& app) {
   cmd->add_option("--out", o->out, "HTML output")->required();
   cmd->add_option("--colour", o->params.colouring,
                   "Colouring it opens with: height, traversability, variance or state")
+      ->check(CLI::IsMember({"height", "traversability", "variance", "state"}))
       ->capture_default_str();
   cmd->add_option("--merge-tolerance", o->params.blocks.height_tolerance,
                   "Flat areas whose tops differ less than this [m] are drawn as one box")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->callback([o] {
     namespace fs = std::filesystem;

@@ -40,6 +40,8 @@
 
   S.start = function (root, data) {
     const args = fragment(), html = document.documentElement, started = performance.now();
+    const marks = [];  // where the time goes, for #timing=1
+    function mark(what) { marks.push(what + ' ' + (performance.now() - started).toFixed(0)); }
     if (args.hud === '0') root.classList.add('nohud');
     if (!data.levels.length) { fail(root, 'the map is empty'); return; }
     let renderer;
@@ -49,6 +51,7 @@
       fail(root, 'WebGL is not available in this browser (' + e.message + ')');
       return;
     }
+    mark('context');
     renderer.setPixelRatio(window.devicePixelRatio || 1);
     renderer.domElement.className = 'gl';
     root.insertBefore(renderer.domElement, root.firstChild);
@@ -72,7 +75,9 @@
       html.setAttribute('data-level', levels[i].name);
     }
     const coarse = levels.length > 1 ? 1 : 0;
+    mark('decoded');
     show(coarse);
+    mark('built');
 
     const run = data.run ? S.buildRun(data.run, frame, scene) : null;
 
@@ -95,7 +100,9 @@
 
     function resize() {
       const w = root.clientWidth || window.innerWidth, h = root.clientHeight || window.innerHeight;
-      renderer.setSize(w, h, false);  // the element fills the root by CSS
+      // Setting a canvas's size reallocates its buffers, even to the same size.
+      const now = renderer.getSize(new THREE.Vector2());
+      if (now.x !== w || now.y !== h) renderer.setSize(w, h, false);  // the element fills the root by CSS
       perspective.aspect = w / h;
       perspective.updateProjectionMatrix();
       const half = ortho.userData.half || radius;
@@ -128,9 +135,24 @@
       controls.target.copy(target);
       if (name === 'top') {
         camera.position.set(target.x, target.y - d * 1e-4, target.z + d);
-      } else {  // the map's bounding circle inside the narrower field of view
-        const od = 1.1 * radius / Math.min(half, half * aspect);
-        camera.position.set(target.x - 0.25 * od, target.y - 0.62 * od, target.z + 0.74 * od);
+      } else {
+        // From the south-south-west, 48 degrees up; then closer or farther until the corners of
+        // the map's bounds fill 90 % of the narrower side.
+        const dir = new THREE.Vector3(-0.25, -0.62, 0.74).normalize();
+        let od = 1.1 * radius / Math.min(half, half * aspect);
+        for (let i = 0; i < 4; ++i) {
+          perspective.position.copy(target).addScaledVector(dir, od);
+          perspective.lookAt(target);
+          perspective.updateMatrixWorld();
+          let extent = 0;
+          for (let c = 0; c < 8; ++c) {
+            const p = new THREE.Vector3(c & 1 ? -0.5 * size.x : 0.5 * size.x, c & 2 ? -0.5 * size.y : 0.5 * size.y,
+              c & 4 ? b[2] : b[5]).project(perspective);
+            extent = Math.max(extent, Math.abs(p.x), Math.abs(p.y));
+          }
+          od *= extent / 0.9;
+        }
+        camera.position.copy(target).addScaledVector(dir, od);
       }
       ortho.userData.half = fit;
       ortho.zoom = 1;
@@ -200,13 +222,15 @@
     // The first frame now, so that it is in the page once it has loaded. With #timing=1 the page
     // waits for it (reading a pixel back) and records when it was done and where the time went.
     pending = false;
+    mark('panels');
     const built0 = performance.now();
     render();
     if (args.timing === '1') {
       const gl = renderer.getContext();
       gl.readPixels(0, 0, 1, 1, gl.RGBA, gl.UNSIGNED_BYTE, new Uint8Array(4));
       html.setAttribute('data-timing', 'scripts ' + started.toFixed(0) + ' ms, setup ' +
-        (built0 - started).toFixed(0) + ' ms, frame ' + (performance.now() - built0).toFixed(0) + ' ms');
+        (built0 - started).toFixed(0) + ' ms (' + marks.join(', ') + '), frame ' +
+        (performance.now() - built0).toFixed(0) + ' ms');
     }
     html.setAttribute('data-first-frame-ms', performance.now().toFixed(0));
 

@@ -19,7 +19,7 @@
     return (a >= 100 ? v.toFixed(0) : a >= 10 ? v.toFixed(1) : v.toFixed(2)) + ' m';
   }
 
-  const LABELS = { height: 'height', traversability: 'traversability', variance: 'variance', state: 'explored' };
+  const LABELS = { height: 'height', traversability: 'traversability', variance: 'variance', state: 'state' };
 
   function colourOf(rgb, i) { return 'rgb(' + rgb[3 * i] + ',' + rgb[3 * i + 1] + ',' + rgb[3 * i + 2] + ')'; }
 

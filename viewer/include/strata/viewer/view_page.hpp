@@ -15,9 +15,13 @@
 ///   &step=N                                      the replay step (0 = first decision)
 ///   &cut=Z                                       hide everything above height Z [m]
 ///   &hud=0                                       no panels (a clean picture)
-/// When drawn, the page's root element carries data-first-frame-ms (time from navigation to the
-/// first frame), data-colouring, data-step and data-robot ("x,y,z" of the robot marker), and
-/// data-console-errors counts errors reported to the console.
+///   &aa=0|1                                      multisampling off/on (default: off on
+///                                                software renderers, where it costs most)
+///   &timing=1                                    wait for the first frame before stamping it
+/// When drawn, the page's <html> element carries data-first-frame-ms (from navigation to the
+/// first frame), data-level (the level of detail shown), data-colouring, data-step and
+/// data-robot ("x,y,z" of the robot marker), and data-console-errors counts the errors reported
+/// to the console.
 
 #include <cstddef>
 #include <strata/mapping/exploration_state.hpp>
