@@ -135,6 +135,15 @@ TEST(ViewPage, CarriesTheRun) {
   for (std::uint8_t s : state) EXPECT_EQ(s & 3, 1);  // explored
 }
 
+TEST(ViewPage, AnEmptyMapGivesAPageWithoutBoxes) {
+  const mapping::MlsMap empty;
+  ViewContent content;
+  content.map = &empty;
+  const nlohmann::json data = page_data(view_html(content));
+  EXPECT_TRUE(data["levels"].empty());  // the page says the map has no patches yet
+  EXPECT_EQ(data["stats"]["patches"], 0);
+}
+
 TEST(ViewPage, RejectsBadInput) {
   EXPECT_THROW(view_html({}), std::invalid_argument);
   const mapping::MlsMap map = test::two_levels();

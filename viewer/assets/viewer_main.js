@@ -30,12 +30,13 @@
     }
   }
 
-  function fail(root, message) {
+  // A message over the view; an error also goes to the console.
+  function fail(root, message, isError) {
     const p = document.createElement('div');
     p.className = 'panel error';
     p.textContent = 'strata view: ' + message;
     root.appendChild(p);
-    console.error('strata view: ' + message);
+    if (isError !== false) console.error('strata view: ' + message);
   }
 
   S.start = function (root, data) {
@@ -43,7 +44,7 @@
     const marks = [];  // where the time goes, for #timing=1
     function mark(what) { marks.push(what + ' ' + (performance.now() - started).toFixed(0)); }
     if (args.hud === '0') root.classList.add('nohud');
-    if (!data.levels.length) { fail(root, 'the map is empty'); return; }
+    if (!data.levels.length) { fail(root, 'the map has no patches yet', false); return; }
     let renderer;
     try {
       renderer = new THREE.WebGLRenderer({ antialias: antialias(args) });

@@ -12,9 +12,10 @@ namespace {
 
 constexpr double kWidth = 440, kHeight = 250, kLeft = 62, kRight = 14, kTop = 12, kBottom = 44;
 
-/// Round tick values (1, 2 or 5 times a power of ten apart) covering [lo, hi].
-std::vector<double> ticks(double lo, double hi) {
-  const double raw = (hi - lo) / 5.0;
+/// Round tick values (1, 2 or 5 times a power of ten apart, whole numbers for counts) covering
+/// [lo, hi].
+std::vector<double> ticks(double lo, double hi, bool whole) {
+  const double raw = whole ? std::max(1.0, (hi - lo) / 5.0) : (hi - lo) / 5.0;
   const double p = std::pow(10.0, std::floor(std::log10(raw)));
   double step = 10 * p;
   for (double m : {1.0, 2.0, 5.0}) {
@@ -31,8 +32,16 @@ std::vector<double> ticks(double lo, double hi) {
 
 std::string label(double v) {
   char b[32];
-  std::snprintf(b, sizeof b, "%.4g", std::abs(v) < 1e-12 ? 0.0 : v);
+  std::snprintf(b, sizeof b, std::abs(v) >= 1e4 ? "%.0f" : "%.4g", std::abs(v) < 1e-12 ? 0.0 : v);
   return b;
+}
+
+bool all_whole(const std::vector<std::pair<double, double>>& pts, bool first) {
+  for (const auto& p : pts) {
+    const double v = first ? p.first : p.second;
+    if (v != std::floor(v)) return false;
+  }
+  return true;
 }
 
 }  // namespace
@@ -63,12 +72,12 @@ std::string svg_line_plot(const std::vector<double>& x, const std::vector<double
   auto sy = [&](double v) { return kTop + h - (v - y0) / (y1 - y0) * h; };
   o << "<rect x=\"" << kLeft << "\" y=\"" << kTop << "\" width=\"" << w << "\" height=\"" << h
     << "\" fill=\"#fafafa\" stroke=\"#999\"/>\n";
-  for (double t : ticks(x0, x1)) {
+  for (double t : ticks(x0, x1, all_whole(pts, true))) {
     o << "<line x1=\"" << sx(t) << "\" x2=\"" << sx(t) << "\" y1=\"" << kTop + h << "\" y2=\""
       << kTop + h + 4 << "\" stroke=\"#333\"/><text x=\"" << sx(t) << "\" y=\"" << kTop + h + 16
       << "\" text-anchor=\"middle\">" << label(t) << "</text>\n";
   }
-  for (double t : ticks(y0, y1)) {
+  for (double t : ticks(y0, y1, all_whole(pts, false))) {
     o << "<line x1=\"" << kLeft - 4 << "\" x2=\"" << kLeft + w << "\" y1=\"" << sy(t) << "\" y2=\""
       << sy(t) << "\" stroke=\"#e4e4e4\"/><text x=\"" << kLeft - 6 << "\" y=\"" << sy(t) + 4
       << "\" text-anchor=\"end\">" << label(t) << "</text>\n";
