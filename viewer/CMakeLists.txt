@@ -19,7 +19,8 @@ strata_add_module(viewer
 include(cmake/StrataEmbed.cmake)
 strata_embed_text(strata_viewer asset_three_js ${STRATA_THREE_JS})
 strata_embed_text(strata_viewer asset_orbit_controls_js ${STRATA_THREE_ORBIT_CONTROLS_JS})
-foreach(asset error_capture.js viewer.css viewer_map.js viewer_overlays.js viewer_ui.js viewer_main.js)
+foreach(asset error_capture.js viewer.css viewer_map.js viewer_camera.js viewer_overlays.js viewer_ui.js
+    viewer_main.js)
   string(REGEX REPLACE "[.]" "_" name "asset_${asset}")
   strata_embed_text(strata_viewer ${name} ${CMAKE_CURRENT_SOURCE_DIR}/assets/${asset})
 endforeach()

@@ -185,6 +185,24 @@ TEST_F(Browser, RunReportOpensWithItsViewPlotsAndPoseGraph) {
   EXPECT_GT(not_background(strata::test::read_png(r.screenshot)), 1000u);
 }
 
+TEST_F(Browser, ABigMapShowsItsCoarseLevelFirstThenTheDetail) {
+  const auto dir = strata::test::temp_dir("browser");
+  const mapping::MlsMap map = test::flat_map(
+      200, 100, [](int x, int y) { return 0.03f * static_cast<float>((x * 7 + y * 3) % 11); });
+  ViewContent content;
+  content.map = &map;
+  ViewParams params;
+  params.coarse_above = 1000;  // as if it were big
+  params.coarse_budget = 500;
+  const std::string page = (dir / "big.html").string();
+  write_view(page, content, params);
+  const test::PageRun r = test::open_page(chromium_, page, (dir / "big.png").string());
+  expect_clean(r);
+  EXPECT_EQ(r.attribute("data-first-frame-level"), "coarse");
+  EXPECT_EQ(r.attribute("data-level"), "detail");  // switched once the first frame was out
+  EXPECT_GT(not_background(strata::test::read_png(r.screenshot)), 640u * 480u / 5);
+}
+
 TEST_F(Browser, TheHarnessSeesConsoleErrors) {
   const auto dir = strata::test::temp_dir("browser");
   const std::string page = (dir / "broken.html").string();

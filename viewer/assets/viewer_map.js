@@ -133,4 +133,31 @@
     }
     return meshes;
   };
+
+  // The levels of detail in `group`: the coarse one (the last, when there are two) first and
+  // while the camera moves, the detailed one (the first) once it rests. Meshes are built on
+  // first use. onShow(level) follows every switch.
+  S.levelsOfDetail = function (data, frame, material, group, onShow) {
+    const levels = data.levels.map(S.decodeLevel);
+    const built = levels.map(function () { return null; });
+    let shown = -1, rest = null;
+    const lod = { coarse: levels.length > 1 ? levels.length - 1 : 0 };
+    lod.show = function (i) {
+      if (shown === i) return;
+      if (!built[i]) built[i] = S.buildLevel(levels[i], data, frame, material);
+      group.children.slice().forEach(function (m) { group.remove(m); });
+      built[i].forEach(function (m) { group.add(m); });
+      shown = i;
+      onShow(levels[i]);
+    };
+    lod.moving = function () {
+      if (rest) { clearTimeout(rest); rest = null; }
+      lod.show(lod.coarse);
+    };
+    lod.resting = function (ms) {
+      if (rest) clearTimeout(rest);
+      rest = setTimeout(function () { rest = null; lod.show(0); }, ms);
+    };
+    return lod;
+  };
 })(window.strataViewer = window.strataViewer || {});

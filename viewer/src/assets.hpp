@@ -10,6 +10,7 @@ std::string asset_orbit_controls_js();   ///< its examples/js/controls/OrbitCont
 std::string asset_error_capture_js();    ///< viewer/assets/error_capture.js
 std::string asset_viewer_css();          ///< viewer/assets/viewer.css
 std::string asset_viewer_map_js();       ///< viewer/assets/viewer_map.js
+std::string asset_viewer_camera_js();    ///< viewer/assets/viewer_camera.js
 std::string asset_viewer_overlays_js();  ///< viewer/assets/viewer_overlays.js
 std::string asset_viewer_ui_js();        ///< viewer/assets/viewer_ui.js
 std::string asset_viewer_main_js();      ///< viewer/assets/viewer_main.js

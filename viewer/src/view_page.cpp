@@ -23,8 +23,8 @@ ViewParts parts(const ViewContent& content, const ViewParams& params, const char
            "<script type=\"application/json\" id=\"strata-data\">" +
            detail::scene_json(content, params) + "</script>\n" + script(detail::asset_three_js()) +
            script(detail::asset_orbit_controls_js()) + script(detail::asset_viewer_map_js()) +
-           script(detail::asset_viewer_overlays_js()) + script(detail::asset_viewer_ui_js()) +
-           script(detail::asset_viewer_main_js()) +
+           script(detail::asset_viewer_camera_js()) + script(detail::asset_viewer_overlays_js()) +
+           script(detail::asset_viewer_ui_js()) + script(detail::asset_viewer_main_js()) +
            script(
                "strataViewer.start(document.getElementById('strata-view'), "
                "JSON.parse(document.getElementById('strata-data').textContent));");

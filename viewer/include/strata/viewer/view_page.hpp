@@ -19,7 +19,8 @@
 ///                                                software renderers, where it costs most)
 ///   &timing=1                                    wait for the first frame before stamping it
 /// When drawn, the page's <html> element carries data-first-frame-ms (from navigation to the
-/// first frame), data-level (the level of detail shown), data-colouring, data-step and
+/// first frame), data-level (the level of detail shown; data-first-frame-level in the first
+/// frame), data-colouring, data-step and
 /// data-robot ("x,y,z" of the robot marker), and data-console-errors counts the errors reported
 /// to the console.
 
