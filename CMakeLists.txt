@@ -21,6 +21,7 @@ add_subdirectory(estimation)
 add_subdirectory(planning)
 add_subdirectory(robot)
 add_subdirectory(exploration)
+add_subdirectory(viewer)
 
 if(STRATA_BUILD_APPS)
   add_subdirectory(apps)

@@ -5,6 +5,8 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
 find_package(Threads REQUIRED)
+# viewer/ reads paths.json of exploration runs; apps/ and bench/ write JSON.
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(Ceres 2 REQUIRED)
 
 # planning/: OMPL 1.5 gives variables; wrap them once. Only its own include folder goes in:
