@@ -1,5 +1,6 @@
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
@@ -123,6 +124,9 @@ void write_scan_log(const std::string& dir, const ScanLog& log) {
     for (const auto& T : log.sensor.T_base_sensor) y << YAML::Flow << to_row_major(T);
     y << YAML::EndSeq;
   }
+  if (log.sensor.base_height) {
+    y << YAML::Key << "base_height" << YAML::Value << *log.sensor.base_height;
+  }
   y << YAML::EndMap;
   write_file_atomically((root / "sensor.yaml").string(), std::string(y.c_str()) + "\n");
 }
@@ -169,6 +173,12 @@ ScanLogIndex read_scan_log_index(const std::string& dir) {
       }
     } else {
       throw ParseError::in_file(yaml_path, "no T_base_sensor");
+    }
+    if (y["base_height"]) {
+      sensor.base_height = y["base_height"].as<double>();
+      if (!std::isfinite(*sensor.base_height)) {
+        throw ParseError::in_file(yaml_path, "base_height is not finite");
+      }
     }
   } catch (const YAML::Exception& e) {
     if (e.mark.line < 0) throw ParseError::in_file(yaml_path, e.msg);

@@ -26,6 +26,7 @@ std::unique_ptr<ScanSource> open_scan_log(const std::string& dir) {
   info.sensor.max_range = index.sensor.max_range > 0.0 ? index.sensor.max_range
                                                        : std::numeric_limits<double>::infinity();
   info.sensor.range_sigma = index.sensor.range_sigma;
+  info.base_height = index.sensor.base_height;
   const std::string limits_error = validate(info.sensor);
   if (!limits_error.empty()) {
     throw ParseError::in_file((std::filesystem::path(dir) / "sensor.yaml").string(), limits_error);

@@ -67,6 +67,25 @@ TEST_F(ScanLogSource, ReadsWhatReadScanLogReadsBitForBit) {
   }
   EXPECT_EQ(source->name(2), "000002.pcd");
   EXPECT_THROW(source->read(3), std::out_of_range);
+  EXPECT_FALSE(source->info().base_height);  // small_log() does not record one
+}
+
+// base_height is optional: a log that records it gives it exactly (bit for bit through
+// sensor.yaml), and a log written before the key existed still opens, without one.
+TEST_F(ScanLogSource, BaseHeightRoundTripsAndOldLogsOpenWithout) {
+  ScanLog log = small_log();
+  log.sensor.base_height = 0.11 + 1.0 / 3.0 * 1e-9;
+  write_scan_log(dir_.string(), log);
+  EXPECT_EQ(read_scan_log(dir_.string()).sensor.base_height, log.sensor.base_height);
+  const auto source = open_scan_log(dir_.string());
+  ASSERT_TRUE(source->info().base_height);
+  EXPECT_EQ(*source->info().base_height, *log.sensor.base_height);
+
+  log.sensor.base_height.reset();
+  write_scan_log(dir_.string(), log);
+  EXPECT_EQ(read_file((dir_ / "sensor.yaml").string()).find("base_height"), std::string::npos);
+  EXPECT_FALSE(read_scan_log(dir_.string()).sensor.base_height);
+  EXPECT_FALSE(open_scan_log(dir_.string())->info().base_height);
 }
 
 TEST_F(ScanLogSource, OpeningReadsNoScanAndReadNamesTheBadFile) {

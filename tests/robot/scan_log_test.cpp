@@ -41,6 +41,7 @@ void expect_same_log(const data::ScanLog& a, const data::ScanLog& b) {
   EXPECT_EQ(a.sensor.min_range, b.sensor.min_range);
   EXPECT_EQ(a.sensor.max_range, b.sensor.max_range);
   EXPECT_EQ(a.sensor.robot, b.sensor.robot);
+  EXPECT_EQ(a.sensor.base_height, b.sensor.base_height);
 }
 
 TEST(ScanLog, SimulatedDriveRoundTripIsExact) {
@@ -57,6 +58,10 @@ TEST(ScanLog, SimulatedDriveRoundTripIsExact) {
   ASSERT_EQ(r.log.scans.size(), 4u);  // start, after 1.5 m, after 3 m, end
   ASSERT_TRUE(r.log.ground_truth);
   EXPECT_EQ(r.log.sensor.robot, "pioneer2at");
+  // The height of the base origin above the wheels' contact: the Pioneer's wheel radius.
+  ASSERT_TRUE(r.log.sensor.base_height);
+  EXPECT_DOUBLE_EQ(*r.log.sensor.base_height, -robot.model().ground_z());
+  EXPECT_NEAR(*r.log.sensor.base_height, 0.11, 1e-9);
 
   const std::string log_dir = (dir / "log").string();
   data::write_scan_log(log_dir, r.log);

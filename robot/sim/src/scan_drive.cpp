@@ -30,6 +30,7 @@ ScanDriveResult drive_and_scan(SimulatedRobot& robot, const std::vector<Eigen::V
   r.log.sensor.range_sigma = laser.noise_stddev;
   r.log.sensor.min_range = laser.min_range;
   r.log.sensor.max_range = laser.max_range;
+  r.log.sensor.base_height = -robot.model().ground_z();
   scan_into(robot, p.pattern, r.log);
   double since_scan = 0.0;
   for (const Eigen::Vector2d& goal : path) {

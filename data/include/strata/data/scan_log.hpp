@@ -14,6 +14,7 @@
 ///     min_range: 0.1             # [m]
 ///     max_range: 30              # [m]
 ///     T_base_sensor: [r00, r01, r02, tx, r10, r11, r12, ty, r20, r21, r22, tz]
+///     base_height: 0.11          # [m], optional (logs before it lack it)
 ///
 /// or `T_base_sensor_per_scan: [[12 numbers], ...]` when the sensor mount changes between scans.
 /// Every number is written with 17 significant digits, so a round trip is exact.
@@ -34,6 +35,10 @@ struct ScanLogSensor {
   double min_range = 0.0;    ///< [m]
   double max_range = 0.0;    ///< [m]; 0 when unknown.
   std::string robot;         ///< Robot name, informative.
+  /// Height of the base frame's origin above the ground contact [m] (a Pioneer 2-AT's is 0.11):
+  /// what MCL needs to stand the robot on the mapped terrain. nullopt when the log does not say
+  /// (logs written before the key existed, robots that are not ground robots).
+  std::optional<double> base_height;
 };
 
 /// A scan log in memory. scans[i] goes with odometry.poses[i] (and ground_truth->poses[i]);

@@ -55,6 +55,9 @@ struct SourceInfo {
   std::string dir;  ///< The folder that was opened.
   SensorLimits sensor;
   bool has_ground_truth = false;  ///< Every SourceScan carries T_world_base_true.
+  /// Height of the base origin above the ground contact [m], where the source records one (a
+  /// scan log of a ground robot); MCL needs it. nullopt for formats that know no robot base.
+  std::optional<double> base_height;
 };
 
 /// A sequence of logged scans. read() is const and keeps no state, so threads may share a source.
@@ -72,8 +75,8 @@ class ScanSource {
 };
 
 /// strata's scan log (scan_log.hpp): the poses are odometry.tum, ground truth ground_truth.tum
-/// where present, the limits and T_base_sensor come from sensor.yaml (max_range 0 there means
-/// none).
+/// where present, the limits, T_base_sensor and base_height come from sensor.yaml (max_range 0
+/// there means none).
 /// @throws ParseError naming file (and line) on a malformed sensor.yaml or TUM file, pose counts
 ///         that differ from scan_count, or a log with no scans.
 std::unique_ptr<ScanSource> open_scan_log(const std::string& dir);

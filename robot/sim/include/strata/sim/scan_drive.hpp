@@ -28,7 +28,7 @@ struct ScanDriveResult {
 /// Scans, then drives through `path_odom` (x, y waypoints in the odometry frame), scanning after
 /// every `scan_every` metres and at the end; stops at the first segment that ends in a fall, a
 /// collision or too steep ground (after one last scan there). The log's ground truth comes from
-/// the robot's evaluation accessor.
+/// the robot's evaluation accessor; its base_height is the model's (-RobotModel::ground_z()).
 /// @throws std::invalid_argument when the params are invalid or the pattern does not fit.
 ScanDriveResult drive_and_scan(SimulatedRobot& robot, const std::vector<Eigen::Vector2d>& path_odom,
                                const ScanDriveParams& params = {});
