@@ -75,5 +75,20 @@ TEST(PoseGraphReport, WithoutGroundTruthOrOptimisation) {
   EXPECT_THROW(make_report(s.graph, {}, std::vector<Eigen::Isometry3d>(3)), std::invalid_argument);
 }
 
+// Edges that fit exactly beside one that does not (the graph of a short mapping run): the
+// histogram's axis shrinks to the exact ones, and the misfit must still land in its last bin.
+TEST(PoseGraphReport, HtmlOfEdgesThatFitExactlyAndOneThatDoesNot) {
+  test::SyntheticGraph s = test::make_graph(3, 3, 0, 0.0, 0.0);
+  ASSERT_EQ(s.graph.edges.size(), 2u);
+  for (std::size_t k = 0; k < s.graph.nodes.size(); ++k) s.graph.nodes[k].T_world_node = s.truth[k];
+  PoseGraphEdge e = s.graph.edges[1];
+  e.T_from_to.translation() += Eigen::Vector3d(0.5, 0.0, 0.0);
+  s.graph.edges.push_back(e);
+  const PoseGraphReport r = make_report(s.graph);
+  EXPECT_LT(r.edge_chi2[0], 1e-12);
+  EXPECT_GT(r.edge_chi2[2], 1.0);
+  EXPECT_NE(report_html(r).find("<svg"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace strata::estimation

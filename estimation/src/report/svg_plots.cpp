@@ -122,8 +122,11 @@ std::string svg_chi2_histogram(const std::vector<double>& chi2, int dof, double 
   const double p999 = sorted.empty() ? 0.0 : sorted[(sorted.size() - 1) * 999 / 1000];
   const double top = std::max(std::min(2.0 * q99, 1.25 * p999), 1e-12);
   std::vector<double> count(bins, 0.0);
-  for (double c : chi2)
-    count[std::min(bins - 1, static_cast<int>(std::max(0.0, c) / top * bins))] += 1.0;
+  // The bin in double first: c / top can exceed an int when nearly all edges fit exactly.
+  for (double c : chi2) {
+    const double bin = std::min<double>(bins - 1, std::max(0.0, c) / top * bins);
+    count[static_cast<std::size_t>(bin >= 0.0 ? bin : 0.0)] += 1.0;
+  }
   const double bw = top / bins, n = static_cast<double>(chi2.size());
   double cmax = 1.0;
   for (int b = 0; b < bins; ++b)
