@@ -2,6 +2,7 @@
 #include <strata/estimation/pose_graph_solver.hpp>
 #include <strata/estimation/preprocess.hpp>
 #include <strata/estimation/register_scan_to_map.hpp>
+#include <strata/estimation/register_scans.hpp>
 #include <strata/mapping/insert_scan.hpp>
 
 #include <algorithm>
@@ -11,6 +12,7 @@
 
 #include "graph_edges.hpp"
 #include "loop_closure.hpp"
+#include "metascan.hpp"
 #include "scan_store.hpp"
 
 namespace strata::estimation {
@@ -49,10 +51,11 @@ struct MappingPipeline::Impl {
   std::vector<ScanMeta> scans;
   std::vector<Eigen::Isometry3d> inserted_at;  // poses the current map was built with
   detail::LoopTries tries;
+  detail::Metascan metascan;  // RegistrationTarget::scans: the latest scans' points
   std::size_t loops_since_optimization = 0;
   double driven_since_registration = 0.0;  // [m] by odometry
 
-  explicit Impl(const std::string& dir) : store(dir) {}
+  Impl(const std::string& dir, int metascan_scans) : store(dir), metascan(metascan_scans) {}
 };
 
 MappingPipeline::MappingPipeline(const MappingPipelineParams& params)
@@ -60,7 +63,7 @@ MappingPipeline::MappingPipeline(const MappingPipelineParams& params)
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("MappingPipeline: " + problem);
   traversability_ = mapping::compute_traversability(map_, params_.traversability);
-  impl_ = std::make_unique<Impl>(params.scratch_dir);
+  impl_ = std::make_unique<Impl>(params.scratch_dir, params.metascan.scans);
 }
 
 MappingPipeline::~MappingPipeline() = default;
@@ -109,7 +112,12 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   r.delta.base_revision = r.delta.revision = map_.revision();
 
   auto t = Clock::now();
-  const FilteredCloud pre = preprocess(scan.points_sensor, params_.preprocess);
+  const bool to_scans = params_.register_scans && params_.registration_target == RegistrationTarget::scans;
+  // The map's registration and MCL use the preprocessed scan; registration against scans its own.
+  FilteredCloud pre;
+  if (!to_scans || params_.use_mcl) pre = preprocess(scan.points_sensor, params_.preprocess);
+  std::vector<Eigen::Vector3f> meta;
+  if (to_scans) meta = detail::metascan_cloud(scan.points_sensor, params_.preprocess, params_.metascan.voxel_size);
   m.store.put(r.index, scan.points_sensor);
   r.seconds.preprocess = since(t);
 
@@ -148,7 +156,12 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
     if (params_.register_scans) {
       t = Clock::now();
       const RegistrationResult reg =
-          register_scan_to_map(pre.points, map_, walls_, init * T_bs, params_.registration);
+          to_scans ? register_scans(meta,
+                                    m.metascan.target([&](std::size_t k) {
+                                      return graph_.nodes[k].T_world_node * m.scans[k].T_base_sensor;
+                                    }),
+                                    init * T_bs, params_.registration)
+                   : register_scan_to_map(pre.points, map_, walls_, init * T_bs, params_.registration);
       r.seconds.registration = since(t);
       r.inlier_ratio = reg.inlier_ratio;
       r.fitness = reg.fitness;
@@ -224,6 +237,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   }
   m.scans.push_back({scan.T_odom_base, T_bs, scan.stamp, scan.name});
   m.inserted_at.push_back(T);
+  if (to_scans) m.metascan.add(r.index, std::move(meta));
   r.seconds.graph = since(t);
 
   if (params_.loops.enabled && params_.register_scans) {
@@ -239,7 +253,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
     r.seconds.loop_closure = since(t);
   }
   if (r.loop_closures > 0) {
-    const ScanReport o = finish();
+    const ScanReport o = settle(false);
     r.optimized = o.optimized;
     r.rebuilt = o.rebuilt;
     r.seconds.optimization = o.seconds.optimization;
@@ -252,30 +266,46 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   ++counts_.scans;
   counts_.points += r.points;
   StageSeconds add = r.seconds;
-  add.optimization = add.rebuild = 0;  // finish() counted them
+  add.optimization = add.refinement = add.rebuild = 0;  // settle() counted them
   counts_.seconds += add;
   return r;
 }
 
-ScanReport MappingPipeline::finish() {
+ScanReport MappingPipeline::finish() { return settle(true); }
+
+ScanReport MappingPipeline::settle(bool final_pass) {
   Impl& m = *impl_;
   ScanReport r;
   r.index = m.scans.size();
   r.verdict = ScanVerdict::unregistered;
   r.delta.base_revision = r.delta.revision = map_.revision();
-  if (m.loops_since_optimization == 0 || graph_.nodes.size() < 2) return r;
+  if (graph_.nodes.size() < 2) return r;
   auto t = Clock::now();
-  const PoseGraphSolveResult solved = optimize_pose_graph(graph_, params_.graph);
-  r.seconds.optimization = since(t);
-  counts_.seconds.optimization += r.seconds.optimization;
-  if (solved.status == SolveStatus::failed) {
-    r.reason = "pose-graph optimisation failed: " + solved.message;
-    return r;
+  if (m.loops_since_optimization > 0) {
+    const PoseGraphSolveResult solved = optimize_pose_graph(graph_, params_.graph);
+    r.seconds.optimization = since(t);
+    counts_.seconds.optimization += r.seconds.optimization;
+    if (solved.status == SolveStatus::failed) {
+      r.reason = "pose-graph optimisation failed: " + solved.message;
+      return r;
+    }
+    graph_ = solved.graph;
+    r.optimized = true;
+    ++counts_.optimizations;
+    m.loops_since_optimization = 0;
   }
-  graph_ = solved.graph;
-  r.optimized = true;
-  ++counts_.optimizations;
-  m.loops_since_optimization = 0;
+  if (final_pass && params_.register_scans && params_.metascan.refinement_rounds > 0) {
+    t = Clock::now();
+    std::vector<Eigen::Isometry3d> poses = trajectory();
+    const detail::RefinementStats st = detail::refine_jointly(
+        m.store, poses, [&](std::size_t k) { return m.scans[k].T_base_sensor; }, params_.preprocess,
+        params_.metascan, params_.registration, params_.acceptance);
+    for (std::size_t k = 0; k < poses.size(); ++k) graph_.nodes[k].T_world_node = poses[k];
+    counts_.refinement_rounds += static_cast<std::size_t>(st.rounds);
+    counts_.refinement_rejected += st.rejected;
+    r.seconds.refinement = since(t);
+    counts_.seconds.refinement += r.seconds.refinement;
+  }
   double moved_t = 0, moved_r = 0;
   for (std::size_t k = 0; k < graph_.nodes.size(); ++k) {
     const auto [dt, dr] = difference(m.inserted_at[k], graph_.nodes[k].T_world_node);

@@ -63,6 +63,11 @@ std::string validate(const MappingPipelineParams& p) {
   if (!positive(l.max_fitness) || !positive(l.max_translation) || !positive(l.max_rotation)) {
     return "loops.max_fitness, max_translation and max_rotation must be > 0";
   }
+  const MetascanParams& m = p.metascan;
+  if (m.scans < 1) return "metascan.scans must be >= 1";
+  if (!positive(m.voxel_size)) return "metascan.voxel_size must be > 0 m";
+  if (m.refinement_rounds < 0) return "metascan.refinement_rounds must be >= 0";
+  if (!positive(m.refinement_radius)) return "metascan.refinement_radius must be > 0 m";
   const OdometryEdgeNoise& n = p.odometry_noise;
   if (!non_negative(n.translation_per_metre) || !positive(n.translation_floor) || !non_negative(n.yaw_per_metre) ||
       !non_negative(n.yaw_per_radian) || !positive(n.rotation_floor) || !positive(n.vertical) || !positive(n.tilt)) {
@@ -75,6 +80,10 @@ std::string validate(const MappingPipelineParams& p) {
     return "rebuild_translation and rebuild_rotation must be > 0";
   }
   return {};
+}
+
+const char* to_string(RegistrationTarget target) {
+  return target == RegistrationTarget::map ? "map" : "scans";
 }
 
 const char* to_string(ScanVerdict v) {
@@ -96,6 +105,7 @@ StageSeconds& StageSeconds::operator+=(const StageSeconds& o) {
   graph += o.graph;
   loop_closure += o.loop_closure;
   optimization += o.optimization;
+  refinement += o.refinement;
   rebuild += o.rebuild;
   total += o.total;
   return *this;

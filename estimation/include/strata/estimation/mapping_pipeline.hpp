@@ -50,7 +50,7 @@ const char* to_string(ScanVerdict verdict);
 /// Wall time of each stage of one scan [s].
 struct StageSeconds {
   double preprocess = 0, mcl = 0, registration = 0, insertion = 0, layers = 0, graph = 0,
-         loop_closure = 0, optimization = 0, rebuild = 0, total = 0;
+         loop_closure = 0, optimization = 0, refinement = 0, rebuild = 0, total = 0;
   StageSeconds& operator+=(const StageSeconds& o);
 };
 
@@ -79,6 +79,9 @@ struct ScanReport {
 struct PipelineCounts {
   std::size_t scans = 0, points = 0, registered = 0, registration_failures = 0, loop_closures = 0,
               loop_candidates = 0, optimizations = 0, rebuilds = 0;
+  /// Joint refinement (MetascanParams::refinement_rounds): rounds run, registrations whose
+  /// result was not taken.
+  std::size_t refinement_rounds = 0, refinement_rejected = 0;
   StageSeconds seconds;
 };
 
@@ -99,8 +102,10 @@ class MappingPipeline {
   /// folder cannot be written.
   ScanReport add_scan(const ScanInput& scan);
 
-  /// The end of a log: optimises once more (when edges were added since the last optimisation)
-  /// and rebuilds the map when poses moved. Returns the report of that step (index = scans).
+  /// The end of a log: optimises once more (when edges were added since the last optimisation),
+  /// runs the joint refinement when MetascanParams::refinement_rounds asks for it, and rebuilds
+  /// the map when poses moved. Returns the report of that step (index = scans). The refined
+  /// poses are the graph's nodes; its edges stay those measured scan by scan.
   ScanReport finish();
 
   /// Registers a derived layer: it is brought to the current revision now and updated after
@@ -137,6 +142,9 @@ class MappingPipeline {
   std::unique_ptr<Impl> impl_;
 
   void update_layers(const mapping::MapDelta& delta);
+  // Optimisation when loops were added, the joint refinement when `final_pass`, then a rebuild
+  // when poses moved.
+  ScanReport settle(bool final_pass);
   friend struct Impl;
 };
 

@@ -58,6 +58,37 @@ struct OdometryEdgeNoise {
   double tilt = 0.01;                   ///< roll and pitch, measured [rad]
 };
 
+/// What a new scan is registered against.
+enum class RegistrationTarget {
+  /// The local MLS map: heights of its horizontal patches and its wall lines, kept current from
+  /// the map's deltas. Fast, and accurate where the scene is walls and floors (the simulated
+  /// logs: 3 cm); starts from the MCL or odometry estimate.
+  map,
+  /// The points of the latest scans at their estimates, scan to scan (slam6d's "metascan"):
+  /// for sources whose pose guesses are rough and whose scenes the patches describe too coarsely
+  /// (on the 3DTK scans, scan-to-map registration lands 5 to 7 cm and 1.3 degrees from the
+  /// slam6d reference, scan to scans within 2 cm).
+  scans,
+};
+
+/// "map" or "scans".
+const char* to_string(RegistrationTarget target);
+
+/// Registration against scans (RegistrationTarget::scans) and the joint refinement of finish().
+struct MetascanParams {
+  int scans = 3;  ///< The latest this many scans form the target.
+  /// Source and target points are downsampled to this first [m]. The registration's result
+  /// depends on it where the point density is very uneven (a tilting laser): on the 3DTK scans
+  /// 0.03 m gives 1.5 to 2.6 cm, 0.08 m 2.6 to 5.7 cm against the reference.
+  double voxel_size = 0.03;
+  /// finish(): rounds that re-register every scan but the first against the points of all
+  /// others within refinement_radius, at their current estimates (each pose updated at once),
+  /// before the map is rebuilt. Joint registration of all scans, for short logs without
+  /// odometry: it keeps every scan's downsampled points in memory while it runs. 0: off.
+  int refinement_rounds = 0;
+  double refinement_radius = 10.0;  ///< [m]
+};
+
 /// The pipeline's MCL defaults: kidnap detection and local reinjection off, since a growing map
 /// explains new territory poorly at first (which looks like a kidnapping).
 MclParams pipeline_mcl_defaults();
@@ -79,6 +110,8 @@ struct MappingPipelineParams {
   PreprocessParams preprocess{0.0, 1e9, 0.15, false};
   RegistrationParams registration = pipeline_registration_defaults();
   bool register_scans = true;  ///< Off: every scan goes in at its MCL (or odometry) pose.
+  RegistrationTarget registration_target = RegistrationTarget::map;
+  MetascanParams metascan;  ///< Of RegistrationTarget::scans and the refinement in finish().
   /// MCL between odometry and registration. Needs a ground robot standing on the mapped
   /// terrain (a real T_base_sensor); sources that give sensor poses only turn it off.
   bool use_mcl = true;
