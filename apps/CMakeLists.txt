@@ -16,7 +16,25 @@ target_link_libraries(strata_app_config PUBLIC strata::estimation strata::mappin
   strata::sim strata::data PRIVATE yaml-cpp)
 strata_configure_target(strata_app_config)
 
+# What build-map (and later explore) runs: progress, interrupts, output folders, the build-map
+# run and its outputs.
+add_library(strata_app_run STATIC
+  run/progress.cpp
+  run/interrupt.cpp
+  run/peak_memory.cpp
+  run/output_folder.cpp
+  build_map/build_map_config.cpp
+  build_map/build_map_run.cpp
+  build_map/build_map_outputs.cpp
+  build_map/build_map_summary.cpp
+)
+target_include_directories(strata_app_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(strata_app_run PUBLIC strata_app_config strata::estimation strata::mapping
+  strata::data PRIVATE nlohmann_json::nlohmann_json)
+strata_configure_target(strata_app_run)
+
 add_executable(strata
+  build_map.cpp
   main.cpp
   map_build.cpp
   map_info.cpp
@@ -28,5 +46,5 @@ add_executable(strata
   register.cpp
   parse_position.hpp
 )
-target_link_libraries(strata PRIVATE strata_app_config strata::mapping strata::planning strata::estimation strata::data strata::robot strata::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(strata PRIVATE strata_app_run strata_app_config strata::mapping strata::planning strata::estimation strata::data strata::robot strata::sim CLI11::CLI11 nlohmann_json::nlohmann_json)
 strata_configure_target(strata)

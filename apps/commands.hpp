@@ -14,6 +14,7 @@ void add_robot(CLI::App& app);
 void add_sim(CLI::App& app);
 void add_plan(CLI::App& app);
 void add_register(CLI::App& app);
+void add_build_map(CLI::App& app);
 
 /// Exit code a command asks for when it ran but its answer is negative (e.g. plan: no path).
 int& exit_code();

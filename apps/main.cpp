@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   strata::apps::add_sim(app);
   strata::apps::add_plan(app);
   strata::apps::add_register(app);
+  strata::apps::add_build_map(app);
 
   try {
     app.parse(argc, argv);

@@ -127,6 +127,13 @@ void visit(Visitor& v, estimation::OdometryEdgeNoise& p) {
   v.value("tilt", p.tilt);
 }
 
+void visit(Visitor& v, estimation::MetascanParams& p) {
+  v.value("scans", p.scans);
+  v.value("voxel_size", p.voxel_size);
+  v.value("refinement_rounds", p.refinement_rounds);
+  v.value("refinement_radius", p.refinement_radius);
+}
+
 void visit(Visitor& v, estimation::MappingPipelineParams& p) {
   v.section("map", p.map);
   v.section("insert", p.insert);
@@ -134,6 +141,10 @@ void visit(Visitor& v, estimation::MappingPipelineParams& p) {
   v.section("preprocess", p.preprocess);
   v.section("registration", p.registration);
   v.value("register_scans", p.register_scans);
+  using estimation::RegistrationTarget;
+  v.enumeration("registration_target", p.registration_target,
+                {{RegistrationTarget::map, "map"}, {RegistrationTarget::scans, "scans"}});
+  v.section("metascan", p.metascan);
   v.value("use_mcl", p.use_mcl);
   v.section("mcl", p.mcl);
   v.value("base_height", p.base_height);

@@ -21,6 +21,7 @@ void visit(Visitor& v, estimation::PoseGraphSolveParams& p);
 void visit(Visitor& v, estimation::AcceptanceParams& p);
 void visit(Visitor& v, estimation::LoopClosureParams& p);
 void visit(Visitor& v, estimation::OdometryEdgeNoise& p);
+void visit(Visitor& v, estimation::MetascanParams& p);
 void visit(Visitor& v, estimation::MappingPipelineParams& p);
 
 }  // namespace strata::apps::config

@@ -1,5 +1,6 @@
 // print_yaml(): a Visitor that writes each visited field as one YAML line, nested by indentation.
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -17,12 +18,17 @@ std::string shortest(T v) {
   if (std::isnan(v)) return ".nan";
   if (std::isinf(v)) return v > 0 ? ".inf" : "-.inf";
   char buf[40];
-  for (int digits = 1; digits <= 17; ++digits) {
+  int digits = 1;
+  for (; digits < 17; ++digits) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
     const T back = std::is_same_v<T, float> ? static_cast<T>(std::strtof(buf, nullptr))
                                             : static_cast<T>(std::strtod(buf, nullptr));
     if (back == v) break;
   }
+  // Whole numbers up to 1e15 without an exponent: 40, not 4e+01.
+  const double a = std::abs(static_cast<double>(v));
+  if (a >= 1.0 && a < 1e15) digits = std::max(digits, static_cast<int>(std::floor(std::log10(a))) + 1);
+  std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
   return buf;
 }
 

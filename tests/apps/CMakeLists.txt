@@ -2,8 +2,12 @@
 strata_add_test_suite(apps
   SOURCES
     config_test.cpp
-  DEPS strata_app_config
+    build_map_3dtk_test.cpp
+    build_map_log_test.cpp
+    progress_test.cpp
+  DEPS strata_app_config strata_app_run strata::sim strata::robot nlohmann_json::nlohmann_json
 )
+target_compile_definitions(apps_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 # The strata program as a user runs it: one-line errors, non-zero exits, files that load.
 add_test(NAME cli.end_to_end
@@ -14,3 +18,13 @@ add_test(NAME cli.campus_plan
   COMMAND ${CMAKE_COMMAND} -E env STRATA=$<TARGET_FILE:strata>
           WORLD=${PROJECT_SOURCE_DIR}/data/worlds/campus.sdf
           bash ${CMAKE_CURRENT_SOURCE_DIR}/campus_plan_test.sh)
+
+# build-map end to end, with the output checker that the killed runs are judged by.
+add_executable(check_outputs check_outputs.cpp)
+target_link_libraries(check_outputs PRIVATE strata_app_run strata::estimation strata::mapping strata::data
+  nlohmann_json::nlohmann_json)
+strata_configure_target(check_outputs)
+add_test(NAME cli.build_map
+  COMMAND ${CMAKE_COMMAND} -E env STRATA=$<TARGET_FILE:strata> CHECK=$<TARGET_FILE:check_outputs>
+          SRC=${PROJECT_SOURCE_DIR} STRATA_DATA_DIR_DEFAULT=${STRATA_DEFAULT_DATA_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/build_map_cli_test.sh)

@@ -1,0 +1,131 @@
+#include "build_map/build_map_run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <stdexcept>
+#include <strata/data/parse_error.hpp>
+
+#include "build_map/build_map_config.hpp"
+#include "build_map/build_map_outputs.hpp"
+#include "run/interrupt.hpp"
+#include "run/output_folder.hpp"
+#include "run/peak_memory.hpp"
+#include "run/progress.hpp"
+
+namespace strata::apps {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::unique_ptr<data::ScanSource> open_source(const BuildMapOptions& o) {
+  data::ScanSourceOptions so;
+  so.format = o.format;
+  so.trajectory = o.trajectory;
+  return data::open_scan_source(o.source_dir, so);
+}
+
+estimation::ScanInput pipeline_input(data::SourceScan&& s) {
+  estimation::ScanInput in;
+  in.points_sensor = std::move(s.scan.points);
+  in.T_odom_base = s.T_odom_base;
+  in.T_base_sensor = s.T_base_sensor;
+  in.stamp = s.scan.stamp;
+  in.name = s.name;
+  return in;
+}
+
+}  // namespace
+
+config::StackConfig build_map_effective_config(const BuildMapOptions& o,
+                                               std::vector<std::string>* notes) {
+  std::vector<std::string> ignored;
+  if (o.source_dir.empty()) return build_map_config(o, nullptr, notes ? *notes : ignored);
+  const auto source = open_source(o);
+  return build_map_config(o, &source->info(), notes ? *notes : ignored);
+}
+
+BuildMapResult run_build_map(const BuildMapOptions& o) {
+  const auto t_start = Clock::now();
+  BuildMapResult r;
+  r.options = o;
+  const auto source = open_source(o);
+  r.source = source->info();
+  r.source_scans = source->size();
+  r.config = build_map_config(o, &r.source, r.notes);
+  prepare_output_folder(o.out, build_map_outputs(), o.force);
+  // Scans are kept beside the outputs (not in a RAM-backed /tmp) and removed with the pipeline.
+  estimation::MappingPipelineParams params = r.config.pipeline;
+  if (params.scratch_dir.empty()) {
+    params.scratch_dir = (std::filesystem::path(o.out) / ".scratch").string();
+    std::error_code ec;
+    std::filesystem::remove_all(params.scratch_dir, ec);  // left by a killed run
+  }
+  struct RemoveScratch {
+    std::string dir;
+    bool own;
+    ~RemoveScratch() {
+      std::error_code ec;
+      if (own) std::filesystem::remove_all(dir, ec);
+    }
+  } scratch{params.scratch_dir, r.config.pipeline.scratch_dir.empty()};
+  estimation::MappingPipeline pipeline(params);
+
+  const InterruptRequest interrupt;
+  Progress progress(r.source_scans, "build-map", "scans");
+  for (std::size_t i = 0; i < r.source_scans; ++i) {
+    if (InterruptRequest::requested()) break;
+    auto t = Clock::now();
+    data::SourceScan s;
+    try {
+      s = source->read(i);
+    } catch (const data::ParseError& e) {
+      r.read_seconds += since(t);
+      r.skipped.push_back({i, source->name(i), e.what()});
+      if (o.progress) progress.message("strata: warning: skipped scan " + std::to_string(i) + ": " + e.what());
+      continue;
+    }
+    r.read_seconds += since(t);
+    BuiltScan b;
+    b.index = i;
+    b.name = s.name;
+    b.stamp = s.scan.stamp;
+    b.T_odom_base = s.T_odom_base;
+    b.T_world_base_true = s.T_world_base_true;
+    estimation::ScanReport rep;
+    try {
+      rep = pipeline.add_scan(pipeline_input(std::move(s)));
+    } catch (const std::invalid_argument& e) {  // points or poses no sensor gives: corrupt
+      r.skipped.push_back({i, source->name(i), e.what()});
+      if (o.progress) progress.message("strata: warning: skipped scan " + std::to_string(i) + ": " + e.what());
+      continue;
+    }
+    b.verdict = rep.verdict;
+    b.reason = rep.reason;
+    r.scans.push_back(std::move(b));
+    if (o.progress) {
+      progress.update(i + 1, r.scans.back().name + " " + estimation::to_string(rep.verdict) +
+                                 (rep.loop_closures ? ", loop closed" : ""));
+    }
+  }
+  if (o.progress) progress.finish();
+  r.interrupted = InterruptRequest::requested();
+  if (r.interrupted) r.signal = InterruptRequest::signal_name();
+  if (r.scans.empty()) {
+    throw std::runtime_error(r.interrupted ? "interrupted by " + r.signal + " before the first scan"
+                                           : "no scan of " + o.source_dir + " could be read (" +
+                                                 std::to_string(r.skipped.size()) + " skipped)");
+  }
+  pipeline.finish();
+  r.counts = pipeline.counts();
+  r.trajectory = pipeline.trajectory();
+  r.patches = pipeline.map().patch_count();
+  r.wall_seconds = since(t_start);  // write_build_map_outputs adds its own time
+  write_build_map_outputs(r, pipeline);
+  return r;
+}
+
+}  // namespace strata::apps
