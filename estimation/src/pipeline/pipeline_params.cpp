@@ -17,6 +17,12 @@ MclParams pipeline_mcl_defaults() {
   MclParams p;
   p.kidnap_ratio = 0.0;
   p.local_ratio = 0.0;
+  // Registration refines the estimate: 250 beams (half the default) keep the APE of the
+  // simulated logs (tests/estimation/mapping_pipeline_test.cpp: indoor 0.10 m, campus 0.007 m;
+  // pipeline_bench's 100-scan campus log 0.03 m) at half the likelihood evaluations, which were
+  // the largest stage. Fewer particles (500) made the indoor log worse (0.11-0.12 m, maps 3 cm).
+  p.num_particles = 1000;
+  p.max_beams = 250;
   return p;
 }
 

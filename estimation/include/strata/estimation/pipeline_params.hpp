@@ -90,7 +90,8 @@ struct MetascanParams {
 };
 
 /// The pipeline's MCL defaults: kidnap detection and local reinjection off, since a growing map
-/// explains new territory poorly at first (which looks like a kidnapping).
+/// explains new territory poorly at first (which looks like a kidnapping); 250 beams, since
+/// registration refines the estimate.
 MclParams pipeline_mcl_defaults();
 
 /// The pipeline's registration defaults: no coarse stage (the MCL or odometry guess is within the
