@@ -33,3 +33,9 @@ strata_add_bench(estimation_bench
 # PCL's GICP inlines Eigen::umeyama here too (see estimation/CMakeLists.txt): a false -Warray-bounds.
 set_source_files_properties(registration_bench.cpp estimation_bench_registration.cpp
   PROPERTIES COMPILE_OPTIONS -Wno-array-bounds)
+# Issue 8's mapping-pipeline benchmark, configured per source as strata build-map configures it.
+if(STRATA_BUILD_APPS)
+  strata_add_bench(pipeline_bench
+    SOURCES pipeline_bench.cpp pipeline_bench_campus.cpp pipeline_bench_layers.cpp pipeline_bench.hpp
+    DEPS strata_app_run strata::estimation strata::sim strata::robot strata::mapping strata::data)
+endif()
