@@ -21,17 +21,17 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Six scans of a drive from the foyer into the corridor of indoor.sdf, on half the paper's
-// laser lines (quicker, still full 3D scans).
+// Six scans of a drive around the foyer of indoor.sdf, on half the paper's laser lines
+// (quicker, still full 3D scans).
 std::string simulated_log(const fs::path& dir) {
   const sim::RayCaster world(sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/indoor.sdf"));
   sim::SimulatedRobot robot(world,
                             robot::load_robot_model(std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"),
                             0.0, 0.0, 0.0);
   sim::ScanDriveParams p;
-  p.scan_every = 1.5;
+  p.scan_every = 1.2;
   p.pattern.tilt_step = 2.0 * M_PI / 180.0;
-  const sim::ScanDriveResult r = sim::drive_and_scan(robot, {{4.5, 0.0}, {7.5, 0.0}}, p);
+  const sim::ScanDriveResult r = sim::drive_and_scan(robot, {{-3.0, 0.0}, {-3.0, 2.5}}, p);
   EXPECT_EQ(r.stop.reason, robot::StopReason::reached);
   const std::string log = (dir / "log").string();
   data::write_scan_log(log, r.log);
@@ -89,8 +89,8 @@ TEST_F(BuildMapLog, CorruptScanIsNamedSkippedAndCountedAndTheRunGoesOn) {
   EXPECT_NE(reason.find((log / "scans" / "000003.pcd").string()), std::string::npos) << reason;
   EXPECT_EQ(s["interrupted"], false);
   EXPECT_EQ(s["options"]["mcl"], true);
-  // The drive is straight and short: odometry drifts little, the estimate stays close.
-  EXPECT_LT(s["ground_truth"]["ape_rmse_m"].get<double>(), 0.05);
+  // A short drive in a room: the estimate stays within a few centimetres of the truth.
+  EXPECT_LT(s["ground_truth"]["ape_rmse_m"].get<double>(), 0.05) << s["ground_truth"].dump();
   EXPECT_EQ(s["outputs"].size(), 8u);
 
   // Every output is there and loads; the trajectory has one pose per scan taken, in order.

@@ -23,6 +23,10 @@ MclParams pipeline_mcl_defaults() {
   // the largest stage. Fewer particles (500) made the indoor log worse (0.11-0.12 m, maps 3 cm).
   p.num_particles = 1000;
   p.max_beams = 250;
+  // Candidacy follows traversability, which moves K + 1 = 2 cells from a change at the Pioneer's
+  // radius and 0.1 m cells (validate() checks the pair); the default 8 refreshes 16 times the
+  // area around every touched cell.
+  p.update_margin_cells = 2;
   return p;
 }
 
@@ -51,6 +55,10 @@ std::string validate(const MappingPipelineParams& p) {
   if (!(s = prefixed("preprocess", validate(p.preprocess))).empty()) return s;
   if (!(s = prefixed("registration", validate(p.registration))).empty()) return s;
   if (!(s = prefixed("mcl", validate(p.mcl))).empty()) return s;
+  const int reach = mapping::propagation_iterations(p.traversability, p.map.resolution) + 1;
+  if (p.mcl.update_margin_cells < reach) {
+    return "mcl.update_margin_cells must be >= traversability's reach, " + std::to_string(reach) + " cells";
+  }
   if (!(s = prefixed("graph", validate(p.graph))).empty()) return s;
   const AcceptanceParams& a = p.acceptance;
   if (!(a.min_inlier_ratio >= 0.0 && a.min_inlier_ratio <= 1.0)) return "acceptance.min_inlier_ratio must be in [0, 1]";

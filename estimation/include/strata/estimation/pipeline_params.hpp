@@ -91,7 +91,8 @@ struct MetascanParams {
 
 /// The pipeline's MCL defaults: kidnap detection and local reinjection off, since a growing map
 /// explains new territory poorly at first (which looks like a kidnapping); 250 beams, since
-/// registration refines the estimate.
+/// registration refines the estimate; candidates refreshed within traversability's reach (2
+/// cells) of a change.
 MclParams pipeline_mcl_defaults();
 
 /// The pipeline's registration defaults: no coarse stage (the MCL or odometry guess is within the
