@@ -2,6 +2,7 @@
 // patches) kept current from map deltas equal a full recomputation after every real scan.
 
 #include <strata/data/threedtk_reader.hpp>
+#include <strata/estimation/mapping_pipeline.hpp>
 #include <strata/estimation/mcl.hpp>
 #include <strata/estimation/registration_map_layer.hpp>
 #include <strata/mapping/insert_scan.hpp>
@@ -68,6 +69,51 @@ TEST(DerivedLayers, MclCandidatesFromDeltasEqualRecomputation) {
   mcl.update(map, again.delta);  // st.delta was never applied
   EXPECT_EQ(mcl.candidates(), MonteCarloLocalization(map, &trav).candidates());
   EXPECT_THROW(mcl.update(other, st.delta), std::invalid_argument);
+}
+
+// A layer that records the revisions it was handed.
+struct Revisions final : mapping::MapLayer {
+  std::uint64_t rev = 0;
+  std::vector<std::uint64_t> seen;
+  void update(const mapping::MlsMap& map, const mapping::MapDelta&) override {
+    rev = map.revision();
+    seen.push_back(rev);
+  }
+  std::uint64_t revision() const override { return rev; }
+};
+
+// The pipeline's own layers, brought up to date when read (nothing attached) or after every
+// scan (a layer attached), equal a recomputation on its map either way.
+TEST(DerivedLayers, PipelineLayersEqualRecomputationWhenRead) {
+  const auto data = three_dtk();
+  if (!data) GTEST_SKIP() << strata::test::missing_data_message("3dtk_dat_three_scans");
+  for (const bool attach : {false, true}) {
+    MappingPipelineParams p;
+    p.insert = data->insert;
+    p.preprocess.min_range = data->insert.min_range;
+    p.preprocess.max_range = data->insert.max_range;
+    MappingPipeline pipeline(p);
+    Revisions other;
+    if (attach) pipeline.attach(other);
+    for (const data::Scan& s : data->scans) {
+      ScanInput in;
+      in.points_sensor = s.points;
+      in.T_odom_base = s.T_world_sensor;
+      pipeline.add_scan(in);
+      if (attach) {
+        EXPECT_EQ(other.revision(), pipeline.map().revision());
+        EXPECT_TRUE(pipeline.traversability() == mapping::compute_traversability(pipeline.map(), p.traversability));
+      }
+    }
+    pipeline.finish();
+    const mapping::TraversabilityMap fresh = mapping::compute_traversability(pipeline.map(), p.traversability);
+    EXPECT_TRUE(pipeline.traversability() == fresh) << "attached: " << attach;
+    EXPECT_EQ(pipeline.traversability().revision, pipeline.map().revision());
+    ASSERT_NE(pipeline.mcl(), nullptr);
+    EXPECT_EQ(pipeline.mcl()->revision(), pipeline.map().revision());
+    EXPECT_EQ(pipeline.mcl()->candidates(),
+              MonteCarloLocalization(pipeline.map(), &pipeline.traversability(), p.mcl).candidates());
+  }
 }
 
 }  // namespace

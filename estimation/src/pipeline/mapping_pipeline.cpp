@@ -84,6 +84,7 @@ Eigen::Isometry3d MappingPipeline::T_map_odom() const {
 
 void MappingPipeline::attach(mapping::MapLayer& layer) {
   if (std::find(attached_.begin(), attached_.end(), &layer) != attached_.end()) return;
+  catch_up();  // attached layers may read the pipeline's own ones when they update
   attached_.push_back(&layer);
   layer.update(map_, mapping::full_delta(layer.revision(), map_.revision()));
 }
@@ -92,10 +93,34 @@ void MappingPipeline::detach(mapping::MapLayer& layer) {
   attached_.erase(std::remove(attached_.begin(), attached_.end(), &layer), attached_.end());
 }
 
-void MappingPipeline::update_layers(const mapping::MapDelta& delta) {
+bool MappingPipeline::lazy_layers() const {
+  return attached_.empty() && params_.mcl.kidnap_ratio <= 0.0 && params_.mcl.local_ratio <= 0.0;
+}
+
+void MappingPipeline::catch_up() const {
+  if (pending_.empty()) return;
+  // Composing many deltas costs more than recomputing: their union soon covers the map.
+  const mapping::MapDelta delta =
+      pending_.size() == 1 ? pending_.front() : mapping::full_delta(traversability_.revision, map_.revision());
+  pending_.clear();
   mapping::update_traversability(traversability_, map_, delta, params_.traversability);
-  walls_.update(map_, delta);
   if (mcl_) mcl_->update(map_, delta);
+}
+
+const mapping::TraversabilityMap& MappingPipeline::traversability() const {
+  catch_up();
+  return traversability_;
+}
+
+const MonteCarloLocalization* MappingPipeline::mcl() const {
+  catch_up();
+  return mcl_.get();
+}
+
+void MappingPipeline::update_layers(const mapping::MapDelta& delta) {
+  walls_.update(map_, delta);
+  pending_.push_back(delta);
+  if (!lazy_layers()) catch_up();
   for (mapping::MapLayer* layer : attached_) layer->update(map_, delta);
 }
 
@@ -217,6 +242,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   t = Clock::now();
   update_layers(st.delta);
   if (params_.use_mcl && !mcl_ && map_.patch_count() > 0) {
+    catch_up();  // the filter takes its candidates from the traversability layer
     try {
       mcl_ = std::make_unique<MonteCarloLocalization>(map_, &traversability_, params_.mcl);
       mcl_->init_gaussian(T.translation().x(), T.translation().y(), yaw_of(T),
@@ -271,7 +297,15 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   return r;
 }
 
-ScanReport MappingPipeline::finish() { return settle(true); }
+ScanReport MappingPipeline::finish() {
+  ScanReport r = settle(true);
+  const auto t = Clock::now();
+  catch_up();
+  r.seconds.layers = since(t);
+  counts_.seconds.layers += r.seconds.layers;
+  counts_.seconds.total += r.seconds.layers;
+  return r;
+}
 
 ScanReport MappingPipeline::settle(bool final_pass) {
   Impl& m = *impl_;

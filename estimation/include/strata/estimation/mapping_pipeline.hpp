@@ -87,7 +87,11 @@ struct PipelineCounts {
 
 /// The pipeline. Owns the map, its traversability layer, registration's wall lines and MCL;
 /// layers of others (the planner, the explored/frontier state) are attached and updated in the
-/// order attached, after its own, with every delta. Not thread-safe.
+/// order attached, after its own, with every delta. While no layer is attached (offline, as in
+/// build-map) and MCL's recovery is off (kidnap_ratio and local_ratio 0, the pipeline's
+/// defaults), traversability and MCL's candidate patches, which nothing reads between scans
+/// then, are brought up to date when read (traversability(), mcl(), finish()) instead of after
+/// every scan; registration's wall lines always follow every delta. Not thread-safe.
 class MappingPipeline {
  public:
   /// @throws std::invalid_argument when validate(params) reports a problem; std::runtime_error
@@ -114,10 +118,12 @@ class MappingPipeline {
   void detach(mapping::MapLayer& layer);
 
   const mapping::MlsMap& map() const { return map_; }
-  const mapping::TraversabilityMap& traversability() const { return traversability_; }
+  /// At the map's current revision.
+  const mapping::TraversabilityMap& traversability() const;
   const RegistrationMapLayer& registration_layer() const { return walls_; }
-  /// The filter, once the first scan gave it a map; nullptr before that or with MCL off.
-  const MonteCarloLocalization* mcl() const { return mcl_.get(); }
+  /// The filter, once the first scan gave it a map; nullptr before that or with MCL off. Its
+  /// candidates reflect the map's current revision.
+  const MonteCarloLocalization* mcl() const;
   /// Nodes (one per scan, T_world_node = T_map_base) and edges so far.
   const PoseGraph& graph() const { return graph_; }
   /// The corrected T_map_base of every scan, in order.
@@ -133,7 +139,7 @@ class MappingPipeline {
   struct Impl;
   MappingPipelineParams params_;
   mapping::MlsMap map_;
-  mapping::TraversabilityMap traversability_;
+  mutable mapping::TraversabilityMap traversability_;  // see catch_up()
   RegistrationMapLayer walls_;
   std::unique_ptr<MonteCarloLocalization> mcl_;
   PoseGraph graph_;
@@ -142,6 +148,11 @@ class MappingPipeline {
   std::unique_ptr<Impl> impl_;
 
   void update_layers(const mapping::MapDelta& delta);
+  // Traversability and MCL's candidates may lag the map (see the class comment).
+  bool lazy_layers() const;
+  // Brings them to the map's revision: incrementally after one change, in full after several.
+  void catch_up() const;
+  mutable std::vector<mapping::MapDelta> pending_;
   // Optimisation when loops were added, the joint refinement when `final_pass`, then a rebuild
   // when poses moved.
   ScanReport settle(bool final_pass);
