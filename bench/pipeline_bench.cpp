@@ -114,6 +114,8 @@ nlohmann::json bench_3dtk(const std::string& data_dir, int repeat) {
   nlohmann::json out;
   const std::vector<std::pair<std::string, std::function<void(estimation::MappingPipelineParams&)>>> variants = {
       {"3DTK, build-map (scans target, joint refinement)", {}},
+      {"3DTK, scans target without the joint refinement",
+       [](estimation::MappingPipelineParams& p) { p.metascan.refinement_rounds = 0; }},
       {"3DTK, scan-to-map registration", [](estimation::MappingPipelineParams& p) {
          p.registration_target = estimation::RegistrationTarget::map;
          p.metascan.refinement_rounds = 0;
