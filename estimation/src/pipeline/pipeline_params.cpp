@@ -17,6 +17,16 @@ MclParams pipeline_mcl_defaults() {
   MclParams p;
   p.kidnap_ratio = 0.0;
   p.local_ratio = 0.0;
+  // Registration refines the estimate: 250 beams (half the default) keep the APE of the
+  // simulated logs (tests/estimation/mapping_pipeline_test.cpp: indoor 0.10 m, campus 0.007 m;
+  // pipeline_bench's 100-scan campus log 0.03 m) at half the likelihood evaluations, which were
+  // the largest stage. Fewer particles (500) made the indoor log worse (0.11-0.12 m, maps 3 cm).
+  p.num_particles = 1000;
+  p.max_beams = 250;
+  // Candidacy follows traversability, which moves K + 1 = 2 cells from a change at the Pioneer's
+  // radius and 0.1 m cells (validate() checks the pair); the default 8 refreshes 16 times the
+  // area around every touched cell.
+  p.update_margin_cells = 2;
   return p;
 }
 
@@ -45,6 +55,10 @@ std::string validate(const MappingPipelineParams& p) {
   if (!(s = prefixed("preprocess", validate(p.preprocess))).empty()) return s;
   if (!(s = prefixed("registration", validate(p.registration))).empty()) return s;
   if (!(s = prefixed("mcl", validate(p.mcl))).empty()) return s;
+  const int reach = mapping::propagation_iterations(p.traversability, p.map.resolution) + 1;
+  if (p.mcl.update_margin_cells < reach) {
+    return "mcl.update_margin_cells must be >= traversability's reach, " + std::to_string(reach) + " cells";
+  }
   if (!(s = prefixed("graph", validate(p.graph))).empty()) return s;
   const AcceptanceParams& a = p.acceptance;
   if (!(a.min_inlier_ratio >= 0.0 && a.min_inlier_ratio <= 1.0)) return "acceptance.min_inlier_ratio must be in [0, 1]";
@@ -63,6 +77,11 @@ std::string validate(const MappingPipelineParams& p) {
   if (!positive(l.max_fitness) || !positive(l.max_translation) || !positive(l.max_rotation)) {
     return "loops.max_fitness, max_translation and max_rotation must be > 0";
   }
+  const MetascanParams& m = p.metascan;
+  if (m.scans < 1) return "metascan.scans must be >= 1";
+  if (!positive(m.voxel_size)) return "metascan.voxel_size must be > 0 m";
+  if (m.refinement_rounds < 0) return "metascan.refinement_rounds must be >= 0";
+  if (!positive(m.refinement_radius)) return "metascan.refinement_radius must be > 0 m";
   const OdometryEdgeNoise& n = p.odometry_noise;
   if (!non_negative(n.translation_per_metre) || !positive(n.translation_floor) || !non_negative(n.yaw_per_metre) ||
       !non_negative(n.yaw_per_radian) || !positive(n.rotation_floor) || !positive(n.vertical) || !positive(n.tilt)) {
@@ -75,6 +94,10 @@ std::string validate(const MappingPipelineParams& p) {
     return "rebuild_translation and rebuild_rotation must be > 0";
   }
   return {};
+}
+
+const char* to_string(RegistrationTarget target) {
+  return target == RegistrationTarget::map ? "map" : "scans";
 }
 
 const char* to_string(ScanVerdict v) {
@@ -96,6 +119,7 @@ StageSeconds& StageSeconds::operator+=(const StageSeconds& o) {
   graph += o.graph;
   loop_closure += o.loop_closure;
   optimization += o.optimization;
+  refinement += o.refinement;
   rebuild += o.rebuild;
   total += o.total;
   return *this;
