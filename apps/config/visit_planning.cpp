@@ -1,5 +1,7 @@
 #include "visit_planning.hpp"
 
+#include "visit_mapping.hpp"
+
 namespace strata::apps::config {
 
 void visit(Visitor& v, planning::CostParams& p) {
@@ -21,12 +23,14 @@ void visit(Visitor& v, planning::PlannerParams& p) {
                  {PlannerType::lazyprmstar, "lazyprmstar"},
                  {PlannerType::rrtstar, "rrtstar"}});
   v.value("time_limit", p.time_limit);
-  v.value("exact_reference", p.exact_reference);
-  v.value("cost_tolerance", p.cost_tolerance);
+  v.value("roadmap_density", p.roadmap_density);
+  v.value("roadmap_min_vertices", p.roadmap_min_vertices);
+  v.value("roadmap_neighbours", p.roadmap_neighbours);
   v.value("simplify", p.simplify);
   v.value("seed", p.seed);
   v.section("cost", p.cost);
   v.section("footprint", p.footprint);
+  v.section("traversability", p.traversability);
 }
 
 }  // namespace strata::apps::config
