@@ -9,11 +9,12 @@ add_library(strata_app_config STATIC
   config/visit_estimation.cpp
   config/visit_planning.cpp
   config/visit_sim.cpp
+  config/visit_exploration.cpp
   config/stack_config.cpp
 )
 target_include_directories(strata_app_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_app_config PUBLIC strata::estimation strata::mapping strata::planning
-  strata::sim strata::data PRIVATE yaml-cpp)
+  strata::exploration strata::sim strata::data PRIVATE yaml-cpp)
 strata_configure_target(strata_app_config)
 
 # What build-map (and later explore) runs: progress, interrupts, output folders, the build-map
@@ -27,14 +28,19 @@ add_library(strata_app_run STATIC
   build_map/build_map_run.cpp
   build_map/build_map_outputs.cpp
   build_map/build_map_summary.cpp
+  explore/explore_run.cpp
+  explore/explore_outputs.cpp
 )
 target_include_directories(strata_app_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(strata_app_run PUBLIC strata_app_config strata::estimation strata::mapping
-  strata::data PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(strata_app_run PUBLIC strata_app_config strata::exploration strata::estimation
+  strata::mapping strata::sim strata::data PRIVATE strata::viewer nlohmann_json::nlohmann_json)
+# explore's defaults: the world and the robot shipped in data/.
+target_compile_definitions(strata_app_run PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 strata_configure_target(strata_app_run)
 
 add_executable(strata
   build_map.cpp
+  explore.cpp
   main.cpp
   map_build.cpp
   map_info.cpp

@@ -16,6 +16,7 @@ void add_plan(CLI::App& app);
 void add_register(CLI::App& app);
 void add_view(CLI::App& app);
 void add_build_map(CLI::App& app);
+void add_explore(CLI::App& app);
 
 /// Exit code a command asks for when it ran but its answer is negative (e.g. plan: no path).
 int& exit_code();

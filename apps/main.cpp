@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   strata::apps::add_register(app);
   strata::apps::add_view(app);
   strata::apps::add_build_map(app);
+  strata::apps::add_explore(app);
 
   try {
     app.parse(argc, argv);

@@ -10,6 +10,9 @@ strata_add_module(exploration
     src/candidates.cpp
     src/utility.cpp
     src/viewpoint_selector.cpp
-  PUBLIC_DEPS strata::planning strata::mapping strata::robot strata::data Eigen3::Eigen
-  PRIVATE_DEPS strata::estimation Threads::Threads
+    src/follow_path.cpp
+    src/explorer.cpp
+    src/coverage.cpp
+  PUBLIC_DEPS strata::estimation strata::planning strata::mapping strata::robot strata::data Eigen3::Eigen
+  PRIVATE_DEPS Threads::Threads
 )

@@ -13,6 +13,8 @@ void visit(Visitor& v, SimConfig& c) {
 void visit(Visitor& v, StackConfig& c) {
   v.section("pipeline", c.pipeline);
   v.section("planner", c.planner);
+  v.section("exploration", c.exploration);
+  v.section("loop", c.loop);
   v.section("sim", c.sim);
 }
 

@@ -4,6 +4,9 @@
 ///     pipeline:   estimation::MappingPipelineParams (map, insert, traversability, preprocess,
 ///                 registration.coarse/refine, mcl, acceptance, loops, odometry_noise, graph, ...)
 ///     planner:    planning::PlannerParams (cost, footprint)
+///     exploration: exploration::ExplorationParams (frontier, travel, candidates, gain, utility,
+///                 scan_pattern)
+///     loop:       exploration::LoopParams (scans on the way, limits)
 ///     sim:
 ///       robot:         sim::SimRobotParams (odometry, lidar)
 ///       drive:         sim::ScanDriveParams (pattern)
@@ -16,6 +19,7 @@
 #include <string>
 
 #include "visit_estimation.hpp"
+#include "visit_exploration.hpp"
 #include "visit_planning.hpp"
 #include "visit_sim.hpp"
 #include "visitor.hpp"
@@ -31,6 +35,8 @@ struct SimConfig {
 struct StackConfig {
   estimation::MappingPipelineParams pipeline;
   planning::PlannerParams planner;
+  exploration::ExplorationParams exploration;
+  exploration::LoopParams loop;
   SimConfig sim;
 };
 

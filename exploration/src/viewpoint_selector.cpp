@@ -4,7 +4,9 @@
 #include <strata/robot/scan_pattern.hpp>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <random>
 #include <stdexcept>
 
 namespace strata::exploration {
@@ -61,6 +63,71 @@ std::optional<GainResult> ViewpointSelector::gain_at(const mapping::RaycastGrid&
   return gain_.evaluate(grid, *T);
 }
 
+void ViewpointSelector::exclude_near(std::vector<Exclusion> discs) {
+  for (const Exclusion& e : discs) {
+    if (!(e.radius >= 0.0) || !std::isfinite(e.radius) || !e.point.allFinite()) {
+      throw std::invalid_argument("ViewpointSelector::exclude_near: a disc needs a finite point and radius >= 0");
+    }
+  }
+  excluded_ = std::move(discs);
+}
+
+void ViewpointSelector::drop_excluded(CandidateSet& set) const {
+  if (excluded_.empty()) return;
+  std::vector<Candidate> kept;
+  kept.reserve(set.candidates.size());
+  for (Candidate& c : set.candidates) {
+    const Eigen::Vector3d ground = c.sensor - Eigen::Vector3d(0.0, 0.0, sensor_height_);
+    bool near = false;
+    for (const Exclusion& e : excluded_) {
+      const Eigen::Vector3d& p = e.point;
+      if ((p.head<2>() - ground.head<2>()).squaredNorm() <= e.radius * e.radius &&
+          std::abs(p.z() - ground.z()) < 0.5) {
+        near = true;
+        break;
+      }
+    }
+    if (near) {
+      ++set.stats.excluded;
+    } else {
+      kept.push_back(std::move(c));
+    }
+  }
+  set.candidates = std::move(kept);
+}
+
+// The sample when the caller judges admissibility, asked lazily (it costs a footprint test):
+// candidates drawn in the seeded random order until `samples` admissible ones are found; for
+// nearest-frontier the cheapest admissible one.
+std::vector<std::size_t> ViewpointSelector::admissible_sample(const std::vector<Candidate>& cands, bool nearest,
+                                                              std::uint64_t seed, CandidateStats& stats) const {
+  std::vector<std::size_t> idx(cands.size());
+  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
+  std::vector<std::size_t> picked;
+  if (nearest) {
+    std::stable_sort(idx.begin(), idx.end(),
+                     [&](std::size_t a, std::size_t b) { return cands[a].travel_cost < cands[b].travel_cost; });
+    for (const std::size_t i : idx) {
+      if (admissible_(cands[i])) return {i};
+      ++stats.inadmissible;
+    }
+    return {};
+  }
+  const std::size_t want = static_cast<std::size_t>(params_.candidates.samples);
+  std::mt19937_64 rng(seed);
+  for (std::size_t i = 0; i < idx.size() && picked.size() < want; ++i) {
+    const std::size_t j = i + static_cast<std::size_t>(rng() % (idx.size() - i));
+    std::swap(idx[i], idx[j]);
+    if (admissible_(cands[idx[i]])) {
+      picked.push_back(idx[i]);
+    } else {
+      ++stats.inadmissible;
+    }
+  }
+  std::sort(picked.begin(), picked.end());
+  return picked;
+}
+
 Decision ViewpointSelector::decide(const mapping::MlsMap& map, const ExplorationLayer& layer,
                                    const mapping::TraversabilityMap& traversability,
                                    const Eigen::Isometry3d& T_world_base, std::uint64_t decision,
@@ -88,6 +155,7 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
   t0 = std::chrono::steady_clock::now();
   const mapping::RaycastGrid grid(map);
   out.candidates = generate_candidates(grid, out.frontiers, traversability, *costs, sensor_height_, params_.candidates);
+  drop_excluded(out.candidates);
   out.seconds.candidates = seconds_since(t0);
   const std::vector<Candidate>& cands = out.candidates.candidates;
   if (cands.empty()) {
@@ -100,9 +168,15 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
   t0 = std::chrono::steady_clock::now();
   const bool nearest = params_.utility.strategy == Strategy::nearest_frontier;
   const std::uint64_t seed = params_.candidates.seed + 0x9E3779B97F4A7C15ull * decision;
-  const std::vector<std::size_t> picked =
+  std::vector<std::size_t> picked =
       nearest ? sample_candidates(cands.size(), cands.size(), seed)
               : sample_candidates(cands.size(), static_cast<std::size_t>(params_.candidates.samples), seed);
+  if (admissible_) picked = admissible_sample(cands, nearest, seed, out.candidates.stats);
+  if (picked.empty()) {
+    out.seconds.gain = seconds_since(t0);
+    out.seconds.total = seconds_since(t_start);
+    return out;
+  }
   for (const std::size_t i : picked) {
     Evaluation e;
     e.candidate = i;

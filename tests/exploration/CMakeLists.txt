@@ -7,6 +7,7 @@ strata_add_test_suite(exploration
     travel_costs_test.cpp
     candidates_test.cpp
     viewpoint_selector_test.cpp
+    explorer_test.cpp
   DEPS strata::exploration strata::sim strata::robot strata::planning strata::mapping strata::data
 )
 target_compile_definitions(exploration_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -73,6 +73,8 @@ struct CandidateStats {
   std::size_t merged = 0;           ///< Distinct patches the beams found.
   std::size_t no_line_of_sight = 0; ///< Dropped: no frontier visible from the sensor position.
   std::size_t too_little_unseen = 0;///< Dropped: below min_unseen_area.
+  std::size_t excluded = 0;         ///< Dropped by the caller (ViewpointSelector::exclude_near).
+  std::size_t inadmissible = 0;     ///< Dropped by the caller (ViewpointSelector::set_admissible).
 };
 
 struct CandidateSet {

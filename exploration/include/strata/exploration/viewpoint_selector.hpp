@@ -17,6 +17,7 @@
 
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -73,6 +74,22 @@ class ViewpointSelector {
   std::optional<GainResult> gain_at(const mapping::RaycastGrid& grid, const mapping::PatchRef& patch,
                                     double yaw);
 
+  /// A disc around a point (map frame [m]) where no candidate may stand.
+  struct Exclusion {
+    Eigen::Vector3d point = Eigen::Vector3d::Zero();
+    double radius = 0.0;
+  };
+  /// Candidates whose ground point lies within one of `discs` (horizontally, and within 0.5 m
+  /// in height) are left out of every later decision before sampling: the loop's places
+  /// already scanned from and viewpoints that no path reached.
+  /// @throws std::invalid_argument on a negative or non-finite radius.
+  void exclude_near(std::vector<Exclusion> discs);
+  /// Candidates for which `fn` says false are not evaluated: the sample is drawn in its seeded
+  /// random order until `samples` admissible ones are found (nearest-frontier: the cheapest
+  /// admissible one is the only evaluation); `fn` is asked only as far as that needs. The loop
+  /// asks the planner whether the robot's footprint fits there. Empty: all pass.
+  void set_admissible(std::function<bool(const Candidate&)> fn) { admissible_ = std::move(fn); }
+
   const ExplorationParams& params() const { return params_; }
   const robot::RobotModel& model() const { return model_; }
   /// Height of the sensor above the ground [m] (sensor_height(model)).
@@ -80,11 +97,16 @@ class ViewpointSelector {
 
  private:
   static const ExplorationParams& checked(const ExplorationParams& params);
+  void drop_excluded(CandidateSet& set) const;
+  std::vector<std::size_t> admissible_sample(const std::vector<Candidate>& cands, bool nearest, std::uint64_t seed,
+                                             CandidateStats& stats) const;
 
   robot::RobotModel model_;
   ExplorationParams params_;
   GainEvaluator gain_;
   double sensor_height_;
+  std::vector<Exclusion> excluded_;
+  std::function<bool(const Candidate&)> admissible_;
 };
 
 }  // namespace strata::exploration

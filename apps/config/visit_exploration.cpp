@@ -1,0 +1,71 @@
+#include "visit_exploration.hpp"
+
+#include "visit_mapping.hpp"
+#include "visit_planning.hpp"
+#include "visit_sim.hpp"
+
+namespace strata::apps::config {
+
+void visit(Visitor& v, exploration::FrontierParams& p) {
+  v.value("explored_entropy", p.explored_entropy);
+  v.value("stagnation_observations", p.stagnation_observations);
+  v.value("min_entropy_decrease", p.min_entropy_decrease);
+  v.value("min_frontier_cluster", p.min_frontier_cluster);
+}
+
+void visit(Visitor& v, exploration::TravelParams& p) {
+  v.section("cost", p.cost);
+  v.value("start_search_radius", p.start_search_radius);
+}
+
+// The beam and fan elevations are lists and keep their defaults (the YAML subset has no lists).
+void visit(Visitor& v, exploration::CandidateParams& p) {
+  v.value("beam_azimuths", p.beam_azimuths);
+  v.value("min_beam_distance", p.min_beam_distance);
+  v.value("max_beam_distance", p.max_beam_distance);
+  v.value("sensor_height_tolerance", p.sensor_height_tolerance);
+  v.value("frontier_stride", p.frontier_stride);
+  v.value("min_unseen_area", p.min_unseen_area);
+  v.value("unseen_azimuths", p.unseen_azimuths);
+  v.value("unseen_range", p.unseen_range);
+  v.value("samples", p.samples);
+  v.value("seed", p.seed);
+}
+
+void visit(Visitor& v, exploration::GainParams& p) {
+  v.value("unknown_cell_gain", p.unknown_cell_gain);
+  v.value("unknown_band", p.unknown_band);
+  v.section("noise", p.noise);
+}
+
+void visit(Visitor& v, exploration::UtilityParams& p) {
+  using exploration::Strategy;
+  v.value("alpha", p.alpha);
+  v.enumeration("strategy", p.strategy,
+                {{Strategy::paper, "paper"},
+                 {Strategy::nearest_frontier, "nearest-frontier"},
+                 {Strategy::max_gain, "max-gain"}});
+}
+
+void visit(Visitor& v, exploration::ExplorationParams& p) {
+  v.section("frontier", p.frontier);
+  v.section("travel", p.travel);
+  v.section("candidates", p.candidates);
+  v.section("gain", p.gain);
+  v.section("utility", p.utility);
+  v.section("scan_pattern", p.scan_pattern);
+}
+
+void visit(Visitor& v, exploration::LoopParams& p) {
+  v.value("scan_interval", p.scan_interval);
+  v.value("explored_scan_interval", p.explored_scan_interval);
+  v.value("max_scans", p.max_scans);
+  v.value("max_decisions", p.max_decisions);
+  v.value("useless_gain_ratio", p.useless_gain_ratio);
+  v.value("blocked_radius", p.blocked_radius);
+  v.value("failed_radius", p.failed_radius);
+  v.value("max_failures_per_decision", p.max_failures_per_decision);
+  v.value("stand_radius", p.stand_radius);
+}
+
+}  // namespace strata::apps::config

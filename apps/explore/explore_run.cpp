@@ -1,0 +1,187 @@
+#include "explore/explore_run.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <stdexcept>
+#include <strata/robot/robot_model.hpp>
+#include <strata/sim/ground_truth.hpp>
+#include <strata/sim/simulated_robot.hpp>
+#include <strata/sim/world.hpp>
+
+#include "explore/explore_outputs.hpp"
+#include "run/interrupt.hpp"
+#include "run/output_folder.hpp"
+
+namespace strata::apps {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+std::string source_file(const char* relative) {
+  return (std::filesystem::path(STRATA_SOURCE_DIR) / relative).string();
+}
+
+void require_file(const std::string& path, const char* what) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw std::invalid_argument(std::string(what) + " '" + path + "' does not exist");
+  }
+}
+
+}  // namespace
+
+void resolve_defaults(ExploreOptions& o) {
+  if (o.world.empty()) o.world = source_file("data/worlds/indoor.sdf");
+  if (o.robot.empty()) o.robot = source_file("data/robots/pioneer2at.urdf");
+  require_file(o.world, "--world");
+  require_file(o.robot, "--robot");
+}
+
+config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotModel& model) {
+  config::StackConfig c;
+  // The robot's own size and sensor; a --config file may still override them.
+  exploration::ExplorerParams fitted;
+  fitted.planner = c.planner;
+  fitted.pipeline = c.pipeline;
+  fitted = exploration::params_for(model, fitted);
+  c.planner = fitted.planner;
+  c.pipeline = fitted.pipeline;
+  c.pipeline.insert.max_range = model.laser().max_range;
+  c.sim.robot.seed = o.seed;
+  c.sim.robot.lidar.seed = o.seed;
+  c.exploration.candidates.seed = o.seed;
+  c.planner.seed = static_cast<std::uint32_t>(o.seed);
+  if (!o.config.empty()) config::load_config(o.config, c);
+  if (o.strategy) {
+    const auto s = exploration::parse_strategy(*o.strategy);
+    if (!s) throw std::invalid_argument("--strategy must be paper, nearest-frontier or max-gain, got '" + *o.strategy + "'");
+    c.exploration.utility.strategy = *s;
+  }
+  if (o.alpha) c.exploration.utility.alpha = *o.alpha;
+  if (o.max_scans) c.loop.max_scans = *o.max_scans;
+  if (o.no_noise) {
+    c.sim.robot.odometry = {0.0, 0.0, 0.0};
+    c.sim.robot.lidar.noise = false;
+  }
+  c.pipeline.traversability = c.planner.traversability;
+  c.exploration.travel.cost = c.planner.cost;
+  return c;
+}
+
+const std::vector<std::string>& explore_outputs() {
+  static const std::vector<std::string> names{
+      "map.mls",         "map.ply",          "map_height.png", "map_traversability.png", "map_exploration.png",
+      "trajectory.tum",  "ground_truth.tum", "metrics.csv",    "decisions.csv",          "paths.json",
+      "graph.g2o",       "report.html",      "summary.json"};
+  return names;
+}
+
+ExploreRun run_explore(const ExploreOptions& options) {
+  const auto t_start = Clock::now();
+  ExploreRun run;
+  run.options = options;
+  resolve_defaults(run.options);
+  const ExploreOptions& o = run.options;
+  const robot::RobotModel model = robot::load_robot_model(o.robot);
+  run.config = explore_config(o, model);
+  exploration::ExplorerParams params;
+  params.exploration = run.config.exploration;
+  params.loop = run.config.loop;
+  params.planner = run.config.planner;
+  params.pipeline = run.config.pipeline;
+  const std::string problem = exploration::validate(params);
+  if (!problem.empty()) throw std::invalid_argument("configuration: " + problem);
+  if (!std::isfinite(o.x) || !std::isfinite(o.y) || !std::isfinite(o.yaw)) {
+    throw std::invalid_argument("--start must be finite");
+  }
+
+  const sim::RayCaster world(sim::load_world(o.world));
+  sim::SimRobotParams robot_params = run.config.sim.robot;
+  sim::SimulatedRobot robot(world, model, o.x, o.y, o.yaw, robot_params);
+  run.T_world_map = robot.T_world_odom_for_evaluation();  // the map frame is where odometry started
+
+  // The reference of coverage: the world's ground truth, reachable from the start.
+  sim::GroundTruthParams gt = run.config.sim.ground_truth;
+  gt.map = run.config.pipeline.map;
+  exploration::CoverageParams cp;
+  cp.traversability = run.config.planner.traversability;
+  cp.cost = run.config.planner.cost;
+  const Eigen::Vector3d start_ground = robot.true_pose_for_evaluation() * Eigen::Vector3d(0, 0, model.ground_z());
+  const exploration::CoverageReference reference(sim::ground_truth_map(world, gt), start_ground, cp);
+  run.reference_patches = reference.size();
+
+  prepare_output_folder(o.out, explore_outputs(), o.force);
+
+  exploration::Explorer explorer(robot, params);
+  const Eigen::Isometry3d T_map_world = run.T_world_map.inverse();
+  explorer.on_scan = [&](const exploration::ScanEvent& e) {
+    ScanRow row;
+    row.scan = e.scan;
+    row.time = e.time;
+    row.distance = e.distance;
+    row.viewpoints = e.viewpoints;
+    row.at_viewpoint = e.at_viewpoint;
+    row.patches = explorer.pipeline().map().patch_count();
+    row.coverage = reference.coverage(explorer.pipeline().map(), explorer.layer(), T_map_world);
+    row.verdict = estimation::to_string(e.report->verdict);
+    row.stamp = e.time;
+    row.T_map_base = e.report->T_map_base;
+    row.T_world_base_true = robot.true_pose_for_evaluation();
+    run.scans.push_back(row);
+  };
+  explorer.on_decision = [&](const exploration::DecisionEvent& e) {
+    DecisionRow row;
+    row.decision = e.decision;
+    row.scan = e.scan;
+    const exploration::Decision& d = *e.decision_data;
+    row.candidates = static_cast<int>(d.candidates.candidates.size());
+    row.evaluated = static_cast<int>(d.evaluated.size());
+    row.clusters = static_cast<int>(d.frontiers.clusters.size());
+    row.chosen = e.chosen.has_value();
+    row.seconds = e.seconds;
+    if (e.chosen) {
+      const exploration::Evaluation& ev = d.evaluated[*e.chosen];
+      row.viewpoint = e.viewpoint;
+      row.gain = ev.gain;
+      row.cost = ev.cost;
+      row.utility = ev.utility;
+      row.plan_status = planning::to_string(e.plan.status);
+      row.plan_message = e.plan.message;
+      row.path = e.plan.waypoints;
+    }
+    run.decisions.push_back(row);
+    if (o.quiet) return;
+    const ScanRow* last = run.scans.empty() ? nullptr : &run.scans.back();
+    std::printf("decision %3d: %4d candidates, viewpoint %s, scans %d, distance %.1f m, coverage %.3f, "
+                "patches %zu, %.2f s\n",
+                row.decision, row.candidates,
+                row.chosen ? ("(" + std::to_string(row.viewpoint.x()).substr(0, 6) + ", " +
+                              std::to_string(row.viewpoint.y()).substr(0, 6) + ")").c_str()
+                           : "none",
+                last ? last->scan + 1 : 0, last ? last->distance : 0.0, last ? last->coverage : 0.0,
+                last ? last->patches : std::size_t{0}, row.seconds);
+    std::fflush(stdout);
+  };
+  const InterruptRequest interrupt;
+  explorer.stop_requested = [] { return InterruptRequest::requested(); };
+  run.result = explorer.run();
+  if (InterruptRequest::requested()) run.result.terminated_reason = "interrupted";
+
+  run.coverage = reference.coverage(explorer.pipeline().map(), explorer.layer(), T_map_world);
+  run.map_error = reference.map_error(explorer.pipeline().map(), T_map_world);
+  // Localization: the estimate of every scan against the truth in the map frame.
+  const std::vector<Eigen::Isometry3d> estimate = explorer.pipeline().trajectory();
+  double sum = 0.0;
+  for (std::size_t k = 0; k < estimate.size() && k < run.scans.size(); ++k) {
+    run.scans[k].T_map_base = estimate[k];
+    const Eigen::Vector3d truth = (T_map_world * run.scans[k].T_world_base_true).translation();
+    sum += (estimate[k].translation() - truth).squaredNorm();
+  }
+  run.localization_ape = estimate.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(estimate.size()));
+  run.wall_seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
+  write_explore_outputs(run, explorer);
+  return run;
+}
+
+}  // namespace strata::apps

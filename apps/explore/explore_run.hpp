@@ -1,0 +1,85 @@
+#pragma once
+/// @file What `strata explore` runs: a simulated robot in a world, the exploration loop on it,
+/// and the record of the run (every scan and decision) that the outputs are written from.
+
+#include <strata/exploration/coverage.hpp>
+#include <strata/exploration/explorer.hpp>
+#include <strata/planning/mls_planner.hpp>
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/stack_config.hpp"
+
+namespace strata::apps {
+
+struct ExploreOptions {
+  std::string world;   ///< SDF file; empty: data/worlds/indoor.sdf of the source tree.
+  std::string robot;   ///< URDF file; empty: data/robots/pioneer2at.urdf.
+  double x = 0.0, y = 0.0, yaw = 0.0;  ///< Start in the world [m, rad].
+  std::string config;  ///< YAML file; empty: the defaults.
+  std::optional<std::string> strategy;  ///< Overrides the configuration's.
+  std::optional<double> alpha;
+  std::uint64_t seed = 1;  ///< Of the robot's odometry and laser noise and of the sampling.
+  std::optional<int> max_scans;
+  bool no_noise = false;   ///< Exact odometry and laser.
+  bool quiet = false;      ///< No line per decision.
+  std::string out = "out/explore";
+  bool force = false;
+};
+
+/// The defaults of the source tree, with what the options override.
+void resolve_defaults(ExploreOptions& options);
+
+/// The configuration a run uses: the defaults, the robot's own size and sensor (footprint,
+/// base height), the --config file, then the flags.
+config::StackConfig explore_config(const ExploreOptions& options, const robot::RobotModel& model);
+
+/// One row of metrics.csv.
+struct ScanRow {
+  double time = 0, distance = 0, coverage = 0;
+  int scan = 0, viewpoints = 0;
+  std::size_t patches = 0;
+  bool at_viewpoint = false;
+  std::string verdict;
+  double stamp = 0;
+  Eigen::Isometry3d T_map_base = Eigen::Isometry3d::Identity();    ///< Estimated at the scan.
+  Eigen::Isometry3d T_world_base_true = Eigen::Isometry3d::Identity();
+};
+
+/// One row of decisions.csv.
+struct DecisionRow {
+  int decision = 0, scan = 0, candidates = 0, evaluated = 0, clusters = 0;
+  bool chosen = false;
+  Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();
+  double gain = 0, cost = 0, utility = 0, seconds = 0;
+  std::string plan_status, plan_message;
+  std::vector<Eigen::Vector3d> path;
+};
+
+struct ExploreRun {
+  ExploreOptions options;
+  config::StackConfig config;
+  exploration::ExplorationResult result;
+  std::vector<ScanRow> scans;
+  std::vector<DecisionRow> decisions;
+  Eigen::Isometry3d T_world_map = Eigen::Isometry3d::Identity();  ///< From the simulator.
+  std::size_t reference_patches = 0;
+  double coverage = 0.0;
+  exploration::MapError map_error;
+  double localization_ape = 0.0;
+  double wall_seconds = 0.0;
+  std::vector<std::string> written;
+};
+
+/// The files explore writes (the output folder's check for an earlier run).
+const std::vector<std::string>& explore_outputs();
+
+/// Runs the exploration and writes every output into options.out.
+/// @throws std::invalid_argument / std::runtime_error (one line) on bad input, before any work
+/// where it can be checked before.
+ExploreRun run_explore(const ExploreOptions& options);
+
+}  // namespace strata::apps

@@ -1,0 +1,150 @@
+#pragma once
+/// @file The exploration loop (DESIGN.md section 5, paper section 3): scan, decide, plan, drive
+/// with scans on the way, localize and insert every scan through the mapping pipeline, re-validate
+/// and replan, until no candidate viewpoint is left.
+
+#include <strata/estimation/mapping_pipeline.hpp>
+#include <strata/exploration/exploration_params.hpp>
+#include <strata/exploration/viewpoint_selector.hpp>
+#include <strata/planning/mls_planner.hpp>
+#include <strata/robot/robot.hpp>
+
+#include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace strata::exploration {
+
+/// How the loop drives and when it scans.
+struct LoopParams {
+  /// On the way to a viewpoint the robot stops for a 3D scan every this many metres [m] while
+  /// it drives over ground that is not yet explored (DESIGN.md 5: consecutive scans overlap
+  /// enough to register).
+  double scan_interval = 2.0;
+  /// The same over explored ground [m]; 0: no scan there. The map already holds most of what
+  /// such a scan sees, but without it odometry drifts unchecked: the simulator's default heading
+  /// noise (1 deg/m) puts the robot 0.14 m off its path after 4 m and 0.9 m after 10 m, more
+  /// than a door leaves.
+  double explored_scan_interval = 2.0;
+  int max_scans = 200;      ///< The run ends after this many scans ("max scans").
+  int max_decisions = 200;  ///< ...or this many decisions ("max decisions").
+  /// A viewpoint is dropped on the way when a scan leaves it less than this share of the gain
+  /// it had when chosen ("useless"); the loop then chooses anew.
+  double useless_gain_ratio = 0.2;
+  /// Candidates closer than this to a place the robot scanned from are left out of later
+  /// decisions [m]: a second scan there would see what the first saw.
+  double blocked_radius = 0.3;
+  /// The same around a viewpoint that no path reached, or where the robot met too steep
+  /// ground [m]: the candidates near it mostly sit behind the same obstacle.
+  double failed_radius = 1.0;
+  /// Chosen viewpoints that fail (no plan, or the robot stopped) before the loop gives up on
+  /// the decision and ends ("stuck").
+  int max_failures_per_decision = 8;
+  /// The ground under the robot is entered into every scan as measured points over a disc of
+  /// this radius around the base [m]; the laser cannot see it, and the robot stands there.
+  /// 0: the footprint's half diagonal plus one cell. With the first scan the disc reaches out to
+  /// where the lowest laser line meets level ground (the robot is assumed to start on level
+  /// ground that far; nothing closer could be seen).
+  double stand_radius = 0.0;
+};
+
+/// Empty when usable, otherwise a one-line description of the first bad value.
+std::string validate(const LoopParams& params);
+
+/// Everything the loop runs with.
+struct ExplorerParams {
+  ExplorationParams exploration;
+  LoopParams loop;
+  planning::PlannerParams planner;
+  estimation::MappingPipelineParams pipeline;
+};
+
+/// Empty when usable, otherwise a one-line description of the first bad value.
+std::string validate(const ExplorerParams& params);
+
+/// The planner's footprint and robot height from the robot's collision geometry (its bounding
+/// box, centred on the base), so any URDF of DESIGN.md section 6's shape plans with its own size.
+planning::Footprint footprint_of(const robot::RobotModel& model, const planning::Footprint& base = {});
+
+/// `base` fitted to a robot: the planner's footprint (footprint_of), the robot radius and
+/// height of traversability (in the planner's and the pipeline's copy) and the pipeline's base
+/// height above the ground contact.
+ExplorerParams params_for(const robot::RobotModel& model, ExplorerParams base = {});
+
+/// One scan of the run, as reported to the caller.
+struct ScanEvent {
+  int scan = 0;                 ///< Its number, from 0.
+  double time = 0.0;            ///< Robot clock [s].
+  double distance = 0.0;        ///< Travelled so far, by odometry [m].
+  int viewpoints = 0;           ///< Viewpoints reached so far.
+  bool at_viewpoint = false;    ///< Taken at a viewpoint (or the start), not on the way.
+  const estimation::ScanReport* report = nullptr;  ///< The pipeline's account.
+};
+
+/// One decision of the run.
+struct DecisionEvent {
+  int decision = 0;   ///< Its number, from 0.
+  int scan = 0;       ///< The last scan before it.
+  const Decision* decision_data = nullptr;
+  /// The chosen candidate's evaluation (an index into decision_data->evaluated) after the
+  /// loop skipped blocked ones; nullopt when none was left.
+  std::optional<std::size_t> chosen;
+  Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();  ///< Chosen, map frame [m].
+  planning::PlanResult plan;  ///< The path planned to it (empty when planning failed).
+  double seconds = 0.0;       ///< Compute of the decision and the plan [s].
+};
+
+struct ExplorationResult {
+  /// "no candidates" (finished by itself), "max scans", "max decisions", "stuck" (every chosen
+  /// viewpoint failed), "fall", "collision", "interrupted".
+  std::string terminated_reason;
+  std::string detail;  ///< One line on what ended it, where there is more to say.
+  double distance = 0.0;  ///< By odometry [m].
+  int viewpoints = 0, scans = 0, decisions = 0, falls = 0, collisions = 0, replans = 0;
+  std::vector<double> decision_seconds;  ///< Compute per decision (choice and plan) [s].
+  double compute_seconds = 0.0;  ///< Every computation of the loop (pipeline, decisions, plans).
+  std::vector<Eigen::Vector3d> viewpoints_chosen;  ///< Map frame, in order.
+  std::vector<Eigen::Vector3d> scan_positions;     ///< Map frame (the pipeline's estimate).
+  std::vector<Eigen::Vector3d> odometry_path;      ///< Where the robot drove, map frame.
+  std::vector<double> scan_stamps;                 ///< Robot clock of each scan [s].
+};
+
+/// Runs the exploration loop on a robot. Owns the mapping pipeline, the explored / frontier
+/// layer and the planner (both attached to the pipeline). Not thread-safe.
+class Explorer {
+ public:
+  /// @throws std::invalid_argument when validate(params) reports a problem or the robot cannot
+  /// scan the pattern.
+  Explorer(robot::Robot& robot, const ExplorerParams& params = {});
+  ~Explorer();
+  Explorer(const Explorer&) = delete;
+  Explorer& operator=(const Explorer&) = delete;
+
+  std::function<void(const ScanEvent&)> on_scan;          ///< After every scan.
+  std::function<void(const DecisionEvent&)> on_decision;  ///< After every decision.
+  /// Asked between steps; true ends the run ("interrupted") after the current step.
+  std::function<bool()> stop_requested;
+
+  /// Explores until no candidate is left or a limit, a fall, a collision or stop_requested
+  /// ends it.
+  /// @throws std::runtime_error when the robot does not stand on traversable ground after the
+  /// first scan (nothing can be planned from there).
+  ExplorationResult run();
+
+  const estimation::MappingPipeline& pipeline() const;
+  const ExplorationLayer& layer() const;
+  const planning::MlsPlanner& planner() const;
+  const ExplorerParams& params() const { return params_; }
+  /// The robot's pose in the map frame by the pipeline's estimate and odometry since.
+  Eigen::Isometry3d T_map_base() const;
+
+ private:
+  struct Impl;
+  ExplorerParams params_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace strata::exploration

@@ -1,0 +1,467 @@
+#include <strata/exploration/explorer.hpp>
+#include <strata/exploration/scan_rays.hpp>
+#include <strata/mapping/raycast_grid.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+
+#include "follow_path.hpp"
+
+namespace strata::exploration {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+double yaw_of(const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d x = T.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+// Points of the level ground under the base over a disc of `radius` [m], in the sensor frame
+// (the frame of a scan's points): a grid of half the cell side `res`, so that every cell the
+// disc covers gets points wherever the grid of the map lies under the robot.
+std::vector<Eigen::Vector3f> ground_disc(const robot::RobotModel& model, double radius, double res) {
+  const Eigen::Isometry3d T_sensor_base = model.T_base_sensor().inverse();
+  std::vector<Eigen::Vector3f> out;
+  const double step = 0.5 * res;
+  const int n = static_cast<int>(std::ceil(radius / step));
+  for (int i = -n; i <= n; ++i) {
+    for (int j = -n; j <= n; ++j) {
+      const Eigen::Vector3d p_base((i + 0.25) * step, (j + 0.25) * step, model.ground_z());
+      if (p_base.head<2>().norm() <= radius) out.push_back((T_sensor_base * p_base).cast<float>());
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string validate(const LoopParams& p) {
+  if (!(p.scan_interval >= 0.0) || !std::isfinite(p.scan_interval))
+    return "scan_interval must be finite and >= 0 (0: no scans on the way)";
+  if (!(p.explored_scan_interval >= 0.0) || !std::isfinite(p.explored_scan_interval))
+    return "explored_scan_interval must be finite and >= 0 (0: no scans on the way)";
+  if (p.max_scans < 1) return "max_scans must be >= 1, got " + std::to_string(p.max_scans);
+  if (p.max_decisions < 0) return "max_decisions must be >= 0, got " + std::to_string(p.max_decisions);
+  if (!(p.useless_gain_ratio >= 0.0 && p.useless_gain_ratio <= 1.0))
+    return "useless_gain_ratio must be in [0, 1]";
+  if (!(p.blocked_radius >= 0.0) || !std::isfinite(p.blocked_radius))
+    return "blocked_radius must be finite and >= 0";
+  if (!(p.failed_radius >= 0.0) || !std::isfinite(p.failed_radius))
+    return "failed_radius must be finite and >= 0";
+  if (p.max_failures_per_decision < 1) return "max_failures_per_decision must be >= 1";
+  if (!(p.stand_radius >= 0.0) || !std::isfinite(p.stand_radius)) return "stand_radius must be finite and >= 0";
+  return {};
+}
+
+std::string validate(const ExplorerParams& p) {
+  std::string problem = validate(p.exploration);
+  if (!problem.empty()) return "exploration." + problem;
+  problem = validate(p.loop);
+  if (!problem.empty()) return "loop." + problem;
+  problem = planning::validate(p.planner);
+  if (!problem.empty()) return "planner." + problem;
+  problem = estimation::validate(p.pipeline);
+  if (!problem.empty()) return "pipeline." + problem;
+  return {};
+}
+
+planning::Footprint footprint_of(const robot::RobotModel& model, const planning::Footprint& base) {
+  planning::Footprint f = base;
+  const robot::BodyBox& b = model.body();
+  f.length = 2.0 * std::max(std::abs(b.min.x()), std::abs(b.max.x()));
+  f.width = 2.0 * std::max(std::abs(b.min.y()), std::abs(b.max.y()));
+  f.robot_height = model.height();
+  return f;
+}
+
+ExplorerParams params_for(const robot::RobotModel& model, ExplorerParams p) {
+  p.planner.footprint = footprint_of(model, p.planner.footprint);
+  for (mapping::TraversabilityParams* t : {&p.planner.traversability, &p.pipeline.traversability}) {
+    t->robot_radius = 0.5 * p.planner.footprint.width;
+    t->robot_height = p.planner.footprint.robot_height;
+  }
+  p.pipeline.base_height = -model.ground_z();
+  // MCL refreshes its candidate patches as far as a change moves traversability.
+  p.pipeline.mcl.update_margin_cells = std::max(
+      p.pipeline.mcl.update_margin_cells,
+      mapping::change_reach(p.pipeline.traversability, p.pipeline.map.resolution));
+  return p;
+}
+
+struct Explorer::Impl {
+  robot::Robot& robot;
+  const ExplorerParams& params;
+  estimation::MappingPipeline pipeline;
+  ExplorationLayer layer;
+  ViewpointSelector selector;
+  std::unique_ptr<planning::MlsPlanner> planner;
+  std::vector<Eigen::Vector3f> stand_points;  // the ground under the robot, sensor frame
+  std::vector<Eigen::Vector3f> start_points;  // the same out to the laser's blind radius
+  ExplorationResult result;
+  Eigen::Isometry3d last_odom = Eigen::Isometry3d::Identity();
+  std::vector<Eigen::Vector3d> excluded;  // scanned from
+  std::vector<Eigen::Vector3d> failed;    // no path found
+  bool interrupted = false;
+
+  Impl(robot::Robot& r, const ExplorerParams& p)
+      : robot(r), params(p), pipeline(p.pipeline), layer(p.exploration.frontier),
+        selector(r.model(), p.exploration) {
+    const robot::RobotModel& model = r.model();
+    const double res = p.pipeline.map.resolution;
+    const planning::Footprint& f = p.planner.footprint;
+    const double radius =
+        p.loop.stand_radius > 0.0 ? p.loop.stand_radius : 0.5 * std::hypot(f.length, f.width) + res;
+    stand_points = ground_disc(model, radius, res);
+    // Where the lowest laser line first meets level ground around the robot; before the first
+    // scan nothing closer was ever seen.
+    const double tilt = std::abs(std::min(p.exploration.scan_pattern.tilt_min, -1e-3));
+    const double blind = std::min(sensor_height(model) / std::tan(tilt), 3.0) + 2.0 * res;
+    start_points = ground_disc(model, std::max(radius, blind), res);
+    last_odom = r.odometry();
+  }
+
+  Eigen::Isometry3d T_map_base() const { return pipeline.T_map_odom() * robot.odometry(); }
+  Eigen::Vector3d ground_point(const Eigen::Isometry3d& T) const {
+    return T * Eigen::Vector3d(0.0, 0.0, robot.model().ground_z());
+  }
+
+  void track_odometry() {
+    const Eigen::Isometry3d now = robot.odometry();
+    result.odometry_path.push_back(T_map_base().translation());
+    last_odom = now;
+  }
+
+  bool stop() const { return interrupted; }
+
+  void scan(bool at_viewpoint) {
+    const auto t0 = Clock::now();
+    const robot::RobotScan rs = robot.take_scan(params.exploration.scan_pattern);
+    estimation::ScanInput in;
+    in.points_sensor.reserve(rs.scan.points.size() + stand_points.size());
+    for (const auto& p : rs.scan.points) in.points_sensor.push_back(p);
+    const std::vector<Eigen::Vector3f>& ground = result.scans == 0 ? start_points : stand_points;
+    in.points_sensor.insert(in.points_sensor.end(), ground.begin(), ground.end());
+    in.T_odom_base = rs.T_odom_base;
+    in.T_base_sensor = rs.T_base_sensor;
+    in.stamp = rs.scan.stamp;
+    in.name = "scan" + std::to_string(result.scans);
+    const estimation::ScanReport report = pipeline.add_scan(in);
+    if (!planner) {  // the first scan: the map now has ground to plan on
+      planning::PlannerParams pp = params.planner;
+      pp.traversability = params.pipeline.traversability;
+      planner = std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
+      pipeline.attach(layer);
+      pipeline.attach(*planner);
+      const double h = selector.sensor_height();
+      selector.set_admissible([this, h](const Candidate& c) {
+        return planner->can_stand(c.sensor - Eigen::Vector3d(0.0, 0.0, h));
+      });
+    }
+    result.compute_seconds += seconds_since(t0);
+    const Eigen::Isometry3d T = report.T_map_base;
+    result.scan_positions.push_back(ground_point(T));
+    result.scan_stamps.push_back(in.stamp);
+    excluded.push_back(ground_point(T));
+    ++result.scans;
+    if (on_scan) {
+      ScanEvent e;
+      e.scan = result.scans - 1;
+      e.time = robot.time();
+      e.distance = result.distance;
+      e.viewpoints = result.viewpoints;
+      e.at_viewpoint = at_viewpoint;
+      e.report = &report;
+      on_scan(e);
+    }
+  }
+
+  std::function<void(const ScanEvent&)> on_scan;
+  std::function<void(const DecisionEvent&)> on_decision;
+  std::function<bool()> stop_requested;
+
+  // One decision and a path to its viewpoint; false when nothing is left to explore.
+  struct Goal {
+    Eigen::Vector3d viewpoint;
+    double yaw = 0.0;
+    double gain = 0.0;
+    std::vector<Eigen::Vector3d> waypoints;
+  };
+  std::optional<Goal> decide(int& failures);
+  planning::PlanResult plan_from_here(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, double yaw);
+  // Drives to the goal, scanning on the way; true when it got there.
+  bool drive(Goal& goal);
+  bool scan_due(double since_scan) const;
+  bool still_useful(const Goal& goal);
+  void end(const std::string& reason, const std::string& detail = {}) {
+    result.terminated_reason = reason;
+    result.detail = detail;
+  }
+};
+
+std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
+  while (true) {
+    if (stop_requested && stop_requested()) {
+      end("interrupted");
+      return std::nullopt;
+    }
+    if (result.decisions >= params.loop.max_decisions) {
+      end("max decisions");
+      return std::nullopt;
+    }
+    const auto t0 = Clock::now();
+    std::vector<ViewpointSelector::Exclusion> discs;
+    for (const Eigen::Vector3d& p : excluded) discs.push_back({p, params.loop.blocked_radius});
+    for (const Eigen::Vector3d& p : failed) discs.push_back({p, params.loop.failed_radius});
+    selector.exclude_near(std::move(discs));
+    const Eigen::Isometry3d T = T_map_base();
+    const Decision d = selector.decide(pipeline.map(), layer, pipeline.traversability(), T,
+                                       static_cast<std::uint64_t>(result.decisions), &planner->graph());
+    DecisionEvent e;
+    e.decision = result.decisions++;
+    e.scan = result.scans - 1;
+    e.decision_data = &d;
+    e.chosen = d.chosen;
+    std::optional<Goal> goal;
+    if (d.chosen) {
+      const Candidate& c = *d.best();
+      Goal g;
+      g.viewpoint = c.sensor - Eigen::Vector3d(0.0, 0.0, selector.sensor_height());
+      g.yaw = yaw_of(d.T_world_goal);
+      g.gain = d.evaluated[*d.chosen].gain;
+      e.viewpoint = g.viewpoint;
+      const Eigen::Vector3d start = ground_point(T);
+      e.plan = plan_from_here(start, g.viewpoint, yaw_of(T));
+      bool ok = e.plan.status == planning::PlanStatus::exact;
+      if (!ok) {
+        // OMPL found no path in its time: straight segments along the Dijkstra's patch path.
+        std::vector<Eigen::Vector3d> along;
+        along.push_back(start);
+        for (const mapping::PatchRef& ref : d.path) {
+          const Eigen::Vector2d xy = pipeline.map().cell_center(ref.cell);
+          along.emplace_back(xy.x(), xy.y(), pipeline.map().patches(ref.cell)[ref.index].mean);
+        }
+        along.push_back(g.viewpoint);
+        planning::PlanResult fallback = straight_segments_along(*planner, along, yaw_of(T));
+        // As plan_from_here: where the footprint does not fit at the exact heading, turn anyway.
+        if (fallback.status != planning::PlanStatus::exact) fallback = straight_segments_along(*planner, along, std::nullopt);
+        if (fallback.status == planning::PlanStatus::exact) {
+          fallback.message = std::string("OMPL: ") + planning::to_string(e.plan.status) + "; " + e.plan.message +
+                             "; following the patch path";
+          e.plan = fallback;
+          ok = true;
+        }
+      }
+      if (ok) {
+        g.waypoints = e.plan.waypoints;
+        goal = g;
+      } else {
+        // Candidates near one that no path reaches share its obstacle: leave them all out.
+        failed.push_back(g.viewpoint);
+        ++failures;
+      }
+    }
+    e.seconds = seconds_since(t0);
+    result.compute_seconds += e.seconds;
+    result.decision_seconds.push_back(e.seconds);
+    if (on_decision) on_decision(e);
+    if (!d.chosen) {
+      end("no candidates");
+      return std::nullopt;
+    }
+    if (goal) {
+      result.viewpoints_chosen.push_back(goal->viewpoint);
+      return goal;
+    }
+    if (failures >= params.loop.max_failures_per_decision) {
+      end("stuck", "no path to " + std::to_string(failures) + " viewpoints in a row, " +
+                       std::to_string(d.candidates.candidates.size()) + " candidates left");
+      return std::nullopt;
+    }
+  }
+}
+
+// The robot stands where it stands, but the map's cells may make its footprint at its exact
+// heading touch a wall it passed within a few centimetres (a door), so that no turn is allowed
+// there. Then the plan starts a little ahead along the heading (driving straight on needs no
+// turn), and failing that as if the robot could turn where it is.
+planning::PlanResult Explorer::Impl::plan_from_here(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                                                    double yaw) {
+  planning::PlanResult r = planner->plan(start, goal, yaw);
+  if (r.status != planning::PlanStatus::invalid_start) return r;
+  const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
+  const double res = pipeline.map().resolution();
+  for (double d = res; d <= 0.5 + 1e-9; d += res) {
+    const Eigen::Vector3d ahead = start + d * heading;
+    if (!planner->check_path({start, ahead}, yaw).valid) continue;
+    planning::PlanResult moved = planner->plan(ahead, goal, yaw);
+    if (moved.status == planning::PlanStatus::invalid_start) continue;
+    if (moved.status == planning::PlanStatus::exact) {
+      moved.waypoints.insert(moved.waypoints.begin(), start);
+      moved.length += d;
+      moved.message = "starts " + std::to_string(d).substr(0, 4) + " m ahead: no room to turn here";
+    }
+    return moved;
+  }
+  // The nearest place within 0.4 m the footprint fits at, reached by a short straight move.
+  for (double d = res; d <= 0.4 + 1e-9; d += res) {
+    for (int k = 0; k < 16; ++k) {
+      const double a = yaw + k * M_PI / 8.0;
+      const Eigen::Vector3d from = start + Eigen::Vector3d(d * std::cos(a), d * std::sin(a), 0.0);
+      planning::PlanResult moved = planner->plan(from, goal);
+      if (moved.status == planning::PlanStatus::invalid_start) continue;
+      if (moved.status == planning::PlanStatus::exact) {
+        moved.waypoints.insert(moved.waypoints.begin(), start);
+        moved.length += d;
+        moved.message = "starts " + std::to_string(d).substr(0, 4) + " m away: the footprint does not fit here";
+      }
+      return moved;
+    }
+  }
+  return planner->plan(start, goal);
+}
+
+bool Explorer::Impl::scan_due(double since_scan) const {
+  const std::optional<mapping::PatchRef> here = planner->patch_at(ground_point(T_map_base()));
+  const std::optional<PatchState> s = here ? layer.state(*here) : std::nullopt;
+  const bool explored = s && *s == PatchState::explored;
+  const double interval = explored ? params.loop.explored_scan_interval : params.loop.scan_interval;
+  return interval > 0.0 && since_scan >= interval - 1e-6;
+}
+
+bool Explorer::Impl::still_useful(const Goal& goal) {
+  const std::optional<mapping::PatchRef> ref = planner->patch_at(goal.viewpoint);
+  if (!ref) return false;
+  const mapping::RaycastGrid grid(pipeline.map());
+  const auto g = selector.gain_at(grid, *ref, goal.yaw);
+  return g && g->gain >= params.loop.useless_gain_ratio * goal.gain;
+}
+
+bool Explorer::Impl::drive(Goal& goal) {
+  double since_scan = 0.0;
+  std::size_t next = 1;  // waypoint driven to
+  const double piece = 0.5;
+  while (next < goal.waypoints.size()) {
+    if (stop_requested && stop_requested()) {
+      interrupted = true;
+      return false;
+    }
+    const Eigen::Isometry3d T = T_map_base();
+    const Eigen::Vector3d here = ground_point(T);
+    const Eigen::Vector3d target = goal.waypoints[next];
+    const double left = (target - here).head<2>().norm();
+    double step = left;
+    const double interval = params.loop.scan_interval;
+    if (interval > 0.0) step = std::min(left, std::max(interval - since_scan, piece));
+    Eigen::Vector3d to = target;
+    if (step < left - 1e-6) to = here + (target - here) * (step / left);
+    // Odometry frame goal: the pipeline's latest correction maps it.
+    const Eigen::Vector3d to_odom = pipeline.T_map_odom().inverse() * to;
+    const robot::FollowResult f = robot.follow_segment(to_odom.head<2>());
+    result.distance += f.distance;
+    since_scan += f.distance;
+    track_odometry();
+    if (f.reason == robot::StopReason::fall) {
+      ++result.falls;
+      end("fall", f.detail);
+      return false;
+    }
+    if (f.reason == robot::StopReason::collision) {
+      ++result.collisions;
+      end("collision", f.detail);
+      return false;
+    }
+    if (f.reason == robot::StopReason::too_steep) {
+      failed.push_back(goal.viewpoint);
+      scan(false);
+      return false;
+    }
+    if (step >= left - 1e-6) ++next;
+    if (next >= goal.waypoints.size()) break;
+    if (!scan_due(since_scan)) continue;
+    if (result.scans >= params.loop.max_scans) {
+      end("max scans");
+      return false;
+    }
+    scan(false);
+    since_scan = 0.0;
+    const auto t0 = Clock::now();
+    // The path from here on, re-validated against the map the scan changed.
+    std::vector<Eigen::Vector3d> rest{ground_point(T_map_base())};
+    rest.insert(rest.end(), goal.waypoints.begin() + static_cast<std::ptrdiff_t>(next), goal.waypoints.end());
+    bool keep = still_useful(goal);
+    if (keep) {
+      const planning::Revalidation r = planner->revalidate(rest, yaw_of(T_map_base()));
+      if (r.replanned) ++result.replans;
+      keep = r.plan.status == planning::PlanStatus::exact;
+      if (keep) {
+        goal.waypoints = r.plan.waypoints;
+        next = 1;
+      }
+    }
+    result.compute_seconds += seconds_since(t0);
+    if (!keep) return false;  // choose anew
+  }
+  return true;
+}
+
+Explorer::Explorer(robot::Robot& robot, const ExplorerParams& params) : params_(params) {
+  const std::string problem = validate(params_);
+  if (!problem.empty()) throw std::invalid_argument("Explorer: " + problem);
+  impl_ = std::make_unique<Impl>(robot, params_);
+}
+
+Explorer::~Explorer() = default;
+
+const estimation::MappingPipeline& Explorer::pipeline() const { return impl_->pipeline; }
+const ExplorationLayer& Explorer::layer() const { return impl_->layer; }
+const planning::MlsPlanner& Explorer::planner() const {
+  if (!impl_->planner) throw std::logic_error("Explorer::planner: no scan was taken yet");
+  return *impl_->planner;
+}
+Eigen::Isometry3d Explorer::T_map_base() const { return impl_->T_map_base(); }
+
+ExplorationResult Explorer::run() {
+  Impl& m = *impl_;
+  m.on_scan = on_scan;
+  m.on_decision = on_decision;
+  m.stop_requested = stop_requested;
+  m.result = {};
+  m.track_odometry();
+  m.scan(true);
+  if (!m.planner->patch_at(m.ground_point(m.T_map_base()))) {
+    throw std::runtime_error("Explorer: the robot does not stand on mapped ground after its first scan");
+  }
+  int failures = 0;
+  while (m.result.terminated_reason.empty()) {
+    if (m.result.scans >= params_.loop.max_scans) {
+      m.end("max scans");
+      break;
+    }
+    std::optional<Impl::Goal> goal = m.decide(failures);
+    if (!goal) break;
+    const bool reached = m.drive(*goal);
+    if (!m.result.terminated_reason.empty()) break;
+    if (m.interrupted) {
+      m.end("interrupted");
+      break;
+    }
+    if (!reached) continue;  // a scan on the way made the goal useless or unreachable
+    failures = 0;
+    ++m.result.viewpoints;
+    if (m.result.scans >= params_.loop.max_scans) {
+      m.end("max scans");
+      break;
+    }
+    m.scan(true);
+  }
+  return m.result;
+}
+
+}  // namespace strata::exploration

@@ -1,0 +1,164 @@
+// The exploration loop on simulated robots in small worlds the tests write: it ends by itself
+// with the reachable ground mapped, never falls or collides, stays localized with noisy
+// odometry, ends at once where nothing is left to see, and works for a robot of another shape.
+
+#include <gtest/gtest.h>
+
+#include <strata/exploration/coverage.hpp>
+#include <strata/exploration/explorer.hpp>
+#include <strata/robot/robot_model.hpp>
+#include <strata/sim/ground_truth.hpp>
+#include <strata/sim/simulated_robot.hpp>
+#include <strata/sim/world.hpp>
+
+#include <cmath>
+#include <fstream>
+
+#include "robot/robot_fixtures.hpp"
+#include "robot/sim_worlds.hpp"
+#include "test_support.hpp"
+
+namespace strata::exploration {
+namespace {
+
+using strata::test::aabb_model;
+
+/// Two rooms side by side, 5 x 4 m and 4 x 4 m inside, walls 2.5 m high and 0.2 m thick, no
+/// ceiling, joined by a door `door` m wide; the robot starts in the west room.
+std::string two_rooms_models(double door = 1.2) {
+  const double h = 0.5 * door;
+  return aabb_model("floor", -2.7, -2.2, -0.2, 7.2, 2.2, 0.0) +
+         aabb_model("wall_west", -2.7, -2.2, 0.0, -2.5, 2.2, 2.5) +
+         aabb_model("wall_east", 7.0, -2.2, 0.0, 7.2, 2.2, 2.5) +
+         aabb_model("wall_north", -2.5, 2.0, 0.0, 7.0, 2.2, 2.5) +
+         aabb_model("wall_south", -2.5, -2.2, 0.0, 7.0, -2.0, 2.5) +
+         aabb_model("divider_n", 2.5, h, 0.0, 2.7, 2.0, 2.5) +
+         aabb_model("divider_s", 2.5, -2.0, 0.0, 2.7, -h, 2.5);
+}
+
+/// A robot in a world, with the truth coverage is judged on.
+struct Trial {
+  sim::RayCaster world;
+  robot::RobotModel model;
+  sim::SimulatedRobot robot;
+  CoverageReference reference;
+
+  Trial(const std::string& world_path, robot::RobotModel m, double x, double y, double yaw,
+        const sim::SimRobotParams& rp = {})
+      : world(sim::load_world(world_path)),
+        model(std::move(m)),
+        robot(world, model, x, y, yaw, rp),
+        reference(sim::ground_truth_map(world),
+                  robot.true_pose_for_evaluation() * Eigen::Vector3d(0, 0, model.ground_z())) {}
+
+  ExplorerParams params() const { return params_for(model); }
+  double coverage(const Explorer& e) const {
+    return reference.coverage(e.pipeline().map(), e.layer(), robot.T_world_odom_for_evaluation().inverse());
+  }
+  /// Translation RMS of the scan poses against the truth, map frame [m].
+  double ape(const Explorer& e, const std::vector<Eigen::Isometry3d>& truth) const {
+    const std::vector<Eigen::Isometry3d> est = e.pipeline().trajectory();
+    const Eigen::Isometry3d T_map_world = robot.T_world_odom_for_evaluation().inverse();
+    double sum = 0.0;
+    for (std::size_t k = 0; k < est.size(); ++k) {
+      sum += (est[k].translation() - (T_map_world * truth[k]).translation()).squaredNorm();
+    }
+    return std::sqrt(sum / static_cast<double>(est.size()));
+  }
+};
+
+std::string world_path(const std::string& name, const std::string& models) {
+  return strata::test::write_world(strata::test::temp_dir(name), name + ".sdf", models);
+}
+
+TEST(Explorer, ExploresTwoRoomsByItselfWithNoisyOdometryAndStaysLocalized) {
+  Trial t(world_path("explore_two_rooms", two_rooms_models()),
+          robot::load_robot_model(strata::test::pioneer_urdf()), -1.0, 0.0, 0.0);
+  Explorer explorer(t.robot, t.params());
+  std::vector<Eigen::Isometry3d> truth;
+  int decisions = 0;
+  explorer.on_scan = [&](const ScanEvent&) { truth.push_back(t.robot.true_pose_for_evaluation()); };
+  explorer.on_decision = [&](const DecisionEvent&) { ++decisions; };
+  const ExplorationResult r = explorer.run();
+
+  EXPECT_EQ(r.terminated_reason, "no candidates") << r.detail;
+  EXPECT_EQ(r.falls, 0);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GE(t.coverage(explorer), 0.95);
+  EXPECT_GE(r.viewpoints, 1);
+  EXPECT_EQ(r.scans, static_cast<int>(truth.size()));
+  EXPECT_EQ(r.decisions, decisions);
+  EXPECT_GT(r.distance, 3.0);  // it went through the door into the east room
+  EXPECT_LT(t.ape(explorer, truth), 0.1);
+  // The east room is in the map: patches beyond the divider.
+  bool east = false;
+  explorer.pipeline().map().for_each_cell([&](mapping::CellIndex c, mapping::PatchRange) {
+    const Eigen::Vector3d p = t.robot.T_world_odom_for_evaluation() *
+                              Eigen::Vector3d(explorer.pipeline().map().cell_center(c).x(),
+                                              explorer.pipeline().map().cell_center(c).y(), 0.0);
+    if (p.x() > 5.5) east = true;
+  });
+  EXPECT_TRUE(east);
+}
+
+TEST(Explorer, EndsAtOnceWhereNothingIsLeftToSee) {
+  // A closed 2.4 x 2.4 m room: the first scan sees all of it.
+  const std::string models = aabb_model("floor", -1.4, -1.4, -0.2, 1.4, 1.4, 0.0) +
+                             aabb_model("w_e", 1.2, -1.4, 0.0, 1.4, 1.4, 2.5) +
+                             aabb_model("w_w", -1.4, -1.4, 0.0, -1.2, 1.4, 2.5) +
+                             aabb_model("w_n", -1.2, 1.2, 0.0, 1.2, 1.4, 2.5) +
+                             aabb_model("w_s", -1.2, -1.4, 0.0, 1.2, -1.2, 2.5);
+  Trial t(world_path("explore_closet", models), robot::load_robot_model(strata::test::pioneer_urdf()), 0.0,
+          0.0, 0.0);
+  Explorer explorer(t.robot, t.params());
+  const ExplorationResult r = explorer.run();
+  EXPECT_EQ(r.terminated_reason, "no candidates");
+  // The first scan leaves at most one frontier the robot turns to see (the floor behind the
+  // laser's blind corners); then nothing.
+  EXPECT_LE(r.scans, 2);
+  EXPECT_LE(r.decisions, 2);
+  EXPECT_LT(r.distance, 1.5);
+}
+
+TEST(Explorer, ARobotOfAnotherShapeExploresToTheEnd) {
+  const auto dir = strata::test::temp_dir("explore_mast");
+  const std::string urdf = (dir / "mast.urdf").string();
+  std::ofstream(urdf) << strata::test::mast_robot_urdf();
+  sim::SimRobotParams rp;
+  rp.odometry = {0.0, 0.0, 0.0};
+  // Its 0.8 x 0.6 m body turns in a circle of 1 m: a door of 1.6 m.
+  Trial t(world_path("explore_mast_rooms", two_rooms_models(1.6)), robot::load_robot_model(urdf), -1.0, 0.0,
+          0.0, rp);
+  ExplorerParams p = t.params();
+  EXPECT_NEAR(p.planner.footprint.length, 0.8, 1e-6);
+  EXPECT_NEAR(p.planner.footprint.width, 0.6, 1e-6);
+  EXPECT_NEAR(p.pipeline.traversability.robot_radius, 0.3, 1e-6);
+  Explorer explorer(t.robot, p);
+  const ExplorationResult r = explorer.run();
+  EXPECT_EQ(r.terminated_reason, "no candidates") << r.detail;
+  EXPECT_EQ(r.falls + r.collisions, 0);
+  EXPECT_GE(t.coverage(explorer), 0.9);
+}
+
+TEST(Explorer, RejectsInvalidParameters) {
+  Trial t(world_path("explore_params", two_rooms_models()), robot::load_robot_model(strata::test::pioneer_urdf()),
+          -1.0, 0.0, 0.0);
+  ExplorerParams p = t.params();
+  p.loop.max_scans = 0;
+  try {
+    Explorer e(t.robot, p);
+    FAIL() << "max_scans 0 was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("loop.max_scans"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Coverage, StartOffTheGroundTruthIsAnError) {
+  const auto path = world_path("coverage_off", two_rooms_models());
+  const sim::RayCaster world(sim::load_world(path));
+  EXPECT_THROW(CoverageReference(sim::ground_truth_map(world), Eigen::Vector3d(50.0, 50.0, 0.0)),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace strata::exploration
