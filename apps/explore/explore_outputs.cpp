@@ -39,10 +39,11 @@ std::string csv_text(const std::string& s) {
 std::string metrics_csv(const ExploreRun& run) {
   std::ostringstream out;
   out << std::setprecision(9);
-  out << "time,distance,scans,viewpoints,patches,coverage,scan,at_viewpoint,verdict\n";
+  out << "time,distance,scans,viewpoints,patches,coverage,scan,at_viewpoint,verdict,loop_closures,rebuilt\n";
   for (const ScanRow& r : run.scans) {
     out << r.time << ',' << r.distance << ',' << r.scan + 1 << ',' << r.viewpoints << ',' << r.patches << ','
-        << r.coverage << ',' << r.scan << ',' << (r.at_viewpoint ? 1 : 0) << ',' << r.verdict << '\n';
+        << r.coverage << ',' << r.scan << ',' << (r.at_viewpoint ? 1 : 0) << ',' << r.verdict << ','
+        << r.loop_closures << ',' << (r.rebuilt ? 1 : 0) << '\n';
   }
   return out.str();
 }

@@ -125,6 +125,8 @@ ExploreRun run_explore(const ExploreOptions& options) {
     row.patches = explorer.pipeline().map().patch_count();
     row.coverage = reference.coverage(explorer.pipeline().map(), explorer.layer(), T_map_world);
     row.verdict = estimation::to_string(e.report->verdict);
+    row.rebuilt = e.report->rebuilt;
+    row.loop_closures = e.report->loop_closures;
     row.stamp = e.time;
     row.T_map_base = e.report->T_map_base;
     row.T_world_base_true = robot.true_pose_for_evaluation();

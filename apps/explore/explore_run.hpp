@@ -43,6 +43,8 @@ struct ScanRow {
   int scan = 0, viewpoints = 0;
   std::size_t patches = 0;
   bool at_viewpoint = false;
+  bool rebuilt = false;   ///< The map was rebuilt from the stored scans after this one.
+  int loop_closures = 0;  ///< Loop-closure edges this scan added.
   std::string verdict;
   double stamp = 0;
   Eigen::Isometry3d T_map_base = Eigen::Isometry3d::Identity();    ///< Estimated at the scan.

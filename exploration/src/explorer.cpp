@@ -160,8 +160,11 @@ struct Explorer::Impl {
       pipeline.attach(layer);
       pipeline.attach(*planner);
       const double h = selector.sensor_height();
+      // As plan() judges the goal: headings tried from the one the robot arrives with.
       selector.set_admissible([this, h](const Candidate& c) {
-        return planner->can_stand(c.sensor - Eigen::Vector3d(0.0, 0.0, h));
+        const Eigen::Vector3d from = ground_point(T_map_base());
+        const Eigen::Vector3d at = c.sensor - Eigen::Vector3d(0.0, 0.0, h);
+        return planner->can_stand(at, std::atan2(at.y() - from.y(), at.x() - from.x()));
       });
     }
     result.compute_seconds += seconds_since(t0);
@@ -249,8 +252,6 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
         }
         along.push_back(g.viewpoint);
         planning::PlanResult fallback = straight_segments_along(*planner, along, yaw_of(T));
-        // As plan_from_here: where the footprint does not fit at the exact heading, turn anyway.
-        if (fallback.status != planning::PlanStatus::exact) fallback = straight_segments_along(*planner, along, std::nullopt);
         if (fallback.status == planning::PlanStatus::exact) {
           fallback.message = std::string("OMPL: ") + planning::to_string(e.plan.status) + "; " + e.plan.message +
                              "; following the patch path";
@@ -290,7 +291,8 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
 // The robot stands where it stands, but the map's cells may make its footprint at its exact
 // heading touch a wall it passed within a few centimetres (a door), so that no turn is allowed
 // there. Then the plan starts a little ahead along the heading (driving straight on needs no
-// turn), and failing that as if the robot could turn where it is.
+// turn), or failing that a little ahead to either side; turning in place where the footprint
+// does not fit is never planned (the simulator showed such turns to hit the wall).
 planning::PlanResult Explorer::Impl::plan_from_here(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                                                     double yaw) {
   planning::PlanResult r = planner->plan(start, goal, yaw);
@@ -309,9 +311,11 @@ planning::PlanResult Explorer::Impl::plan_from_here(const Eigen::Vector3d& start
     }
     return moved;
   }
-  // The nearest place within 0.4 m the footprint fits at, reached by a short straight move.
+  // The nearest place within 0.4 m and 45 degrees of the heading that the footprint fits at,
+  // reached by a short straight move after a small turn (which cannot be checked here: the
+  // footprint does not fit where the robot stands).
   for (double d = res; d <= 0.4 + 1e-9; d += res) {
-    for (int k = 0; k < 16; ++k) {
+    for (const int k : {1, -1, 2, -2}) {
       const double a = yaw + k * M_PI / 8.0;
       const Eigen::Vector3d from = start + Eigen::Vector3d(d * std::cos(a), d * std::sin(a), 0.0);
       planning::PlanResult moved = planner->plan(from, goal);
@@ -324,7 +328,7 @@ planning::PlanResult Explorer::Impl::plan_from_here(const Eigen::Vector3d& start
       return moved;
     }
   }
-  return planner->plan(start, goal);
+  return r;
 }
 
 bool Explorer::Impl::scan_due(double since_scan) const {

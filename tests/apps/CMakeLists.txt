@@ -28,3 +28,8 @@ add_test(NAME cli.build_map
   COMMAND ${CMAKE_COMMAND} -E env STRATA=$<TARGET_FILE:strata> CHECK=$<TARGET_FILE:check_outputs>
           SRC=${PROJECT_SOURCE_DIR} STRATA_DATA_DIR_DEFAULT=${STRATA_DEFAULT_DATA_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/build_map_cli_test.sh)
+
+# explore end to end: bad input, the configuration, a small world to the end, SIGINT.
+add_test(NAME cli.explore
+  COMMAND ${CMAKE_COMMAND} -E env STRATA=$<TARGET_FILE:strata> STRATA_SOURCE=${PROJECT_SOURCE_DIR}
+          bash ${CMAKE_CURRENT_SOURCE_DIR}/explore_cli_test.sh)

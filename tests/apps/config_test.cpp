@@ -86,7 +86,7 @@ TEST(Config, UnknownKeyNamesPathFileAndLine) {
       << e;
   EXPECT_EQ(e.find('\n'), std::string::npos);
   EXPECT_EQ(error_of("pipelin:\n  x: 1\n").rfind("cfg.yaml:1: unknown key 'pipelin' (the top level has: "
-                                                 "pipeline, planner, sim)",
+                                                 "pipeline, planner, exploration, loop, sim)",
                                                  0),
             0u);
   EXPECT_NE(error_of("planner:\n  footprint:\n    depth: 1\n").find("'planner.footprint.depth'"),

@@ -49,7 +49,14 @@ struct Trial {
         model(std::move(m)),
         robot(world, model, x, y, yaw, rp),
         reference(sim::ground_truth_map(world),
-                  robot.true_pose_for_evaluation() * Eigen::Vector3d(0, 0, model.ground_z())) {}
+                  robot.true_pose_for_evaluation() * Eigen::Vector3d(0, 0, model.ground_z()), coverage_params()) {}
+
+  /// Reachability on the truth judged for this robot's size.
+  CoverageParams coverage_params() const {
+    CoverageParams cp;
+    cp.traversability = params_for(model).planner.traversability;
+    return cp;
+  }
 
   ExplorerParams params() const { return params_for(model); }
   double coverage(const Explorer& e) const {

@@ -127,8 +127,9 @@ class MlsPlanner final : public mapping::MapLayer {
   /// @throws std::invalid_argument when `from` is on no patch of the map.
   TravelCosts travel_costs(const Eigen::Vector3d& from) const;
   /// The robot can stand at `position` (x, y, z selecting the level): its patch is traversable
-  /// and the footprint fits at some heading, as plan() requires of a goal.
-  bool can_stand(const Eigen::Vector3d& position) const;
+  /// and the footprint fits at one of the headings plan() tries at a goal, which start from
+  /// `preferred_yaw` (plan(): the heading from the start to the goal).
+  bool can_stand(const Eigen::Vector3d& position, double preferred_yaw = 0.0) const;
   /// The patch a position stands on (closest top within the map's neighbour limit).
   std::optional<mapping::PatchRef> patch_at(const Eigen::Vector3d& position) const;
   /// The patch graph of the current map revision.
