@@ -40,6 +40,11 @@ void resolve_defaults(ExploreOptions& o) {
 
 config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotModel& model) {
   config::StackConfig c;
+  c.planner = exploration::loop_planner_defaults();
+  // Loop closures off (README "Exploring"): on indoor.sdf one accepted closure tilted the map
+  // and took 17 % of the coverage with it; odometry plus registration against the map keep the
+  // APE near 6 cm there without them.
+  c.pipeline.loops.enabled = false;
   // The robot's own size and sensor; a --config file may still override them.
   exploration::ExplorerParams fitted;
   fitted.planner = c.planner;

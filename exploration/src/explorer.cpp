@@ -81,6 +81,12 @@ planning::Footprint footprint_of(const robot::RobotModel& model, const planning:
   return f;
 }
 
+planning::PlannerParams loop_planner_defaults() {
+  planning::PlannerParams p;
+  p.time_limit = 0.25;
+  return p;
+}
+
 ExplorerParams params_for(const robot::RobotModel& model, ExplorerParams p) {
   p.planner.footprint = footprint_of(model, p.planner.footprint);
   for (mapping::TraversabilityParams* t : {&p.planner.traversability, &p.pipeline.traversability}) {
@@ -160,11 +166,13 @@ struct Explorer::Impl {
       pipeline.attach(layer);
       pipeline.attach(*planner);
       const double h = selector.sensor_height();
-      // As plan() judges the goal: headings tried from the one the robot arrives with.
+      // As plan() judges the goal (headings tried from the one the robot arrives with), and
+      // with room to turn: a viewpoint where the robot fits only as it arrived leaves it stuck
+      // once the scan taken there shows the walls a few centimetres closer.
       selector.set_admissible([this, h](const Candidate& c) {
         const Eigen::Vector3d from = ground_point(T_map_base());
         const Eigen::Vector3d at = c.sensor - Eigen::Vector3d(0.0, 0.0, h);
-        return planner->can_stand(at, std::atan2(at.y() - from.y(), at.x() - from.x()));
+        return planner->can_stand(at, std::atan2(at.y() - from.y(), at.x() - from.x()), true);
       });
     }
     result.compute_seconds += seconds_since(t0);
@@ -291,8 +299,8 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
 // The robot stands where it stands, but the map's cells may make its footprint at its exact
 // heading touch a wall it passed within a few centimetres (a door), so that no turn is allowed
 // there. Then the plan starts a little ahead along the heading (driving straight on needs no
-// turn), or failing that a little ahead to either side; turning in place where the footprint
-// does not fit is never planned (the simulator showed such turns to hit the wall).
+// turn); turning in place where the footprint does not fit is never planned (the simulator
+// showed such turns, even by 22 degrees, to hit the wall).
 planning::PlanResult Explorer::Impl::plan_from_here(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                                                     double yaw) {
   planning::PlanResult r = planner->plan(start, goal, yaw);
@@ -301,7 +309,10 @@ planning::PlanResult Explorer::Impl::plan_from_here(const Eigen::Vector3d& start
   const double res = pipeline.map().resolution();
   for (double d = res; d <= 0.5 + 1e-9; d += res) {
     const Eigen::Vector3d ahead = start + d * heading;
-    if (!planner->check_path({start, ahead}, yaw).valid) continue;
+    // Driving straight on by less than the robot's length sweeps only what its body covers now
+    // (free: it stands there) and what its footprint covers ahead, which is what is checked.
+    if (d > params.planner.footprint.length) break;
+    if (!planner->check_path({ahead, ahead + 0.01 * heading}, yaw).valid) continue;
     planning::PlanResult moved = planner->plan(ahead, goal, yaw);
     if (moved.status == planning::PlanStatus::invalid_start) continue;
     if (moved.status == planning::PlanStatus::exact) {
@@ -311,23 +322,6 @@ planning::PlanResult Explorer::Impl::plan_from_here(const Eigen::Vector3d& start
     }
     return moved;
   }
-  // The nearest place within 0.4 m and 45 degrees of the heading that the footprint fits at,
-  // reached by a short straight move after a small turn (which cannot be checked here: the
-  // footprint does not fit where the robot stands).
-  for (double d = res; d <= 0.4 + 1e-9; d += res) {
-    for (const int k : {1, -1, 2, -2}) {
-      const double a = yaw + k * M_PI / 8.0;
-      const Eigen::Vector3d from = start + Eigen::Vector3d(d * std::cos(a), d * std::sin(a), 0.0);
-      planning::PlanResult moved = planner->plan(from, goal);
-      if (moved.status == planning::PlanStatus::invalid_start) continue;
-      if (moved.status == planning::PlanStatus::exact) {
-        moved.waypoints.insert(moved.waypoints.begin(), start);
-        moved.length += d;
-        moved.message = "starts " + std::to_string(d).substr(0, 4) + " m away: the footprint does not fit here";
-      }
-      return moved;
-    }
-  }
   return r;
 }
 
@@ -336,7 +330,10 @@ bool Explorer::Impl::scan_due(double since_scan) const {
   const std::optional<PatchState> s = here ? layer.state(*here) : std::nullopt;
   const bool explored = s && *s == PatchState::explored;
   const double interval = explored ? params.loop.explored_scan_interval : params.loop.scan_interval;
-  return interval > 0.0 && since_scan >= interval - 1e-6;
+  if (!(interval > 0.0 && since_scan >= interval - 1e-6)) return false;
+  // Not in a door: a scan may change the plan, and from where the robot cannot turn no new
+  // plan can start. The scan waits for the next stretch with room to turn.
+  return planner->can_stand(ground_point(T_map_base()), 0.0, true);
 }
 
 bool Explorer::Impl::still_useful(const Goal& goal) {

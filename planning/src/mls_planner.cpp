@@ -223,14 +223,15 @@ TravelCosts MlsPlanner::travel_costs(const Eigen::Vector3d& from) const {
   return planning::travel_costs(*impl_->graph, *ref);
 }
 
-bool MlsPlanner::can_stand(const Eigen::Vector3d& position, double preferred_yaw) const {
+bool MlsPlanner::can_stand(const Eigen::Vector3d& position, double preferred_yaw, bool require_turning_room) const {
   Impl& m = *impl_;
   m.ensure_current();
   const auto ref = patch_at(position);
   if (!ref) return false;
   const auto node = m.graph->node(*ref);
   if (!node || !m.graph->traversable(*node)) return false;
-  return m.fitting_yaw(*ref, position.x(), position.y(), preferred_yaw).has_value();
+  if (!m.fitting_yaw(*ref, position.x(), position.y(), preferred_yaw)) return false;
+  return !require_turning_room || turning_room(m.surface, *ref, position.x(), position.y());
 }
 
 PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, std::optional<double> start_yaw) {

@@ -54,11 +54,16 @@ struct LoopParams {
 /// Empty when usable, otherwise a one-line description of the first bad value.
 std::string validate(const LoopParams& params);
 
+/// The planner as the loop uses it: 0.25 s per query. On the kept roadmap a query that succeeds
+/// takes milliseconds; one that does not (a door the roadmap has no poses in) would only burn
+/// the rest of the time before the loop follows the Dijkstra path instead.
+planning::PlannerParams loop_planner_defaults();
+
 /// Everything the loop runs with.
 struct ExplorerParams {
   ExplorationParams exploration;
   LoopParams loop;
-  planning::PlannerParams planner;
+  planning::PlannerParams planner = loop_planner_defaults();
   estimation::MappingPipelineParams pipeline;
 };
 

@@ -128,8 +128,10 @@ class MlsPlanner final : public mapping::MapLayer {
   TravelCosts travel_costs(const Eigen::Vector3d& from) const;
   /// The robot can stand at `position` (x, y, z selecting the level): its patch is traversable
   /// and the footprint fits at one of the headings plan() tries at a goal, which start from
-  /// `preferred_yaw` (plan(): the heading from the start to the goal).
-  bool can_stand(const Eigen::Vector3d& position, double preferred_yaw = 0.0) const;
+  /// `preferred_yaw` (plan(): the heading from the start to the goal); with
+  /// `require_turning_room` also with room to turn in place there (the disc of the footprint's
+  /// half diagonal clear), so that it can leave in any direction.
+  bool can_stand(const Eigen::Vector3d& position, double preferred_yaw = 0.0, bool require_turning_room = false) const;
   /// The patch a position stands on (closest top within the map's neighbour limit).
   std::optional<mapping::PatchRef> patch_at(const Eigen::Vector3d& position) const;
   /// The patch graph of the current map revision.
