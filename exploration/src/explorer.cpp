@@ -205,7 +205,8 @@ struct Explorer::Impl {
     std::vector<Eigen::Vector3d> waypoints;
   };
   std::optional<Goal> decide(int& failures);
-  planning::PlanResult plan_from_here(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, double yaw);
+  planning::PlanResult plan_to(const Eigen::Vector3d& start, double yaw, const Eigen::Vector3d& goal,
+                               const std::vector<Eigen::Vector3d>& along, int failures);
   // Drives to the goal, scanning on the way; true when it got there.
   bool drive(Goal& goal);
   bool scan_due(double since_scan) const;
@@ -247,26 +248,14 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
       g.yaw = yaw_of(d.T_world_goal);
       g.gain = d.evaluated[*d.chosen].gain;
       e.viewpoint = g.viewpoint;
-      const Eigen::Vector3d start = ground_point(T);
-      e.plan = plan_from_here(start, g.viewpoint, yaw_of(T));
-      bool ok = e.plan.status == planning::PlanStatus::exact;
-      if (!ok) {
-        // OMPL found no path in its time: straight segments along the Dijkstra's patch path.
-        std::vector<Eigen::Vector3d> along;
-        along.push_back(start);
-        for (const mapping::PatchRef& ref : d.path) {
-          const Eigen::Vector2d xy = pipeline.map().cell_center(ref.cell);
-          along.emplace_back(xy.x(), xy.y(), pipeline.map().patches(ref.cell)[ref.index].mean);
-        }
-        along.push_back(g.viewpoint);
-        planning::PlanResult fallback = straight_segments_along(*planner, along, yaw_of(T));
-        if (fallback.status == planning::PlanStatus::exact) {
-          fallback.message = std::string("OMPL: ") + planning::to_string(e.plan.status) + "; " + e.plan.message +
-                             "; following the patch path";
-          e.plan = fallback;
-          ok = true;
-        }
+      std::vector<Eigen::Vector3d> along;  // the Dijkstra's patch path
+      for (const mapping::PatchRef& ref : d.path) {
+        const Eigen::Vector2d xy = pipeline.map().cell_center(ref.cell);
+        along.emplace_back(xy.x(), xy.y(), pipeline.map().patches(ref.cell)[ref.index].mean);
       }
+      along.push_back(g.viewpoint);
+      e.plan = plan_to(ground_point(T), yaw_of(T), g.viewpoint, along, failures);
+      const bool ok = e.plan.status == planning::PlanStatus::exact;
       if (ok) {
         g.waypoints = e.plan.waypoints;
         goal = g;
@@ -296,33 +285,54 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
   }
 }
 
-// The robot stands where it stands, but the map's cells may make its footprint at its exact
-// heading touch a wall it passed within a few centimetres (a door), so that no turn is allowed
-// there. Then the plan starts a little ahead along the heading (driving straight on needs no
-// turn); turning in place where the footprint does not fit is never planned (the simulator
-// showed such turns, even by 22 degrees, to hit the wall).
-planning::PlanResult Explorer::Impl::plan_from_here(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
-                                                    double yaw) {
-  planning::PlanResult r = planner->plan(start, goal, yaw);
-  if (r.status != planning::PlanStatus::invalid_start) return r;
+// A path from the robot to `goal`, in stages: OMPL; straight segments along the Dijkstra's
+// patch path `along` (when OMPL finds none in its time: a door the roadmap has no poses in);
+// both again from a little ahead along the heading; and after half the failures allowed, OMPL
+// with the first turn unchecked.
+//
+// Starting ahead: the map's cells may make the footprint at the robot's own pose touch a wall
+// it passed within centimetres (a door), so that no turn is allowed there. Driving straight on
+// by less than the robot's length sweeps only what its body covers now (free: it stands there)
+// and what its footprint covers ahead, which is what is checked. Turning in place where the
+// footprint does not fit is not planned before that last stage: the simulator showed such
+// turns, even by 22 degrees, to hit the wall.
+planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, double yaw, const Eigen::Vector3d& goal,
+                                             const std::vector<Eigen::Vector3d>& along, int failures) {
+  const auto from = [&](const Eigen::Vector3d& p) {
+    planning::PlanResult r = planner->plan(p, goal, yaw);
+    if (r.status == planning::PlanStatus::exact || r.status == planning::PlanStatus::invalid_goal) return r;
+    std::vector<Eigen::Vector3d> chain{p};
+    chain.insert(chain.end(), along.begin(), along.end());
+    planning::PlanResult f = straight_segments_along(*planner, chain, yaw);
+    if (f.status != planning::PlanStatus::exact) return r;
+    f.message = std::string("OMPL: ") + planning::to_string(r.status) + "; following the patch path";
+    return f;
+  };
+  planning::PlanResult first = from(start);
+  if (first.status == planning::PlanStatus::exact || first.status == planning::PlanStatus::invalid_goal) return first;
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
   const double res = pipeline.map().resolution();
-  for (double d = res; d <= 0.5 + 1e-9; d += res) {
+  for (double d = res; d <= params.planner.footprint.length + 1e-9; d += res) {
     const Eigen::Vector3d ahead = start + d * heading;
-    // Driving straight on by less than the robot's length sweeps only what its body covers now
-    // (free: it stands there) and what its footprint covers ahead, which is what is checked.
-    if (d > params.planner.footprint.length) break;
     if (!planner->check_path({ahead, ahead + 0.01 * heading}, yaw).valid) continue;
-    planning::PlanResult moved = planner->plan(ahead, goal, yaw);
-    if (moved.status == planning::PlanStatus::invalid_start) continue;
-    if (moved.status == planning::PlanStatus::exact) {
-      moved.waypoints.insert(moved.waypoints.begin(), start);
-      moved.length += d;
-      moved.message = "starts " + std::to_string(d).substr(0, 4) + " m ahead: no room to turn here";
-    }
+    planning::PlanResult moved = from(ahead);
+    if (moved.status != planning::PlanStatus::exact) continue;
+    moved.waypoints.insert(moved.waypoints.begin(), start);
+    moved.length += d;
+    moved.message += (moved.message.empty() ? "" : "; ") + std::string("starts ") + std::to_string(d).substr(0, 4) +
+                     " m ahead";
     return moved;
   }
-  return r;
+  if (failures >= params.loop.max_failures_per_decision / 2) {
+    // The robot stands there, so the map errs by at most a cell about the space around it; the
+    // turn may still touch a wall, which ends the run as a collision.
+    planning::PlanResult unchecked = planner->plan(start, goal);
+    if (unchecked.status == planning::PlanStatus::exact) {
+      unchecked.message = "recovery: the first turn is unchecked";
+      return unchecked;
+    }
+  }
+  return first;
 }
 
 bool Explorer::Impl::scan_due(double since_scan) const {
