@@ -8,18 +8,7 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0 failed=0
 
-check() {  # check NAME EXPECTED_RC COMMAND... : the command's exit code and a one-line stderr
-  local name=$1 want=$2; shift 2
-  "$@" >"$work/out" 2>"$work/err"
-  local rc=$? lines
-  lines=$(wc -l <"$work/err")
-  if { [ "$want" = 0 ] && [ $rc -eq 0 ]; } || { [ "$want" != 0 ] && [ $rc -ne 0 ] && [ "$lines" -eq 1 ]; }; then
-    passed=$((passed + 1))
-  else
-    failed=$((failed + 1))
-    echo "FAIL: $name (exit $rc, stderr $lines lines)"; cat "$work/err"
-  fi
-}
+source "$(dirname "$0")/cli_check.sh"
 
 check "help" 0 "$STRATA" --help
 check "map build help" 0 "$STRATA" map build --help
