@@ -6,6 +6,7 @@
 #
 #   bench/explore_compare.sh [WORLD.sdf ...]      # default: data/worlds/indoor.sdf
 #   SEEDS="1 2 3" STRATEGIES="paper nearest-frontier max-gain" OUT=/tmp/compare bench/explore_compare.sh
+#   REUSE=1 ...: tabulate the runs already in OUT instead of running them again
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 strata="${STRATA:-$root/build/apps/strata}"
@@ -23,8 +24,11 @@ for world in "${worlds[@]}"; do
   for strategy in $strategies; do
     for seed in $seeds; do
       dir="$out/$name-$strategy-$seed"
-      "$strata" explore --world "$world" --strategy "$strategy" --seed "$seed" --out "$dir" --force --quiet >/dev/null
       s="$dir/summary.json"
+      # A run that ends in a fall or a collision exits 1 but is a result all the same.
+      if [ -z "${REUSE:-}" ] || [ ! -s "$s" ]; then
+        "$strata" explore --world "$world" --strategy "$strategy" --seed "$seed" --out "$dir" --force --quiet >/dev/null || true
+      fi
       at=$(awk -F, 'NR > 1 && $6 >= 0.95 { printf "%.1f m, %d scans", $2, $3; found = 1; exit } END { if (!found) printf "not reached" }' "$dir/metrics.csv")
       printf '| %s | %s | %s | %s | %.1f | %s | %s | %.3f | %s | %.3f | %.3f | %.2f / %.2f | %.1f |\n' \
         "$name" "$strategy" "$seed" "$(field terminated_reason "$s")" "$(field distance_m "$s")" "$(field scans "$s")" \

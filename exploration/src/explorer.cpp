@@ -287,8 +287,8 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
 
 // A path from the robot to `goal`, in stages: OMPL; straight segments along the Dijkstra's
 // patch path `along` (when OMPL finds none in its time: a door the roadmap has no poses in);
-// both again from a little ahead along the heading; and after half the failures allowed, OMPL
-// with the first turn unchecked.
+// the patch path again from a little ahead along the heading; and after half the failures
+// allowed, OMPL with the first turn unchecked.
 //
 // Starting ahead: the map's cells may make the footprint at the robot's own pose touch a wall
 // it passed within centimetres (a door), so that no turn is allowed there. Driving straight on
@@ -298,9 +298,17 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
 // turns, even by 22 degrees, to hit the wall.
 planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, double yaw, const Eigen::Vector3d& goal,
                                              const std::vector<Eigen::Vector3d>& along, int failures) {
-  const auto from = [&](const Eigen::Vector3d& p) {
-    planning::PlanResult r = planner->plan(p, goal, yaw);
-    if (r.status == planning::PlanStatus::exact || r.status == planning::PlanStatus::invalid_goal) return r;
+  // From `p`: OMPL, then the patch path. From the places ahead only the patch path: OMPL
+  // already had its time from the start, and each further query could take as long again.
+  const auto from = [&](const Eigen::Vector3d& p, bool ompl) {
+    planning::PlanResult r;
+    if (ompl) {
+      r = planner->plan(p, goal, yaw);
+      if (r.status == planning::PlanStatus::exact || r.status == planning::PlanStatus::invalid_goal) return r;
+    } else {
+      r.status = planning::PlanStatus::no_path;
+      r.message = "no path from here";
+    }
     std::vector<Eigen::Vector3d> chain{p};
     chain.insert(chain.end(), along.begin(), along.end());
     planning::PlanResult f = straight_segments_along(*planner, chain, yaw);
@@ -308,14 +316,14 @@ planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, doubl
     f.message = std::string("OMPL: ") + planning::to_string(r.status) + "; following the patch path";
     return f;
   };
-  planning::PlanResult first = from(start);
+  planning::PlanResult first = from(start, true);
   if (first.status == planning::PlanStatus::exact || first.status == planning::PlanStatus::invalid_goal) return first;
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
   const double res = pipeline.map().resolution();
   for (double d = res; d <= params.planner.footprint.length + 1e-9; d += res) {
     const Eigen::Vector3d ahead = start + d * heading;
     if (!planner->check_path({ahead, ahead + 0.01 * heading}, yaw).valid) continue;
-    planning::PlanResult moved = from(ahead);
+    planning::PlanResult moved = from(ahead, false);
     if (moved.status != planning::PlanStatus::exact) continue;
     moved.waypoints.insert(moved.waypoints.begin(), start);
     moved.length += d;

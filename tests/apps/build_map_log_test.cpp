@@ -2,6 +2,7 @@
 // on; the output folder of an earlier run is refused without --force.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -50,7 +51,9 @@ BuildMapOptions options(const std::string& log, const fs::path& out) {
 class BuildMapLog : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = new fs::path(fs::temp_directory_path() / "strata_test_build_map_log");
+    // One folder per process: ctest runs the tests of this suite in parallel processes, each
+    // with its own SetUpTestSuite, which must not clear another's log.
+    dir_ = new fs::path(fs::temp_directory_path() / ("strata_test_build_map_log_" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
     log_ = new std::string(simulated_log(*dir_));
