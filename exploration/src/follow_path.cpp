@@ -33,8 +33,8 @@ planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner
     return planner.check_path(local, yaw).valid;
   };
   // From each waypoint: the farthest point of the chain (within `horizon` points) that a
-  // straight segment reaches, each point tried where it is and then moved by up to `shift`
-  // cells (nearest first): a Dijkstra path hugs one side of a door that the footprint only
+  // straight segment reaches, each of the next dozen points tried where it is and then moved by
+  // up to `shift` cells (nearest first): a Dijkstra path hugs one side of a door that the footprint only
   // passes near its middle, and a waypoint inside a door has no room to turn.
   const double res = planner.graph().resolution;
   const int shift = 3;
@@ -54,7 +54,9 @@ planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner
     const std::size_t far = std::min(chain.size() - 1, i + horizon);
     for (std::size_t j = far; j > i && !advanced; --j) {
       // The goal stays where it is; the points before it may move.
-      const std::size_t tries = j + 1 == chain.size() ? 1 : offsets.size();
+      // Only the next dozen points move (a door is passed within them); far points stay put,
+      // which bounds a failing search at about 60 + 12 x 49 segment checks.
+      const std::size_t tries = (j + 1 == chain.size() || j > i + 12) ? 1 : offsets.size();
       for (std::size_t k = 0; k < tries && !advanced; ++k) {
         const Eigen::Vector3d p = chain[j] + Eigen::Vector3d(offsets[k].x(), offsets[k].y(), 0.0);
         // A waypoint before the goal needs room to turn: the straight path from the last waypoint
