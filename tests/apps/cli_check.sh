@@ -5,7 +5,7 @@ check() {  # check NAME EXPECTED_RC COMMAND... : the command's exit code and a o
   "$@" >"$work/out" 2>"$work/err"
   local rc=$? lines
   lines=$(wc -l <"$work/err")
-  if { [ "$want" = 0 ] && [ $rc -eq 0 ]; } || { [ "$want" != 0 ] && [ $rc -ne 0 ] && [ "$lines" -eq 1 ]; }; then
+  if { [ "$want" = 0 ] && [ $rc -eq 0 ]; } || { [ "$want" != 0 ] && [ $rc -eq "$want" ] && [ "$lines" -eq 1 ]; }; then
     passed=$((passed + 1))
   else
     failed=$((failed + 1))

@@ -12,11 +12,11 @@ source "$(dirname "$0")/cli_check.sh"
 
 check "help" 0 "$STRATA" --help
 check "map build help" 0 "$STRATA" map build --help
-check "unknown subcommand" 1 "$STRATA" frobnicate
-check "unknown flag" 1 "$STRATA" map build --synthetic --out "$work/x.mls" --bogus
+check "unknown subcommand" 2 "$STRATA" frobnicate
+check "unknown flag" 2 "$STRATA" map build --synthetic --out "$work/x.mls" --bogus
 check "missing source" 1 "$STRATA" map build --out "$work/x.mls"
-check "missing folder" 1 "$STRATA" map build --3dtk "$work/nowhere" --out "$work/x.mls"
-check "missing map" 1 "$STRATA" map info "$work/nowhere.mls"
+check "missing folder" 2 "$STRATA" map build --3dtk "$work/nowhere" --out "$work/x.mls"
+check "missing map" 2 "$STRATA" map info "$work/nowhere.mls"
 check "bad resolution" 1 "$STRATA" map build --synthetic --resolution -1 --out "$work/x.mls"
 check "synthetic build" 0 "$STRATA" map build --synthetic --out "$work/s.mls"
 check "info" 0 "$STRATA" map info "$work/s.mls"

@@ -20,7 +20,7 @@ check() {  # check NAME EXPECTED_RC GREP_PATTERN COMMAND...: exit code, one-line
     [ $rc -eq 0 ] || ok=0
     [ -z "$pattern" ] || grep -q -- "$pattern" "$work/out" || ok=0
   else
-    { [ $rc -ne 0 ] && [ "$lines" -eq 1 ]; } || ok=0
+    { [ $rc -eq "$want" ] && [ "$lines" -eq 1 ]; } || ok=0
     [ -z "$pattern" ] || grep -q -- "$pattern" "$work/err" || ok=0
   fi
   if [ $ok = 1 ]; then passed=$((passed + 1)); else
