@@ -1,5 +1,6 @@
 #include "explore/explore_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -147,6 +148,11 @@ ExploreRun run_explore(const ExploreOptions& options) {
     row.clusters = static_cast<int>(d.frontiers.clusters.size());
     row.chosen = e.chosen.has_value();
     row.seconds = e.seconds;
+    row.frontier_s = d.seconds.frontiers;
+    row.travel_s = d.seconds.travel;
+    row.candidates_s = d.seconds.candidates;
+    row.gain_s = d.seconds.gain;
+    row.plan_s = std::max(0.0, e.seconds - d.seconds.total);
     if (e.chosen) {
       const exploration::Evaluation& ev = d.evaluated[*e.chosen];
       row.viewpoint = e.viewpoint;
