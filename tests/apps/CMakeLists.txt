@@ -21,7 +21,7 @@ add_test(NAME cli.campus_plan
 
 # build-map end to end, with the output checker that the killed runs are judged by.
 add_executable(check_outputs check_outputs.cpp)
-target_link_libraries(check_outputs PRIVATE strata_app_run strata::estimation strata::mapping strata::data
+target_link_libraries(check_outputs PRIVATE strata_app_run strata::viewer strata::estimation strata::mapping strata::data
   nlohmann_json::nlohmann_json)
 strata_configure_target(check_outputs)
 add_test(NAME cli.build_map
@@ -29,7 +29,8 @@ add_test(NAME cli.build_map
           SRC=${PROJECT_SOURCE_DIR} STRATA_DATA_DIR_DEFAULT=${STRATA_DEFAULT_DATA_DIR}
           bash ${CMAKE_CURRENT_SOURCE_DIR}/build_map_cli_test.sh)
 
-# explore end to end: bad input, the configuration, a small world to the end, SIGINT.
+# explore end to end: bad input, the configuration, a small world to the end, SIGKILL, SIGINT.
 add_test(NAME cli.explore
   COMMAND ${CMAKE_COMMAND} -E env STRATA=$<TARGET_FILE:strata> STRATA_SOURCE=${PROJECT_SOURCE_DIR}
+          CHECK=$<TARGET_FILE:check_outputs>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/explore_cli_test.sh)

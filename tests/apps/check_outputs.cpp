@@ -1,12 +1,15 @@
-// check_outputs DIR [--all]: each build-map output in DIR is absent or complete (loads, or ends
-// where its header says it must). With --all, each must be present. One line per file; exit 1
-// when one is broken (or missing with --all). Used by build_map_cli_test.sh after killing runs.
+// check_outputs DIR [--all] [--explore]: each build-map output (with --explore: each explore
+// output) in DIR is absent or complete (loads, or ends where its header says it must). With
+// --all, each must be present. One line per file; exit 1 when one is broken (or missing with
+// --all). Used by build_map_cli_test.sh and explore_cli_test.sh after killing runs.
 
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <filesystem>
 #include <nlohmann/json.hpp>
+#include <strata/viewer/csv_table.hpp>
+#include <strata/viewer/run_folder.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -16,6 +19,7 @@
 #include <strata/mapping/map_file.hpp>
 
 #include "build_map/build_map_options.hpp"
+#include "explore/explore_run.hpp"
 
 namespace {
 
@@ -54,8 +58,16 @@ void check(const fs::path& p, const std::string& name) {
     check_ply(strata::data::read_file(path));
   } else if (name.size() > 4 && name.compare(name.size() - 4, 4, ".png") == 0) {
     check_png(strata::data::read_file(path));
-  } else if (name == "trajectory.tum") {
+  } else if (name == "trajectory.tum" || name == "ground_truth.tum") {
     if (strata::data::read_tum(path).poses.empty()) throw std::runtime_error("no poses");
+  } else if (name == "metrics.csv" || name == "decisions.csv") {
+    const strata::viewer::CsvTable t = strata::viewer::read_csv(path);
+    strata::viewer::require_columns(
+        t, path, name == "metrics.csv" ? strata::viewer::metrics_columns() : strata::viewer::decision_columns());
+    const std::string bytes = strata::data::read_file(path);
+    if (bytes.empty() || bytes.back() != '\n') throw std::runtime_error("does not end with a whole line");
+  } else if (name == "paths.json") {
+    strata::viewer::read_paths_json(path);
   } else if (name == "graph.g2o") {
     strata::estimation::read_g2o(path);
   } else if (name == "report.html") {
@@ -63,7 +75,8 @@ void check(const fs::path& p, const std::string& name) {
     if (html.find("</html>") == std::string::npos) throw std::runtime_error("no </html>");
   } else if (name == "summary.json") {
     const nlohmann::json j = nlohmann::json::parse(strata::data::read_file(path));
-    if (!j.contains("scans") || !j.contains("outputs")) throw std::runtime_error("keys missing");
+    const bool explore = j.contains("terminated_reason");
+    if (!j.contains("scans") || !(explore || j.contains("outputs"))) throw std::runtime_error("keys missing");
   }
 }
 
@@ -71,12 +84,16 @@ void check(const fs::path& p, const std::string& name) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: check_outputs DIR [--all]\n");
+    std::fprintf(stderr, "usage: check_outputs DIR [--all] [--explore]\n");
     return 2;
   }
-  const bool all = argc > 2 && std::strcmp(argv[2], "--all") == 0;
+  bool all = false, explore = false;
+  for (int i = 2; i < argc; ++i) {
+    all = all || std::strcmp(argv[i], "--all") == 0;
+    explore = explore || std::strcmp(argv[i], "--explore") == 0;
+  }
   int broken = 0;
-  for (const std::string& name : strata::apps::build_map_outputs()) {
+  for (const std::string& name : explore ? strata::apps::explore_outputs() : strata::apps::build_map_outputs()) {
     const fs::path p = fs::path(argv[1]) / name;
     if (!fs::exists(p)) {
       std::printf("%s: absent\n", name.c_str());

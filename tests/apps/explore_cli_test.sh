@@ -5,6 +5,7 @@
 set -u
 : "${STRATA:?set STRATA to the strata binary}"
 : "${STRATA_SOURCE:?set STRATA_SOURCE to the source tree}"
+: "${CHECK:?set CHECK to check_outputs}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0 failed=0
@@ -64,6 +65,24 @@ expect "metrics has a row per scan" test "$(($(wc -l <"$work/run/metrics.csv") -
   "$(sed -n 's/.*"scans": \([0-9]*\).*/\1/p' "$work/run/summary.json")"
 check "refuses an earlier run" 1 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$work/run"
 check "map of the run loads" 0 "$STRATA" map info "$work/run/map.mls"
+
+# SIGKILL at moments of the run (when an output appears, or after some seconds): every output
+# is absent or complete, never half written.
+for when in map.mls map_exploration.png metrics.csv report.html 1 3; do
+  out="$work/kill_$when"
+  "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$out" --quiet >/dev/null 2>&1 &
+  pid=$!
+  case $when in
+    [0-9]*) sleep "$when" ;;
+    *) until [ -e "$out/$when" ] || ! kill -0 $pid 2>/dev/null; do sleep 0.002; done ;;
+  esac
+  kill -KILL $pid 2>/dev/null
+  wait $pid 2>/dev/null
+  if "$CHECK" "$out" --explore >"$work/check"; then passed=$((passed + 1)); else
+    failed=$((failed + 1)); echo "FAIL: SIGKILL at $when left a broken output"; cat "$work/check"; fi
+done
+check "rerun into a killed run's folder" 0 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$work/kill_1" --force --quiet
+expect "the rerun wrote every output" "$CHECK" "$work/kill_1" --explore --all
 
 # SIGINT: the current step ends, the outputs are written, the exit is non-zero.
 "$STRATA" explore --out "$work/int" --quiet >"$work/int.out" 2>"$work/int.err" &
