@@ -2,6 +2,7 @@
 # Kill trials: starts a long command, kills it with SIGKILL at a random moment of its run, and
 # checks that every output it was writing is either absent or complete and loadable; TRIALS
 # times per command (default 50). Commands: strata map build (the analytic room), strata
+# report (sphere2500 optimised, when ../shared/data or STRATA_DATA_DIR has it), strata
 # build-map (a simulated scan log), strata explore (indoor.sdf, 6 scans). Prints a line per
 # command: trials, broken outputs found; exits 1 when any output was broken.
 #
@@ -11,6 +12,8 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 strata="${STRATA:-$root/build/apps/strata}"
 check="${CHECK:-$root/build/tests/apps/check_outputs}"
 trials=${1:-50}
+data="${STRATA_DATA_DIR:-$root/../shared/data}"
+graph="$data/se_sync_pose_graphs/sphere2500.g2o"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 "$strata" sim drive --world "$root/data/worlds/indoor.sdf" --robot "$root/data/robots/pioneer2at.urdf" \
@@ -20,6 +23,7 @@ trap 'rm -rf "$work"' EXIT
 command_of() {
   case $1 in
     map-build) echo "$strata map build --synthetic --out $2/map.mls --ply $2/map.ply --png $2/map.png" ;;
+    report) echo "$strata report --graph $graph --optimize --out $2" ;;
     build-map) echo "$strata build-map --log $work/log --out $2" ;;
     explore) echo "$strata explore --max-scans 6 --quiet --out $2" ;;
   esac
@@ -27,12 +31,16 @@ command_of() {
 outputs_ok() {  # outputs_ok NAME OUT
   case $1 in
     map-build) [ ! -e "$2/map.mls" ] || "$strata" map info "$2/map.mls" >/dev/null 2>&1 ;;
+    report) { [ ! -e "$2/report.html" ] || grep -q '</html>' "$2/report.html"; } &&
+            { [ ! -e "$2/report.json" ] || tr -d ' \n' <"$2/report.json" | tail -c 1 | grep -q '}'; } ;;
     build-map) "$check" "$2" >/dev/null ;;
     explore) "$check" "$2" --explore >/dev/null ;;
   esac
 }
 status=0
-for name in map-build build-map explore; do
+names="map-build build-map explore"
+if [ -f "$graph" ]; then names="map-build report build-map explore"; else echo "report: skipped, no $graph"; fi
+for name in $names; do
   mkdir -p "$work/full_$name"
   start=$(date +%s.%N)
   $(command_of $name "$work/full_$name") >/dev/null 2>&1

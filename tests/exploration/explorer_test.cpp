@@ -160,6 +160,31 @@ TEST(Explorer, RejectsInvalidParameters) {
   }
 }
 
+TEST(Coverage, TheTruthCoversItselfAndAnEmptyMapNothing) {
+  const auto path = world_path("coverage_self", two_rooms_models());
+  const sim::RayCaster world(sim::load_world(path));
+  const mapping::MlsMap truth = sim::ground_truth_map(world);
+  const CoverageReference reference(truth, Eigen::Vector3d(-1.0, 0.0, 0.0));
+  // Both rooms are reachable through the door: about 9.4 x 4 m of floor, minus the strips
+  // along the walls that the robot's radius keeps it from.
+  EXPECT_GT(reference.size(), 2500u);
+  EXPECT_LT(reference.size(), 3800u);
+  ExplorationLayer layer;
+  layer.recompute(truth);
+  EXPECT_GE(reference.coverage(truth, layer, Eigen::Isometry3d::Identity()), 0.95);
+  const MapError self = reference.map_error(truth, Eigen::Isometry3d::Identity());
+  EXPECT_EQ(self.rmse, 0.0);
+  EXPECT_EQ(self.unmatched, 0u);
+  EXPECT_GT(self.matched, reference.size());
+  // Lifted by 0.2 m, no patch is within the 0.1 m tolerance, and the height error is 0.2 m.
+  Eigen::Isometry3d lifted = Eigen::Isometry3d::Identity();
+  lifted.translation().z() = 0.2;
+  EXPECT_EQ(reference.coverage(truth, layer, lifted.inverse()), 0.0);
+  EXPECT_NEAR(reference.map_error(truth, lifted.inverse()).rmse, 0.2, 1e-4);
+  const mapping::MlsMap empty;
+  EXPECT_EQ(reference.coverage(empty, ExplorationLayer(), Eigen::Isometry3d::Identity()), 0.0);
+}
+
 TEST(Coverage, StartOffTheGroundTruthIsAnError) {
   const auto path = world_path("coverage_off", two_rooms_models());
   const sim::RayCaster world(sim::load_world(path));
