@@ -134,12 +134,11 @@ void write_explore_outputs(ExploreRun& run, const exploration::Explorer& explore
     mapping::export_exploration_png(pipeline.map(), state, path("map_exploration.png"), overlay);
   }
   data::Trajectory estimate, truth;
-  const Eigen::Isometry3d T_map_world = run.T_world_map.inverse();
   std::vector<Eigen::Isometry3d> truth_poses;
   for (const ScanRow& s : run.scans) {
     estimate.poses.push_back(data::StampedPose::from(s.stamp, s.T_map_base));
-    truth_poses.push_back(T_map_world * s.T_world_base_true);
-    truth.poses.push_back(data::StampedPose::from(s.stamp, truth_poses.back()));
+    truth.poses.push_back(data::StampedPose::from(s.stamp, s.T_map_base_true));
+    truth_poses.push_back(s.T_map_base_true);
   }
   data::write_tum(path("trajectory.tum"), estimate);
   data::write_tum(path("ground_truth.tum"), truth);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <strata/estimation/trajectory_error.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/sim/ground_truth.hpp>
 #include <strata/sim/simulated_robot.hpp>
@@ -105,7 +106,8 @@ ExploreRun run_explore(const ExploreOptions& options) {
   const sim::RayCaster world(sim::load_world(o.world));
   sim::SimRobotParams robot_params = run.config.sim.robot;
   sim::SimulatedRobot robot(world, model, o.x, o.y, o.yaw, robot_params);
-  run.T_world_map = robot.T_world_odom_for_evaluation();  // the map frame is where odometry started
+  // The map frame is where odometry started.
+  const Eigen::Isometry3d T_map_world = robot.T_world_odom_for_evaluation().inverse();
 
   // The reference of coverage: the world's ground truth, reachable from the start.
   sim::GroundTruthParams gt = run.config.sim.ground_truth;
@@ -120,7 +122,6 @@ ExploreRun run_explore(const ExploreOptions& options) {
   prepare_output_folder(o.out, explore_outputs(), o.force);
 
   exploration::Explorer explorer(robot, params);
-  const Eigen::Isometry3d T_map_world = run.T_world_map.inverse();
   explorer.on_scan = [&](const exploration::ScanEvent& e) {
     ScanRow row;
     row.scan = e.scan;
@@ -135,7 +136,7 @@ ExploreRun run_explore(const ExploreOptions& options) {
     row.loop_closures = e.report->loop_closures;
     row.stamp = e.time;
     row.T_map_base = e.report->T_map_base;
-    row.T_world_base_true = robot.true_pose_for_evaluation();
+    row.T_map_base_true = T_map_world * robot.true_pose_for_evaluation();
     run.scans.push_back(row);
   };
   explorer.on_decision = [&](const exploration::DecisionEvent& e) {
@@ -146,15 +147,15 @@ ExploreRun run_explore(const ExploreOptions& options) {
     row.candidates = static_cast<int>(d.candidates.candidates.size());
     row.evaluated = static_cast<int>(d.evaluated.size());
     row.clusters = static_cast<int>(d.frontiers.clusters.size());
-    row.chosen = e.chosen.has_value();
+    row.chosen = d.chosen.has_value();
     row.seconds = e.seconds;
     row.frontier_s = d.seconds.frontiers;
     row.travel_s = d.seconds.travel;
     row.candidates_s = d.seconds.candidates;
     row.gain_s = d.seconds.gain;
     row.plan_s = std::max(0.0, e.seconds - d.seconds.total);
-    if (e.chosen) {
-      const exploration::Evaluation& ev = d.evaluated[*e.chosen];
+    if (d.chosen) {
+      const exploration::Evaluation& ev = d.evaluated[*d.chosen];
       row.viewpoint = e.viewpoint;
       row.gain = ev.gain;
       row.cost = ev.cost;
@@ -166,14 +167,12 @@ ExploreRun run_explore(const ExploreOptions& options) {
     run.decisions.push_back(row);
     if (o.quiet) return;
     const ScanRow* last = run.scans.empty() ? nullptr : &run.scans.back();
+    char viewpoint[64] = "none";
+    if (row.chosen) std::snprintf(viewpoint, sizeof viewpoint, "(%.2f, %.2f)", row.viewpoint.x(), row.viewpoint.y());
     std::printf("decision %3d: %4d candidates, viewpoint %s, scans %d, distance %.1f m, coverage %.3f, "
                 "patches %zu, %.2f s\n",
-                row.decision, row.candidates,
-                row.chosen ? ("(" + std::to_string(row.viewpoint.x()).substr(0, 6) + ", " +
-                              std::to_string(row.viewpoint.y()).substr(0, 6) + ")").c_str()
-                           : "none",
-                last ? last->scan + 1 : 0, last ? last->distance : 0.0, last ? last->coverage : 0.0,
-                last ? last->patches : std::size_t{0}, row.seconds);
+                row.decision, row.candidates, viewpoint, last ? last->scan + 1 : 0, last ? last->distance : 0.0,
+                last ? last->coverage : 0.0, last ? last->patches : std::size_t{0}, row.seconds);
     std::fflush(stdout);
   };
   const InterruptRequest interrupt;
@@ -183,15 +182,15 @@ ExploreRun run_explore(const ExploreOptions& options) {
 
   run.coverage = reference.coverage(explorer.pipeline().map(), explorer.layer(), T_map_world);
   run.map_error = reference.map_error(explorer.pipeline().map(), T_map_world);
-  // Localization: the estimate of every scan against the truth in the map frame.
+  // Localization: the final estimate of every scan against the truth in the map frame (one pose
+  // per scan in both), as evo's APE without alignment.
   const std::vector<Eigen::Isometry3d> estimate = explorer.pipeline().trajectory();
-  double sum = 0.0;
-  for (std::size_t k = 0; k < estimate.size() && k < run.scans.size(); ++k) {
+  std::vector<Eigen::Isometry3d> truth;
+  for (std::size_t k = 0; k < run.scans.size(); ++k) {
     run.scans[k].T_map_base = estimate[k];
-    const Eigen::Vector3d truth = (T_map_world * run.scans[k].T_world_base_true).translation();
-    sum += (estimate[k].translation() - truth).squaredNorm();
+    truth.push_back(run.scans[k].T_map_base_true);
   }
-  run.localization_ape = estimate.empty() ? 0.0 : std::sqrt(sum / static_cast<double>(estimate.size()));
+  run.localization_ape = estimation::trajectory_error(estimate, truth).ape.rmse;
   run.wall_seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
   write_explore_outputs(run, explorer);
   return run;

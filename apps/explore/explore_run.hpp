@@ -47,8 +47,8 @@ struct ScanRow {
   int loop_closures = 0;  ///< Loop-closure edges this scan added.
   std::string verdict;
   double stamp = 0;
-  Eigen::Isometry3d T_map_base = Eigen::Isometry3d::Identity();    ///< Estimated at the scan.
-  Eigen::Isometry3d T_world_base_true = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d T_map_base = Eigen::Isometry3d::Identity();       ///< Estimated (final).
+  Eigen::Isometry3d T_map_base_true = Eigen::Isometry3d::Identity();  ///< The simulator's truth.
 };
 
 /// One row of decisions.csv.
@@ -69,7 +69,6 @@ struct ExploreRun {
   exploration::ExplorationResult result;
   std::vector<ScanRow> scans;
   std::vector<DecisionRow> decisions;
-  Eigen::Isometry3d T_world_map = Eigen::Isometry3d::Identity();  ///< From the simulator.
   std::size_t reference_patches = 0;
   double coverage = 0.0;
   exploration::MapError map_error;

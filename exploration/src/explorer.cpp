@@ -110,10 +110,8 @@ struct Explorer::Impl {
   std::unique_ptr<planning::MlsPlanner> planner;
   std::vector<Eigen::Vector3f> stand_points;  // the ground under the robot, sensor frame
   std::vector<Eigen::Vector3f> start_points;  // the same out to the laser's blind radius
-  ExplorationResult result;
-  Eigen::Isometry3d last_odom = Eigen::Isometry3d::Identity();
-  std::vector<Eigen::Vector3d> excluded;  // scanned from
-  std::vector<Eigen::Vector3d> failed;    // no path found
+  ExplorationResult result;  // its scan_positions are the places scanned from
+  std::vector<Eigen::Vector3d> failed;  // viewpoints no path reached
   bool interrupted = false;
 
   Impl(robot::Robot& r, const ExplorerParams& p)
@@ -130,7 +128,6 @@ struct Explorer::Impl {
     const double tilt = std::abs(std::min(p.exploration.scan_pattern.tilt_min, -1e-3));
     const double blind = std::min(sensor_height(model) / std::tan(tilt), 3.0) + 2.0 * res;
     start_points = ground_disc(model, std::max(radius, blind), res);
-    last_odom = r.odometry();
   }
 
   Eigen::Isometry3d T_map_base() const { return pipeline.T_map_odom() * robot.odometry(); }
@@ -138,21 +135,15 @@ struct Explorer::Impl {
     return T * Eigen::Vector3d(0.0, 0.0, robot.model().ground_z());
   }
 
-  void track_odometry() {
-    const Eigen::Isometry3d now = robot.odometry();
-    result.odometry_path.push_back(T_map_base().translation());
-    last_odom = now;
-  }
-
-  bool stop() const { return interrupted; }
+  void track_odometry() { result.odometry_path.push_back(T_map_base().translation()); }
 
   void scan(bool at_viewpoint) {
     const auto t0 = Clock::now();
     const robot::RobotScan rs = robot.take_scan(params.exploration.scan_pattern);
     estimation::ScanInput in;
-    in.points_sensor.reserve(rs.scan.points.size() + stand_points.size());
-    for (const auto& p : rs.scan.points) in.points_sensor.push_back(p);
     const std::vector<Eigen::Vector3f>& ground = result.scans == 0 ? start_points : stand_points;
+    in.points_sensor.reserve(rs.scan.points.size() + ground.size());
+    in.points_sensor.assign(rs.scan.points.begin(), rs.scan.points.end());
     in.points_sensor.insert(in.points_sensor.end(), ground.begin(), ground.end());
     in.T_odom_base = rs.T_odom_base;
     in.T_base_sensor = rs.T_base_sensor;
@@ -176,10 +167,7 @@ struct Explorer::Impl {
       });
     }
     result.compute_seconds += seconds_since(t0);
-    const Eigen::Isometry3d T = report.T_map_base;
-    result.scan_positions.push_back(ground_point(T));
-    result.scan_stamps.push_back(in.stamp);
-    excluded.push_back(ground_point(T));
+    result.scan_positions.push_back(ground_point(report.T_map_base));
     ++result.scans;
     if (on_scan) {
       ScanEvent e;
@@ -229,7 +217,7 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
     }
     const auto t0 = Clock::now();
     std::vector<ViewpointSelector::Exclusion> discs;
-    for (const Eigen::Vector3d& p : excluded) discs.push_back({p, params.loop.blocked_radius});
+    for (const Eigen::Vector3d& p : result.scan_positions) discs.push_back({p, params.loop.blocked_radius});
     for (const Eigen::Vector3d& p : failed) discs.push_back({p, params.loop.failed_radius});
     selector.exclude_near(std::move(discs));
     const Eigen::Isometry3d T = T_map_base();
@@ -239,7 +227,6 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
     e.decision = result.decisions++;
     e.scan = result.scans - 1;
     e.decision_data = &d;
-    e.chosen = d.chosen;
     std::optional<Goal> goal;
     if (d.chosen) {
       const Candidate& c = *d.best();

@@ -53,9 +53,8 @@ planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner
     bool advanced = false;
     const std::size_t far = std::min(chain.size() - 1, i + horizon);
     for (std::size_t j = far; j > i && !advanced; --j) {
-      // The goal stays where it is; the points before it may move.
-      // Only the next dozen points move (a door is passed within them); far points stay put,
-      // which bounds a failing search at about 60 + 12 x 49 segment checks.
+      // The goal stays where it is, and so do points beyond the next dozen (a door is passed
+      // within them): a failing search costs about 60 + 12 x 49 segment checks.
       const std::size_t tries = (j + 1 == chain.size() || j > i + 12) ? 1 : offsets.size();
       for (std::size_t k = 0; k < tries && !advanced; ++k) {
         const Eigen::Vector3d p = chain[j] + Eigen::Vector3d(offsets[k].x(), offsets[k].y(), 0.0);

@@ -168,10 +168,10 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
   t0 = std::chrono::steady_clock::now();
   const bool nearest = params_.utility.strategy == Strategy::nearest_frontier;
   const std::uint64_t seed = params_.candidates.seed + 0x9E3779B97F4A7C15ull * decision;
-  std::vector<std::size_t> picked =
-      nearest ? sample_candidates(cands.size(), cands.size(), seed)
-              : sample_candidates(cands.size(), static_cast<std::size_t>(params_.candidates.samples), seed);
-  if (admissible_) picked = admissible_sample(cands, nearest, seed, out.candidates.stats);
+  const std::vector<std::size_t> picked =
+      admissible_ ? admissible_sample(cands, nearest, seed, out.candidates.stats)
+      : nearest   ? sample_candidates(cands.size(), cands.size(), seed)
+                  : sample_candidates(cands.size(), static_cast<std::size_t>(params_.candidates.samples), seed);
   if (picked.empty()) {
     out.seconds.gain = seconds_since(t0);
     out.seconds.total = seconds_since(t_start);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <strata/estimation/trajectory_error.hpp>
 #include <strata/exploration/coverage.hpp>
 #include <strata/exploration/explorer.hpp>
 #include <strata/robot/robot_model.hpp>
@@ -62,15 +63,12 @@ struct Trial {
   double coverage(const Explorer& e) const {
     return reference.coverage(e.pipeline().map(), e.layer(), robot.T_world_odom_for_evaluation().inverse());
   }
-  /// Translation RMS of the scan poses against the truth, map frame [m].
-  double ape(const Explorer& e, const std::vector<Eigen::Isometry3d>& truth) const {
-    const std::vector<Eigen::Isometry3d> est = e.pipeline().trajectory();
+  /// Translation APE (RMS) of the scan poses against the truth (world frame), map frame [m].
+  double ape(const Explorer& e, const std::vector<Eigen::Isometry3d>& truth_world) const {
     const Eigen::Isometry3d T_map_world = robot.T_world_odom_for_evaluation().inverse();
-    double sum = 0.0;
-    for (std::size_t k = 0; k < est.size(); ++k) {
-      sum += (est[k].translation() - (T_map_world * truth[k]).translation()).squaredNorm();
-    }
-    return std::sqrt(sum / static_cast<double>(est.size()));
+    std::vector<Eigen::Isometry3d> truth;
+    for (const Eigen::Isometry3d& T : truth_world) truth.push_back(T_map_world * T);
+    return estimation::trajectory_error(e.pipeline().trajectory(), truth).ape.rmse;
   }
 };
 

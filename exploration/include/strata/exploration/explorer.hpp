@@ -93,10 +93,8 @@ struct ScanEvent {
 struct DecisionEvent {
   int decision = 0;   ///< Its number, from 0.
   int scan = 0;       ///< The last scan before it.
+  /// The selector's decision; its `chosen` is the viewpoint taken (nullopt: none left).
   const Decision* decision_data = nullptr;
-  /// The chosen candidate's evaluation (an index into decision_data->evaluated) after the
-  /// loop skipped blocked ones; nullopt when none was left.
-  std::optional<std::size_t> chosen;
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();  ///< Chosen, map frame [m].
   planning::PlanResult plan;  ///< The path planned to it (empty when planning failed).
   double seconds = 0.0;       ///< Compute of the decision and the plan [s].
@@ -114,7 +112,6 @@ struct ExplorationResult {
   std::vector<Eigen::Vector3d> viewpoints_chosen;  ///< Map frame, in order.
   std::vector<Eigen::Vector3d> scan_positions;     ///< Map frame (the pipeline's estimate).
   std::vector<Eigen::Vector3d> odometry_path;      ///< Where the robot drove, map frame.
-  std::vector<double> scan_stamps;                 ///< Robot clock of each scan [s].
 };
 
 /// Runs the exploration loop on a robot. Owns the mapping pipeline, the explored / frontier
