@@ -87,7 +87,8 @@ planning::PlannerParams loop_planner_defaults() {
   return p;
 }
 
-ExplorerParams params_for(const robot::RobotModel& model, ExplorerParams p) {
+ExplorerParams params_for(const robot::RobotModel& model, const ExplorerParams& base) {
+  ExplorerParams p = base;
   p.planner.footprint = footprint_of(model, p.planner.footprint);
   for (mapping::TraversabilityParams* t : {&p.planner.traversability, &p.pipeline.traversability}) {
     t->robot_radius = 0.5 * p.planner.footprint.width;
@@ -99,6 +100,11 @@ ExplorerParams params_for(const robot::RobotModel& model, ExplorerParams p) {
       p.pipeline.mcl.update_margin_cells,
       mapping::change_reach(p.pipeline.traversability, p.pipeline.map.resolution));
   return p;
+}
+
+ExplorerParams params_for(const robot::RobotModel& model) {
+  const ExplorerParams defaults;
+  return params_for(model, defaults);
 }
 
 struct Explorer::Impl {

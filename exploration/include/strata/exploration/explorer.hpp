@@ -77,7 +77,9 @@ planning::Footprint footprint_of(const robot::RobotModel& model, const planning:
 /// `base` fitted to a robot: the planner's footprint (footprint_of), the robot radius and
 /// height of traversability (in the planner's and the pipeline's copy) and the pipeline's base
 /// height above the ground contact.
-ExplorerParams params_for(const robot::RobotModel& model, ExplorerParams base = {});
+ExplorerParams params_for(const robot::RobotModel& model, const ExplorerParams& base);
+/// The defaults fitted to a robot.
+ExplorerParams params_for(const robot::RobotModel& model);
 
 /// One scan of the run, as reported to the caller.
 struct ScanEvent {
