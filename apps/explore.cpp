@@ -5,8 +5,8 @@
 #include <iostream>
 #include <memory>
 #include <stdexcept>
-#include <string>
 #include <strata/robot/robot_model.hpp>
+#include <string>
 
 #include "commands.hpp"
 #include "config/stack_config.hpp"
@@ -28,7 +28,9 @@ struct ExploreFlags {
 void run(ExploreFlags& f, bool strategy_given, bool alpha_given, bool max_scans_given) {
   ExploreOptions& o = f.options;
   const std::vector<double> s = parse_numbers(f.start, "--start");
-  if (s.size() != 3) throw CLI::ParseError("--start expects x,y,yaw (metres, radians), got '" + f.start + "'", CLI::ExitCodes::ValidationError);
+  if (s.size() != 3)
+    throw CLI::ParseError("--start expects x,y,yaw (metres, radians), got '" + f.start + "'",
+                          CLI::ExitCodes::ValidationError);
   o.x = s[0];
   o.y = s[1];
   o.yaw = s[2];
@@ -42,16 +44,22 @@ void run(ExploreFlags& f, bool strategy_given, bool alpha_given, bool max_scans_
   }
   const ExploreRun r = run_explore(o);
   const exploration::ExplorationResult& e = r.result;
-  std::printf("terminated: %s%s%s\n", e.terminated_reason.c_str(), e.detail.empty() ? "" : ": ", e.detail.c_str());
-  std::printf("distance %.1f m, viewpoints %d, scans %d, decisions %d, patches %zu\n", e.distance, e.viewpoints,
-              e.scans, e.decisions, r.scans.empty() ? std::size_t{0} : r.scans.back().patches);
-  std::printf("coverage %.3f of %zu reachable ground-truth patches, map RMSE %.3f m, localization APE %.3f m\n",
-              r.coverage, r.reference_patches, r.map_error.rmse, r.localization_ape);
-  std::printf("falls %d, collisions %d; compute %.1f s (simulated driving excluded), %.1f s in all\n", e.falls,
-              e.collisions, e.compute_seconds, r.wall_seconds);
+  std::printf("terminated: %s%s%s\n", e.terminated_reason.c_str(), e.detail.empty() ? "" : ": ",
+              e.detail.c_str());
+  std::printf("distance %.1f m, viewpoints %d, scans %d, decisions %d, patches %zu\n", e.distance,
+              e.viewpoints, e.scans, e.decisions,
+              r.scans.empty() ? std::size_t{0} : r.scans.back().patches);
+  std::printf(
+      "coverage %.3f of %zu reachable ground-truth patches, map RMSE %.3f m, localization APE %.3f "
+      "m\n",
+      r.coverage, r.reference_patches, r.map_error.rmse, r.localization_ape);
+  std::printf(
+      "falls %d, collisions %d; compute %.1f s (simulated driving excluded), %.1f s in all\n",
+      e.falls, e.collisions, e.compute_seconds, r.wall_seconds);
   std::printf("wrote %s\n", o.out.c_str());
   if (e.terminated_reason == "interrupted") {
-    throw std::runtime_error("interrupted after " + std::to_string(e.scans) + " scans; wrote the outputs to " + o.out);
+    throw std::runtime_error("interrupted after " + std::to_string(e.scans) +
+                             " scans; wrote the outputs to " + o.out);
   }
   if (e.terminated_reason == "fall" || e.terminated_reason == "collision") {
     throw std::runtime_error("the robot stopped on a " + e.terminated_reason + ": " + e.detail);
@@ -63,16 +71,21 @@ void run(ExploreFlags& f, bool strategy_given, bool alpha_given, bool max_scans_
 void add_explore(CLI::App& app) {
   auto f = std::make_shared<ExploreFlags>();
   CLI::App* cmd = app.add_subcommand(
-      "explore", "Explore a simulated world by itself until nothing is left to learn (the main job)");
+      "explore",
+      "Explore a simulated world by itself until nothing is left to learn (the main job)");
   cmd->add_option("--world", f->options.world, "SDF world (default: data/worlds/indoor.sdf)");
   cmd->add_option("--robot", f->options.robot, "URDF robot (default: data/robots/pioneer2at.urdf)");
   cmd->add_option("--start", f->start, "Start x,y,yaw in the world [m, rad] (default 0,0,0)");
-  cmd->add_option("--config", f->options.config, "YAML file overriding parameters (see --print-config)")
+  cmd->add_option("--config", f->options.config,
+                  "YAML file overriding parameters (see --print-config)")
       ->check(CLI::ExistingFile);
-  auto* strategy = cmd->add_option("--strategy", f->strategy, "paper | nearest-frontier | max-gain (default paper)")
+  auto* strategy = cmd->add_option("--strategy", f->strategy,
+                                   "paper | nearest-frontier | max-gain (default paper)")
                        ->check(CLI::IsMember({"paper", "nearest-frontier", "max-gain"}));
-  auto* alpha = cmd->add_option("--alpha", f->alpha, "Weight of information gain against travel cost, paper eq. 4 (0.55)")
-                    ->check(CLI::Range(0.0, 1.0));
+  auto* alpha =
+      cmd->add_option("--alpha", f->alpha,
+                      "Weight of information gain against travel cost, paper eq. 4 (0.55)")
+          ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", f->options.seed, "Seed of the robot's noise and of the sampling (1)");
   auto* max_scans = cmd->add_option("--max-scans", f->max_scans, "End after this many scans (200)")
                         ->check(CLI::PositiveNumber);
@@ -80,7 +93,8 @@ void add_explore(CLI::App& app) {
   cmd->add_flag("--quiet", f->options.quiet, "No line per decision");
   cmd->add_option("--out", f->options.out, "Output folder (default out/explore)");
   cmd->add_flag("--force", f->options.force, "Replace the run an --out folder already holds");
-  cmd->add_flag("--print-config", f->print_config, "Print the configuration the run would use as YAML, and exit");
+  cmd->add_flag("--print-config", f->print_config,
+                "Print the configuration the run would use as YAML, and exit");
   cmd->callback([f, strategy, alpha, max_scans] {
     run(*f, strategy->count() > 0, alpha->count() > 0, max_scans->count() > 0);
   });

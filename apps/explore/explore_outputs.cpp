@@ -39,11 +39,12 @@ std::string csv_text(const std::string& s) {
 std::string metrics_csv(const ExploreRun& run) {
   std::ostringstream out;
   out << std::setprecision(9);
-  out << "time,distance,scans,viewpoints,patches,coverage,scan,at_viewpoint,verdict,loop_closures,rebuilt\n";
+  out << "time,distance,scans,viewpoints,patches,coverage,scan,at_viewpoint,verdict,loop_closures,"
+         "rebuilt\n";
   for (const ScanRow& r : run.scans) {
-    out << r.time << ',' << r.distance << ',' << r.scan + 1 << ',' << r.viewpoints << ',' << r.patches << ','
-        << r.coverage << ',' << r.scan << ',' << (r.at_viewpoint ? 1 : 0) << ',' << r.verdict << ','
-        << r.loop_closures << ',' << (r.rebuilt ? 1 : 0) << '\n';
+    out << r.time << ',' << r.distance << ',' << r.scan + 1 << ',' << r.viewpoints << ','
+        << r.patches << ',' << r.coverage << ',' << r.scan << ',' << (r.at_viewpoint ? 1 : 0) << ','
+        << r.verdict << ',' << r.loop_closures << ',' << (r.rebuilt ? 1 : 0) << '\n';
   }
   return out.str();
 }
@@ -56,10 +57,10 @@ std::string decisions_csv(const ExploreRun& run) {
   for (const DecisionRow& r : run.decisions) {
     if (!r.chosen) continue;  // the last decision, which found nothing, is in summary.json
     out << r.decision << ',' << r.scan << ',' << r.viewpoint.x() << ',' << r.viewpoint.y() << ','
-        << r.viewpoint.z() << ',' << r.gain << ',' << r.cost << ',' << r.utility << ',' << r.candidates << ','
-        << r.seconds << ',' << r.evaluated << ',' << r.clusters << ',' << csv_text(r.plan_status) << ','
-        << csv_text(r.plan_message) << ',' << r.frontier_s << ',' << r.travel_s << ',' << r.candidates_s << ','
-        << r.gain_s << ',' << r.plan_s << '\n';
+        << r.viewpoint.z() << ',' << r.gain << ',' << r.cost << ',' << r.utility << ','
+        << r.candidates << ',' << r.seconds << ',' << r.evaluated << ',' << r.clusters << ','
+        << csv_text(r.plan_status) << ',' << csv_text(r.plan_message) << ',' << r.frontier_s << ','
+        << r.travel_s << ',' << r.candidates_s << ',' << r.gain_s << ',' << r.plan_s << '\n';
   }
   return out.str();
 }
@@ -80,7 +81,9 @@ std::string paths_json(const ExploreRun& run) {
 std::string explore_summary_json(const ExploreRun& run) {
   const exploration::ExplorationResult& r = run.result;
   const auto& ds = r.decision_seconds;
-  const double mean = ds.empty() ? 0.0 : std::accumulate(ds.begin(), ds.end(), 0.0) / static_cast<double>(ds.size());
+  const double mean =
+      ds.empty() ? 0.0
+                 : std::accumulate(ds.begin(), ds.end(), 0.0) / static_cast<double>(ds.size());
   const double max = ds.empty() ? 0.0 : *std::max_element(ds.begin(), ds.end());
   nlohmann::json j{
       {"terminated_reason", r.terminated_reason},
@@ -130,7 +133,8 @@ void write_explore_outputs(ExploreRun& run, const exploration::Explorer& explore
   overlay.viewpoints = run.result.viewpoints_chosen;
   if (map.patch_count() > 0) {
     mapping::export_height_png(pipeline.map(), path("map_height.png"));
-    mapping::export_traversability_png(pipeline.map(), pipeline.traversability(), path("map_traversability.png"));
+    mapping::export_traversability_png(pipeline.map(), pipeline.traversability(),
+                                       path("map_traversability.png"));
     mapping::export_exploration_png(pipeline.map(), state, path("map_exploration.png"), overlay);
   }
   data::Trajectory estimate, truth;

@@ -62,7 +62,9 @@ config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotMo
   if (!o.config.empty()) config::load_config(o.config, c);
   if (o.strategy) {
     const auto s = exploration::parse_strategy(*o.strategy);
-    if (!s) throw std::invalid_argument("--strategy must be paper, nearest-frontier or max-gain, got '" + *o.strategy + "'");
+    if (!s)
+      throw std::invalid_argument("--strategy must be paper, nearest-frontier or max-gain, got '" +
+                                  *o.strategy + "'");
     c.exploration.utility.strategy = *s;
   }
   if (o.alpha) c.exploration.utility.alpha = *o.alpha;
@@ -77,10 +79,19 @@ config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotMo
 }
 
 const std::vector<std::string>& explore_outputs() {
-  static const std::vector<std::string> names{
-      "map.mls",         "map.ply",          "map_height.png", "map_traversability.png", "map_exploration.png",
-      "trajectory.tum",  "ground_truth.tum", "metrics.csv",    "decisions.csv",          "paths.json",
-      "graph.g2o",       "report.html",      "summary.json"};
+  static const std::vector<std::string> names{"map.mls",
+                                              "map.ply",
+                                              "map_height.png",
+                                              "map_traversability.png",
+                                              "map_exploration.png",
+                                              "trajectory.tum",
+                                              "ground_truth.tum",
+                                              "metrics.csv",
+                                              "decisions.csv",
+                                              "paths.json",
+                                              "graph.g2o",
+                                              "report.html",
+                                              "summary.json"};
   return names;
 }
 
@@ -115,8 +126,10 @@ ExploreRun run_explore(const ExploreOptions& options) {
   exploration::CoverageParams cp;
   cp.traversability = run.config.planner.traversability;
   cp.cost = run.config.planner.cost;
-  const Eigen::Vector3d start_ground = robot.true_pose_for_evaluation() * Eigen::Vector3d(0, 0, model.ground_z());
-  const exploration::CoverageReference reference(sim::ground_truth_map(world, gt), start_ground, cp);
+  const Eigen::Vector3d start_ground =
+      robot.true_pose_for_evaluation() * Eigen::Vector3d(0, 0, model.ground_z());
+  const exploration::CoverageReference reference(sim::ground_truth_map(world, gt), start_ground,
+                                                 cp);
   run.reference_patches = reference.size();
 
   prepare_output_folder(o.out, explore_outputs(), o.force);
@@ -168,11 +181,15 @@ ExploreRun run_explore(const ExploreOptions& options) {
     if (o.quiet) return;
     const ScanRow* last = run.scans.empty() ? nullptr : &run.scans.back();
     char viewpoint[64] = "none";
-    if (row.chosen) std::snprintf(viewpoint, sizeof viewpoint, "(%.2f, %.2f)", row.viewpoint.x(), row.viewpoint.y());
-    std::printf("decision %3d: %4d candidates, viewpoint %s, scans %d, distance %.1f m, coverage %.3f, "
-                "patches %zu, %.2f s\n",
-                row.decision, row.candidates, viewpoint, last ? last->scan + 1 : 0, last ? last->distance : 0.0,
-                last ? last->coverage : 0.0, last ? last->patches : std::size_t{0}, row.seconds);
+    if (row.chosen)
+      std::snprintf(viewpoint, sizeof viewpoint, "(%.2f, %.2f)", row.viewpoint.x(),
+                    row.viewpoint.y());
+    std::printf(
+        "decision %3d: %4d candidates, viewpoint %s, scans %d, distance %.1f m, coverage %.3f, "
+        "patches %zu, %.2f s\n",
+        row.decision, row.candidates, viewpoint, last ? last->scan + 1 : 0,
+        last ? last->distance : 0.0, last ? last->coverage : 0.0,
+        last ? last->patches : std::size_t{0}, row.seconds);
     std::fflush(stdout);
   };
   const InterruptRequest interrupt;

@@ -2,12 +2,11 @@
 /// @file What `strata explore` runs: a simulated robot in a world, the exploration loop on it,
 /// and the record of the run (every scan and decision) that the outputs are written from.
 
+#include <Eigen/Geometry>
+#include <optional>
 #include <strata/exploration/coverage.hpp>
 #include <strata/exploration/explorer.hpp>
 #include <strata/planning/mls_planner.hpp>
-
-#include <Eigen/Geometry>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,16 +15,16 @@
 namespace strata::apps {
 
 struct ExploreOptions {
-  std::string world;   ///< SDF file; empty: data/worlds/indoor.sdf of the source tree.
-  std::string robot;   ///< URDF file; empty: data/robots/pioneer2at.urdf.
-  double x = 0.0, y = 0.0, yaw = 0.0;  ///< Start in the world [m, rad].
-  std::string config;  ///< YAML file; empty: the defaults.
+  std::string world;  ///< SDF file; empty: data/worlds/indoor.sdf of the source tree.
+  std::string robot;  ///< URDF file; empty: data/robots/pioneer2at.urdf.
+  double x = 0.0, y = 0.0, yaw = 0.0;   ///< Start in the world [m, rad].
+  std::string config;                   ///< YAML file; empty: the defaults.
   std::optional<std::string> strategy;  ///< Overrides the configuration's.
   std::optional<double> alpha;
   std::uint64_t seed = 1;  ///< Of the robot's odometry and laser noise and of the sampling.
   std::optional<int> max_scans;
-  bool no_noise = false;   ///< Exact odometry and laser.
-  bool quiet = false;      ///< No line per decision.
+  bool no_noise = false;  ///< Exact odometry and laser.
+  bool quiet = false;     ///< No line per decision.
   std::string out = "out/explore";
   bool force = false;
 };

@@ -1,25 +1,26 @@
+#include <cmath>
+#include <stdexcept>
 #include <strata/exploration/coverage.hpp>
 #include <strata/mapping/neighbours.hpp>
 #include <strata/planning/patch_graph.hpp>
 #include <strata/planning/travel_costs.hpp>
-
-#include <cmath>
-#include <stdexcept>
 
 namespace strata::exploration {
 
 CoverageReference::CoverageReference(mapping::MlsMap truth, const Eigen::Vector3d& start_world,
                                      const CoverageParams& params)
     : truth_(std::move(truth)), params_(params) {
-  const mapping::TraversabilityMap t = mapping::compute_traversability(truth_, params.traversability);
+  const mapping::TraversabilityMap t =
+      mapping::compute_traversability(truth_, params.traversability);
   const planning::PatchGraph graph = planning::build_patch_graph(truth_, t, params.cost);
   const mapping::CellIndex c = truth_.cell_at(start_world.x(), start_world.y());
-  const std::optional<int> level =
-      mapping::closest_level(truth_.patches(c), static_cast<float>(start_world.z()),
-                             static_cast<float>(params.traversability.max_step + params.height_tolerance));
+  const std::optional<int> level = mapping::closest_level(
+      truth_.patches(c), static_cast<float>(start_world.z()),
+      static_cast<float>(params.traversability.max_step + params.height_tolerance));
   if (!level) {
     throw std::invalid_argument("coverage: the start (" + std::to_string(start_world.x()) + ", " +
-                                std::to_string(start_world.y()) + ") stands on no ground-truth patch");
+                                std::to_string(start_world.y()) +
+                                ") stands on no ground-truth patch");
   }
   const planning::TravelCosts costs = planning::travel_costs(graph, {c, *level});
   truth_.for_each_cell([&](mapping::CellIndex cell, mapping::PatchRange patches) {
@@ -51,7 +52,8 @@ double CoverageReference::coverage(const mapping::MlsMap& built, const Explorati
   return static_cast<double>(covered) / static_cast<double>(points_.size());
 }
 
-MapError CoverageReference::map_error(const mapping::MlsMap& built, const Eigen::Isometry3d& T_map_world) const {
+MapError CoverageReference::map_error(const mapping::MlsMap& built,
+                                      const Eigen::Isometry3d& T_map_world) const {
   MapError e;
   const Eigen::Isometry3d T_world_map = T_map_world.inverse();
   double sum = 0.0;

@@ -1,11 +1,10 @@
-#include <strata/exploration/explorer.hpp>
-#include <strata/exploration/scan_rays.hpp>
-#include <strata/mapping/raycast_grid.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
+#include <strata/exploration/explorer.hpp>
+#include <strata/exploration/scan_rays.hpp>
+#include <strata/mapping/raycast_grid.hpp>
 
 #include "follow_path.hpp"
 
@@ -26,7 +25,8 @@ double yaw_of(const Eigen::Isometry3d& T) {
 // Points of the level ground under the base over a disc of `radius` [m], in the sensor frame
 // (the frame of a scan's points): a grid of half the cell side `res`, so that every cell the
 // disc covers gets points wherever the grid of the map lies under the robot.
-std::vector<Eigen::Vector3f> ground_disc(const robot::RobotModel& model, double radius, double res) {
+std::vector<Eigen::Vector3f> ground_disc(const robot::RobotModel& model, double radius,
+                                         double res) {
   const Eigen::Isometry3d T_sensor_base = model.T_base_sensor().inverse();
   std::vector<Eigen::Vector3f> out;
   const double step = 0.5 * res;
@@ -48,7 +48,8 @@ std::string validate(const LoopParams& p) {
   if (!(p.explored_scan_interval >= 0.0) || !std::isfinite(p.explored_scan_interval))
     return "explored_scan_interval must be finite and >= 0 (0: no scans on the way)";
   if (p.max_scans < 1) return "max_scans must be >= 1, got " + std::to_string(p.max_scans);
-  if (p.max_decisions < 0) return "max_decisions must be >= 0, got " + std::to_string(p.max_decisions);
+  if (p.max_decisions < 0)
+    return "max_decisions must be >= 0, got " + std::to_string(p.max_decisions);
   if (!(p.useless_gain_ratio >= 0.0 && p.useless_gain_ratio <= 1.0))
     return "useless_gain_ratio must be in [0, 1]";
   if (!(p.blocked_radius >= 0.0) || !std::isfinite(p.blocked_radius))
@@ -56,7 +57,8 @@ std::string validate(const LoopParams& p) {
   if (!(p.failed_radius >= 0.0) || !std::isfinite(p.failed_radius))
     return "failed_radius must be finite and >= 0";
   if (p.max_failures_per_decision < 1) return "max_failures_per_decision must be >= 1";
-  if (!(p.stand_radius >= 0.0) || !std::isfinite(p.stand_radius)) return "stand_radius must be finite and >= 0";
+  if (!(p.stand_radius >= 0.0) || !std::isfinite(p.stand_radius))
+    return "stand_radius must be finite and >= 0";
   return {};
 }
 
@@ -96,9 +98,9 @@ ExplorerParams params_for(const robot::RobotModel& model, const ExplorerParams& 
   }
   p.pipeline.base_height = -model.ground_z();
   // MCL refreshes its candidate patches as far as a change moves traversability.
-  p.pipeline.mcl.update_margin_cells = std::max(
-      p.pipeline.mcl.update_margin_cells,
-      mapping::change_reach(p.pipeline.traversability, p.pipeline.map.resolution));
+  p.pipeline.mcl.update_margin_cells =
+      std::max(p.pipeline.mcl.update_margin_cells,
+               mapping::change_reach(p.pipeline.traversability, p.pipeline.map.resolution));
   return p;
 }
 
@@ -116,12 +118,15 @@ struct Explorer::Impl {
   std::unique_ptr<planning::MlsPlanner> planner;
   std::vector<Eigen::Vector3f> stand_points;  // the ground under the robot, sensor frame
   std::vector<Eigen::Vector3f> start_points;  // the same out to the laser's blind radius
-  ExplorationResult result;  // its scan_positions are the places scanned from
-  std::vector<Eigen::Vector3d> failed;  // viewpoints no path reached
+  ExplorationResult result;                   // its scan_positions are the places scanned from
+  std::vector<Eigen::Vector3d> failed;        // viewpoints no path reached
   bool interrupted = false;
 
   Impl(robot::Robot& r, const ExplorerParams& p)
-      : robot(r), params(p), pipeline(p.pipeline), layer(p.exploration.frontier),
+      : robot(r),
+        params(p),
+        pipeline(p.pipeline),
+        layer(p.exploration.frontier),
         selector(r.model(), p.exploration) {
     const robot::RobotModel& model = r.model();
     const double res = p.pipeline.map.resolution;
@@ -159,7 +164,8 @@ struct Explorer::Impl {
     if (!planner) {  // the first scan: the map now has ground to plan on
       planning::PlannerParams pp = params.planner;
       pp.traversability = params.pipeline.traversability;
-      planner = std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
+      planner =
+          std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
       pipeline.attach(layer);
       pipeline.attach(*planner);
       const double h = selector.sensor_height();
@@ -199,7 +205,8 @@ struct Explorer::Impl {
     std::vector<Eigen::Vector3d> waypoints;
   };
   std::optional<Goal> decide(int& failures);
-  planning::PlanResult plan_to(const Eigen::Vector3d& start, double yaw, const Eigen::Vector3d& goal,
+  planning::PlanResult plan_to(const Eigen::Vector3d& start, double yaw,
+                               const Eigen::Vector3d& goal,
                                const std::vector<Eigen::Vector3d>& along, int failures);
   // Drives to the goal, scanning on the way; true when it got there.
   bool drive(Goal& goal);
@@ -223,12 +230,14 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
     }
     const auto t0 = Clock::now();
     std::vector<ViewpointSelector::Exclusion> discs;
-    for (const Eigen::Vector3d& p : result.scan_positions) discs.push_back({p, params.loop.blocked_radius});
+    for (const Eigen::Vector3d& p : result.scan_positions)
+      discs.push_back({p, params.loop.blocked_radius});
     for (const Eigen::Vector3d& p : failed) discs.push_back({p, params.loop.failed_radius});
     selector.exclude_near(std::move(discs));
     const Eigen::Isometry3d T = T_map_base();
-    const Decision d = selector.decide(pipeline.map(), layer, pipeline.traversability(), T,
-                                       static_cast<std::uint64_t>(result.decisions), &planner->graph());
+    const Decision d =
+        selector.decide(pipeline.map(), layer, pipeline.traversability(), T,
+                        static_cast<std::uint64_t>(result.decisions), &planner->graph());
     DecisionEvent e;
     e.decision = result.decisions++;
     e.scan = result.scans - 1;
@@ -289,15 +298,18 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
 // and what its footprint covers ahead, which is what is checked. Turning in place where the
 // footprint does not fit is not planned before that last stage: the simulator showed such
 // turns, even by 22 degrees, to hit the wall.
-planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, double yaw, const Eigen::Vector3d& goal,
-                                             const std::vector<Eigen::Vector3d>& along, int failures) {
+planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, double yaw,
+                                             const Eigen::Vector3d& goal,
+                                             const std::vector<Eigen::Vector3d>& along,
+                                             int failures) {
   // From `p`: OMPL, then the patch path. From the places ahead only the patch path: OMPL
   // already had its time from the start, and each further query could take as long again.
   const auto from = [&](const Eigen::Vector3d& p, bool ompl) {
     planning::PlanResult r;
     if (ompl) {
       r = planner->plan(p, goal, yaw);
-      if (r.status == planning::PlanStatus::exact || r.status == planning::PlanStatus::invalid_goal) return r;
+      if (r.status == planning::PlanStatus::exact || r.status == planning::PlanStatus::invalid_goal)
+        return r;
     } else {
       r.status = planning::PlanStatus::no_path;
       r.message = "no path from here";
@@ -306,11 +318,14 @@ planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, doubl
     chain.insert(chain.end(), along.begin(), along.end());
     planning::PlanResult f = straight_segments_along(*planner, chain, yaw);
     if (f.status != planning::PlanStatus::exact) return r;
-    f.message = std::string("OMPL: ") + planning::to_string(r.status) + "; following the patch path";
+    f.message =
+        std::string("OMPL: ") + planning::to_string(r.status) + "; following the patch path";
     return f;
   };
   planning::PlanResult first = from(start, true);
-  if (first.status == planning::PlanStatus::exact || first.status == planning::PlanStatus::invalid_goal) return first;
+  if (first.status == planning::PlanStatus::exact ||
+      first.status == planning::PlanStatus::invalid_goal)
+    return first;
   const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
   const double res = pipeline.map().resolution();
   for (double d = res; d <= params.planner.footprint.length + 1e-9; d += res) {
@@ -320,8 +335,8 @@ planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, doubl
     if (moved.status != planning::PlanStatus::exact) continue;
     moved.waypoints.insert(moved.waypoints.begin(), start);
     moved.length += d;
-    moved.message += (moved.message.empty() ? "" : "; ") + std::string("starts ") + std::to_string(d).substr(0, 4) +
-                     " m ahead";
+    moved.message += (moved.message.empty() ? "" : "; ") + std::string("starts ") +
+                     std::to_string(d).substr(0, 4) + " m ahead";
     return moved;
   }
   if (failures >= params.loop.max_failures_per_decision / 2) {
@@ -406,7 +421,8 @@ bool Explorer::Impl::drive(Goal& goal) {
     const auto t0 = Clock::now();
     // The path from here on, re-validated against the map the scan changed.
     std::vector<Eigen::Vector3d> rest{ground_point(T_map_base())};
-    rest.insert(rest.end(), goal.waypoints.begin() + static_cast<std::ptrdiff_t>(next), goal.waypoints.end());
+    rest.insert(rest.end(), goal.waypoints.begin() + static_cast<std::ptrdiff_t>(next),
+                goal.waypoints.end());
     bool keep = still_useful(goal);
     if (keep) {
       const planning::Revalidation r = planner->revalidate(rest, yaw_of(T_map_base()));
@@ -448,7 +464,8 @@ ExplorationResult Explorer::run() {
   m.track_odometry();
   m.scan(true);
   if (!m.planner->patch_at(m.ground_point(m.T_map_base()))) {
-    throw std::runtime_error("Explorer: the robot does not stand on mapped ground after its first scan");
+    throw std::runtime_error(
+        "Explorer: the robot does not stand on mapped ground after its first scan");
   }
   int failures = 0;
   while (m.result.terminated_reason.empty()) {

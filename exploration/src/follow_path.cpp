@@ -15,7 +15,8 @@ planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner
   const double min_gap = 0.5 * planner.graph().resolution;
   for (std::size_t k = 0; k < points.size(); ++k) {
     const bool last = k + 1 == points.size();
-    if (!chain.empty() && (points[k] - chain.back()).head<2>().norm() < (last ? 1e-3 : min_gap)) continue;
+    if (!chain.empty() && (points[k] - chain.back()).head<2>().norm() < (last ? 1e-3 : min_gap))
+      continue;
     chain.push_back(points[k]);
   }
   if (chain.size() < 2) {
@@ -34,8 +35,8 @@ planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner
   };
   // From each waypoint: the farthest point of the chain (within `horizon` points) that a
   // straight segment reaches, each of the next dozen points tried where it is and then moved by
-  // up to `shift` cells (nearest first): a Dijkstra path hugs one side of a door that the footprint only
-  // passes near its middle, and a waypoint inside a door has no room to turn.
+  // up to `shift` cells (nearest first): a Dijkstra path hugs one side of a door that the footprint
+  // only passes near its middle, and a waypoint inside a door has no room to turn.
   const double res = planner.graph().resolution;
   const int shift = 3;
   const std::size_t horizon = 60;
@@ -61,7 +62,8 @@ planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner
         // A waypoint before the goal needs room to turn: the straight path from the last waypoint
         // continued by a centimetre says whether the footprint can turn at p.
         const Eigen::Vector3d dir = (p - w.back()).normalized();
-        if (valid(w, p) && (j + 1 == chain.size() || planner.check_path({w.back(), p, p + 0.01 * dir}).valid)) {
+        if (valid(w, p) &&
+            (j + 1 == chain.size() || planner.check_path({w.back(), p, p + 0.01 * dir}).valid)) {
           w.push_back(p);
           chain[j] = p;
           i = j;
@@ -71,7 +73,8 @@ planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner
     }
     if (!advanced) {
       out.status = planning::PlanStatus::no_path;
-      out.message = "the patch path cannot be followed past waypoint " + std::to_string(w.size() - 1);
+      out.message =
+          "the patch path cannot be followed past waypoint " + std::to_string(w.size() - 1);
       return out;
     }
   }

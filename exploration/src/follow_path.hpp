@@ -2,10 +2,9 @@
 // A path the robot can follow along a chain of patch positions (the Dijkstra's cheapest path),
 // for when OMPL finds none in its time.
 
-#include <strata/planning/mls_planner.hpp>
-
 #include <Eigen/Core>
 #include <optional>
+#include <strata/planning/mls_planner.hpp>
 #include <vector>
 
 namespace strata::exploration {

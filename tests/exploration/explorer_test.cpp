@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <strata/estimation/trajectory_error.hpp>
 #include <strata/exploration/coverage.hpp>
 #include <strata/exploration/explorer.hpp>
@@ -11,9 +13,6 @@
 #include <strata/sim/ground_truth.hpp>
 #include <strata/sim/simulated_robot.hpp>
 #include <strata/sim/world.hpp>
-
-#include <cmath>
-#include <fstream>
 
 #include "robot/robot_fixtures.hpp"
 #include "robot/sim_worlds.hpp"
@@ -50,7 +49,8 @@ struct Trial {
         model(std::move(m)),
         robot(world, model, x, y, yaw, rp),
         reference(sim::ground_truth_map(world),
-                  robot.true_pose_for_evaluation() * Eigen::Vector3d(0, 0, model.ground_z()), coverage_params()) {}
+                  robot.true_pose_for_evaluation() * Eigen::Vector3d(0, 0, model.ground_z()),
+                  coverage_params()) {}
 
   /// Reachability on the truth judged for this robot's size.
   CoverageParams coverage_params() const {
@@ -61,7 +61,8 @@ struct Trial {
 
   ExplorerParams params() const { return params_for(model); }
   double coverage(const Explorer& e) const {
-    return reference.coverage(e.pipeline().map(), e.layer(), robot.T_world_odom_for_evaluation().inverse());
+    return reference.coverage(e.pipeline().map(), e.layer(),
+                              robot.T_world_odom_for_evaluation().inverse());
   }
   /// Translation APE (RMS) of the scan poses against the truth (world frame), map frame [m].
   double ape(const Explorer& e, const std::vector<Eigen::Isometry3d>& truth_world) const {
@@ -113,8 +114,8 @@ TEST(Explorer, EndsAtOnceWhereNothingIsLeftToSee) {
                              aabb_model("w_w", -1.4, -1.4, 0.0, -1.2, 1.4, 2.5) +
                              aabb_model("w_n", -1.2, 1.2, 0.0, 1.2, 1.4, 2.5) +
                              aabb_model("w_s", -1.2, -1.4, 0.0, 1.2, -1.2, 2.5);
-  Trial t(world_path("explore_closet", models), robot::load_robot_model(strata::test::pioneer_urdf()), 0.0,
-          0.0, 0.0);
+  Trial t(world_path("explore_closet", models),
+          robot::load_robot_model(strata::test::pioneer_urdf()), 0.0, 0.0, 0.0);
   Explorer explorer(t.robot, t.params());
   const ExplorationResult r = explorer.run();
   EXPECT_EQ(r.terminated_reason, "no candidates");
@@ -132,8 +133,8 @@ TEST(Explorer, ARobotOfAnotherShapeExploresToTheEnd) {
   sim::SimRobotParams rp;
   rp.odometry = {0.0, 0.0, 0.0};
   // Its 0.8 x 0.6 m body turns in a circle of 1 m: a door of 1.6 m.
-  Trial t(world_path("explore_mast_rooms", two_rooms_models(1.6)), robot::load_robot_model(urdf), -1.0, 0.0,
-          0.0, rp);
+  Trial t(world_path("explore_mast_rooms", two_rooms_models(1.6)), robot::load_robot_model(urdf),
+          -1.0, 0.0, 0.0, rp);
   ExplorerParams p = t.params();
   EXPECT_NEAR(p.planner.footprint.length, 0.8, 1e-6);
   EXPECT_NEAR(p.planner.footprint.width, 0.6, 1e-6);
@@ -146,8 +147,8 @@ TEST(Explorer, ARobotOfAnotherShapeExploresToTheEnd) {
 }
 
 TEST(Explorer, RejectsInvalidParameters) {
-  Trial t(world_path("explore_params", two_rooms_models()), robot::load_robot_model(strata::test::pioneer_urdf()),
-          -1.0, 0.0, 0.0);
+  Trial t(world_path("explore_params", two_rooms_models()),
+          robot::load_robot_model(strata::test::pioneer_urdf()), -1.0, 0.0, 0.0);
   ExplorerParams p = t.params();
   p.loop.max_scans = 0;
   try {

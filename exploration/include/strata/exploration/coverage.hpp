@@ -3,13 +3,12 @@
 /// built map, judged on the ground-truth MLS map of the world (sim::ground_truth_map in
 /// simulation, a surveyed map elsewhere).
 
+#include <Eigen/Geometry>
+#include <cstddef>
 #include <strata/exploration/exploration_layer.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/traversability.hpp>
 #include <strata/planning/step_cost.hpp>
-
-#include <Eigen/Geometry>
-#include <cstddef>
 #include <vector>
 
 namespace strata::exploration {
@@ -26,9 +25,9 @@ struct CoverageParams {
 
 /// Map error of a built map.
 struct MapError {
-  double rmse = 0.0;         ///< Height RMS error of the matched built horizontal patches [m].
-  std::size_t matched = 0;   ///< Built horizontal patches with a ground-truth patch in reach.
-  std::size_t unmatched = 0; ///< Built horizontal patches without.
+  double rmse = 0.0;          ///< Height RMS error of the matched built horizontal patches [m].
+  std::size_t matched = 0;    ///< Built horizontal patches with a ground-truth patch in reach.
+  std::size_t unmatched = 0;  ///< Built horizontal patches without.
 };
 
 /// The ground-truth patches that coverage counts: the horizontal patches reachable from the

@@ -3,16 +3,15 @@
 /// with scans on the way, localize and insert every scan through the mapping pipeline, re-validate
 /// and replan, until no candidate viewpoint is left.
 
+#include <Eigen/Geometry>
+#include <functional>
+#include <memory>
+#include <optional>
 #include <strata/estimation/mapping_pipeline.hpp>
 #include <strata/exploration/exploration_params.hpp>
 #include <strata/exploration/viewpoint_selector.hpp>
 #include <strata/planning/mls_planner.hpp>
 #include <strata/robot/robot.hpp>
-
-#include <Eigen/Geometry>
-#include <functional>
-#include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -72,7 +71,8 @@ std::string validate(const ExplorerParams& params);
 
 /// The planner's footprint and robot height from the robot's collision geometry (its bounding
 /// box, centred on the base), so any URDF of DESIGN.md section 6's shape plans with its own size.
-planning::Footprint footprint_of(const robot::RobotModel& model, const planning::Footprint& base = {});
+planning::Footprint footprint_of(const robot::RobotModel& model,
+                                 const planning::Footprint& base = {});
 
 /// `base` fitted to a robot: the planner's footprint (footprint_of), the robot radius and
 /// height of traversability (in the planner's and the pipeline's copy) and the pipeline's base
@@ -83,18 +83,18 @@ ExplorerParams params_for(const robot::RobotModel& model);
 
 /// One scan of the run, as reported to the caller.
 struct ScanEvent {
-  int scan = 0;                 ///< Its number, from 0.
-  double time = 0.0;            ///< Robot clock [s].
-  double distance = 0.0;        ///< Travelled so far, by odometry [m].
-  int viewpoints = 0;           ///< Viewpoints reached so far.
-  bool at_viewpoint = false;    ///< Taken at a viewpoint (or the start), not on the way.
+  int scan = 0;               ///< Its number, from 0.
+  double time = 0.0;          ///< Robot clock [s].
+  double distance = 0.0;      ///< Travelled so far, by odometry [m].
+  int viewpoints = 0;         ///< Viewpoints reached so far.
+  bool at_viewpoint = false;  ///< Taken at a viewpoint (or the start), not on the way.
   const estimation::ScanReport* report = nullptr;  ///< The pipeline's account.
 };
 
 /// One decision of the run.
 struct DecisionEvent {
-  int decision = 0;   ///< Its number, from 0.
-  int scan = 0;       ///< The last scan before it.
+  int decision = 0;  ///< Its number, from 0.
+  int scan = 0;      ///< The last scan before it.
   /// The selector's decision; its `chosen` is the viewpoint taken (nullopt: none left).
   const Decision* decision_data = nullptr;
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();  ///< Chosen, map frame [m].
@@ -106,7 +106,7 @@ struct ExplorationResult {
   /// "no candidates" (finished by itself), "max scans", "max decisions", "stuck" (every chosen
   /// viewpoint failed), "fall", "collision", "interrupted".
   std::string terminated_reason;
-  std::string detail;  ///< One line on what ended it, where there is more to say.
+  std::string detail;     ///< One line on what ended it, where there is more to say.
   double distance = 0.0;  ///< By odometry [m].
   int viewpoints = 0, scans = 0, decisions = 0, falls = 0, collisions = 0, replans = 0;
   std::vector<double> decision_seconds;  ///< Compute per decision (choice and plan) [s].
