@@ -65,6 +65,8 @@ void visit(Visitor& v, exploration::LoopParams& p) {
   v.value("blocked_radius", p.blocked_radius);
   v.value("failed_radius", p.failed_radius);
   v.value("max_failures_per_decision", p.max_failures_per_decision);
+  v.value("back_out_distance", p.back_out_distance);
+  v.value("max_back_outs", p.max_back_outs);
   v.value("stand_radius", p.stand_radius);
 }
 

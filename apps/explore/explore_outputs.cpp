@@ -100,6 +100,7 @@ std::string explore_summary_json(const ExploreRun& run) {
       {"falls", r.falls},
       {"collisions", r.collisions},
       {"replans", r.replans},
+      {"back_outs", r.back_outs},
       {"decision_seconds_mean", mean},
       {"decision_seconds_max", max},
       {"compute_seconds", r.compute_seconds},

@@ -57,6 +57,9 @@ std::string validate(const LoopParams& p) {
   if (!(p.failed_radius >= 0.0) || !std::isfinite(p.failed_radius))
     return "failed_radius must be finite and >= 0";
   if (p.max_failures_per_decision < 1) return "max_failures_per_decision must be >= 1";
+  if (!(p.back_out_distance >= 0.0) || !std::isfinite(p.back_out_distance))
+    return "back_out_distance must be finite and >= 0 (0: never back out)";
+  if (p.max_back_outs < 0) return "max_back_outs must be >= 0";
   if (!(p.stand_radius >= 0.0) || !std::isfinite(p.stand_radius))
     return "stand_radius must be finite and >= 0";
   return {};
@@ -146,7 +149,13 @@ struct Explorer::Impl {
     return T * Eigen::Vector3d(0.0, 0.0, robot.model().ground_z());
   }
 
-  void track_odometry() { result.odometry_path.push_back(T_map_base().translation()); }
+  std::vector<Eigen::Vector3d> track_odom;  // where the robot drove, odometry frame
+  int backouts = 0;                         // since the last viewpoint reached
+
+  void track_odometry() {
+    result.odometry_path.push_back(T_map_base().translation());
+    track_odom.push_back(robot.odometry().translation());
+  }
 
   void scan(bool at_viewpoint) {
     const auto t0 = Clock::now();
@@ -210,6 +219,7 @@ struct Explorer::Impl {
                                const std::vector<Eigen::Vector3d>& along, int failures);
   // Drives to the goal, scanning on the way; true when it got there.
   bool drive(Goal& goal);
+  bool back_out();
   bool scan_due(double since_scan) const;
   bool still_useful(const Goal& goal);
   void end(const std::string& reason, const std::string& detail = {}) {
@@ -243,6 +253,7 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
     e.scan = result.scans - 1;
     e.decision_data = &d;
     std::optional<Goal> goal;
+    bool blocked_start = false;
     if (d.chosen) {
       const Candidate& c = *d.best();
       Goal g;
@@ -261,6 +272,9 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
       if (ok) {
         g.waypoints = e.plan.waypoints;
         goal = g;
+      } else if (e.plan.status == planning::PlanStatus::invalid_start) {
+        blocked_start = true;  // the start's fault, not the viewpoint's: keep its neighbours
+        ++failures;
       } else {
         // Candidates near one that no path reaches share its obstacle: leave them all out.
         failed.push_back(g.viewpoint);
@@ -278,6 +292,11 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
     if (goal) {
       result.viewpoints_chosen.push_back(goal->viewpoint);
       return goal;
+    }
+    if (blocked_start && backouts < params.loop.max_back_outs) {
+      ++backouts;
+      if (back_out()) continue;
+      if (!result.terminated_reason.empty()) return std::nullopt;  // it hit something
     }
     if (failures >= params.loop.max_failures_per_decision) {
       end("stuck", "no path to " + std::to_string(failures) + " viewpoints in a row, " +
@@ -349,6 +368,54 @@ planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, doubl
     }
   }
   return first;
+}
+
+// No plan starts where the footprint does not fit (in a door the map's cells may make it touch
+// the frame it passed within centimetres): the robot backs out along its own track, which is
+// free since it drove there, to the nearest place with room to turn within
+// LoopParams::back_out_distance.
+bool Explorer::Impl::back_out() {
+  const Eigen::Isometry3d T_map_odom = pipeline.T_map_odom();
+  const Eigen::Vector3d down(0.0, 0.0, robot.model().ground_z());
+  const double res = pipeline.map().resolution();
+  std::vector<Eigen::Vector3d> route{robot.odometry().translation()};  // odometry frame
+  double behind = 0.0;
+  for (std::size_t i = track_odom.size(); i-- > 0;) {
+    const Eigen::Vector3d from = route.back(), to = track_odom[i];
+    const double len = (to - from).head<2>().norm();
+    if (len < 1e-3) continue;
+    // Facing as it drove: from the older point `to` towards `from`.
+    const Eigen::Vector3d dir = (from - to) / len;
+    const double yaw = std::atan2(dir.y(), dir.x());
+    for (double s = res; s <= len + 1e-9; s += res) {
+      if (behind + s > params.loop.back_out_distance) return false;
+      const Eigen::Vector3d p = from - s * dir;
+      if (!planner->can_stand(T_map_odom * p + down, yaw, true)) continue;
+      route.push_back(p);
+      for (std::size_t k = 1; k < route.size(); ++k) {
+        const robot::FollowResult f =
+            robot.follow_segment(route[k].head<2>(), robot::Direction::backward);
+        result.distance += f.distance;
+        track_odometry();
+        if (f.reason == robot::StopReason::fall) {
+          ++result.falls;
+          end("fall", "backing out: " + f.detail);
+          return false;
+        }
+        if (f.reason == robot::StopReason::collision) {
+          ++result.collisions;
+          end("collision", "backing out: " + f.detail);
+          return false;
+        }
+        if (f.reason != robot::StopReason::reached) return false;  // too steep: stays there
+      }
+      ++result.back_outs;
+      return true;
+    }
+    behind += len;
+    route.push_back(to);
+  }
+  return false;
 }
 
 bool Explorer::Impl::scan_due(double since_scan) const {
@@ -483,6 +550,7 @@ ExplorationResult Explorer::run() {
     }
     if (!reached) continue;  // a scan on the way made the goal useless or unreachable
     failures = 0;
+    m.backouts = 0;
     ++m.result.viewpoints;
     if (m.result.scans >= params_.loop.max_scans) {
       m.end("max scans");

@@ -95,6 +95,22 @@ TEST(SimulatedRobot, DrivingIntoAWallIsACollision) {
   EXPECT_EQ(r.follow_segment({0, 0}).reason, robot::StopReason::reached);
 }
 
+TEST(SimulatedRobot, BackingUpKeepsTheHeadingAndStopsAtAWallBehind) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(test::write_world(dir, "room.sdf", test::box_room_models())));
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
+  const robot::FollowResult back = r.follow_segment({-2, 0}, robot::Direction::backward);
+  EXPECT_EQ(back.reason, robot::StopReason::reached) << back.detail;
+  EXPECT_NEAR(back.distance, 2.0, 0.02);
+  const Eigen::Isometry3d& T = r.true_pose_for_evaluation();
+  EXPECT_NEAR(T.translation().x(), -2.0, 0.02);
+  EXPECT_NEAR(T.linear().col(0).x(), 1.0, 1e-6);  // still facing east: no turn
+  // The west wall at x = -3: the rear (0.25 m behind the base) meets it after 0.75 m.
+  const robot::FollowResult hit = r.follow_segment({-5, 0}, robot::Direction::backward);
+  EXPECT_EQ(hit.reason, robot::StopReason::collision) << hit.detail;
+  EXPECT_NE(hit.detail.find("wall_west"), std::string::npos) << hit.detail;
+  EXPECT_NEAR(hit.distance, 0.75, 0.06);
+}
 TEST(SimulatedRobot, StepsBelowTheLimitAreClimbedHigherOnesStopTheRobot) {
   const auto dir = test::temp_dir("simrobot");
   // Ground, a 6 cm step at x = 2 and a 10.5 cm one (just over the 10 cm limit) at x = 4.

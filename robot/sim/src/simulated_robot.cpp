@@ -117,9 +117,10 @@ std::optional<std::string> SimulatedRobot::body_collision(const Eigen::Isometry3
     Eigen::Vector3d dir;
     double reach;
   };
-  std::vector<Probe> probes{{Eigen::Vector3d::UnitX(), body.max.x() + distance}};
+  std::vector<Probe> probes;
+  if (distance >= 0.0) probes.push_back({Eigen::Vector3d::UnitX(), body.max.x() + distance});
+  if (distance <= 0.0) probes.push_back({-Eigen::Vector3d::UnitX(), -body.min.x() - distance});
   if (distance == 0.0) {
-    probes.push_back({-Eigen::Vector3d::UnitX(), -body.min.x()});
     probes.push_back({Eigen::Vector3d::UnitY(), body.max.y()});
     probes.push_back({-Eigen::Vector3d::UnitY(), -body.min.y()});
   }
@@ -219,11 +220,12 @@ std::optional<SimulatedRobot::Stop> SimulatedRobot::drive_step(double ds, double
   true_y_ = ny;
   odom_x_ += ds * horizontal * std::cos(odom_yaw_);
   odom_y_ += ds * horizontal * std::sin(odom_yaw_);
-  time_ += ds / params_.speed;
+  time_ += std::abs(ds) / params_.speed;
   return std::nullopt;
 }
 
-robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal) {
+robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal,
+                                                   robot::Direction direction) {
   const Eigen::Vector2d delta = goal - Eigen::Vector2d(odom_x_, odom_y_);
   const double length = delta.norm();
   double travelled = 0.0;
@@ -244,13 +246,15 @@ robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal) 
   const double e_yaw_rate = params_.odometry.yaw_per_metre * normal(rng_);
   const double e_turn = params_.odometry.yaw_per_turn * normal(rng_);
 
-  const double turn = wrap_angle(std::atan2(delta.y(), delta.x()) - odom_yaw_);
+  const bool backward = direction == robot::Direction::backward;
+  const double facing = std::atan2(delta.y(), delta.x()) + (backward ? M_PI : 0.0);
+  const double turn = wrap_angle(facing - odom_yaw_);
   if (std::abs(turn) > 1e-12) {
     if (const auto stop = turn_in_place(turn, e_turn)) return finish(stop->reason, stop->detail);
   }
   while (travelled < length - params_.goal_tolerance) {
     const double ds = std::min(params_.step, length - travelled);
-    if (const auto stop = drive_step(ds, e_dist, e_yaw_rate))
+    if (const auto stop = drive_step(backward ? -ds : ds, e_dist, e_yaw_rate))
       return finish(stop->reason, stop->detail);
     travelled += ds;
   }

@@ -42,6 +42,12 @@ struct LoopParams {
   /// Chosen viewpoints that fail (no plan, or the robot stopped) before the loop gives up on
   /// the decision and ends ("stuck").
   int max_failures_per_decision = 8;
+  /// Where no plan can start because the footprint does not fit at the robot's pose (a door
+  /// whose frame the map's cells put a few centimetres too close), the robot backs out along
+  /// the way it came, up to this far [m], to the nearest place with room to turn. 0: never.
+  double back_out_distance = 2.0;
+  /// Back-outs allowed between two viewpoints reached.
+  int max_back_outs = 3;
   /// The ground under the robot is entered into every scan as measured points over a disc of
   /// this radius around the base [m]; the laser cannot see it, and the robot stands there.
   /// 0: the footprint's half diagonal plus one cell. With the first scan the disc reaches out to
@@ -109,6 +115,7 @@ struct ExplorationResult {
   std::string detail;     ///< One line on what ended it, where there is more to say.
   double distance = 0.0;  ///< By odometry [m].
   int viewpoints = 0, scans = 0, decisions = 0, falls = 0, collisions = 0, replans = 0;
+  int back_outs = 0;  ///< Times the robot backed out of a place no plan could start from.
   std::vector<double> decision_seconds;  ///< Compute per decision (choice and plan) [s].
   double compute_seconds = 0.0;  ///< Every computation of the loop (pipeline, decisions, plans).
   std::vector<Eigen::Vector3d> viewpoints_chosen;  ///< Map frame, in order.

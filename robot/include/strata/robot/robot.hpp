@@ -21,6 +21,10 @@ enum class StopReason {
 /// "reached", "fall", "collision", "too_steep".
 const char* to_string(StopReason reason);
 
+/// Which way the robot faces while it drives a segment: backwards it retraces where it came from
+/// without turning round, as a robot backs out of a dead end.
+enum class Direction { forward, backward };
+
 /// Outcome of following a path segment.
 struct FollowResult {
   StopReason reason = StopReason::reached;
@@ -55,9 +59,11 @@ class Robot {
   /// tilt sweep are used; beams, field of view and range are the laser's own (scan_pattern_for).
   /// @throws std::invalid_argument when the pattern does not fit the joint limits.
   virtual RobotScan take_scan(const data::TiltScanPattern& pattern) = 0;
-  /// Turns towards `goal_odom` (x, y in the odometry frame) and drives there in a straight line.
-  /// Stops early on a fall, a collision or too steep terrain and says so.
-  virtual FollowResult follow_segment(const Eigen::Vector2d& goal_odom) = 0;
+  /// Turns towards `goal_odom` (x, y in the odometry frame) and drives there in a straight line;
+  /// backwards it turns its rear towards the goal instead. Stops early on a fall, a collision or
+  /// too steep terrain and says so.
+  virtual FollowResult follow_segment(const Eigen::Vector2d& goal_odom,
+                                      Direction direction = Direction::forward) = 0;
 };
 
 }  // namespace strata::robot

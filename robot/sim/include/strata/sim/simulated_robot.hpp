@@ -57,7 +57,9 @@ class SimulatedRobot final : public robot::Robot {
   Eigen::Isometry3d odometry() const override;
   double time() const override { return time_; }
   robot::RobotScan take_scan(const data::TiltScanPattern& pattern) override;
-  robot::FollowResult follow_segment(const Eigen::Vector2d& goal_odom) override;
+  robot::FollowResult follow_segment(
+      const Eigen::Vector2d& goal_odom,
+      robot::Direction direction = robot::Direction::forward) override;
 
   /// Ground truth, for evaluation only: the true T_world_base.
   const Eigen::Isometry3d& true_pose_for_evaluation() const { return pose_.T_world_base; }
@@ -65,7 +67,8 @@ class SimulatedRobot final : public robot::Robot {
   const Eigen::Isometry3d& T_world_odom_for_evaluation() const { return T_world_odom_; }
 
  private:
-  // Body meets a wall-like surface within `distance` ahead (direction +1 forward); the name.
+  // Body meets a wall-like surface within `distance` ahead (behind when negative; 0: on any
+  // side); the surface's name.
   std::optional<std::string> body_collision(const Eigen::Isometry3d& T_world_base,
                                             double distance) const;
   std::vector<double> contact_starts() const;
