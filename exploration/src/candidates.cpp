@@ -32,12 +32,6 @@ struct RefLess {
   }
 };
 
-// What the beams found at one patch: the frontier patches whose beams reached it, in order.
-struct Found {
-  std::vector<std::pair<PatchRef, std::size_t>> frontiers;  // (frontier patch, cluster)
-  std::uint32_t beams = 0;
-};
-
 Eigen::Vector3d top_of(const mapping::RaycastGrid& grid, const PatchRef& ref) {
   const Eigen::Vector2d c = grid.map().cell_center(ref.cell);
   return {c.x(), c.y(), grid.patches(ref.cell)[ref.index].mean};
@@ -108,13 +102,14 @@ std::string validate(const CandidateParams& p) {
   return {};
 }
 
-CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
-                                 const mapping::TraversabilityMap& traversability, const TravelCosts& costs,
-                                 double sensor_height, const CandidateParams& p) {
+CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
+                             const mapping::TraversabilityMap& traversability,
+                             const TravelCosts& costs, double sensor_height,
+                             const CandidateParams& p) {
   const std::string problem = validate(p);
-  if (!problem.empty()) throw std::invalid_argument("generate_candidates: " + problem);
+  if (!problem.empty()) throw std::invalid_argument("find_candidates: " + problem);
   if (!std::isfinite(sensor_height)) {
-    throw std::invalid_argument("generate_candidates: sensor_height must be finite, got " +
+    throw std::invalid_argument("find_candidates: sensor_height must be finite, got " +
                                 std::to_string(sensor_height));
   }
   const mapping::MlsMap& map = grid.map();
@@ -184,60 +179,70 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Frontie
       }
     }
   }, 8);
-  std::map<PatchRef, Found, RefLess> found(RefLess{map.tile_log2()});
+  std::map<PatchRef, Candidate, RefLess> found(RefLess{map.tile_log2()});
   for (std::size_t i = 0; i < sources.size(); ++i) {
     for (const PatchRef& ref : hits[i]) {
-      Found& entry = found[ref];
-      ++entry.beams;
-      if (entry.frontiers.empty() || !(entry.frontiers.back().first == sources[i].first)) {
-        entry.frontiers.push_back(sources[i]);
+      Candidate& c = found[ref];
+      ++c.beams;
+      if (c.found_from.empty() || !(c.found_from.back().first == sources[i].first)) {
+        c.found_from.push_back(sources[i]);
       }
     }
   }
   out.stats.merged = found.size();
-
-  // Line of sight from each candidate's own sensor position, then its unseen area, in parallel.
-  std::vector<std::pair<PatchRef, const Found*>> merged;
-  merged.reserve(found.size());
-  for (const auto& [ref, entry] : found) merged.push_back({ref, &entry});
-  const double cell_area = res * res;
-  const auto needed = static_cast<std::size_t>(std::ceil(p.min_unseen_area / cell_area - 1e-9));
-  enum Verdict : std::uint8_t { kKept, kNoSight, kTooLittle };
-  std::vector<Candidate> cands(merged.size());
-  std::vector<Verdict> verdict(merged.size(), kKept);
-  mapping::parallel_for(merged.size(), [&](std::size_t i) {
-    const auto& [ref, entry] = merged[i];
-    Candidate& c = cands[i];
+  out.candidates.reserve(found.size());
+  for (auto& [ref, c] : found) {
     c.patch = ref;
     c.sensor = top_of(grid, ref) + Eigen::Vector3d(0, 0, sensor_height);
-    c.beams = entry->beams;
-    bool visible = false;
-    for (const auto& [frontier, cluster] : entry->frontiers) {
-      if (line_of_sight(grid, c.sensor, frontier)) {
-        c.frontier = frontier;
-        c.cluster = cluster;
-        visible = true;
-        break;
-      }
-    }
-    if (!visible) {
-      verdict[i] = kNoSight;
-      return;
-    }
-    std::vector<CellIndex> scratch;
-    const std::size_t unseen = needed == 0 ? 0 : unseen_cells(map, c.sensor, p, needed, scratch);
-    c.unseen_area = static_cast<double>(unseen) * cell_area;
-    if (unseen < needed) {
-      verdict[i] = kTooLittle;
-      return;
-    }
     c.travel_cost = *costs.cost(ref);
-  }, 8);
-  for (std::size_t i = 0; i < cands.size(); ++i) {
-    if (verdict[i] == kKept) out.candidates.push_back(cands[i]);
-    out.stats.no_line_of_sight += verdict[i] == kNoSight;
-    out.stats.too_little_unseen += verdict[i] == kTooLittle;
+    out.candidates.push_back(std::move(c));
   }
+  return out;
+}
+
+CandidateCheck confirm_candidate(const mapping::RaycastGrid& grid, Candidate& c,
+                                 const CandidateParams& p) {
+  bool visible = false;
+  for (const auto& [frontier, cluster] : c.found_from) {
+    if (line_of_sight(grid, c.sensor, frontier)) {
+      c.frontier = frontier;
+      c.cluster = cluster;
+      visible = true;
+      break;
+    }
+  }
+  if (!visible) return CandidateCheck::no_line_of_sight;
+  const double cell_area = grid.map().resolution() * grid.map().resolution();
+  const auto needed = static_cast<std::size_t>(std::ceil(p.min_unseen_area / cell_area - 1e-9));
+  std::vector<CellIndex> scratch;
+  const std::size_t unseen =
+      needed == 0 ? 0 : unseen_cells(grid.map(), c.sensor, p, needed, scratch);
+  c.unseen_area = static_cast<double>(unseen) * cell_area;
+  return unseen < needed ? CandidateCheck::too_little_unseen : CandidateCheck::kept;
+}
+
+void count_check(CandidateCheck check, CandidateStats& stats) {
+  stats.no_line_of_sight += check == CandidateCheck::no_line_of_sight;
+  stats.too_little_unseen += check == CandidateCheck::too_little_unseen;
+}
+
+CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
+                                 const mapping::TraversabilityMap& traversability,
+                                 const TravelCosts& costs, double sensor_height,
+                                 const CandidateParams& p) {
+  CandidateSet out = find_candidates(grid, clusters, traversability, costs, sensor_height, p);
+  // Line of sight from each candidate's own sensor position, then its unseen area, in parallel.
+  std::vector<CandidateCheck> checks(out.candidates.size());
+  mapping::parallel_for(
+      out.candidates.size(),
+      [&](std::size_t i) { checks[i] = confirm_candidate(grid, out.candidates[i], p); }, 8);
+  std::vector<Candidate> kept;
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    count_check(checks[i], out.stats);
+    if (checks[i] == CandidateCheck::kept) kept.push_back(std::move(out.candidates[i]));
+  }
+  out.candidates = std::move(kept);
+  out.confirmed = true;
   return out;
 }
 

@@ -1,13 +1,13 @@
-#include <strata/exploration/scan_rays.hpp>
-#include <strata/exploration/travel_costs.hpp>
-#include <strata/exploration/viewpoint_selector.hpp>
-#include <strata/robot/scan_pattern.hpp>
-
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <strata/exploration/scan_rays.hpp>
+#include <strata/exploration/travel_costs.hpp>
+#include <strata/exploration/viewpoint_selector.hpp>
+#include <strata/mapping/parallel_for.hpp>
+#include <strata/robot/scan_pattern.hpp>
 
 namespace strata::exploration {
 namespace {
@@ -96,32 +96,50 @@ void ViewpointSelector::drop_excluded(CandidateSet& set) const {
   set.candidates = std::move(kept);
 }
 
-// The sample when the caller judges admissibility, asked lazily (it costs a footprint test):
-// candidates drawn in the seeded random order until `samples` admissible ones are found; for
-// nearest-frontier the cheapest admissible one.
-std::vector<std::size_t> ViewpointSelector::admissible_sample(const std::vector<Candidate>& cands, bool nearest,
-                                                              std::uint64_t seed, CandidateStats& stats) const {
-  std::vector<std::size_t> idx(cands.size());
-  for (std::size_t i = 0; i < idx.size(); ++i) idx[i] = i;
-  std::vector<std::size_t> picked;
+// The sample, each candidate confirmed (line of sight, unseen area) and judged admissible as
+// it is drawn: in the seeded random order until `samples` pass; for nearest-frontier in order
+// of travel cost until one passes. Confirmation runs in parallel over batches of draws; the
+// admissibility test (a footprint test on the planner's map) runs in draw order.
+std::vector<std::size_t> ViewpointSelector::draw_sample(const mapping::RaycastGrid& grid,
+                                                        CandidateSet& set, bool nearest,
+                                                        std::uint64_t seed) const {
+  std::vector<Candidate>& cands = set.candidates;
+  std::vector<std::size_t> order(cands.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   if (nearest) {
-    std::stable_sort(idx.begin(), idx.end(),
-                     [&](std::size_t a, std::size_t b) { return cands[a].travel_cost < cands[b].travel_cost; });
-    for (const std::size_t i : idx) {
-      if (admissible_(cands[i])) return {i};
-      ++stats.inadmissible;
-    }
-    return {};
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+      return cands[a].travel_cost < cands[b].travel_cost;
+    });
   }
-  const std::size_t want = static_cast<std::size_t>(params_.candidates.samples);
+  const std::size_t want = nearest ? 1 : static_cast<std::size_t>(params_.candidates.samples);
   std::mt19937_64 rng(seed);
-  for (std::size_t i = 0; i < idx.size() && picked.size() < want; ++i) {
-    const std::size_t j = i + static_cast<std::size_t>(rng() % (idx.size() - i));
-    std::swap(idx[i], idx[j]);
-    if (admissible_(cands[idx[i]])) {
-      picked.push_back(idx[i]);
-    } else {
-      ++stats.inadmissible;
+  std::vector<std::size_t> picked;
+  const std::size_t batch = 16;
+  std::vector<CandidateCheck> checks(batch);
+  for (std::size_t begin = 0; begin < order.size() && picked.size() < want; begin += batch) {
+    const std::size_t end = std::min(order.size(), begin + batch);
+    if (!nearest) {  // partial Fisher-Yates over this batch's places
+      for (std::size_t i = begin; i < end; ++i) {
+        std::swap(order[i], order[i + static_cast<std::size_t>(rng() % (order.size() - i))]);
+      }
+    }
+    if (!set.confirmed) {
+      mapping::parallel_for(
+          end - begin,
+          [&](std::size_t k) {
+            checks[k] = confirm_candidate(grid, cands[order[begin + k]], params_.candidates);
+          },
+          1);
+    }
+    for (std::size_t i = begin; i < end && picked.size() < want; ++i) {
+      const CandidateCheck check = set.confirmed ? CandidateCheck::kept : checks[i - begin];
+      count_check(check, set.stats);
+      if (check != CandidateCheck::kept) continue;
+      if (admissible_ && !admissible_(cands[order[i]])) {
+        ++set.stats.inadmissible;
+        continue;
+      }
+      picked.push_back(order[i]);
     }
   }
   std::sort(picked.begin(), picked.end());
@@ -154,11 +172,11 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
 
   t0 = std::chrono::steady_clock::now();
   const mapping::RaycastGrid grid(map);
-  out.candidates = generate_candidates(grid, out.frontiers, traversability, *costs, sensor_height_, params_.candidates);
+  out.candidates = find_candidates(grid, out.frontiers, traversability, *costs, sensor_height_,
+                                   params_.candidates);
   drop_excluded(out.candidates);
   out.seconds.candidates = seconds_since(t0);
-  const std::vector<Candidate>& cands = out.candidates.candidates;
-  if (cands.empty()) {
+  if (out.candidates.candidates.empty()) {
     out.seconds.total = seconds_since(t_start);
     return out;
   }
@@ -168,10 +186,8 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
   t0 = std::chrono::steady_clock::now();
   const bool nearest = params_.utility.strategy == Strategy::nearest_frontier;
   const std::uint64_t seed = params_.candidates.seed + 0x9E3779B97F4A7C15ull * decision;
-  const std::vector<std::size_t> picked =
-      admissible_ ? admissible_sample(cands, nearest, seed, out.candidates.stats)
-      : nearest   ? sample_candidates(cands.size(), cands.size(), seed)
-                  : sample_candidates(cands.size(), static_cast<std::size_t>(params_.candidates.samples), seed);
+  const std::vector<std::size_t> picked = draw_sample(grid, out.candidates, nearest, seed);
+  const std::vector<Candidate>& cands = out.candidates.candidates;
   if (picked.empty()) {
     out.seconds.gain = seconds_since(t0);
     out.seconds.total = seconds_since(t_start);

@@ -70,9 +70,17 @@ TEST(ViewpointSelector, NearestFrontierTakesTheCheapestOfAllCandidates) {
   const test::ScannedWorld& w = test::room_with_door();
   const Decision d = decide(w, quick(Strategy::nearest_frontier), test::on_floor(0.5, 0.2));
   ASSERT_TRUE(d.chosen);
-  EXPECT_EQ(d.evaluated.size(), d.candidates.candidates.size());
+  EXPECT_EQ(d.evaluated.size(), 1u);  // only the chosen one's gain is needed
+  // The cheapest of the candidates that pass the line-of-sight and unseen-area test.
+  const mapping::RaycastGrid grid(w.map);
   double cheapest = INFINITY;
-  for (const Candidate& c : d.candidates.candidates) cheapest = std::min(cheapest, c.travel_cost);
+  std::size_t kept = 0;
+  for (Candidate c : d.candidates.candidates) {
+    if (confirm_candidate(grid, c, quick().candidates) != CandidateCheck::kept) continue;
+    ++kept;
+    cheapest = std::min(cheapest, c.travel_cost);
+  }
+  EXPECT_GT(kept, 10u);
   EXPECT_EQ(d.best()->travel_cost, cheapest);
   EXPECT_GT(d.evaluated[*d.chosen].gain, 0.0);  // evaluated for the chosen one
 }

@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace strata::exploration {
@@ -65,6 +66,9 @@ struct Candidate {
   /// at least that much; the full figure is not needed).
   double unseen_area = 0.0;
   double travel_cost = 0.0;  ///< T(v): accumulated step cost from the robot (paper eq. 1).
+  /// The frontier patches whose beams found this patch, with their clusters, in source order:
+  /// those confirm_candidate tries for a line of sight.
+  std::vector<std::pair<mapping::PatchRef, std::size_t>> found_from;
 };
 
 struct CandidateStats {
@@ -81,7 +85,13 @@ struct CandidateSet {
   /// Ordered by tile key, cell and level (deterministic).
   std::vector<Candidate> candidates;
   CandidateStats stats;
+  /// Every candidate passed confirm_candidate (generate_candidates); false: found by the beams
+  /// only (find_candidates), each still to be confirmed before it is used.
+  bool confirmed = false;
 };
+
+/// What confirm_candidate found.
+enum class CandidateCheck { kept, no_line_of_sight, too_little_unseen };
 
 /// The candidate viewpoints of the frontier `clusters` on `grid`'s map.
 ///
@@ -101,6 +111,22 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Frontie
                                  const mapping::TraversabilityMap& traversability,
                                  const TravelCosts& costs, double sensor_height,
                                  const CandidateParams& params = {});
+
+/// The first half of generate_candidates: the patches the beams find, merged, with sensor
+/// position and travel cost, none yet checked for line of sight and unseen area. A caller that
+/// evaluates only a sample confirms only what it draws (confirm_candidate): a uniform draw that
+/// skips the rejected ones is a uniform draw from the kept ones.
+CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
+                             const mapping::TraversabilityMap& traversability,
+                             const TravelCosts& costs, double sensor_height,
+                             const CandidateParams& params = {});
+
+/// The second half: a frontier patch of c.found_from in free line of sight from c.sensor (set
+/// as c.frontier and c.cluster), then at least min_unseen_area of unseen area (c.unseen_area).
+CandidateCheck confirm_candidate(const mapping::RaycastGrid& grid, Candidate& c,
+                                 const CandidateParams& params);
+/// Adds a rejection to the stats' counts.
+void count_check(CandidateCheck check, CandidateStats& stats);
 
 /// Indices of `count` of `n` candidates drawn uniformly without replacement from `seed` (all of
 /// them, in order, when n <= count), sorted.

@@ -98,8 +98,8 @@ class ViewpointSelector {
  private:
   static const ExplorationParams& checked(const ExplorationParams& params);
   void drop_excluded(CandidateSet& set) const;
-  std::vector<std::size_t> admissible_sample(const std::vector<Candidate>& cands, bool nearest, std::uint64_t seed,
-                                             CandidateStats& stats) const;
+  std::vector<std::size_t> draw_sample(const mapping::RaycastGrid& grid, CandidateSet& set,
+                                       bool nearest, std::uint64_t seed) const;
 
   robot::RobotModel model_;
   ExplorationParams params_;
