@@ -47,12 +47,20 @@ void visit(Visitor& v, exploration::UtilityParams& p) {
                  {Strategy::max_gain, "max-gain"}});
 }
 
+void visit(Visitor& v, exploration::Region& p) {
+  v.value("x_min", p.x_min);
+  v.value("y_min", p.y_min);
+  v.value("x_max", p.x_max);
+  v.value("y_max", p.y_max);
+}
+
 void visit(Visitor& v, exploration::ExplorationParams& p) {
   v.section("frontier", p.frontier);
   v.section("travel", p.travel);
   v.section("candidates", p.candidates);
   v.section("gain", p.gain);
   v.section("utility", p.utility);
+  v.section("region", p.region);
   v.section("scan_pattern", p.scan_pattern);
 }
 

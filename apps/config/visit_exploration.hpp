@@ -12,6 +12,7 @@ void visit(Visitor& v, exploration::TravelParams& p);
 void visit(Visitor& v, exploration::CandidateParams& p);
 void visit(Visitor& v, exploration::GainParams& p);
 void visit(Visitor& v, exploration::UtilityParams& p);
+void visit(Visitor& v, exploration::Region& p);
 void visit(Visitor& v, exploration::ExplorationParams& p);
 void visit(Visitor& v, exploration::LoopParams& p);
 

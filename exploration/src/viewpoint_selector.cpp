@@ -43,6 +43,11 @@ std::string validate(const ExplorationParams& p) {
         prefixed("utility", validate(p.utility))}) {
     if (!problem.empty()) return problem;
   }
+  const Region& r = p.region;
+  if (std::isnan(r.x_min) || std::isnan(r.y_min) || std::isnan(r.x_max) || std::isnan(r.y_max) ||
+      !(r.x_min < r.x_max && r.y_min < r.y_max)) {
+    return "region needs x_min < x_max and y_min < y_max";
+  }
   if (p.scan_pattern.pan_count < 1) return "scan_pattern.pan_count must be >= 1";
   if (!(p.scan_pattern.tilt_step > 0.0) || !(p.scan_pattern.tilt_max >= p.scan_pattern.tilt_min)) {
     return "scan_pattern needs tilt_step > 0 and tilt_max >= tilt_min";
@@ -72,13 +77,37 @@ void ViewpointSelector::exclude_near(std::vector<Exclusion> discs) {
   excluded_ = std::move(discs);
 }
 
+void ViewpointSelector::keep_inside_region(const mapping::MlsMap& map,
+                                           FrontierClusters& clusters) const {
+  const Region& region = params_.region;
+  if (region.contains({-1e300, -1e300}) && region.contains({1e300, 1e300})) return;
+  std::vector<FrontierCluster> kept;
+  for (FrontierCluster& c : clusters.clusters) {
+    const std::size_t before = c.patches.size();
+    c.patches.erase(std::remove_if(c.patches.begin(), c.patches.end(),
+                                   [&](const mapping::PatchRef& p) {
+                                     return !region.contains(map.cell_center(p.cell));
+                                   }),
+                    c.patches.end());
+    clusters.dropped_patches += before - c.patches.size();
+    if (c.patches.empty()) {
+      ++clusters.dropped_clusters;
+    } else {
+      kept.push_back(std::move(c));
+    }
+  }
+  clusters.clusters = std::move(kept);
+}
+
 void ViewpointSelector::drop_excluded(CandidateSet& set) const {
-  if (excluded_.empty()) return;
+  const Region& region = params_.region;
+  if (excluded_.empty() && region.contains({-1e300, -1e300}) && region.contains({1e300, 1e300}))
+    return;
   std::vector<Candidate> kept;
   kept.reserve(set.candidates.size());
   for (Candidate& c : set.candidates) {
     const Eigen::Vector3d ground = c.sensor - Eigen::Vector3d(0.0, 0.0, sensor_height_);
-    bool near = false;
+    bool near = !region.contains(ground.head<2>());
     for (const Exclusion& e : excluded_) {
       const Eigen::Vector3d& p = e.point;
       if ((p.head<2>() - ground.head<2>()).squaredNorm() <= e.radius * e.radius &&
@@ -158,6 +187,7 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
 
   auto t0 = std::chrono::steady_clock::now();
   out.frontiers = cluster_frontiers(map, layer, params_.frontier);
+  keep_inside_region(map, out.frontiers);
   out.seconds.frontiers = seconds_since(t0);
 
   t0 = std::chrono::steady_clock::now();

@@ -101,5 +101,33 @@ TEST(ViewpointSelector, NothingLeftToSeeOrNoGroundGivesNoViewpoint) {
   EXPECT_TRUE(validate(ExplorationParams{}).empty());
 }
 
+TEST(ViewpointSelector, ARegionKeepsOnlyTheFrontiersAndCandidatesInside) {
+  const test::ScannedWorld& w = test::room_with_door();
+  const Decision all = decide(w, quick(), test::on_floor(0.5, 0.2));
+  ASSERT_TRUE(all.chosen);
+  // A box round the robot's half of the room, where every frontier lies: the same decision.
+  ExplorationParams box = quick();
+  box.region = {-100.0, -100.0, 100.0, 100.0};
+  const Decision same = decide(w, box, test::on_floor(0.5, 0.2));
+  ASSERT_TRUE(same.chosen);
+  EXPECT_EQ(same.best()->patch, all.best()->patch);
+  // A box beside the map: no frontier inside, so nothing is left to explore there.
+  ExplorationParams away = quick();
+  away.region = {50.0, 50.0, 60.0, 60.0};
+  const Decision none = decide(w, away, test::on_floor(0.5, 0.2));
+  EXPECT_FALSE(none.chosen);
+  EXPECT_TRUE(none.frontiers.clusters.empty());
+  EXPECT_GT(none.frontiers.dropped_patches, 0u);
+  // Half of it: every candidate found stands inside.
+  const double x_mid = all.best()->sensor.x();
+  ExplorationParams half = quick();
+  half.region.x_max = x_mid;
+  const Decision west = decide(w, half, test::on_floor(0.5, 0.2));
+  for (const Candidate& c : west.candidates.candidates) EXPECT_LE(c.sensor.x(), x_mid + 1e-9);
+  ExplorationParams bad = quick();
+  bad.region = {1.0, 0.0, 1.0, 5.0};
+  EXPECT_NE(validate(bad).find("region"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace strata::exploration

@@ -97,6 +97,7 @@ class ViewpointSelector {
 
  private:
   static const ExplorationParams& checked(const ExplorationParams& params);
+  void keep_inside_region(const mapping::MlsMap& map, FrontierClusters& clusters) const;
   void drop_excluded(CandidateSet& set) const;
   std::vector<std::size_t> draw_sample(const mapping::RaycastGrid& grid, CandidateSet& set,
                                        bool nearest, std::uint64_t seed) const;
