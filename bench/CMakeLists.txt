@@ -4,7 +4,7 @@
 # data and the source tree are (STRATA_DATA_DIR overrides the data path at run time).
 function(strata_add_bench name)
   cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES} bench_flags.hpp bench_timer.hpp)
+  add_executable(${name} ${ARG_SOURCES} bench_flags.hpp bench_threads.hpp bench_timer.hpp)
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
     STRATA_DEFAULT_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
