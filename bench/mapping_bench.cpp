@@ -1,6 +1,7 @@
 // Mapping benchmark: MLS insertion, ray casting and memory, side by side with OctoMap at the same
-// resolution on the same points and rays. Single-threaded (one core). Prints a table and writes
-// JSON. Usage: mapping_bench [--data DIR] [--repeat N] [--tile-size N] [--json FILE]
+// resolution on the same points and rays. Single-threaded (one core). Every side runs --repeat
+// times and is compared by its median. Prints a table and writes JSON.
+// Usage: mapping_bench [--data DIR] [--repeat N] [--tile-size N] [--json FILE]
 
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/atomic_file.hpp>
@@ -23,6 +24,7 @@
 #include <vector>
 
 #include "bench_flags.hpp"
+#include "bench_threads.hpp"
 #include "bench_timer.hpp"
 
 namespace {
@@ -77,6 +79,15 @@ mapping::MlsMap build_mls(const PointSet& set) {
   return map;
 }
 
+// One side's figures: median and best time, the rate at the median, the cores it kept busy.
+nlohmann::json side(const Timing& t, double items) {
+  return {{"median_s", t.median_s},
+          {"best_s", t.best_s},
+          {"per_s", items / t.median_s},
+          {"cpu_per_wall", t.cpu_per_wall}};
+}
+
+// Every side runs `repeat` times and is compared by its median.
 nlohmann::json bench_insertion(const PointSet& set, int repeat) {
   std::vector<octomap::Pointcloud> clouds;
   for (const auto& s : set.scans) clouds.push_back(world_cloud(s));
@@ -84,7 +95,7 @@ nlohmann::json bench_insertion(const PointSet& set, int repeat) {
   const Timing ours = time_it(repeat, [&] { mls = mapping::MlsMap{}; }, [&] { mls = build_mls(set); });
   std::unique_ptr<octomap::OcTree> tree;
   const Timing oct_full = time_it(
-      std::max(1, repeat / 3), [&] { tree = std::make_unique<octomap::OcTree>(kResolution); },
+      repeat, [&] { tree = std::make_unique<octomap::OcTree>(kResolution); },
       [&] {
         for (std::size_t i = 0; i < clouds.size(); ++i) {
           tree->insertPointCloud(clouds[i], origin_of(set.scans[i]));  // points are range-filtered already
@@ -100,12 +111,11 @@ nlohmann::json bench_insertion(const PointSet& set, int repeat) {
   const double n = static_cast<double>(set.points);
   return {{"name", set.name},
           {"points", set.points},
-          {"strata_points_per_s", n / ours.best_s},
-          {"strata_median_s", ours.median_s},
-          {"octomap_insertPointCloud_points_per_s", n / oct_full.best_s},
-          {"octomap_updateNode_points_per_s", n / oct_end.best_s},
-          {"ratio_vs_insertPointCloud", oct_full.best_s / ours.best_s},
-          {"ratio_vs_updateNode", oct_end.best_s / ours.best_s}};
+          {"strata", side(ours, n)},
+          {"octomap_insertPointCloud", side(oct_full, n)},
+          {"octomap_updateNode", side(oct_end, n)},
+          {"ratio_vs_insertPointCloud", oct_full.median_s / ours.median_s},
+          {"ratio_vs_updateNode", oct_end.median_s / ours.median_s}};
 }
 
 }  // namespace
@@ -205,20 +215,21 @@ int main(int argc, char** argv) {
     }
   });
   const double rays = static_cast<double>(world_dirs.size());
-  report["raycast"] = {{"map", cast_set.name},
-                       {"rays", world_dirs.size()},
-                       {"strata_rays_per_s", rays / t_hit.best_s},
-                       {"strata_cells_per_s", static_cast<double>(cells) / t_hit.best_s},
-                       {"strata_hits", ours_hits},
-                       {"strata_with_unknown_rays_per_s", rays / t_unknown.best_s},
-                       {"strata_with_unknown_cells_per_s", static_cast<double>(cells_u) / t_unknown.best_s},
-                       {"strata_unknown_cells", unknown},
-                       {"octomap_rays_per_s", rays / t_oct.best_s},
-                       {"octomap_hits", oct_hits},
-                       {"hits_by_both", both},
-                       {"hits_by_both_within_0.3m", agree},
-                       {"ratio_hit_only", t_oct.best_s / t_hit.best_s},
-                       {"ratio_with_unknown", t_oct.best_s / t_unknown.best_s}};
+  report["raycast"] = {
+      {"map", cast_set.name},
+      {"rays", world_dirs.size()},
+      {"strata", side(t_hit, rays)},
+      {"strata_cells_per_s", static_cast<double>(cells) / t_hit.median_s},
+      {"strata_hits", ours_hits},
+      {"strata_with_unknown", side(t_unknown, rays)},
+      {"strata_with_unknown_cells_per_s", static_cast<double>(cells_u) / t_unknown.median_s},
+      {"strata_unknown_cells", unknown},
+      {"octomap", side(t_oct, rays)},
+      {"octomap_hits", oct_hits},
+      {"hits_by_both", both},
+      {"hits_by_both_within_0.3m", agree},
+      {"ratio_hit_only", t_oct.median_s / t_hit.median_s},
+      {"ratio_with_unknown", t_oct.median_s / t_unknown.median_s}};
 
   const auto stats = mapping::compute_stats(mls);
   report["memory"] = {{"map", cast_set.name},
@@ -230,26 +241,43 @@ int main(int argc, char** argv) {
                       {"octomap_bytes", tree.memoryUsage()},
                       {"ratio_bytes", static_cast<double>(tree.memoryUsage()) / stats.memory_bytes}};
 
-  std::printf("strata mapping benchmark (resolution %.2f m, tile %d cells, one core, best of %d)\n\n",
-              kResolution, g_tile_size, repeat);
-  std::printf("%-48s %14s %14s %14s\n", "insertion [M points/s]", "strata", "oct.insertPC", "oct.updateNode");
+  // Neither side starts threads here: strata's insertion and ray casting are serial, and
+  // Debian's OctoMap is built without OpenMP; "cores busy" (CPU / wall time) shows what ran.
+  report["threads"] = {
+      {"strata", 1},
+      {"octomap", bench::openmp_max_threads() < 0 ? 1 : bench::openmp_max_threads()},
+      {"openmp", bench::openmp_text()}};
+  std::printf(
+      "strata mapping benchmark (resolution %.2f m, tile %d cells, median of %d runs per side)\n",
+      kResolution, g_tile_size, repeat);
+  std::printf("threads: strata 1 (serial insertion and ray casting), OctoMap 1 (%s)\n\n",
+              bench::openmp_text().c_str());
+  auto rate = [](const nlohmann::json& j) { return j["per_s"].get<double>() * 1e-6; };
+  auto busy = [](const nlohmann::json& j) { return j["cpu_per_wall"].get<double>(); };
+  std::printf("%-48s %14s %14s %14s\n", "insertion [M points/s, median]", "strata", "oct.insertPC",
+              "oct.updateNode");
   for (const auto& r : report["insertion"]) {
     std::printf("%-48s %14.2f %14.3f %14.3f\n", r["name"].get<std::string>().c_str(),
-                r["strata_points_per_s"].get<double>() * 1e-6,
-                r["octomap_insertPointCloud_points_per_s"].get<double>() * 1e-6,
-                r["octomap_updateNode_points_per_s"].get<double>() * 1e-6);
+                rate(r["strata"]), rate(r["octomap_insertPointCloud"]),
+                rate(r["octomap_updateNode"]));
     std::printf("%-48s %14s %13.1fx %13.1fx\n", "  ratio strata / OctoMap", "",
                 r["ratio_vs_insertPointCloud"].get<double>(), r["ratio_vs_updateNode"].get<double>());
+    std::printf("%-48s %14.2f %14.2f %14.2f\n", "  cores busy (CPU / wall)", busy(r["strata"]),
+                busy(r["octomap_insertPointCloud"]), busy(r["octomap_updateNode"]));
   }
   const auto& rc = report["raycast"];
-  std::printf("\nray casting, %zu-ray pattern from scan 0 into: %s\n", world_dirs.size(), cast_set.name.c_str());
-  std::printf("  strata first hit      %8.2f M rays/s %8.1f M cells/s  (%.1fx OctoMap)\n",
-              rc["strata_rays_per_s"].get<double>() * 1e-6, rc["strata_cells_per_s"].get<double>() * 1e-6,
-              rc["ratio_hit_only"].get<double>());
-  std::printf("  strata + unknown      %8.2f M rays/s %8.1f M cells/s  (%.1fx OctoMap)\n",
-              rc["strata_with_unknown_rays_per_s"].get<double>() * 1e-6,
-              rc["strata_with_unknown_cells_per_s"].get<double>() * 1e-6, rc["ratio_with_unknown"].get<double>());
-  std::printf("  OctoMap castRay       %8.3f M rays/s\n", rc["octomap_rays_per_s"].get<double>() * 1e-6);
+  std::printf("\nray casting, %zu-ray pattern from scan 0 into: %s (median)\n", world_dirs.size(),
+              cast_set.name.c_str());
+  std::printf(
+      "  strata first hit      %8.2f M rays/s %8.1f M cells/s  (%.1fx OctoMap)  cores busy %.2f\n",
+      rate(rc["strata"]), rc["strata_cells_per_s"].get<double>() * 1e-6,
+      rc["ratio_hit_only"].get<double>(), busy(rc["strata"]));
+  std::printf(
+      "  strata + unknown      %8.2f M rays/s %8.1f M cells/s  (%.1fx OctoMap)  cores busy %.2f\n",
+      rate(rc["strata_with_unknown"]), rc["strata_with_unknown_cells_per_s"].get<double>() * 1e-6,
+      rc["ratio_with_unknown"].get<double>(), busy(rc["strata_with_unknown"]));
+  std::printf("  OctoMap castRay       %8.3f M rays/s %26s cores busy %.2f\n", rate(rc["octomap"]),
+              "", busy(rc["octomap"]));
   std::printf("  hits: strata %zu, OctoMap %zu, both %zu (of which within 0.3 m: %zu)\n", ours_hits,
               oct_hits, both, agree);
   const auto& m = report["memory"];
