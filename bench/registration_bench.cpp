@@ -1,12 +1,14 @@
 // Registration benchmark: strata's registration (PCL ICP coarse stage + Ceres point-to-plane
-// refinement) against PCL's GICP (pcl::GeneralizedIterativeClosestPoint) on the same
-// downsampled real pairs and the same initial guesses, with both errors against each pair's
-// reference. Single-threaded (one core each). Prints a table and writes JSON.
+// refinement) against PCL's GICP and ICP at their defaults, and GICP with strata's correspondence
+// distance, on the same downsampled real pairs and the same initial guesses, with every error
+// against each pair's reference. Single-threaded (one core each); every method runs --repeat
+// times and is compared by its median. Prints a table and writes JSON.
 // Usage: registration_bench [--data DIR] [--repeat N] [--json FILE]
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/registration/gicp.h>
+#include <pcl/registration/icp.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -27,6 +29,7 @@
 #include <vector>
 
 #include "bench_flags.hpp"
+#include "bench_threads.hpp"
 #include "bench_timer.hpp"
 
 namespace {
@@ -121,17 +124,49 @@ pcl::PointCloud<pcl::PointXYZ>::Ptr to_pcl(const Points& points) {
   return c;
 }
 
-// PCL GICP with its defaults except the correspondence distance, which is strata's (1 m).
-Eigen::Isometry3d pcl_gicp(const Pair& pair, bool& converged) {
-  pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
-  gicp.setInputSource(to_pcl(pair.source));
-  gicp.setInputTarget(to_pcl(pair.target));
-  gicp.setMaxCorrespondenceDistance(pair.params.refine.max_correspondence_distance);
+// A peer's run on one pair: its estimate and whether it reported convergence.
+struct PeerResult {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  bool converged = false;
+};
+
+template <typename Registration>
+PeerResult run_pcl(Registration& reg, const Pair& pair) {
+  reg.setInputSource(to_pcl(pair.source));
+  reg.setInputTarget(to_pcl(pair.target));
   pcl::PointCloud<pcl::PointXYZ> aligned;
-  gicp.align(aligned, pair.T_init.matrix().cast<float>());
-  converged = gicp.hasConverged();
-  return iso(gicp.getFinalTransformation().cast<double>());
+  reg.align(aligned, pair.T_init.matrix().cast<float>());
+  return {iso(reg.getFinalTransformation().template cast<double>()), reg.hasConverged()};
 }
+
+// The peers, each from the same clouds and initial guess. PCL's documented defaults first; a row
+// that changes a setting says which in its name.
+struct Peer {
+  const char* name;
+  PeerResult (*run)(const Pair&);
+};
+
+const Peer kPeers[] = {
+    // GICP's defaults: 5 m correspondence distance, 200 iterations, epsilon 5e-4.
+    {"PCL GICP (defaults)",
+     [](const Pair& pair) {
+       pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
+       return run_pcl(gicp, pair);
+     }},
+    // Tuned: the correspondence distance narrowed to strata's refinement distance (1 m).
+    {"PCL GICP (max corr. 1 m)",
+     [](const Pair& pair) {
+       pcl::GeneralizedIterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> gicp;
+       gicp.setMaxCorrespondenceDistance(pair.params.refine.max_correspondence_distance);
+       return run_pcl(gicp, pair);
+     }},
+    // ICP's defaults: no correspondence distance limit, 10 iterations.
+    {"PCL ICP (defaults)",
+     [](const Pair& pair) {
+       pcl::IterativeClosestPoint<pcl::PointXYZ, pcl::PointXYZ> icp;
+       return run_pcl(icp, pair);
+     }},
+};
 
 nlohmann::json errors(const Eigen::Isometry3d& T_ref, const Eigen::Isometry3d& T) {
   const Eigen::Isometry3d d = T_ref.inverse() * T;
@@ -164,9 +199,16 @@ int STRATA_BENCH_ENTRY(int argc, char** argv) {
   nlohmann::json report;
   report["data_dir"] = data_dir;
   report["repeat"] = repeat;
+  report["statistic"] = "median";
+  // strata: Ceres with one thread and its own kd-tree; the coarse stage's PCL ICP and the peers
+  // search with KdTreeFLANN, whose FLANN search parameters default to one core.
+  report["threads"] = {{"strata", 1}, {"pcl", 1}, {"openmp", bench::openmp_text()}};
   report["pairs"] = nlohmann::json::array();
-  std::printf("%-20s %7s %7s | %9s %8s %7s %-9s | %9s %8s %7s | %6s\n", "pair", "source", "target",
-              "strata s", "err m", "err deg", "status", "gicp s", "err m", "err deg", "speedup");
+  std::printf("registration benchmark: every method %d runs per pair, median time\n", repeat);
+  std::printf("threads: strata 1 (Ceres num_threads 1), PCL 1 (FLANN search cores 1; %s)\n\n",
+              bench::openmp_text().c_str());
+  std::printf("%-20s %13s | %-25s %8s %8s %8s %7s %-10s %7s %5s\n", "pair", "source/target",
+              "method", "median s", "best s", "err m", "err deg", "status", "strata", "cores");
   for (const Pair& pair : pairs) {
     estimation::RegistrationResult ours;
     const bench::Timing t_ours = bench::time_it(
@@ -174,37 +216,49 @@ int STRATA_BENCH_ENTRY(int argc, char** argv) {
         [&] {
           ours = estimation::register_scans(pair.source, pair.target, pair.T_init, pair.params);
         });
-    Eigen::Isometry3d T_gicp;
-    bool gicp_converged = false;
-    const bench::Timing t_gicp = bench::time_it(
-        repeat, [] {}, [&] { T_gicp = pcl_gicp(pair, gicp_converged); });
     const nlohmann::json e_ours = errors(pair.T_ref, ours.T_target_source);
-    const nlohmann::json e_gicp = errors(pair.T_ref, T_gicp);
-    const double speedup = t_gicp.median_s / t_ours.median_s;
-    std::printf("%-20s %7zu %7zu | %9.3f %8.4f %7.3f %-9s | %9.3f %8.4f %7.3f | %6.1fx\n",
-                pair.name.c_str(), pair.source.size(), pair.target.size(), t_ours.median_s,
-                e_ours["translation_m"].get<double>(), e_ours["rotation_deg"].get<double>(),
-                estimation::to_string(ours.status), t_gicp.median_s,
-                e_gicp["translation_m"].get<double>(), e_gicp["rotation_deg"].get<double>(),
-                speedup);
+    char sizes[32];
+    std::snprintf(sizes, sizeof sizes, "%zu/%zu", pair.source.size(), pair.target.size());
+    auto row = [&](const char* method, const bench::Timing& t, const nlohmann::json& e,
+                   const std::string& status) {
+      std::printf("%-20s %13s | %-25s %8.3f %8.3f %8.4f %7.3f %-10s %6.1fx %5.2f\n",
+                  pair.name.c_str(), sizes, method, t.median_s, t.best_s,
+                  e["translation_m"].get<double>(), e["rotation_deg"].get<double>(), status.c_str(),
+                  t.median_s / t_ours.median_s, t.cpu_per_wall);
+    };
+    row("strata", t_ours, e_ours, estimation::to_string(ours.status));
+    nlohmann::json peers = nlohmann::json::array();
+    for (const Peer& peer : kPeers) {
+      PeerResult r;
+      const bench::Timing t = bench::time_it(
+          repeat, [] {}, [&] { r = peer.run(pair); });
+      const nlohmann::json e = errors(pair.T_ref, r.T);
+      row(peer.name, t, e, r.converged ? "converged" : "not conv.");
+      peers.push_back({{"method", peer.name},
+                       {"median_s", t.median_s},
+                       {"best_s", t.best_s},
+                       {"cpu_per_wall", t.cpu_per_wall},
+                       {"converged", r.converged},
+                       {"error", e},
+                       {"speedup", t.median_s / t_ours.median_s}});
+    }
     report["pairs"].push_back({{"pair", pair.name},
                                {"source_points", pair.source.size()},
                                {"target_points", pair.target.size()},
                                {"strata",
                                 {{"median_s", t_ours.median_s},
                                  {"best_s", t_ours.best_s},
+                                 {"cpu_per_wall", t_ours.cpu_per_wall},
                                  {"status", estimation::to_string(ours.status)},
                                  {"reason", ours.reason},
                                  {"inlier_ratio", ours.inlier_ratio},
                                  {"fitness", ours.fitness},
                                  {"error", e_ours}}},
-                               {"pcl_gicp",
-                                {{"median_s", t_gicp.median_s},
-                                 {"best_s", t_gicp.best_s},
-                                 {"converged", gicp_converged},
-                                 {"error", e_gicp}}},
-                               {"speedup", speedup}});
+                               {"peers", peers}});
   }
+  std::printf(
+      "\n\"strata\": the peer's median time over strata's (speed-up of strata); cores: CPU / wall "
+      "time\n");
   strata::data::write_file_atomically(json_path, report.dump(2) + "\n");
   std::printf("\nwrote %s\n", json_path.c_str());
   return 0;
