@@ -9,6 +9,7 @@ strata_add_module(mapping
     src/insert_scan.cpp
     src/raycast.cpp
     src/raycast_grid.cpp
+    src/map_range.cpp
     src/neighbours.cpp
     src/patch_index.cpp
     src/traversability.cpp

@@ -1,5 +1,6 @@
 #include <strata/mapping/cell_update.hpp>
 #include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/map_range.hpp>
 
 #include <algorithm>
 #include <array>
@@ -110,6 +111,9 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
   const float min_r2 = static_cast<float>(params.min_range * params.min_range);
   const float max_r2 = static_cast<float>(params.max_range * params.max_range);
   const float limit = static_cast<float>(params.max_abs_coordinate);
+  // Beyond the map's range the cell index is undefined: x and y obey the smaller limit.
+  const double xy_limit_m = std::min(params.max_abs_coordinate, max_coordinate(map));
+  const float xy_limit = static_cast<float>(xy_limit_m);
   const float inv_res = static_cast<float>(1.0 / map.resolution());
   const int log2 = map.tile_log2();
   const std::int32_t mask = (1 << log2) - 1;
@@ -136,10 +140,12 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
       continue;
     }
     const Eigen::Vector3f w = R * p + t;
-    if (!(std::abs(w.x()) <= limit && std::abs(w.y()) <= limit && std::abs(w.z()) <= limit)) {
-      throw std::invalid_argument("insert_scan: point " + point_text(w.cast<double>()) +
-                                  " lies beyond " + std::to_string(params.max_abs_coordinate) +
-                                  " m of the origin");
+    if (!(std::abs(w.x()) <= xy_limit && std::abs(w.y()) <= xy_limit && std::abs(w.z()) <= limit)) {
+      const bool map_range = std::abs(w.z()) <= limit;  // then x or y broke the map's range
+      throw std::invalid_argument(
+          "insert_scan: point " + point_text(w.cast<double>()) + " lies beyond " +
+          std::to_string(map_range ? xy_limit_m : params.max_abs_coordinate) + " m of the origin" +
+          (map_range && xy_limit_m < params.max_abs_coordinate ? " (the map's range)" : ""));
     }
     const auto cx = static_cast<std::int32_t>(std::floor(w.x() * inv_res));
     const auto cy = static_cast<std::int32_t>(std::floor(w.y() * inv_res));

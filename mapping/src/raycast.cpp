@@ -1,5 +1,7 @@
 #include <strata/mapping/raycast.hpp>
 
+#include <strata/mapping/map_range.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -50,6 +52,12 @@ RaycastResult raycast(const MlsMap& map, const Eigen::Vector3d& origin,
 
   const Eigen::Vector3d d = direction / norm;
   const double range = params.max_range;
+  // The walk converts both ends to cell indices: both must lie inside the map's range.
+  const Eigen::Vector3d end = origin + d * range;
+  if (!in_range(map, origin.x(), origin.y()) || !in_range(map, end.x(), end.y())) {
+    check_in_range(map, origin, "the origin", "raycast");
+    check_in_range(map, end, "the ray's end at max_range", "raycast");
+  }
   const double res = map.resolution();
   const double inv_res = 1.0 / res;
   const float thickness = static_cast<float>(params.horizontal_thickness);

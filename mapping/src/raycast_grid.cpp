@@ -1,5 +1,7 @@
 #include <strata/mapping/raycast_grid.hpp>
 
+#include <strata/mapping/map_range.hpp>
+
 #include <algorithm>
 #include <bitset>
 #include <cmath>
@@ -143,6 +145,12 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
     throw std::invalid_argument("RaycastGrid::cast: origin must be finite and direction non-zero");
   }
   const Eigen::Vector3d d = direction / norm;
+  // The walk converts both ends to cell indices: both must lie inside the map's range.
+  const Eigen::Vector3d end = origin + d * range;
+  if (!in_range(*map_, origin.x(), origin.y()) || !in_range(*map_, end.x(), end.y())) {
+    check_in_range(*map_, origin, "the origin", "RaycastGrid::cast");
+    check_in_range(*map_, end, "the ray's end at its range", "RaycastGrid::cast");
+  }
   const double res = map_->resolution();
   const double inv_res = 1.0 / res;
   const float thickness = static_cast<float>(params_.horizontal_thickness);

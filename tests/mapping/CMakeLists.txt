@@ -10,5 +10,6 @@ strata_add_test_suite(mapping
     traversability_test.cpp
     map_delta_test.cpp
     threedtk_map_test.cpp
+    map_range_test.cpp
   DEPS strata::mapping strata::data PNG::PNG
 )

@@ -48,7 +48,8 @@ struct InsertStats {
 /// result independent of point order and lets walls grow as one patch (see insert_height).
 /// An empty scan is a no-op.
 /// @throws std::invalid_argument when the params are invalid, the pose is not finite, or a point
-/// lands beyond max_abs_coordinate; the map is left unchanged then.
+/// lands beyond max_abs_coordinate or, in x or y, beyond the map's range
+/// (mapping/map_range.hpp); the map is left unchanged then.
 InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams& params = {});
 
 }  // namespace strata::mapping

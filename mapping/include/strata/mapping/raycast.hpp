@@ -43,7 +43,8 @@ struct RaycastResult {
 /// Unknown cells beyond the map's tiles are counted without being visited. Cells whose ray
 /// interval is a single point (exact corner crossings) may be counted as either neighbour.
 /// @param unknown if not null, receives every unknown cell crossed (the walk then visits them).
-/// @throws std::invalid_argument on a non-finite origin, a zero direction or bad params.
+/// @throws std::invalid_argument on a non-finite origin, a zero direction, bad params, or an
+/// origin or ray end (at max_range) beyond the map's range (mapping/map_range.hpp).
 RaycastResult raycast(const MlsMap& map, const Eigen::Vector3d& origin,
                       const Eigen::Vector3d& direction, const RaycastParams& params = {},
                       std::vector<CellIndex>* unknown = nullptr);

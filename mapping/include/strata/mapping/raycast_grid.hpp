@@ -31,7 +31,8 @@ class RaycastGrid {
   explicit RaycastGrid(const MlsMap& map, const RaycastParams& params = {});
 
   /// raycast(map, origin, direction, params) (without the list of unknown cells).
-  /// @throws std::invalid_argument on a non-finite origin or a zero direction.
+  /// @throws std::invalid_argument on a non-finite origin, a zero direction, or an origin or ray
+  /// end beyond the map's range (mapping/map_range.hpp).
   RaycastResult cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const;
   /// The same with another max range [m] (> 0, finite; not checked).
   RaycastResult cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
