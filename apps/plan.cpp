@@ -4,6 +4,7 @@
 #include <strata/data/atomic_file.hpp>
 #include <strata/mapping/map_export.hpp>
 #include <strata/mapping/map_file.hpp>
+#include <strata/mapping/map_range.hpp>
 #include <strata/mapping/traversability.hpp>
 #include <strata/planning/locate.hpp>
 #include <strata/planning/travel_costs.hpp>
@@ -32,6 +33,8 @@ struct PlanOptions {
 // traversable one). No patch there: an error naming the nearest traversable patch.
 Eigen::Vector3d resolve(const mapping::MlsMap& map, const mapping::TraversabilityMap& layer,
                         const Position& p, const std::string& flag) {
+  const std::string problem = mapping::range_problem(map, {p.x, p.y, p.z.value_or(0.0)}, flag);
+  if (!problem.empty()) throw std::invalid_argument(problem);
   const auto ref = planning::locate_patch(map, layer, p.x, p.y, p.z);
   char where[64];
   std::snprintf(where, sizeof where, "(%.2f, %.2f)", p.x, p.y);
@@ -107,9 +110,13 @@ void run_plan(const PlanOptions& o) {
     std::printf("dijkstra unreachable\n");
   }
   if (!r.waypoints.empty()) {
-    std::printf("ompl %.3f (%s, %.3f s, %zu waypoints, %.2f m, %+.1f%% vs dijkstra)\n", r.cost,
-                planning::to_string(*type), r.seconds, r.waypoints.size(), r.length,
-                100.0 * (r.cost / dijkstra - 1.0));
+    // start == goal: both costs are 0 and there is no ratio to give.
+    char versus[48] = "start = goal";
+    if (dijkstra > 0.0)
+      std::snprintf(versus, sizeof versus, "%+.1f%% vs dijkstra",
+                    100.0 * (r.cost / dijkstra - 1.0));
+    std::printf("ompl %.3f (%s, %.3f s, %zu waypoints, %.2f m, %s)\n", r.cost,
+                planning::to_string(*type), r.seconds, r.waypoints.size(), r.length, versus);
   }
   std::printf("wrote %s and %s\n", json_path.c_str(), png_path.c_str());
   if (r.status != planning::PlanStatus::exact) exit_code() = 3;

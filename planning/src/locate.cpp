@@ -1,13 +1,17 @@
 #include <strata/planning/locate.hpp>
 
+#include <strata/mapping/map_range.hpp>
+
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace strata::planning {
 
 std::optional<mapping::PatchRef> locate_patch(const mapping::MlsMap& map,
                                               const mapping::TraversabilityMap& layer, double x,
                                               double y, std::optional<double> z) {
+  mapping::check_in_range(map, {x, y, z.value_or(0.0)}, "the position", "locate_patch");
   const mapping::CellIndex c = map.cell_at(x, y);
   const mapping::PatchRange patches = map.patches(c);
   if (patches.empty()) return std::nullopt;
@@ -28,6 +32,13 @@ std::optional<mapping::PatchRef> locate_patch(const mapping::MlsMap& map,
 std::optional<Eigen::Vector3d> nearest_traversable(const mapping::MlsMap& map,
                                                    const mapping::TraversabilityMap& layer,
                                                    double x, double y, double max_radius) {
+  mapping::check_in_range(map, {x, y, 0.0}, "the position", "nearest_traversable");
+  // The rings must stay inside the map's range too.
+  if (!(max_radius >= 0.0) || !in_range(map, std::abs(x) + max_radius, std::abs(y) + max_radius)) {
+    throw std::invalid_argument(
+        "nearest_traversable: max_radius must be >= 0 m and keep the search inside the map's "
+        "range");
+  }
   const mapping::CellIndex c = map.cell_at(x, y);
   const int rings = static_cast<int>(std::ceil(max_radius / map.resolution()));
   std::optional<Eigen::Vector3d> best;

@@ -5,6 +5,7 @@
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
+#include <strata/mapping/map_range.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -25,10 +26,17 @@ namespace {
 constexpr double kSpaceMargin = 50.0;  // [m] room for the map to grow before the space is rebuilt
 constexpr int kYawChoices = 16;
 
-std::string position_text(const Eigen::Vector3d& p) {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "(%.2f, %.2f, %.2f)", p.x(), p.y(), p.z());
-  return buf;
+using mapping::position_text;
+
+// A NaN or a position beyond the map's range is a caller's error, not a planning outcome.
+void check_position(const mapping::MlsMap& map, const Eigen::Vector3d& p, const char* what,
+                    const char* context) {
+  mapping::check_in_range(map, p, what, context);
+}
+
+void check_yaw(std::optional<double> yaw, const char* context) {
+  if (yaw && !std::isfinite(*yaw))
+    throw std::invalid_argument(std::string(context) + ": start_yaw is not finite");
 }
 
 }  // namespace
@@ -217,6 +225,7 @@ std::optional<mapping::PatchRef> MlsPlanner::patch_at(const Eigen::Vector3d& p) 
 }
 
 TravelCosts MlsPlanner::travel_costs(const Eigen::Vector3d& from) const {
+  check_position(impl_->map, from, "the position", "MlsPlanner::travel_costs");
   impl_->ensure_current();
   const auto ref = patch_at(from);
   if (!ref) throw std::invalid_argument("MlsPlanner::travel_costs: " + position_text(from) + " is on no patch of the map");
@@ -244,6 +253,9 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return r;
   };
+  check_position(m.map, start, "the start", "MlsPlanner::plan");
+  check_position(m.map, goal, "the goal", "MlsPlanner::plan");
+  check_yaw(start_yaw, "MlsPlanner::plan");
   m.ensure_current();
   const PatchGraph& graph = *m.graph;
   if (graph.traversable_nodes == 0) return done(PlanStatus::no_path, "the map has no traversable patch");

@@ -1,8 +1,11 @@
 // Paths as the robot drives them: shortening, description, re-validation and replanning.
 
+#include <strata/mapping/map_range.hpp>
 #include <strata/planning/mls_planner.hpp>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "planner_impl.hpp"
 
@@ -116,8 +119,27 @@ PathCheck MlsPlanner::check_path(const std::vector<Eigen::Vector3d>& waypoints, 
     check.reason = std::move(reason);
     return check;
   };
+  // An empty path, or a waypoint that is not finite or beyond the map's range, is the caller's
+  // error, not a path that became invalid.
+  if (waypoints.empty())
+    throw std::invalid_argument("MlsPlanner::check_path: the path has no waypoints");
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    mapping::check_in_range(m.map, waypoints[i], "waypoint " + std::to_string(i),
+                            "MlsPlanner::check_path");
+  }
+  if (start_yaw && !std::isfinite(*start_yaw)) {
+    throw std::invalid_argument("MlsPlanner::check_path: start_yaw is not finite");
+  }
   if (m.layer.revision != m.map.revision()) {
     return fail(0, "the traversability layer does not reflect the current map");
+  }
+  if (waypoints.size() == 1) {  // no segment to walk: the robot stays where it stands
+    const Eigen::Vector3d& a = waypoints[0];
+    const auto at = patch_near(m.surface, a.x(), a.y(), a.z());
+    if (!at) return fail(0, "the waypoint is on no patch any more");
+    if (traversability(m.surface, *at) <= 0.0f)
+      return fail(0, "the waypoint is not traversable any more");
+    return check;
   }
   for (std::size_t i = 0; i + 1 < waypoints.size(); ++i) {
     const Eigen::Vector3d& a = waypoints[i];

@@ -1,11 +1,14 @@
 #include <strata/planning/surface_walk.hpp>
 
+#include <strata/mapping/map_range.hpp>
+
 #include <algorithm>
 #include <cmath>
 
 namespace strata::planning {
 
 std::optional<mapping::PatchRef> patch_near(const Surface& s, double x, double y, double z) {
+  if (!in_range(*s.map, x, y)) return std::nullopt;  // NaN or beyond the map: on no patch
   const mapping::CellIndex c = s.map->cell_at(x, y);
   const auto i = mapping::closest_level(s.map->patches(c), static_cast<float>(z),
                                         static_cast<float>(s.level_tolerance));

@@ -7,6 +7,7 @@ strata_add_test_suite(planning
     planner_update_test.cpp
     vertical_top_test.cpp
     world_drive_test.cpp
+    planner_limits_test.cpp
   DEPS strata::planning strata::sim strata::robot strata::mapping strata::data
 )
 target_compile_definitions(planning_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

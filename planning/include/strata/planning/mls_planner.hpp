@@ -109,22 +109,30 @@ class MlsPlanner final : public mapping::MapLayer {
   /// closest, within the map's neighbour limit). `start_yaw`: the robot's heading [rad], when
   /// known; where the robot has no room to turn the first turn is checked from it. Runs no exact
   /// search: "no path" comes from the components of the patch graph.
+  /// start == goal on traversable ground gives an exact path of two equal waypoints, cost 0.
+  /// @throws std::invalid_argument when start or goal is not finite or lies beyond the map's
+  /// range (mapping/map_range.hpp), or start_yaw is not finite.
   PlanResult plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
                   std::optional<double> start_yaw = std::nullopt);
 
   /// Re-validates `waypoints` (from the robot's position to the goal) against the current map and
   /// replans from its first to its last point when it became invalid.
+  /// @throws std::invalid_argument as check_path.
   Revalidation revalidate(const std::vector<Eigen::Vector3d>& waypoints,
                           std::optional<double> start_yaw = std::nullopt);
 
   /// Re-validates a path as the robot drives it: each segment straight with its heading and the
   /// footprint at every cell, room to turn at the waypoints between the ends (at the start, the
-  /// turn from `start_yaw` when given).
+  /// turn from `start_yaw` when given). A path of one waypoint is valid where the robot can
+  /// stand on traversable ground.
+  /// @throws std::invalid_argument on an empty path, a waypoint that is not finite or beyond the
+  /// map's range, or a start_yaw that is not finite.
   PathCheck check_path(const std::vector<Eigen::Vector3d>& waypoints,
                        std::optional<double> start_yaw = std::nullopt) const;
 
   /// Travel costs from the patch at `from` to every patch (one Dijkstra; DESIGN.md 4).
-  /// @throws std::invalid_argument when `from` is on no patch of the map.
+  /// @throws std::invalid_argument when `from` is on no patch of the map, not finite or beyond
+  /// the map's range.
   TravelCosts travel_costs(const Eigen::Vector3d& from) const;
   /// The robot can stand at `position` (x, y, z selecting the level): its patch is traversable
   /// and the footprint fits at one of the headings plan() tries at a goal, which start from
@@ -132,7 +140,8 @@ class MlsPlanner final : public mapping::MapLayer {
   /// `require_turning_room` also with room to turn in place there (the disc of the footprint's
   /// half diagonal clear), so that it can leave in any direction.
   bool can_stand(const Eigen::Vector3d& position, double preferred_yaw = 0.0, bool require_turning_room = false) const;
-  /// The patch a position stands on (closest top within the map's neighbour limit).
+  /// The patch a position stands on (closest top within the map's neighbour limit); none for a
+  /// position that is not finite or beyond the map's range.
   std::optional<mapping::PatchRef> patch_at(const Eigen::Vector3d& position) const;
   /// The patch graph of the current map revision.
   const PatchGraph& graph() const;
