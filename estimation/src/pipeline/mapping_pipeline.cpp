@@ -4,6 +4,7 @@
 #include <strata/estimation/register_scan_to_map.hpp>
 #include <strata/estimation/register_scans.hpp>
 #include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/map_range.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -128,6 +129,16 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   if (!scan.T_odom_base.matrix().allFinite() || !scan.T_base_sensor.matrix().allFinite()) {
     throw std::invalid_argument("MappingPipeline::add_scan: scan '" + scan.name + "' has a non-finite pose");
   }
+  // A pose the map cannot hold is rejected before any state changes (insertion would reject its
+  // points only after registration, MCL and the scan store had taken the scan).
+  const Eigen::Vector3d at = scan.T_odom_base * scan.T_base_sensor.translation();
+  const double limit = std::min(params_.insert.max_abs_coordinate, mapping::max_coordinate(map_));
+  if (!(at.cwiseAbs().maxCoeff() <= limit)) {
+    throw std::invalid_argument("MappingPipeline::add_scan: scan '" + scan.name +
+                                "' has its sensor at " + mapping::position_text(at) + ", beyond " +
+                                std::to_string(limit) +
+                                " m of the origin (insert.max_abs_coordinate or the map's range)");
+  }
   Impl& m = *impl_;
   const auto t_start = Clock::now();
   ScanReport r;
@@ -163,7 +174,10 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
       const Eigen::Isometry3f T_map_sensor = (T_pred * T_bs).cast<float>();
       for (const Eigen::Vector3f& p : pre.points) {
         const Eigen::Vector3f q = T_map_sensor * p;
-        if (!map_.patches(map_.cell_at(q.x(), q.y())).empty()) beams.push_back(p);
+        if (mapping::in_range(map_, q.x(), q.y()) &&
+            !map_.patches(map_.cell_at(q.x(), q.y())).empty()) {
+          beams.push_back(p);
+        }
       }
       if (!beams.empty()) mcl_->update(beams, T_ground_sensor);
       const PoseEstimate e = mcl_->estimate();

@@ -102,8 +102,9 @@ class MappingPipeline {
   MappingPipeline& operator=(const MappingPipeline&) = delete;
 
   /// Localizes `scan`, inserts it and updates every layer.
-  /// @throws std::invalid_argument on a non-finite pose; std::runtime_error when the scratch
-  /// folder cannot be written.
+  /// @throws std::invalid_argument on a non-finite pose or a sensor position beyond
+  /// insert.max_abs_coordinate or the map's range (the pipeline is left as it was);
+  /// std::runtime_error when the scratch folder cannot be written.
   ScanReport add_scan(const ScanInput& scan);
 
   /// The end of a log: optimises once more (when edges were added since the last optimisation),
