@@ -16,6 +16,9 @@ strata_add_bench(mapping_bench SOURCES mapping_bench.cpp
   DEPS strata::mapping strata::data strata_octomap)
 strata_add_bench(planning_bench SOURCES planning_bench.cpp planning_bench_maps.hpp
   DEPS strata::planning strata::sim strata::mapping strata::data)
+# Issue 11's limits: a 10-million-point scan, a 5-million-patch map saved, loaded and planned on.
+strata_add_bench(limits_bench SOURCES limits_bench.cpp
+  DEPS strata::planning strata::mapping strata::data)
 strata_add_bench(pose_graph_bench SOURCES pose_graph_bench.cpp
   DEPS strata::estimation strata::data)
 strata_add_bench(sim_bench SOURCES sim_bench.cpp
