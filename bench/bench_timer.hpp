@@ -17,6 +17,9 @@ struct Timing {
   /// Process CPU time / wall time over all repetitions: about 1 for a body that runs on one
   /// thread, up to the number of threads it really used (other processes do not count).
   double cpu_per_wall = 0.0;
+  /// Median of the process CPU time per run [s]: for a serial body on a loaded machine the
+  /// steadier figure, as time other processes take is not in it.
+  double cpu_median_s = 0.0;
 };
 
 /// CPU time of all threads of this process [s].
@@ -30,7 +33,7 @@ inline double process_cpu_seconds() {
 /// side-by-side tables compare: both sides of a comparison run with the same `repeat`.
 inline Timing time_it(int repeat, const std::function<void()>& setup,
                       const std::function<void()>& body) {
-  std::vector<double> s;
+  std::vector<double> s, c;
   double wall = 0.0, cpu = 0.0;
   for (int i = 0; i < repeat; ++i) {
     setup();
@@ -38,14 +41,18 @@ inline Timing time_it(int repeat, const std::function<void()>& setup,
     const auto t0 = std::chrono::steady_clock::now();
     body();
     s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-    cpu += process_cpu_seconds() - c0;
+    c.push_back(process_cpu_seconds() - c0);
+    cpu += c.back();
     wall += s.back();
   }
   std::sort(s.begin(), s.end());
+  std::sort(c.begin(), c.end());
   // The median of an even count is the mean of the middle two, so that repeat 2 is not the worst.
   const std::size_t n = s.size();
-  const double median = n % 2 ? s[n / 2] : 0.5 * (s[n / 2 - 1] + s[n / 2]);
-  return {s.front(), median, wall > 0.0 ? cpu / wall : 0.0};
+  auto median = [n](const std::vector<double>& v) {
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  };
+  return {s.front(), median(s), wall > 0.0 ? cpu / wall : 0.0, median(c)};
 }
 
 }  // namespace strata::bench

@@ -84,7 +84,8 @@ nlohmann::json side(const Timing& t, double items) {
   return {{"median_s", t.median_s},
           {"best_s", t.best_s},
           {"per_s", items / t.median_s},
-          {"cpu_per_wall", t.cpu_per_wall}};
+          {"cpu_per_wall", t.cpu_per_wall},
+          {"cpu_median_s", t.cpu_median_s}};
 }
 
 // Every side runs `repeat` times and is compared by its median.
@@ -115,7 +116,9 @@ nlohmann::json bench_insertion(const PointSet& set, int repeat) {
           {"octomap_insertPointCloud", side(oct_full, n)},
           {"octomap_updateNode", side(oct_end, n)},
           {"ratio_vs_insertPointCloud", oct_full.median_s / ours.median_s},
-          {"ratio_vs_updateNode", oct_end.median_s / ours.median_s}};
+          {"ratio_vs_updateNode", oct_end.median_s / ours.median_s},
+          {"cpu_ratio_vs_insertPointCloud", oct_full.cpu_median_s / ours.cpu_median_s},
+          {"cpu_ratio_vs_updateNode", oct_end.cpu_median_s / ours.cpu_median_s}};
 }
 
 }  // namespace
@@ -229,7 +232,9 @@ int main(int argc, char** argv) {
       {"hits_by_both", both},
       {"hits_by_both_within_0.3m", agree},
       {"ratio_hit_only", t_oct.median_s / t_hit.median_s},
-      {"ratio_with_unknown", t_oct.median_s / t_unknown.median_s}};
+      {"ratio_with_unknown", t_oct.median_s / t_unknown.median_s},
+      {"cpu_ratio_hit_only", t_oct.cpu_median_s / t_hit.cpu_median_s},
+      {"cpu_ratio_with_unknown", t_oct.cpu_median_s / t_unknown.cpu_median_s}};
 
   const auto stats = mapping::compute_stats(mls);
   report["memory"] = {{"map", cast_set.name},
@@ -262,6 +267,9 @@ int main(int argc, char** argv) {
                 rate(r["octomap_updateNode"]));
     std::printf("%-48s %14s %13.1fx %13.1fx\n", "  ratio strata / OctoMap", "",
                 r["ratio_vs_insertPointCloud"].get<double>(), r["ratio_vs_updateNode"].get<double>());
+    std::printf("%-48s %14s %13.1fx %13.1fx\n", "  ratio by median CPU time", "",
+                r["cpu_ratio_vs_insertPointCloud"].get<double>(),
+                r["cpu_ratio_vs_updateNode"].get<double>());
     std::printf("%-48s %14.2f %14.2f %14.2f\n", "  cores busy (CPU / wall)", busy(r["strata"]),
                 busy(r["octomap_insertPointCloud"]), busy(r["octomap_updateNode"]));
   }
@@ -278,6 +286,8 @@ int main(int argc, char** argv) {
       rc["ratio_with_unknown"].get<double>(), busy(rc["strata_with_unknown"]));
   std::printf("  OctoMap castRay       %8.3f M rays/s %26s cores busy %.2f\n", rate(rc["octomap"]),
               "", busy(rc["octomap"]));
+  std::printf("  ratios by median CPU time: %.1fx first hit, %.1fx with unknown\n",
+              rc["cpu_ratio_hit_only"].get<double>(), rc["cpu_ratio_with_unknown"].get<double>());
   std::printf("  hits: strata %zu, OctoMap %zu, both %zu (of which within 0.3 m: %zu)\n", ours_hits,
               oct_hits, both, agree);
   const auto& m = report["memory"];

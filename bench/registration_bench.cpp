@@ -207,8 +207,9 @@ int STRATA_BENCH_ENTRY(int argc, char** argv) {
   std::printf("registration benchmark: every method %d runs per pair, median time\n", repeat);
   std::printf("threads: strata 1 (Ceres num_threads 1), PCL 1 (FLANN search cores 1; %s)\n\n",
               bench::openmp_text().c_str());
-  std::printf("%-20s %13s | %-25s %8s %8s %8s %7s %-10s %7s %5s\n", "pair", "source/target",
-              "method", "median s", "best s", "err m", "err deg", "status", "strata", "cores");
+  std::printf("%-20s %13s | %-25s %8s %8s %8s %8s %7s %-10s %7s %7s %5s\n", "pair", "source/target",
+              "method", "median s", "best s", "cpu s", "err m", "err deg", "status", "strata",
+              "by cpu", "cores");
   for (const Pair& pair : pairs) {
     estimation::RegistrationResult ours;
     const bench::Timing t_ours = bench::time_it(
@@ -221,10 +222,11 @@ int STRATA_BENCH_ENTRY(int argc, char** argv) {
     std::snprintf(sizes, sizeof sizes, "%zu/%zu", pair.source.size(), pair.target.size());
     auto row = [&](const char* method, const bench::Timing& t, const nlohmann::json& e,
                    const std::string& status) {
-      std::printf("%-20s %13s | %-25s %8.3f %8.3f %8.4f %7.3f %-10s %6.1fx %5.2f\n",
-                  pair.name.c_str(), sizes, method, t.median_s, t.best_s,
+      std::printf("%-20s %13s | %-25s %8.3f %8.3f %8.3f %8.4f %7.3f %-10s %6.1fx %6.1fx %5.2f\n",
+                  pair.name.c_str(), sizes, method, t.median_s, t.best_s, t.cpu_median_s,
                   e["translation_m"].get<double>(), e["rotation_deg"].get<double>(), status.c_str(),
-                  t.median_s / t_ours.median_s, t.cpu_per_wall);
+                  t.median_s / t_ours.median_s, t.cpu_median_s / t_ours.cpu_median_s,
+                  t.cpu_per_wall);
     };
     row("strata", t_ours, e_ours, estimation::to_string(ours.status));
     nlohmann::json peers = nlohmann::json::array();
@@ -238,9 +240,11 @@ int STRATA_BENCH_ENTRY(int argc, char** argv) {
                        {"median_s", t.median_s},
                        {"best_s", t.best_s},
                        {"cpu_per_wall", t.cpu_per_wall},
+                       {"cpu_median_s", t.cpu_median_s},
                        {"converged", r.converged},
                        {"error", e},
-                       {"speedup", t.median_s / t_ours.median_s}});
+                       {"speedup", t.median_s / t_ours.median_s},
+                       {"speedup_by_cpu", t.cpu_median_s / t_ours.cpu_median_s}});
     }
     report["pairs"].push_back({{"pair", pair.name},
                                {"source_points", pair.source.size()},
@@ -249,6 +253,7 @@ int STRATA_BENCH_ENTRY(int argc, char** argv) {
                                 {{"median_s", t_ours.median_s},
                                  {"best_s", t_ours.best_s},
                                  {"cpu_per_wall", t_ours.cpu_per_wall},
+                                 {"cpu_median_s", t_ours.cpu_median_s},
                                  {"status", estimation::to_string(ours.status)},
                                  {"reason", ours.reason},
                                  {"inlier_ratio", ours.inlier_ratio},
@@ -257,8 +262,8 @@ int STRATA_BENCH_ENTRY(int argc, char** argv) {
                                {"peers", peers}});
   }
   std::printf(
-      "\n\"strata\": the peer's median time over strata's (speed-up of strata); cores: CPU / wall "
-      "time\n");
+      "\n\"strata\": the method's median time over strata's (strata's speed-up); \"by cpu\": "
+      "the same by median CPU time; cpu s: median CPU time; cores: CPU / wall time\n");
   strata::data::write_file_atomically(json_path, report.dump(2) + "\n");
   std::printf("\nwrote %s\n", json_path.c_str());
   return 0;
