@@ -157,7 +157,13 @@ int main(int argc, char** argv) {
   const int repeat = std::max(1, flags.integer("--repeat"));
   bench::config_file() = flags.text("--config");
   std::string log_dir = flags.text("--log");
-  if (log_dir.empty()) log_dir = (std::filesystem::temp_directory_path() / "strata_pipeline_bench_campus").string();
+  // The kept log is reused when present, so its default folder names its length: a 20-scan log
+  // of a quick run must not stand in for the 100 scans of a full one.
+  if (log_dir.empty()) {
+    log_dir = (std::filesystem::temp_directory_path() /
+               ("strata_pipeline_bench_campus_" + std::to_string(flags.integer("--scans"))))
+                  .string();
+  }
   std::printf("strata mapping-pipeline benchmark: %u hardware threads; the pipeline runs on one thread (Ceres with "
               "1 thread), the simulator casts rays on all of them\n\n",
               std::thread::hardware_concurrency());
