@@ -10,6 +10,7 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev liboctomap-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libpng-dev zlib1g-dev
   libtinyxml-dev libsdformat-dev libembree-dev libassimp-dev liburdfdom-tools libtbb-dev
+  clang-14 libclang-rt-14-dev
   chromium libjs-three
 )
 

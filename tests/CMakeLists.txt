@@ -24,6 +24,7 @@ add_subdirectory(viewer)
 if(STRATA_BUILD_APPS)
   add_subdirectory(apps)
 endif()
+add_subdirectory(fuzz)
 
 # The installed libraries, used by a project of their own (find_package(strata)).
 add_test(NAME install.consumer

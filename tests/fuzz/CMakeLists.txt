@@ -1,0 +1,52 @@
+# One fuzz target per reader: <name>.cpp defines LLVMFuzzerTestOneInput.
+# - STRATA_FUZZ (clang): fuzz_<name>, a libFuzzer program (scripts/fuzz.sh runs them).
+# - the normal build with tests: fuzz_<name>_regression, the same .cpp with regression_main.cpp,
+#   and the ctest fuzz.<name>, which feeds it seeds/<name>, regressions/<name> and the SEEDS
+#   given here once each.
+
+# strata_add_fuzz_target(<name> DEPS ... [SEEDS files or folders of the repository ...])
+function(strata_add_fuzz_target name)
+  cmake_parse_arguments(ARG "" "" "DEPS;SEEDS" ${ARGN})
+  set(inputs ${ARG_SEEDS})
+  foreach(dir seeds/${name} regressions/${name})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+      list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/${dir})
+    endif()
+  endforeach()
+  if(STRATA_FUZZ)
+    add_executable(fuzz_${name} fuzz_${name}.cpp)
+    target_link_libraries(fuzz_${name} PRIVATE ${ARG_DEPS})
+    target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+    strata_configure_target(fuzz_${name})
+    # scripts/fuzz.sh reads the seed folders of each target from this file.
+    string(REPLACE ";" "\n" lines "${inputs}")
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${name}.seeds "${lines}\n")
+  endif()
+  if(STRATA_BUILD_TESTS)
+    add_executable(fuzz_${name}_regression fuzz_${name}.cpp regression_main.cpp)
+    target_link_libraries(fuzz_${name}_regression PRIVATE ${ARG_DEPS})
+    strata_configure_target(fuzz_${name}_regression)
+    add_test(NAME fuzz.${name} COMMAND fuzz_${name}_regression ${inputs})
+    set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 60)
+  endif()
+endfunction()
+
+set(repo ${PROJECT_SOURCE_DIR})
+strata_add_fuzz_target(mls_map DEPS strata::mapping strata::data ZLIB::ZLIB)
+strata_add_fuzz_target(g2o DEPS strata::estimation strata::data)
+strata_add_fuzz_target(pcd DEPS strata::data)
+strata_add_fuzz_target(threedtk_points DEPS strata::data)
+strata_add_fuzz_target(threedtk_pose DEPS strata::data)
+strata_add_fuzz_target(threedtk_frames DEPS strata::data)
+strata_add_fuzz_target(kitti_bin DEPS strata::data)
+strata_add_fuzz_target(kitti_poses DEPS strata::data)
+strata_add_fuzz_target(kitti_calib DEPS strata::data)
+strata_add_fuzz_target(vtk DEPS strata::data)
+strata_add_fuzz_target(tum DEPS strata::data)
+strata_add_fuzz_target(scan_log_yaml DEPS strata::data)
+strata_add_fuzz_target(urdf DEPS strata::robot strata::data SEEDS ${repo}/data/robots)
+strata_add_fuzz_target(sdf_world DEPS strata::sim strata::data
+  SEEDS ${repo}/data/worlds/indoor.sdf ${repo}/data/worlds/campus.sdf)
+if(TARGET strata_app_config)
+  strata_add_fuzz_target(yaml_config DEPS strata_app_config)
+endif()

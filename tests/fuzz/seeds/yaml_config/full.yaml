@@ -1,0 +1,240 @@
+# strata configuration: every key with its value. A file given to --config needs only
+# the keys it changes; angles are in radians, lengths in metres.
+pipeline:
+  map:
+    resolution: 0.1
+    tile_size: 32
+    gap: 0.3
+    vertical_threshold: 0.1
+    max_neighbour_dz: 0.5
+  insert:
+    min_range: 0
+    max_range: 30
+    max_abs_coordinate: 1000000
+    noise:
+      sigma_range: 0.01
+      sigma_angle: 0.001
+  traversability:
+    max_slope: 0.4363323129985824
+    max_roughness: 0.0025
+    max_step: 0.1
+    robot_height: 0.5525
+    robot_radius: 0.245
+    kernel_sigma: 1
+    iterations: -1
+  preprocess:
+    min_range: 0
+    max_range: 1000000000
+    voxel_size: 0.15
+    approximate: false
+  registration:
+    coarse:
+      method: none
+      voxel_size: 1.5
+      max_correspondence_distance: 3
+      max_iterations: 15
+      transformation_epsilon: 1e-05
+      map_radius: 40
+    refine:
+      metric: point_to_plane
+      max_correspondence_distance: 1
+      max_iterations: 100
+      solver_iterations: 2
+      subsample_points: 2000
+      loss: huber
+      loss_scale: 0.1
+      translation_tolerance: 0.002
+      rotation_tolerance: 0.0002
+      plane_neighbours: 10
+      max_plane_variation: 0.1
+      wall_search_cells: 2
+      max_wall_distance: 0.12
+      inlier_distance: 0.2
+      min_correspondences: 30
+      min_inlier_ratio: 0.05
+      degeneracy_threshold: 0.0001
+  register_scans: true
+  registration_target: map
+  metascan:
+    scans: 3
+    voxel_size: 0.03
+    refinement_rounds: 0
+    refinement_radius: 10
+  use_mcl: true
+  mcl:
+    num_particles: 1000
+    global_particles: 20000
+    motion:
+      rot_per_rot: 0.05
+      rot_per_trans: 0.03
+      trans_per_trans: 0.05
+      trans_per_rot: 0.01
+    max_beams: 250
+    sigma_hit: 0.05
+    sigma_hit_global: 0.15
+    outlier_probability: 0.1
+    independent_beams: 40
+    horizontal_thickness: 0.05
+    resample_ess_ratio: 0.5
+    alpha_slow: 0.05
+    alpha_fast: 0.5
+    kidnap_ratio: 0
+    local_ratio: 0
+    local_sigma_xy: 0.5
+    local_sigma_yaw: 0.35
+    converged_xy: 0.3
+    converged_yaw: 0.15
+    update_margin_cells: 3
+    seed: 1
+  base_height: 0.11000000000000001
+  acceptance:
+    min_inlier_ratio: 0.15
+    max_fitness: 0.15
+    max_translation: 0.3
+    max_translation_per_metre: 0.1
+    max_rotation: 0.08726646259971647
+    max_rotation_per_metre: 0.03490658503988659
+  loops:
+    enabled: false
+    search_radius: 4
+    min_separation: 10
+    max_candidates: 1
+    retry_after: 20
+    voxel_size: 0.2
+    min_inlier_ratio: 0.6
+    max_fitness: 0.06
+    max_translation: 2
+    max_rotation: 0.3490658503988659
+  odometry_noise:
+    translation_per_metre: 0.05
+    translation_floor: 0.01
+    yaw_per_metre: 0.03
+    yaw_per_radian: 0.05
+    rotation_floor: 0.005
+    vertical: 0.02
+    tilt: 0.01
+  registration_sigma_translation: 0.01
+  registration_sigma_rotation: 0.002
+  graph:
+    cost: mahalanobis
+    chordal_initialization: false
+    loop_closure_loss: huber
+    loss_scale: 3
+    max_iterations: 50
+    function_tolerance: 1e-05
+    gradient_tolerance: 1e-12
+    parameter_tolerance: 1e-10
+    num_threads: 1
+  rebuild_translation: 0.02
+  rebuild_rotation: 0.005235987755982988
+  scratch_dir: ""
+planner:
+  type: lazyprmstar
+  time_limit: 0.25
+  roadmap_density: 2.5
+  roadmap_min_vertices: 300
+  roadmap_neighbours: 10
+  simplify: true
+  seed: 1
+  cost:
+    penalty_weight: 1
+    max_step: 0.1
+  footprint:
+    length: 0.5
+    width: 0.49
+    robot_height: 0.5525
+    max_slope: 0.4363323129985824
+  traversability:
+    max_slope: 0.4363323129985824
+    max_roughness: 0.0025
+    max_step: 0.1
+    robot_height: 0.5525
+    robot_radius: 0.245
+    kernel_sigma: 1
+    iterations: -1
+exploration:
+  frontier:
+    explored_entropy: -1.5767937403493182
+    stagnation_observations: 3
+    min_entropy_decrease: 0.01
+    min_frontier_cluster: 5
+  travel:
+    cost:
+      penalty_weight: 1
+      max_step: 0.1
+    start_search_radius: 1
+  candidates:
+    beam_azimuths: 16
+    min_beam_distance: 0.5
+    max_beam_distance: 6
+    sensor_height_tolerance: 0.08
+    frontier_stride: 2
+    min_unseen_area: 0.5
+    unseen_azimuths: 90
+    unseen_range: 8
+    samples: 50
+    seed: 1
+  gain:
+    unknown_cell_gain: 0.1
+    unknown_band: 2
+    noise:
+      sigma_range: 0.01
+      sigma_angle: 0.001
+  utility:
+    alpha: 0.55
+    strategy: paper
+  scan_pattern:
+    pan_count: 4
+    tilt_min: -0.6981317007977318
+    tilt_max: 0.6981317007977318
+    tilt_step: 0.017453292519943295
+    beams: 181
+    field_of_view: 3.141592653589793
+    max_range: 30
+loop:
+  scan_interval: 2
+  explored_scan_interval: 2
+  max_scans: 200
+  max_decisions: 200
+  useless_gain_ratio: 0.2
+  blocked_radius: 0.3
+  failed_radius: 1
+  max_failures_per_decision: 8
+  stand_radius: 0
+sim:
+  robot:
+    speed: 0.3
+    turn_rate: 0.6
+    step: 0.05
+    step_limit: 0.1
+    max_slope: 0.4363323129985824
+    wall_slope: 1.0471975511965976
+    goal_tolerance: 0.001
+    odometry:
+      translation: 0.02
+      yaw_per_metre: 0.017453292519943295
+      yaw_per_turn: 0
+    lidar:
+      noise: true
+      seed: 1
+      parallel: true
+    seed: 1
+  drive:
+    scan_every: 2
+    pattern:
+      pan_count: 4
+      tilt_min: -0.6981317007977318
+      tilt_max: 0.6981317007977318
+      tilt_step: 0.017453292519943295
+      beams: 181
+      field_of_view: 3.141592653589793
+      max_range: 30
+  ground_truth:
+    map:
+      resolution: 0.1
+      tile_size: 32
+      gap: 0.3
+      vertical_threshold: 0.1
+      max_neighbour_dz: 0.5
+    samples_per_side: 3
+    variance: 0.0001
