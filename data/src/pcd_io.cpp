@@ -14,6 +14,9 @@
 namespace strata::data {
 namespace {
 
+// Values per field (COUNT) at most; keeps record sizes far from overflowing.
+constexpr std::size_t kMaxCount = std::size_t{1} << 20;
+
 struct Field {
   std::string name;
   int size = 4;
@@ -93,7 +96,13 @@ Header parse_header(const std::string& text, const std::string& path) {
       }
     } else if (key == "COUNT") {
       for (std::size_t i = 1; i < w.size(); ++i) {
-        counts.push_back(static_cast<int>(parse_count(w[i], path, line_no)));
+        const std::size_t c = parse_count(w[i], path, line_no);
+        if (c > kMaxCount) {
+          throw ParseError::at_line(path, line_no,
+                                    "COUNT " + w[i] + " is too large (at most " +
+                                        std::to_string(kMaxCount) + " values per field)");
+        }
+        counts.push_back(static_cast<int>(c));
       }
     } else if (key == "WIDTH") {
       need(1);
@@ -136,7 +145,11 @@ Header parse_header(const std::string& text, const std::string& path) {
     h.fields[i].type = types[i];
     h.fields[i].count = counts[i];
     h.fields[i].offset = offset;
-    offset += static_cast<std::size_t>(sizes[i] * counts[i]);
+    offset += static_cast<std::size_t>(sizes[i]) * static_cast<std::size_t>(counts[i]);
+  }
+  if (h.height != 0 && h.width > std::numeric_limits<std::size_t>::max() / h.height) {
+    throw ParseError::in_file(path, "WIDTH x HEIGHT (" + std::to_string(h.width) + " x " +
+                                        std::to_string(h.height) + ") is too large");
   }
   if (!h.has_points) h.points = h.width * h.height;
   if (h.points != h.width * h.height) {
@@ -172,6 +185,9 @@ float read_value(const char* p, int size) {
   std::memcpy(&d, p, 8);
   return static_cast<float>(d);
 }
+
+// LZF's best case: a 3-byte back reference gives 264 bytes.
+constexpr std::uint32_t kLzfMaxExpansion = 88;
 
 // LZF decompression (the codec of PCD's binary_compressed): literal runs and back references.
 std::string lzf_decompress(const char* in, std::size_t in_size, std::size_t out_size,
@@ -219,10 +235,17 @@ PcdCloud read_pcd(const std::string& path) {
   cloud.width = h.width;
   cloud.height = h.height;
   cloud.viewpoint = h.viewpoint;
-  cloud.points.resize(h.points);
   const std::size_t rec = record_size(h);
+  // Every branch checks that POINTS fits the bytes after the header before it allocates them.
+  const std::size_t body_bytes = text.size() - h.data_offset;
 
   if (h.data == "ascii") {
+    if (h.points > body_bytes / 2 + 1) {  // a point takes at least a value and a newline
+      throw ParseError::in_file(path, "POINTS says " + std::to_string(h.points) + ", more than " +
+                                          std::to_string(body_bytes) +
+                                          " bytes of ascii data can hold");
+    }
+    cloud.points.resize(h.points);
     std::size_t point = 0;
     std::size_t line_no = h.data_line;
     const std::string_view body(text.data() + h.data_offset, text.size() - h.data_offset);
@@ -262,12 +285,13 @@ PcdCloud read_pcd(const std::string& path) {
                                           " points, POINTS says " + std::to_string(h.points));
     }
   } else if (h.data == "binary") {
-    const std::size_t need = h.points * rec;
-    if (text.size() - h.data_offset < need) {
+    if (h.points > body_bytes / rec) {  // h.points * rec would not fit (and might overflow)
       throw ParseError::at_offset(path, text.size(),
-                                  "file ends early: binary data needs " + std::to_string(need) +
-                                      " bytes after offset " + std::to_string(h.data_offset));
+                                  "file ends early: binary data needs " + std::to_string(h.points) +
+                                      " x " + std::to_string(rec) + " bytes after offset " +
+                                      std::to_string(h.data_offset));
     }
+    cloud.points.resize(h.points);
     const char* base = text.data() + h.data_offset;
     for (std::size_t i = 0; i < h.points; ++i) {
       const char* r = base + i * rec;
@@ -282,12 +306,18 @@ PcdCloud read_pcd(const std::string& path) {
     std::uint32_t csize = 0, usize = 0;
     std::memcpy(&csize, text.data() + h.data_offset, 4);
     std::memcpy(&usize, text.data() + h.data_offset + 4, 4);
-    if (usize != h.points * rec) {
+    if (h.points > std::numeric_limits<std::uint32_t>::max() / rec || usize != h.points * rec) {
       throw ParseError::at_offset(path, h.data_offset + 4, "uncompressed size does not match POINTS");
     }
     if (text.size() - h.data_offset - 8 < csize) {
       throw ParseError::at_offset(path, text.size(), "file ends inside the compressed data");
     }
+    if (usize > std::uint64_t{kLzfMaxExpansion} * csize) {  // before allocating usize bytes
+      throw ParseError::at_offset(path, h.data_offset + 4,
+                                  "uncompressed size " + std::to_string(usize) + " is more than " +
+                                      std::to_string(csize) + " compressed bytes can hold");
+    }
+    cloud.points.resize(h.points);
     const std::string raw =
         lzf_decompress(text.data() + h.data_offset + 8, csize, usize, path, h.data_offset + 8);
     // Compressed PCD stores the fields one after another (all x, then all y, ...).
