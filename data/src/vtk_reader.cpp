@@ -68,6 +68,13 @@ std::vector<Eigen::Vector3f> read_vtk_points(const std::string& path) {
           throw ParseError::at_line(path, line_no,
                                     "POINTS type must be float or double, got '" + type + "'");
         }
+        // Three numbers of at least two bytes each per point: a count beyond that is a lie, and
+        // reserving for it would be an allocation of a size the file chose.
+        if (static_cast<unsigned long long>(n) > text.size() / 2) {
+          throw ParseError::at_line(path, line_no,
+                                    "POINTS " + std::to_string(n) + " is more than the " +
+                                        std::to_string(text.size()) + "-byte file can hold");
+        }
         expected = static_cast<std::size_t>(n) * 3;
         values.reserve(expected);
         state = expected == 0 ? State::done : State::points;
