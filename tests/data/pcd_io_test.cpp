@@ -49,6 +49,39 @@ TEST(Pcd, AsciiWithExtraFieldsAndNan) {
   EXPECT_TRUE(std::isnan(c.points[1].x()));
 }
 
+// Issue 11: counts far beyond the data are one-line errors, never allocations of their size.
+TEST(Pcd, ExtremeCountsAreErrorsBeforeAnyAllocation) {
+  const std::string path = (test::temp_dir("pcd") / "huge.pcd").string();
+  const std::string fields = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  auto message = [&](const std::string& text) {
+    write_file_atomically(path, text);
+    try {
+      read_pcd(path);
+    } catch (const ParseError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string points = "WIDTH 1000000000000\nHEIGHT 1\nPOINTS 1000000000000\n";
+  EXPECT_NE(message(fields + points + "DATA ascii\n1 2 3\n").find("huge.pcd: POINTS says"),
+            std::string::npos);
+  EXPECT_NE(message(fields + points + "DATA binary\n0123456789ab").find("file ends early"),
+            std::string::npos);
+  EXPECT_NE(
+      message(fields + "WIDTH 4294967296\nHEIGHT 4294967296\nDATA ascii\n").find("WIDTH x HEIGHT"),
+      std::string::npos);
+  EXPECT_NE(message("VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 "
+                    "4611686018427387904\nWIDTH 1\nDATA binary\n")
+                .find("huge.pcd:5: COUNT 4611686018427387904 is too large"),
+            std::string::npos);
+  // 350 million points claim 4.2 GB uncompressed from 4 compressed bytes.
+  const std::string compressed = fields + "WIDTH 350000000\nHEIGHT 1\nPOINTS 350000000\n" +
+                                 "DATA binary_compressed\n" + std::string("\x04\0\0\0", 4) +
+                                 std::string("\0\xea\x56\xfa", 4) + "\x03" + "abcd";
+  EXPECT_NE(message(compressed).find("is more than 4 compressed bytes can hold"), std::string::npos)
+      << message(compressed);
+}
+
 TEST(Pcd, MalformedFilesGiveOneLineWithPlace) {
   const auto dir = test::temp_dir("pcd");
   const std::string path = (dir / "bad.pcd").string();

@@ -73,6 +73,11 @@ TEST(VtkReader, MalformedFilesNameTheLine) {
   EXPECT_NE(error_of([&] { read_vtk_points(not_vtk); }).find("e.vtk:1:"), std::string::npos);
   const std::string inf = write(dir, "f.vtk", std::string(kHeader) + "POINTS 1 float\n1 inf 3\n");
   EXPECT_NE(error_of([&] { read_vtk_points(inf); }).find("f.vtk:6: non-finite"), std::string::npos);
+  // Issue 11: a count the file cannot hold is an error before anything is reserved for it.
+  const std::string huge =
+      write(dir, "g.vtk", std::string(kHeader) + "POINTS 1000000000000 float\n1 2 3\n");
+  EXPECT_NE(error_of([&] { read_vtk_points(huge); }).find("g.vtk:5: POINTS 1000000000000 is more"),
+            std::string::npos);
 }
 
 TEST(KittiReader, ReadsBothLayouts) {
