@@ -10,6 +10,9 @@
 namespace strata::robot::detail {
 namespace {
 
+// Beams per scan line at most: far above any real laser, far below an allocation problem.
+constexpr double kMaxSamples = 1e6;
+
 const TiXmlElement* child(const TiXmlElement* e, const char* name) {
   return e ? e->FirstChildElement(name) : nullptr;
 }
@@ -100,6 +103,13 @@ LaserSpec parse_gazebo_ray_sensor(const TiXmlElement& robot, const std::string& 
   }
   double samples = spec.samples;
   read_number(child(horizontal, "samples"), samples, "samples", file);
+  // Range first: converting a double outside int's range (1e308, nan) to int is undefined.
+  if (!(samples >= 1.0 && samples <= kMaxSamples)) {
+    throw data::ParseError::at_line(file, static_cast<std::size_t>(horizontal->Row()),
+                                    "ray sensor samples must be in [1, " +
+                                        std::to_string(static_cast<int>(kMaxSamples)) + "], got " +
+                                        std::to_string(samples));
+  }
   spec.samples = static_cast<int>(samples);
   read_number(child(horizontal, "min_angle"), spec.min_angle, "min_angle", file);
   read_number(child(horizontal, "max_angle"), spec.max_angle, "max_angle", file);

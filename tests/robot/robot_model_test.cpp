@@ -126,6 +126,14 @@ TEST(RobotModel, BadUrdfsFailClearly) {
           std::string("<gazebo reference=\"a\"><sensor type=\"ray\"><ray><scan><horizontal>"
                       "<samples>ten</samples></horizontal></scan></ray></sensor></gazebo></robot>"),
       "samples is not a number");
+  // Issue 11: a sample count outside int's range was converted to int (undefined behaviour).
+  for (const char* samples : {"1e308", "nan", "-5", "2e9"}) {
+    expect_parse_error(
+        "<robot name=\"r\"><link name=\"a\"/><gazebo reference=\"a\"><sensor "
+        "type=\"ray\"><ray><scan><horizontal><samples>" +
+            std::string(samples) + "</samples></horizontal></scan></ray></sensor></gazebo></robot>",
+        "ray sensor samples must be in [1, 1000000]");
+  }
   EXPECT_THROW(load_robot_model("/nonexistent/robot.urdf"), std::runtime_error);
 }
 
