@@ -103,6 +103,11 @@ TEST(G2oIo, MalformedLinesFailNamingFileAndLine) {
                 .find("bad.g2o:3: information matrix is not positive definite"),
             std::string::npos);
   EXPECT_NE(parse_error_of("# empty\n").find("no vertices and no edges"), std::string::npos);
+  // Issue 11: finite measurements of an edges-only file that compose to an infinite guess.
+  EXPECT_NE(
+      parse_error_of("EDGE_SE2 0 1 1e308 0 0 1 0 0 1 0 1\nEDGE_SE2 1 2 1e308 0 0 1 0 0 1 0 1\n")
+          .find("bad.g2o: the edges compose to a non-finite pose of vertex 2"),
+      std::string::npos);
 }
 
 // Graphs as published: each oddity loads with one warning naming the line and the treatment.

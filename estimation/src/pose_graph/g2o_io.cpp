@@ -276,7 +276,15 @@ PoseGraph read_g2o(const std::string& path, std::vector<std::string>* warnings) 
   note_structure(path, edges, graph, warn);
   if (!has_vertices) {
     const std::vector<Eigen::Isometry3d> guess = spanning_tree_guess(graph);
-    for (std::size_t i = 0; i < guess.size(); ++i) graph.nodes[i].T_world_node = guess[i];
+    for (std::size_t i = 0; i < guess.size(); ++i) {
+      // Finite measurements can still compose to infinity (1e308 twice over).
+      if (!guess[i].matrix().allFinite()) {
+        throw ParseError::in_file(path, "the edges compose to a non-finite pose of vertex " +
+                                            std::to_string(graph.nodes[i].id) +
+                                            " (measurements too large for an initial guess)");
+      }
+      graph.nodes[i].T_world_node = guess[i];
+    }
   }
   return graph;
 }
