@@ -67,6 +67,7 @@ Eigen::Isometry3d read_3dtk_pose(const std::string& path) {
 Eigen::Isometry3d read_3dtk_last_frame(const std::string& path) {
   const std::string text = read_file(path);
   std::vector<double> last;
+  std::size_t last_line = 0;
   detail::for_each_line(text, [&](std::string_view line, std::size_t line_no) {
     if (detail::is_blank_or_comment(line)) return;
     std::vector<double> v = detail::parse_numbers(line, path, line_no);
@@ -74,10 +75,17 @@ Eigen::Isometry3d read_3dtk_last_frame(const std::string& path) {
       throw ParseError::at_line(path, line_no, "expected 16 matrix entries and a tag");
     }
     last = std::move(v);
+    last_line = line_no;
   });
   if (last.empty()) throw ParseError::in_file(path, "no frames");
   Eigen::Matrix4d T;
   for (int i = 0; i < 16; ++i) T(i % 4, i / 4) = last[static_cast<std::size_t>(i)];  // column-major
+  // An Isometry3d must hold a rotation: its inverse() is the transpose (frames are written with
+  // six digits, so 1e-3 is ample).
+  const Eigen::Matrix3d R = T.topLeftCorner<3, 3>();
+  if (!(R * R.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-3) || !(R.determinant() > 0)) {
+    throw ParseError::at_line(path, last_line, "the 3 x 3 part of the frame is not a rotation");
+  }
   return from_3dtk_transform(T);
 }
 

@@ -66,6 +66,16 @@ TEST(ThreeDtk, MalformedFilesNameFileAndLine) {
   const std::string frames = (dir / "scan000.frames").string();
   write_file_atomically(frames, "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n");
   EXPECT_THROW(read_3dtk_last_frame(frames), ParseError);
+  // Issue 11: a matrix that is no rotation (1e308 on the diagonal) would be an Isometry3d that is
+  // not one.
+  write_file_atomically(frames, "1e308 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1 1\n");
+  try {
+    read_3dtk_last_frame(frames);
+    ADD_FAILURE() << "no error";
+  } catch (const ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("scan000.frames:1: the 3 x 3 part"), std::string::npos)
+        << e.what();
+  }
   EXPECT_THROW(read_3dtk_scan(dir.string(), 7), std::runtime_error);  // missing files
 }
 
