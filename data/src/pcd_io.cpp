@@ -69,6 +69,7 @@ Header parse_header(const std::string& text, const std::string& path) {
     start = end + 1;
     if (detail::is_blank_or_comment(line)) continue;
     const std::vector<std::string> w = split_words(line);
+    if (w.empty()) continue;  // only whitespace that is_blank_or_comment does not know (\v, \f)
     const std::string& key = w[0];
     auto need = [&](std::size_t n) {
       if (w.size() != n + 1) {

@@ -49,6 +49,18 @@ TEST(Pcd, AsciiWithExtraFieldsAndNan) {
   EXPECT_TRUE(std::isnan(c.points[1].x()));
 }
 
+// Found by fuzz_pcd: a header line of a vertical tab split into no words, and the keyword was
+// read from an empty vector.
+TEST(Pcd, HeaderLinesOfOtherWhitespaceAreBlank) {
+  const std::string path = (test::temp_dir("pcd") / "ws.pcd").string();
+  write_file_atomically(path,
+                        "\v\nVERSION 0.7\n\f \nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+                        "WIDTH 1\nPOINTS 1\nDATA ascii\n1 2 3\n");
+  EXPECT_EQ(read_pcd(path).points.at(0), Eigen::Vector3f(1, 2, 3));
+  write_file_atomically(path, "\v");
+  EXPECT_THROW(read_pcd(path), ParseError);
+}
+
 // Issue 11: counts far beyond the data are one-line errors, never allocations of their size.
 TEST(Pcd, ExtremeCountsAreErrorsBeforeAnyAllocation) {
   const std::string path = (test::temp_dir("pcd") / "huge.pcd").string();
