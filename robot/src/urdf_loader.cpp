@@ -5,6 +5,7 @@
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
 
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <strata/data/atomic_file.hpp>
@@ -75,6 +76,55 @@ CollisionShape to_shape(const urdf::Collision& c, const std::string& link,
   return s;
 }
 
+const char* link_of(const TiXmlElement& joint, const char* which) {
+  const TiXmlElement* e = joint.FirstChildElement(which);
+  return e ? e->Attribute("link") : nullptr;
+}
+
+// urdfdom links each parent to its children with owning pointers before it looks for the root, so
+// joints that close a loop (a link its own ancestor) leak the whole loop when it then rejects the
+// file. Such joints are found here first, the way urdfdom reads them (the first <parent> and
+// <child> of each <joint>), and named.
+void check_no_joint_loop(const TiXmlElement& robot, const std::string& file) {
+  std::map<std::string, std::vector<std::pair<std::string, const TiXmlElement*>>> children;
+  for (const TiXmlElement* j = robot.FirstChildElement("joint"); j;
+       j = j->NextSiblingElement("joint")) {
+    const char* parent = link_of(*j, "parent");
+    const char* child = link_of(*j, "child");
+    if (parent && child) children[parent].emplace_back(child, j);
+  }
+  // Depth-first over the parent -> child graph, with an explicit stack (a chain of many joints
+  // must not exhaust the call stack); a link met again while still open is a loop.
+  enum class Mark { open, done };
+  std::map<std::string, Mark> mark;
+  for (const auto& root : children) {
+    if (mark.count(root.first)) continue;
+    std::vector<std::pair<std::string, std::size_t>> stack{{root.first, 0}};  // link, next child
+    mark[root.first] = Mark::open;
+    while (!stack.empty()) {
+      const auto it = children.find(stack.back().first);
+      const std::size_t k = stack.back().second++;
+      if (it == children.end() || k >= it->second.size()) {
+        mark[stack.back().first] = Mark::done;
+        stack.pop_back();
+        continue;
+      }
+      const auto& [child, joint] = it->second[k];
+      const auto seen = mark.find(child);
+      if (seen == mark.end()) {
+        mark[child] = Mark::open;
+        stack.emplace_back(child, 0);
+      } else if (seen->second == Mark::open) {
+        const char* name = joint->Attribute("name");
+        throw data::ParseError::at_line(file, static_cast<std::size_t>(joint->Row()),
+                                        std::string("joint '") + (name ? name : "") +
+                                            "' closes a loop: link '" + child +
+                                            "' would be its own ancestor");
+      }
+    }
+  }
+}
+
 // urdfdom reports through console_bridge; keep it quiet while parsing, our error says it all.
 struct QuietConsole {
   console_bridge::LogLevel saved = console_bridge::getLogLevel();
@@ -96,6 +146,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& name) {
     throw data::ParseError::in_file(name, "not a URDF: the root element is not <robot>");
   }
   LaserSpec laser = detail::parse_gazebo_ray_sensor(*robot, name);
+  check_no_joint_loop(*robot, name);
 
   urdf::ModelInterfaceSharedPtr urdf_model;
   {

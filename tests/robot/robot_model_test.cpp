@@ -134,6 +134,14 @@ TEST(RobotModel, BadUrdfsFailClearly) {
             std::string(samples) + "</samples></horizontal></scan></ray></sensor></gazebo></robot>",
         "ray sensor samples must be in [1, 1000000]");
   }
+  // Found by fuzz_urdf (a leak in urdfdom): joints that close a loop are named before urdfdom.
+  expect_parse_error(
+      "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>\n"
+      "<joint name=\"ab\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"
+      "<joint name=\"ba\" type=\"fixed\"><parent link=\"b\"/><child link=\"a\"/></joint>\n"
+      "<gazebo reference=\"a\"><sensor type=\"ray\"><ray><scan><horizontal><samples>10"
+      "</samples></horizontal></scan></ray></sensor></gazebo></robot>",
+      "bad.urdf:3: joint 'ba' closes a loop: link 'a' would be its own ancestor");
   EXPECT_THROW(load_robot_model("/nonexistent/robot.urdf"), std::runtime_error);
 }
 
