@@ -16,7 +16,8 @@
 
 namespace strata::fuzz {
 
-/// /tmp/strata_fuzz_<target>_<pid>, created on first use; removed again when the process ends.
+/// $TMPDIR (else /tmp)/strata_fuzz_<target>_<pid>, created on first use; removed again when the
+/// process ends normally (a crashing input stays there, next to the artifact libFuzzer writes).
 inline const std::filesystem::path& scratch_dir(const std::string& target) {
   struct Dir {
     std::filesystem::path path;
