@@ -4,9 +4,10 @@
 # times per command (default 50). Commands: strata map build (the analytic room), strata
 # report (sphere2500 optimised, when ../shared/data or STRATA_DATA_DIR has it), strata
 # build-map (a simulated scan log), strata explore (indoor.sdf, 6 scans). Prints a line per
-# command: trials, broken outputs found; exits 1 when any output was broken.
+# command: trials, broken outputs found; exits 1 when any output was broken. COMMANDS picks some
+# of them (CI runs map-build, report and build-map a few times; cli.explore has its own).
 #
-#   bench/kill_trials.sh [TRIALS]
+#   [COMMANDS="map-build report build-map explore"] bench/kill_trials.sh [TRIALS]
 set -u
 root=$(cd "$(dirname "$0")/.." && pwd)
 strata="${STRATA:-$root/build/apps/strata}"
@@ -38,8 +39,14 @@ outputs_ok() {  # outputs_ok NAME OUT
   esac
 }
 status=0
-names="map-build build-map explore"
-if [ -f "$graph" ]; then names="map-build report build-map explore"; else echo "report: skipped, no $graph"; fi
+names=""
+for name in ${COMMANDS:-map-build report build-map explore}; do
+  case $name in
+    map-build | build-map | explore) names="$names $name" ;;
+    report) if [ -f "$graph" ]; then names="$names report"; else echo "report: skipped, no $graph"; fi ;;
+    *) echo "kill_trials.sh: unknown command '$name' (map-build, report, build-map, explore)" >&2; exit 2 ;;
+  esac
+done
 for name in $names; do
   mkdir -p "$work/full_$name"
   start=$(date +%s.%N)

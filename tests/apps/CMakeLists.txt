@@ -34,3 +34,9 @@ add_test(NAME cli.explore
   COMMAND ${CMAKE_COMMAND} -E env STRATA=$<TARGET_FILE:strata> STRATA_SOURCE=${PROJECT_SOURCE_DIR}
           CHECK=$<TARGET_FILE:check_outputs>
           bash ${CMAKE_CURRENT_SOURCE_DIR}/explore_cli_test.sh)
+
+# A few SIGKILL trials of the long commands (bench/kill_trials.sh runs 50 of each).
+add_test(NAME cli.kill_trials
+  COMMAND ${CMAKE_COMMAND} -E env STRATA=$<TARGET_FILE:strata> CHECK=$<TARGET_FILE:check_outputs>
+          "COMMANDS=map-build report build-map"
+          bash ${PROJECT_SOURCE_DIR}/bench/kill_trials.sh 3)
