@@ -55,6 +55,19 @@ TEST(SimulatedRobot, PitchOnARampEqualsTheRamp) {
   EXPECT_NEAR(p.z(), (p.x() - 3.0) * std::tan(angle) + 0.11 / std::cos(angle), 0.01);
 }
 
+TEST(SimulatedRobot, TurnsInPlaceOnARampWithoutFalling) {
+  const auto dir = test::temp_dir("simrobot");
+  const double angle = 20.0 * M_PI / 180.0;  // below the 25-degree climbing limit
+  const RayCaster rc(load_world(ramp_world(dir, angle)));
+  SimulatedRobot r(rc, pioneer(), 5.0, 0, 0, exact_params());
+  // Across the slope, then down it (odometry frame: the start is the origin): each turn moves
+  // the wheels up or down the ramp.
+  for (const Eigen::Vector2d& goal : {Eigen::Vector2d(0.0, 1.0), Eigen::Vector2d(-0.5, 1.0)}) {
+    const robot::FollowResult res = r.follow_segment(goal);
+    EXPECT_EQ(res.reason, robot::StopReason::reached) << res.detail;
+  }
+}
+
 TEST(SimulatedRobot, TooSteepSlopeStopsTheRobot) {
   const auto dir = test::temp_dir("simrobot");
   const RayCaster rc(load_world(ramp_world(dir, 35.0 * M_PI / 180.0)));

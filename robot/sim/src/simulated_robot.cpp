@@ -164,8 +164,21 @@ robot::RobotScan SimulatedRobot::take_scan(const data::TiltScanPattern& pattern)
 
 std::optional<SimulatedRobot::Stop> SimulatedRobot::turn_in_place(double turn, double e_turn) {
   const double new_true_yaw = wrap_angle(true_yaw_ + turn * (1.0 + e_turn));
-  const TerrainQuery q = rest_on_terrain(*world_, model_, true_x_, true_y_, new_true_yaw,
-                                         contact_starts(), 2.0 * params_.step_limit + 0.02);
+  // Each wheel is looked for from the ground plane the robot stands on, at the wheel's new
+  // place: on a ramp a turn carries a wheel up or down the slope (a 90-degree turn on 20 degrees
+  // moves the Pioneer's by 0.12 m), which is no step.
+  const Eigen::Vector3d foot = pose_.T_world_base * Eigen::Vector3d(0.0, 0.0, model_.ground_z());
+  const Eigen::Vector3d normal = pose_.T_world_base.linear().col(2);
+  const double c = std::cos(new_true_yaw), s = std::sin(new_true_yaw);
+  std::vector<double> starts;
+  for (const Eigen::Vector3d& w : model_.ground_contacts()) {
+    const double dx = true_x_ + c * w.x() - s * w.y() - foot.x();
+    const double dy = true_y_ + s * w.x() + c * w.y() - foot.y();
+    const double z = foot.z() - (normal.x() * dx + normal.y() * dy) / normal.z();
+    starts.push_back(z + params_.step_limit + 0.01);
+  }
+  const TerrainQuery q = rest_on_terrain(*world_, model_, true_x_, true_y_, new_true_yaw, starts,
+                                         2.0 * params_.step_limit + 0.02);
   if (!q.pose) {
     return Stop{q.inside_geometry ? robot::StopReason::collision : robot::StopReason::fall,
                 "turning: " + q.problem};
