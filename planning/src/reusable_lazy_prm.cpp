@@ -14,6 +14,8 @@ ReusableLazyPrmStar::ReusableLazyPrmStar(const ompl::base::SpaceInformationPtr& 
   setName(neighbours == 0 ? "LazyPRMstar" : "LazyPRM");
 }
 
+ReusableLazyPrmStar::~ReusableLazyPrmStar() { freeMemory(); }
+
 void ReusableLazyPrmStar::setup() {
   ompl::geometric::LazyPRM::setup();
   ConnectionStrategy nearest = connectionStrategy_;

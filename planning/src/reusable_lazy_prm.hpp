@@ -14,6 +14,9 @@ class ReusableLazyPrmStar : public ompl::geometric::LazyPRM {
   /// `neighbours` > 0: each new vertex connects to that many nearest ones (LazyPRM); 0: to
   /// e (1 + 1 / d) log n of them (LazyPRM*).
   ReusableLazyPrmStar(const ompl::base::SpaceInformationPtr& si, unsigned neighbours);
+  /// Frees the roadmap's states: OMPL 1.5's ~LazyPRM() is defaulted and leaks every vertex state
+  /// (LeakSanitizer found it). freeMemory() empties the graph, so a base that frees too is safe.
+  ~ReusableLazyPrmStar() override;
   void setup() override;
 
   /// While set, the query's goal is connected to the query's start too (besides its nearest
