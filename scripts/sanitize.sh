@@ -47,7 +47,7 @@ mkdir -p "$logs" "$build/tmp"
 export ASAN_OPTIONS="log_path=$logs/asan:detect_leaks=1:check_initialization_order=1"
 export UBSAN_OPTIONS="log_path=$logs/ubsan:print_stacktrace=1:halt_on_error=1:suppressions=$supp/ubsan.supp"
 export LSAN_OPTIONS="suppressions=$supp/lsan.supp:print_suppressions=0"
-export TSAN_OPTIONS="log_path=$logs/tsan:halt_on_error=0:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
+export TSAN_OPTIONS="log_path=$logs/tsan:halt_on_error=0:history_size=7:second_deadlock_stack=1:suppressions=$supp/tsan.supp"
 # The long simulations take their short variants (see tests/test_support.hpp).
 export STRATA_TEST_LEAN=1
 # Temporary files of the tests go here, apart from a normal suite running at the same time.
