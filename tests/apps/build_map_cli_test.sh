@@ -108,7 +108,10 @@ kill_when() {  # kill_when OUT WHEN: WHEN is a share of a whole run's time, or a
   kill -KILL $pid 2>/dev/null
   wait $pid 2>/dev/null
 }
-for when in 0.5 map.mls map.ply map_traversability.png trajectory.tum report.html; do
+# STRATA_TEST_LEAN=1 (the sanitizer pass) kills at two moments only (map.ply: the rerun below).
+moments="0.5 map.mls map.ply map_traversability.png trajectory.tum report.html"
+[ -z "${STRATA_TEST_LEAN:-}" ] || moments="0.5 map.ply"
+for when in $moments; do
   kill_when "$work/kill_$when" "$when"
   if "$CHECK" "$work/kill_$when" >"$work/check"; then pass; else
     fail "SIGKILL at $when left a broken output"; cat "$work/check"; fi

@@ -67,8 +67,11 @@ check "refuses an earlier run" 1 "$STRATA" explore --world "$work/rooms.sdf" --s
 check "map of the run loads" 0 "$STRATA" map info "$work/run/map.mls"
 
 # SIGKILL at moments of the run (when an output appears, or after some seconds): every output
-# is absent or complete, never half written.
-for when in map.mls map_exploration.png metrics.csv report.html 1 3; do
+# is absent or complete, never half written. STRATA_TEST_LEAN=1 (the sanitizer pass) kills at two
+# moments only: each is a whole run again, and the sanitizers see nothing new in the others.
+moments="map.mls map_exploration.png metrics.csv report.html 1 3"
+[ -z "${STRATA_TEST_LEAN:-}" ] || moments="map.mls 1"
+for when in $moments; do
   out="$work/kill_$when"
   "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$out" --quiet >/dev/null 2>&1 &
   pid=$!
