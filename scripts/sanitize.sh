@@ -31,7 +31,7 @@ case $kind in
     # ground truth (robot, TBB), traversability (mapping), MCL (estimation), the patch graph
     # (planning) and the exploration layers (exploration), all of them std::thread or TBB loops.
     targets=(--target mapping_tests robot_tests estimation_tests planning_tests exploration_tests)
-    ctest_args=(-R '^(InsertScan|Raycast|RaycastGrid|Traversability|PatchIndex|Lidar|GroundTruth|Mcl|PatchGraph|ExplorationLayer|InformationGain|Candidates)')
+    ctest_args=(-R '^(InsertScan|Raycast|RaycastGrid|Traversability|PatchIndex|Lidar|GroundTruth|Mcl|PatchGraph|ExplorationLayer|ExplorationRoomScans|InformationGain|Candidates)')
     ;;
   *)
     echo "usage: scripts/sanitize.sh asan|tsan [ctest arguments]" >&2
