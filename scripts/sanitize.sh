@@ -17,7 +17,11 @@ supp="$root/tests/sanitizers"
 case $kind in
   asan)
     build="$root/build-asan"
-    flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+    # Eigen turns off "malloc is already aligned" under ASan and then frees with its own
+    # offset scheme, while PCL's uninstrumented libraries allocate with plain malloc: a
+    # pcl::ApproximateVoxelGrid made in libpcl_filters and freed in our code is then a false
+    # heap-buffer-overflow. Keep the scheme of the libraries (glibc malloc is 16-byte aligned).
+    flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
     # All test executables (the shell tests need the strata program and check_outputs).
     targets=()
     # install.consumer builds a project that links the installed (instrumented) libraries without
