@@ -22,11 +22,23 @@ case $kind in
     # pcl::ApproximateVoxelGrid made in libpcl_filters and freed in our code is then a false
     # heap-buffer-overflow. Keep the scheme of the libraries (glibc malloc is 16-byte aligned).
     flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
-    # All test executables (the shell tests need the strata program and check_outputs).
-    targets=()
-    # install.consumer builds a project that links the installed (instrumented) libraries without
-    # -fsanitize, so it cannot link; it checks the packaging, which the normal suite covers.
-    ctest_args=(-E '^install\.consumer$')
+    if [ "${STRATA_SANITIZE_SCOPE:-ci}" = all ]; then
+      # All test executables (the shell tests need the strata program and check_outputs).
+      targets=()
+      # install.consumer builds a project that links the installed (instrumented) libraries
+      # without -fsanitize, so it cannot link; it checks the packaging, which the normal suite
+      # covers.
+      ctest_args=(-E '^install\.consumer$')
+    else
+      # CI's scope: the readers and the map (data, mapping), the robot model and the simulator
+      # (robot), and the fuzz regression inputs of every reader those libraries hold. The whole
+      # suite would take CI past its 30 minutes (about 12 min to build, 12 min to run, cold).
+      fuzz=(mls_map pcd threedtk_points threedtk_pose threedtk_frames kitti_bin kitti_poses
+            kitti_calib vtk tum scan_log_yaml urdf sdf_world)
+      targets=(--target data_tests mapping_tests robot_tests)
+      for f in "${fuzz[@]}"; do targets+=("fuzz_${f}_regression"); done
+      ctest_args=(-L '^(data|mapping|robot|fuzz)$' -E '^fuzz\.(g2o|yaml_config)$')
+    fi
     ;;
   tsan)
     build="$root/build-tsan"

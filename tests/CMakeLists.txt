@@ -11,7 +11,8 @@ function(strata_add_test_suite module)
   target_compile_definitions(${module}_tests PRIVATE
     STRATA_DEFAULT_DATA_DIR="${STRATA_DEFAULT_DATA_DIR}")
   strata_configure_target(${module}_tests)
-  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60)
+  # Labelled by module: the sanitizer pass in CI picks its suites by label (scripts/sanitize.sh).
+  gtest_discover_tests(${module}_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${module})
 endfunction()
 
 add_subdirectory(data)

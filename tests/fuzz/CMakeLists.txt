@@ -27,7 +27,7 @@ function(strata_add_fuzz_target name)
     target_link_libraries(fuzz_${name}_regression PRIVATE ${ARG_DEPS})
     strata_configure_target(fuzz_${name}_regression)
     add_test(NAME fuzz.${name} COMMAND fuzz_${name}_regression ${inputs})
-    set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 60)
+    set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 60 LABELS fuzz)
   endif()
 endfunction()
 
