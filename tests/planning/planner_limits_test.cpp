@@ -2,15 +2,15 @@
 // errors (std::invalid_argument, one line); an empty path too; start == goal and paths of
 // one waypoint have a defined answer.
 
-#include <strata/mapping/traversability.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <strata/mapping/traversability.hpp>
 #include <string>
 
 #include "planning/analytic_maps.hpp"
+#include "test_support.hpp"
 
 namespace strata::planning {
 namespace {
@@ -27,36 +27,27 @@ Scene floor_with_wall() {
   }));
 }
 
-template <typename Fn>
-std::string error_of(Fn&& fn) {
-  try {
-    fn();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "no std::invalid_argument";
-  return {};
-}
-
-void expect_one_line_with(const std::string& message, const std::string& part) {
-  EXPECT_NE(message.find(part), std::string::npos) << message;
-  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
-}
+using strata::test::expect_one_line_with;
+using strata::test::invalid_argument_message;
 
 TEST(PlannerLimits, NaNStartGoalOrHeadingIsAnError) {
   const Scene s = floor_with_wall();
   MlsPlanner planner(s.map, s.layer);
-  expect_one_line_with(error_of([&] {
+  expect_one_line_with(invalid_argument_message([&] {
                          planner.plan({kNaN, 1.0, 0.0}, at(10, 10));
                        }),
                        "MlsPlanner::plan: the start (nan, 1.00, 0.00) is not finite");
-  expect_one_line_with(error_of([&] {
+  expect_one_line_with(invalid_argument_message([&] {
                          planner.plan(at(10, 10), {1.0, 1.0, kNaN});
                        }),
                        "the goal (1.00, 1.00, nan) is not finite");
-  expect_one_line_with(error_of([&] { planner.plan(at(10, 10), at(30, 10), kNaN); }),
-                       "start_yaw is not finite");
-  expect_one_line_with(error_of([&] { planner.travel_costs({kNaN, 0.0, 0.0}); }), "is not finite");
+  expect_one_line_with(
+      invalid_argument_message([&] { planner.plan(at(10, 10), at(30, 10), kNaN); }),
+      "start_yaw is not finite");
+  expect_one_line_with(invalid_argument_message([&] {
+                         planner.travel_costs({kNaN, 0.0, 0.0});
+                       }),
+                       "is not finite");
   EXPECT_FALSE(planner.patch_at({kNaN, 1.0, 0.0}));
   EXPECT_FALSE(planner.patch_at({1.0, 1.0, kNaN}));
   EXPECT_FALSE(planner.can_stand({kNaN, 1.0, 0.0}));
@@ -67,20 +58,25 @@ TEST(PlannerLimits, NaNStartGoalOrHeadingIsAnError) {
 TEST(PlannerLimits, PositionsBeyondTheMapsRangeAreErrors) {
   const Scene s = floor_with_wall();
   MlsPlanner planner(s.map, s.layer);
-  expect_one_line_with(error_of([&] {
+  expect_one_line_with(invalid_argument_message([&] {
                          planner.plan({1e12, 1.0, 0.0}, at(10, 10));
                        }),
                        "the start (1e+12, 1, 0) lies beyond the map's range of +-1.07e+08 m");
-  expect_one_line_with(error_of([&] { planner.plan(at(10, 10), {1.0, -3e9, 0.0}); }), "the goal");
+  expect_one_line_with(invalid_argument_message([&] {
+                         planner.plan(at(10, 10), {1.0, -3e9, 0.0});
+                       }),
+                       "the goal");
   EXPECT_FALSE(planner.patch_at({1e12, 1.0, 0.0}));
   // Far, but inside the range: on no patch, the status says so.
   EXPECT_EQ(planner.plan({1e7, 1.0, 0.0}, at(10, 10)).status, PlanStatus::invalid_start);
-  expect_one_line_with(error_of([&] { locate_patch(s.map, s.layer, 1e12, 0.0); }),
+  expect_one_line_with(invalid_argument_message([&] { locate_patch(s.map, s.layer, 1e12, 0.0); }),
                        "locate_patch: the position (1e+12, 0, 0) lies beyond the map's range");
-  expect_one_line_with(error_of([&] { nearest_traversable(s.map, s.layer, kNaN, 0.0); }),
-                       "is not finite");
-  expect_one_line_with(error_of([&] { nearest_traversable(s.map, s.layer, 1.0, 0.0, 1e9); }),
-                       "max_radius");
+  expect_one_line_with(
+      invalid_argument_message([&] { nearest_traversable(s.map, s.layer, kNaN, 0.0); }),
+      "is not finite");
+  expect_one_line_with(
+      invalid_argument_message([&] { nearest_traversable(s.map, s.layer, 1.0, 0.0, 1e9); }),
+      "max_radius");
 }
 
 TEST(PlannerLimits, StartEqualToGoalIsAPathOfLengthZero) {
@@ -102,14 +98,15 @@ TEST(PlannerLimits, StartEqualToGoalIsAPathOfLengthZero) {
 TEST(PlannerLimits, PathsWithoutSegments) {
   const Scene s = floor_with_wall();
   MlsPlanner planner(s.map, s.layer);
-  expect_one_line_with(error_of([&] { planner.check_path({}); }),
+  expect_one_line_with(invalid_argument_message([&] { planner.check_path({}); }),
                        "MlsPlanner::check_path: the path has no waypoints");
-  expect_one_line_with(error_of([&] { planner.revalidate({}); }), "the path has no waypoints");
-  expect_one_line_with(error_of([&] {
+  expect_one_line_with(invalid_argument_message([&] { planner.revalidate({}); }),
+                       "the path has no waypoints");
+  expect_one_line_with(invalid_argument_message([&] {
                          planner.check_path({at(10, 10), {kNaN, 0.0, 0.0}});
                        }),
                        "waypoint 1 (nan, 0.00, 0.00) is not finite");
-  expect_one_line_with(error_of([&] { planner.check_path({at(10, 10)}, kNaN); }),
+  expect_one_line_with(invalid_argument_message([&] { planner.check_path({at(10, 10)}, kNaN); }),
                        "start_yaw is not finite");
   // One waypoint: valid where the robot can stand, not on the wall or off the map.
   EXPECT_TRUE(planner.check_path({at(10, 10)}).valid);
