@@ -80,7 +80,7 @@ void ViewpointSelector::exclude_near(std::vector<Exclusion> discs) {
 void ViewpointSelector::keep_inside_region(const mapping::MlsMap& map,
                                            FrontierClusters& clusters) const {
   const Region& region = params_.region;
-  if (region.contains({-1e300, -1e300}) && region.contains({1e300, 1e300})) return;
+  if (region.unbounded()) return;
   std::vector<FrontierCluster> kept;
   for (FrontierCluster& c : clusters.clusters) {
     const std::size_t before = c.patches.size();
@@ -101,7 +101,7 @@ void ViewpointSelector::keep_inside_region(const mapping::MlsMap& map,
 
 void ViewpointSelector::drop_excluded(CandidateSet& set) const {
   const Region& region = params_.region;
-  if (excluded_.empty() && region.contains({-1e300, -1e300}) && region.contains({1e300, 1e300}))
+  if (excluded_.empty() && region.unbounded())
     return;
   std::vector<Candidate> kept;
   kept.reserve(set.candidates.size());

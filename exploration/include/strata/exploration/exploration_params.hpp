@@ -23,6 +23,11 @@ struct Region {
   bool contains(const Eigen::Vector2d& xy) const {
     return xy.x() >= x_min && xy.x() <= x_max && xy.y() >= y_min && xy.y() <= y_max;
   }
+  /// Holds the whole plane (the default): nothing to filter.
+  bool unbounded() const {
+    const double inf = std::numeric_limits<double>::infinity();
+    return x_min == -inf && y_min == -inf && x_max == inf && y_max == inf;
+  }
 };
 
 struct ExplorationParams {
