@@ -24,6 +24,9 @@ add_subdirectory(planning)
 add_subdirectory(robot)
 add_subdirectory(exploration)
 add_subdirectory(viewer)
+if(STRATA_HAVE_ROS)
+  add_subdirectory(ros)
+endif()
 
 if(STRATA_BUILD_APPS)
   add_subdirectory(apps)
@@ -39,7 +42,7 @@ configure_package_config_file(cmake/strataConfig.cmake.in ${CMAKE_CURRENT_BINARY
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/strataConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/strataConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/strataConfigVersion.cmake
-  cmake/StrataLibraryDependencies.cmake DESTINATION ${STRATA_CMAKE_DIR})
+  cmake/StrataLibraryDependencies.cmake cmake/StrataRos.cmake DESTINATION ${STRATA_CMAKE_DIR})
 if(STRATA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -49,3 +49,6 @@ if(NOT TARGET strata_pcl)
   target_compile_definitions(strata_pcl INTERFACE ${PCL_DEFINITIONS})
   target_link_libraries(strata_pcl INTERFACE ${PCL_LIBRARIES})
 endif()
+
+# ros/ (issue 12): optional; sets STRATA_HAVE_ROS and the strata_ros_deps target.
+include("${CMAKE_CURRENT_LIST_DIR}/StrataRos.cmake")

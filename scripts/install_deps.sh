@@ -12,6 +12,8 @@ PACKAGES=(
   libtinyxml-dev libsdformat-dev libembree-dev libassimp-dev liburdfdom-tools libtbb-dev
   clang-14 libclang-rt-14-dev
   chromium libjs-three
+  # ros/ (issue 12): ROS 1 Noetic as Debian 12 packages it (roscpp, rosbag, tf2, messages, master).
+  ros-core-dev libtf2-ros-dev libstd-srvs-dev pluginlib-dev python3-roslaunch python3-rosmaster rosout
 )
 
 missing=()

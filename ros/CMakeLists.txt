@@ -1,0 +1,7 @@
+# strata::ros (issue 12): a robot::Robot over ROS 1 topics and tf, messages of strata's maps, and
+# ROS bags as a scan source. Built only when ROS 1 is installed (cmake/StrataRos.cmake).
+strata_add_module(ros
+  SOURCES
+    src/conversions.cpp
+  PUBLIC_DEPS strata::robot strata::data Eigen3::Eigen strata_ros_deps
+)
