@@ -3,5 +3,8 @@
 strata_add_module(ros
   SOURCES
     src/conversions.cpp
-  PUBLIC_DEPS strata::robot strata::data Eigen3::Eigen strata_ros_deps
+    src/scan_messages.cpp
+    src/ros_robot.cpp
+    src/map_messages.cpp
+  PUBLIC_DEPS strata::exploration strata::mapping strata::robot strata::data Eigen3::Eigen strata_ros_deps
 )

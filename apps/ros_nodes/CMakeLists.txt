@@ -1,0 +1,16 @@
+# The ROS 1 nodes (issue 12), built when ROS is installed (cmake/StrataRos.cmake). What the
+# nodes share and the tests exercise is a library; each node is one main file.
+add_library(strata_ros_nodes STATIC
+  explore_node_outputs.cpp
+  node_requests.cpp
+  ros_params.cpp
+)
+target_include_directories(strata_ros_nodes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(strata_ros_nodes PUBLIC strata_app_run strata_app_config strata::ros
+  strata::exploration strata::mapping strata::data PRIVATE nlohmann_json::nlohmann_json yaml-cpp)
+strata_configure_target(strata_ros_nodes)
+
+add_executable(strata_explore_node explore_node.cpp)
+target_link_libraries(strata_explore_node PRIVATE strata_ros_nodes)
+strata_configure_target(strata_explore_node)
+install(TARGETS strata_explore_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

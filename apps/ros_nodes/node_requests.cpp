@@ -1,0 +1,66 @@
+#include "ros_nodes/node_requests.hpp"
+
+#include <chrono>
+#include <exception>
+
+#include "run/interrupt.hpp"
+
+namespace strata::apps {
+
+NodeRequests::NodeRequests(::ros::NodeHandle& pnh, Save save) : save_(std::move(save)) {
+  pause_ = pnh.advertiseService("pause", &NodeRequests::on_pause, this);
+  resume_ = pnh.advertiseService("resume", &NodeRequests::on_resume, this);
+  save_srv_ = pnh.advertiseService("save_map", &NodeRequests::on_save, this);
+}
+
+bool NodeRequests::on_pause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  res.success = !paused_.exchange(true);
+  res.message = res.success ? "paused at the next scan or decision" : "already paused";
+  return true;
+}
+
+bool NodeRequests::on_resume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  res.success = paused_.exchange(false);
+  res.message = res.success ? "resumed" : "not paused";
+  return true;
+}
+
+bool NodeRequests::on_save(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  const std::uint64_t ticket = ++asked_;
+  // The loop reaches a safe point at least after every scan and decision; a drive between two
+  // scans takes well under this.
+  if (!done_.wait_for(lock, std::chrono::seconds(120), [&] { return served_ >= ticket; })) {
+    res.success = false;
+    res.message = "the exploration loop did not reach a safe point within 120 s";
+    return true;
+  }
+  res.success = answer_ok_;
+  res.message = answer_;
+  return true;
+}
+
+void NodeRequests::serve_saves() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  if (served_ == asked_) return;
+  try {
+    answer_ = "wrote " + save_("");
+    answer_ok_ = true;
+  } catch (const std::exception& e) {
+    answer_ = e.what();
+    answer_ok_ = false;
+  }
+  served_ = asked_;
+  done_.notify_all();
+}
+
+void NodeRequests::serve(const exploration::Explorer&) {
+  serve_saves();
+  if (paused_) ROS_INFO("paused; call ~resume to go on");
+  while (paused_ && ::ros::ok() && !InterruptRequest::requested()) {
+    ::ros::WallDuration(0.05).sleep();
+    serve_saves();
+  }
+}
+
+}  // namespace strata::apps

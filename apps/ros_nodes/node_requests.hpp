@@ -1,0 +1,48 @@
+#pragma once
+/// @file The explore node's services: ~pause, ~resume and ~save_map (std_srvs/Trigger). They
+/// arrive on the spinner's thread while the loop runs on the main thread, and the loop is not
+/// thread-safe, so a service call only records the request; the main thread serves it at its
+/// next safe point (after a scan, after a decision, between steps) and the caller waits for
+/// that. While paused the loop stays at its safe point: the robot stands, the services answer.
+
+#include <ros/ros.h>
+#include <std_srvs/Trigger.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <strata/exploration/explorer.hpp>
+
+namespace strata::apps {
+
+class NodeRequests {
+ public:
+  /// `save(dir)` writes the map into `dir` (empty: the node's output folder) and returns the
+  /// file written; it throws on failure.
+  using Save = std::function<std::string(const std::string& dir)>;
+  NodeRequests(::ros::NodeHandle& pnh, Save save);
+
+  /// Serves pending save requests; while paused, waits here (serving) until resumed or shut down.
+  void serve(const exploration::Explorer& explorer);
+
+  bool paused() const { return paused_; }
+
+ private:
+  bool on_pause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  bool on_resume(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  bool on_save(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  void serve_saves();
+
+  Save save_;
+  std::atomic<bool> paused_{false};
+  std::mutex mutex_;
+  std::condition_variable done_;
+  std::uint64_t asked_ = 0, served_ = 0;
+  std::string answer_;
+  bool answer_ok_ = false;
+  ::ros::ServiceServer pause_, resume_, save_srv_;
+};
+
+}  // namespace strata::apps

@@ -1,0 +1,439 @@
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <geometry_msgs/Twist.h>
+#include <nav_msgs/Odometry.h>
+#include <sensor_msgs/JointState.h>
+#include <sensor_msgs/LaserScan.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_msgs/String.h>
+
+#include <chrono>
+#include <cmath>
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+#include <optional>
+#include <algorithm>
+#include <strata/robot/scan_pattern.hpp>
+#include <strata/ros/conversions.hpp>
+#include <strata/ros/ros_robot.hpp>
+#include <strata/ros/scan_messages.hpp>
+
+namespace strata::ros {
+
+namespace {
+
+double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+double yaw_of(const Eigen::Isometry3d& T) {
+  return std::atan2(T.linear()(1, 0), T.linear()(0, 0));
+}
+bool positive(double v) { return std::isfinite(v) && v > 0.0; }
+
+}  // namespace
+
+std::string validate(const RosRobotParams& p) {
+  if (!positive(p.speed)) return "speed must be positive and finite";
+  if (!positive(p.turn_rate)) return "turn_rate must be positive and finite";
+  if (!positive(p.heading_gain)) return "heading_gain must be positive and finite";
+  if (!positive(p.yaw_tolerance)) return "yaw_tolerance must be positive and finite";
+  if (!positive(p.goal_tolerance)) return "goal_tolerance must be positive and finite";
+  if (!positive(p.joint_tolerance)) return "joint_tolerance must be positive and finite";
+  if (!positive(p.stall_time)) return "stall_time must be positive and finite";
+  if (!positive(p.stall_distance)) return "stall_distance must be positive and finite";
+  if (!positive(p.stall_angle)) return "stall_angle must be positive and finite";
+  if (!positive(p.message_timeout)) return "message_timeout must be positive and finite";
+  const RobotTopics& t = p.topics;
+  for (const std::string* s : {&t.cmd_vel, &t.joint_command, &t.joint_states}) {
+    if (s->empty()) return "the cmd_vel, joint_command and joint_states topics must be named";
+  }
+  if (p.odometry_from_topic && t.odom.empty()) return "odometry from a topic needs its name";
+  if (p.scan_mode == ScanMode::lines && t.scan.empty()) return "scan mode 'lines' needs a scan topic";
+  if (p.scan_mode == ScanMode::cloud && t.cloud.empty()) return "scan mode 'cloud' needs a cloud topic";
+  if (p.frames.odom.empty()) return "the odom frame must be named";
+  return {};
+}
+
+robot::RobotModel model_from_parameter(::ros::NodeHandle& nh, const std::string& parameter) {
+  std::string urdf;
+  if (!nh.hasParam(parameter)) {
+    throw std::runtime_error("parameter '" + nh.resolveName(parameter) +
+                             "' (the robot's URDF) is not set");
+  }
+  if (!nh.getParam(parameter, urdf)) {
+    throw std::runtime_error("parameter '" + nh.resolveName(parameter) + "' is not a string");
+  }
+  return robot::parse_robot_model(urdf, nh.resolveName(parameter));
+}
+
+struct RosRobot::Impl {
+  robot::RobotModel model;
+  RosRobotParams params;
+  std::string base_frame;
+  ::ros::NodeHandle nh;
+  ::ros::CallbackQueue queue;
+  ::ros::AsyncSpinner spinner;
+  tf2_ros::Buffer tf;
+  std::unique_ptr<tf2_ros::TransformListener> tf_listener;
+  ::ros::Publisher cmd_vel, joint_command;
+  ::ros::Subscriber odom_sub, joints_sub, scan_sub, cloud_sub, events_sub;
+
+  mutable std::mutex mutex;
+  std::condition_variable changed;
+  Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();
+  ::ros::Time odom_stamp;
+  std::uint64_t odom_count = 0;
+  double pan = NAN, tilt = NAN;
+  ::ros::Time joints_stamp;
+  std::uint64_t joints_count = 0;
+  std::deque<sensor_msgs::LaserScan::ConstPtr> lines;
+  sensor_msgs::PointCloud2::ConstPtr cloud;
+  std::string event;
+  std::uint64_t event_count = 0;
+  std::string callback_error;  // a malformed message, reported by the next wait
+
+  Impl(::ros::NodeHandle& parent, robot::RobotModel m, const RosRobotParams& p)
+      : model(std::move(m)),
+        params(p),
+        base_frame(p.frames.base.empty() ? model.base_link() : p.frames.base),
+        nh(parent),
+        spinner(1, &queue),
+        tf(::ros::Duration(60.0)) {
+    nh.setCallbackQueue(&queue);
+  }
+
+  std::chrono::steady_clock::time_point deadline() const {
+    return std::chrono::steady_clock::now() +
+           std::chrono::milliseconds(static_cast<long>(params.message_timeout * 1000.0));
+  }
+
+  /// Waits until `ready()` (called with the mutex held) or the timeout; then throws naming `what`.
+  template <class Ready>
+  void wait(std::unique_lock<std::mutex>& lock, Ready ready, const std::string& what) {
+    const auto until = deadline();
+    while (!ready()) {
+      if (!callback_error.empty()) throw std::runtime_error(callback_error);
+      if (!::ros::ok()) throw std::runtime_error("ROS shut down while waiting for " + what);
+      if (changed.wait_until(lock, until) == std::cv_status::timeout && !ready()) {
+        std::ostringstream s;
+        s << "timed out after " << params.message_timeout << " s waiting for " << what;
+        throw std::runtime_error(s.str());
+      }
+    }
+  }
+
+  void on_odom(const nav_msgs::Odometry::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex);
+    try {
+      T_odom_base = from_pose_msg(msg->pose.pose, "odometry");
+      odom_stamp = msg->header.stamp;
+      ++odom_count;
+    } catch (const std::exception& e) {
+      callback_error = "topic '" + odom_sub.getTopic() + "': " + e.what();
+    }
+    changed.notify_all();
+  }
+
+  void on_joints(const sensor_msgs::JointState::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex);
+    for (std::size_t i = 0; i < msg->name.size() && i < msg->position.size(); ++i) {
+      if (msg->name[i] == model.pan_joint().name) pan = msg->position[i];
+      if (msg->name[i] == model.tilt_joint().name) tilt = msg->position[i];
+    }
+    joints_stamp = msg->header.stamp;
+    ++joints_count;
+    changed.notify_all();
+  }
+
+  void on_line(const sensor_msgs::LaserScan::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex);
+    lines.push_back(msg);
+    while (lines.size() > 16) lines.pop_front();
+    changed.notify_all();
+  }
+
+  void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex);
+    cloud = msg;
+    changed.notify_all();
+  }
+
+  void on_event(const std_msgs::String::ConstPtr& msg) {
+    std::lock_guard<std::mutex> lock(mutex);
+    event = msg->data;
+    ++event_count;
+    changed.notify_all();
+  }
+
+  /// T_odom_base now: the last odometry message, or tf.
+  Eigen::Isometry3d odometry_now() {
+    if (params.odometry_from_topic) {
+      std::lock_guard<std::mutex> lock(mutex);
+      return T_odom_base;
+    }
+    return lookup(params.frames.odom, base_frame, ::ros::Time(0));
+  }
+
+  /// T_target_source at `stamp` (0: the latest), waiting up to message_timeout for it.
+  Eigen::Isometry3d lookup(const std::string& target, const std::string& source,
+                           const ::ros::Time& stamp) {
+    const auto until = deadline();
+    std::string error;
+    while (true) {
+      if (tf.canTransform(target, source, stamp, &error)) {
+        return from_transform_msg(tf.lookupTransform(target, source, stamp).transform, "tf");
+      }
+      if (!::ros::ok()) throw std::runtime_error("ROS shut down while waiting for tf");
+      if (std::chrono::steady_clock::now() > until) {
+        std::ostringstream s;
+        s << "timed out after " << params.message_timeout << " s waiting for tf '" << target
+          << "' -> '" << source << "'" << (error.empty() ? "" : ": ") << error;
+        throw std::runtime_error(s.str());
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+  }
+
+  void command(double v, double w) {
+    geometry_msgs::Twist t;
+    t.linear.x = v;
+    t.angular.z = w;
+    cmd_vel.publish(t);
+  }
+
+  /// Waits for the next odometry after `seen`; returns its count.
+  std::uint64_t next_odometry(std::uint64_t seen) {
+    if (!params.odometry_from_topic) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      return seen + 1;
+    }
+    std::unique_lock<std::mutex> lock(mutex);
+    wait(lock, [&] { return odom_count > seen; }, "odometry on '" + odom_sub.getTopic() + "'");
+    return odom_count;
+  }
+};
+
+RosRobot::RosRobot(::ros::NodeHandle& nh, robot::RobotModel model, const RosRobotParams& params) {
+  if (const std::string problem = validate(params); !problem.empty()) {
+    throw std::invalid_argument("ROS robot: " + problem);
+  }
+  impl_ = std::make_unique<Impl>(nh, std::move(model), params);
+  Impl& d = *impl_;
+  const RobotTopics& t = params.topics;
+  d.cmd_vel = d.nh.advertise<geometry_msgs::Twist>(t.cmd_vel, 1);
+  d.joint_command = d.nh.advertise<sensor_msgs::JointState>(t.joint_command, 1);
+  if (params.odometry_from_topic) d.odom_sub = d.nh.subscribe(t.odom, 50, &Impl::on_odom, &d);
+  d.joints_sub = d.nh.subscribe(t.joint_states, 50, &Impl::on_joints, &d);
+  if (params.scan_mode == ScanMode::lines) {
+    d.scan_sub = d.nh.subscribe(t.scan, 50, &Impl::on_line, &d);
+  } else {
+    d.cloud_sub = d.nh.subscribe(t.cloud, 2, &Impl::on_cloud, &d);
+  }
+  if (!params.events_topic.empty()) {
+    d.events_sub = d.nh.subscribe(params.events_topic, 10, &Impl::on_event, &d);
+  }
+  d.tf_listener = std::make_unique<tf2_ros::TransformListener>(d.tf, d.nh, true);
+  d.spinner.start();
+
+  std::unique_lock<std::mutex> lock(d.mutex);
+  if (params.odometry_from_topic) {
+    d.wait(lock, [&] { return d.odom_count > 0; },
+           "odometry on '" + d.odom_sub.getTopic() + "' (nav_msgs/Odometry)");
+  }
+  d.wait(lock, [&] { return std::isfinite(d.pan) && std::isfinite(d.tilt); },
+         "joint states of '" + d.model.pan_joint().name + "' and '" + d.model.tilt_joint().name +
+             "' on '" + d.joints_sub.getTopic() + "'");
+  lock.unlock();
+  if (!params.odometry_from_topic) d.odometry_now();  // tf odom -> base arrives, or an error
+}
+
+RosRobot::~RosRobot() {
+  if (!impl_) return;
+  if (::ros::ok()) impl_->command(0.0, 0.0);
+  impl_->spinner.stop();
+}
+
+const robot::RobotModel& RosRobot::model() const { return impl_->model; }
+Eigen::Isometry3d RosRobot::odometry() const { return impl_->odometry_now(); }
+double RosRobot::time() const { return ::ros::Time::now().toSec(); }
+const std::string& RosRobot::base_frame() const { return impl_->base_frame; }
+
+robot::RobotScan RosRobot::take_scan(const data::TiltScanPattern& pattern) {
+  Impl& d = *impl_;
+  d.command(0.0, 0.0);
+  robot::RobotScan out;
+  out.T_base_sensor = d.model.T_base_sensor();
+  const Eigen::Isometry3d T_sensor_base = out.T_base_sensor.inverse();
+  std::vector<Eigen::Vector3f> points;
+  double stamp = 0.0;
+
+  if (d.params.scan_mode == ScanMode::cloud) {
+    // The robot sweeps by itself; the scan is the first cloud that starts after it stopped.
+    const ::ros::Time asked = ::ros::Time::now();
+    sensor_msgs::PointCloud2::ConstPtr cloud;
+    {
+      std::unique_lock<std::mutex> lock(d.mutex);
+      d.wait(lock, [&] { return d.cloud && d.cloud->header.stamp > asked; },
+             "a point cloud on '" + d.cloud_sub.getTopic() + "' after " +
+                 std::to_string(asked.toSec()) + " s");
+      cloud = d.cloud;
+    }
+    const Eigen::Isometry3d T_base_cloud =
+        d.lookup(d.base_frame, cloud->header.frame_id, cloud->header.stamp);
+    points = cloud_points(*cloud, (T_sensor_base * T_base_cloud).cast<float>(),
+                          d.model.laser().min_range, d.model.laser().max_range);
+    stamp = cloud->header.stamp.toSec();
+  } else {
+    const std::vector<robot::LineCommand> lines =
+        robot::scan_lines(robot::scan_pattern_for(d.model.laser(), pattern), d.model);
+    sensor_msgs::JointState cmd;
+    cmd.name = {d.model.pan_joint().name, d.model.tilt_joint().name};
+    for (const robot::LineCommand& line : lines) {
+      cmd.header.stamp = ::ros::Time::now();
+      cmd.position = {line.pan, line.tilt};
+      d.joint_command.publish(cmd);
+      sensor_msgs::LaserScan::ConstPtr msg;
+      {
+        std::unique_lock<std::mutex> lock(d.mutex);
+        const double tol = d.params.joint_tolerance;
+        d.wait(lock,
+               [&] {
+                 return std::abs(wrap(d.pan - line.pan)) <= tol &&
+                        std::abs(d.tilt - line.tilt) <= tol;
+               },
+               "the laser joints at pan " + std::to_string(line.pan) + ", tilt " +
+                   std::to_string(line.tilt) + " rad on '" + d.joints_sub.getTopic() + "'");
+        // The first line measured once the joints were there.
+        const ::ros::Time there = d.joints_stamp;
+        d.lines.clear();
+        d.wait(lock,
+               [&] {
+                 for (const auto& l : d.lines) {
+                   if (l->header.stamp > there) return (msg = l), true;
+                 }
+                 return false;
+               },
+               "a laser line on '" + d.scan_sub.getTopic() + "'");
+      }
+      const Eigen::Isometry3d T_base_laser =
+          d.lookup(d.base_frame, msg->header.frame_id, msg->header.stamp);
+      append_line_points(*msg, (T_sensor_base * T_base_laser).cast<float>(),
+                         d.model.laser().min_range, d.model.laser().max_range, points);
+      stamp = msg->header.stamp.toSec();
+    }
+  }
+  out.scan.points = std::move(points);
+  out.T_odom_base = d.odometry_now();
+  out.scan.T_world_sensor = out.T_odom_base * out.T_base_sensor;
+  out.scan.stamp = stamp;
+  return out;
+}
+
+robot::FollowResult RosRobot::follow_segment(const Eigen::Vector2d& goal_odom,
+                                             robot::Direction direction) {
+  Impl& d = *impl_;
+  const RosRobotParams& p = d.params;
+  const double sign = direction == robot::Direction::forward ? 1.0 : -1.0;
+  robot::FollowResult r;
+  std::uint64_t seen_event;
+  {
+    std::lock_guard<std::mutex> lock(d.mutex);
+    seen_event = d.event_count;
+  }
+  const Eigen::Isometry3d T0 = d.odometry_now();
+  const Eigen::Vector2d start = T0.translation().head<2>();
+  const double length = (goal_odom - start).norm();
+  const Eigen::Vector2d along = length > 1e-9 ? Eigen::Vector2d((goal_odom - start) / length)
+                                              : Eigen::Vector2d::UnitX();
+  // Facing the goal (forward) or turning the rear to it (backward).
+  const double heading = std::atan2(sign * along.y(), sign * along.x());
+  Eigen::Vector2d last = start;
+  std::uint64_t count = 0;
+
+  // Progress is judged over a window of robot time: a stall is a window with too little of it.
+  double window_start = time();
+  double window_distance = 0.0, window_turn = 0.0, last_yaw = yaw_of(T0);
+  const double time_limit = time() + 3.0 * (length / p.speed + M_PI / p.turn_rate) + 10.0;
+
+  auto finish = [&](robot::StopReason reason, std::string detail) {
+    d.command(0.0, 0.0);
+    r.reason = reason;
+    r.detail = std::move(detail);
+    r.T_odom_base = d.odometry_now();
+    const double done = (r.T_odom_base.translation().head<2>() - start).dot(along);
+    r.progress = length > 1e-9 ? std::clamp(done / length, 0.0, 1.0) : 1.0;
+    return r;
+  };
+  auto check = [&](const Eigen::Isometry3d& T) -> std::optional<robot::StopReason> {
+    {
+      std::lock_guard<std::mutex> lock(d.mutex);
+      if (d.event_count > seen_event) {
+        const std::string& e = d.event;
+        r.detail = e;
+        if (e.rfind("fall", 0) == 0) return robot::StopReason::fall;
+        if (e.rfind("too_steep", 0) == 0) return robot::StopReason::too_steep;
+        return robot::StopReason::collision;
+      }
+    }
+    const Eigen::Vector2d now = T.translation().head<2>();
+    r.distance += (now - last).norm();
+    window_distance += (now - last).norm();
+    window_turn += std::abs(wrap(yaw_of(T) - last_yaw));
+    last = now;
+    last_yaw = yaw_of(T);
+    const double t = time();
+    if (t - window_start >= p.stall_time) {
+      if (window_distance < p.stall_distance && window_turn < p.stall_angle) {
+        std::ostringstream s;
+        s << "no progress for " << p.stall_time << " s (stalled against an obstacle?)";
+        r.detail = s.str();
+        return robot::StopReason::collision;
+      }
+      window_start = t;
+      window_distance = window_turn = 0.0;
+    }
+    if (t > time_limit) {
+      r.detail = "the segment took too long";
+      return robot::StopReason::collision;
+    }
+    return std::nullopt;
+  };
+
+  // Turn in place.
+  if (length > p.goal_tolerance) {
+    while (true) {
+      count = d.next_odometry(count);
+      const Eigen::Isometry3d T = d.odometry_now();
+      if (const auto stop = check(T)) return finish(*stop, r.detail);
+      const double err = wrap(heading - yaw_of(T));
+      if (std::abs(err) <= p.yaw_tolerance) break;
+      const double w = std::clamp(p.heading_gain * err, -p.turn_rate, p.turn_rate);
+      d.command(0.0, std::abs(w) < 0.1 ? std::copysign(0.1, err) : w);
+    }
+  }
+  // Drive, steering towards the goal, slowing down over the last 0.2 m.
+  while (true) {
+    count = d.next_odometry(count);
+    const Eigen::Isometry3d T = d.odometry_now();
+    if (const auto stop = check(T)) return finish(*stop, r.detail);
+    const Eigen::Vector2d pos = T.translation().head<2>();
+    const double remaining = length - (pos - start).dot(along);
+    if (remaining <= p.goal_tolerance) break;
+    const double v = std::clamp(p.speed * remaining / 0.2, 0.05, p.speed);
+    double w = 0.0;
+    if ((goal_odom - pos).norm() > 0.1) {
+      const Eigen::Vector2d to = sign * (goal_odom - pos);
+      w = std::clamp(p.heading_gain * wrap(std::atan2(to.y(), to.x()) - yaw_of(T)), -p.turn_rate,
+                     p.turn_rate);
+    }
+    d.command(sign * v, w);
+  }
+  return finish(robot::StopReason::reached, "");
+}
+
+}  // namespace strata::ros

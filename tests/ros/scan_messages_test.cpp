@@ -1,0 +1,67 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <strata/ros/scan_messages.hpp>
+
+namespace strata::ros {
+namespace {
+
+TEST(ScanMessages, LineReturnsLieAtTheirBeamAnglesAndInvalidOnesAreDropped) {
+  sensor_msgs::LaserScan line;
+  line.angle_min = -M_PI / 2;
+  line.angle_increment = M_PI / 2;
+  line.range_min = 0.1f;
+  line.range_max = 30.0f;
+  const float inf = std::numeric_limits<float>::infinity();
+  line.ranges = {2.0f, 3.0f, inf, 0.05f, NAN};  // right, ahead, left: no return, junk, invalid
+  Eigen::Isometry3f T = Eigen::Isometry3f::Identity();
+  T.translation() = Eigen::Vector3f(0.0f, 0.0f, 1.0f);
+  std::vector<Eigen::Vector3f> points;
+  append_line_points(line, T, 0.1, 30.0, points);
+  ASSERT_EQ(points.size(), 2u);
+  EXPECT_TRUE(points[0].isApprox(Eigen::Vector3f(0.0f, -2.0f, 1.0f), 1e-6f));
+  EXPECT_TRUE(points[1].isApprox(Eigen::Vector3f(3.0f, 0.0f, 1.0f), 1e-6f));
+  // The robot's own laser limits apply too.
+  points.clear();
+  append_line_points(line, T, 0.1, 2.5, points);
+  EXPECT_EQ(points.size(), 1u);
+}
+
+TEST(ScanMessages, CloudWithExtraFieldsAndPaddingGivesItsFinitePoints) {
+  sensor_msgs::PointCloud2 c =
+      make_cloud({{"intensity"}, {"x"}, {"y"}, {"z"}}, {7.0f, 1.0f, 2.0f, 3.0f,   //
+                                                        7.0f, NAN, 0.0f, 0.0f,    //
+                                                        7.0f, 0.0f, 0.0f, 40.0f});  // too far
+  const Eigen::Isometry3f T(Eigen::Translation3f(10.0f, 0.0f, 0.0f));
+  const std::vector<Eigen::Vector3f> pts = cloud_points(c, T, 0.1, 30.0);
+  ASSERT_EQ(pts.size(), 1u);
+  EXPECT_TRUE(pts[0].isApprox(Eigen::Vector3f(11.0f, 2.0f, 3.0f)));
+}
+
+TEST(ScanMessages, MalformedCloudsAreOneLineErrors) {
+  const Eigen::Isometry3f I = Eigen::Isometry3f::Identity();
+  sensor_msgs::PointCloud2 c = make_cloud({{"x"}, {"y"}}, {1.0f, 2.0f});
+  EXPECT_THROW(cloud_points(c, I, 0.0, 10.0), std::invalid_argument);  // no z
+  c = make_cloud({{"x"}, {"y"}, {"z"}}, {1.0f, 2.0f, 3.0f});
+  c.is_bigendian = true;
+  EXPECT_THROW(cloud_points(c, I, 0.0, 10.0), std::invalid_argument);
+  c.is_bigendian = false;
+  c.width = 5;  // claims more points than it holds
+  c.row_step = c.width * c.point_step;
+  EXPECT_THROW(cloud_points(c, I, 0.0, 10.0), std::invalid_argument);
+  c = make_cloud({{"x"}, {"y"}, {"z"}}, {1.0f, 2.0f, 3.0f});
+  c.fields[2].datatype = sensor_msgs::PointField::FLOAT64;
+  try {
+    cloud_points(c, I, 0.0, 10.0);
+    FAIL() << "a float64 field was read as float32";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("'z'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(make_cloud({{"x"}, {"y"}, {"z"}}, {1.0f, 2.0f}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace strata::ros
