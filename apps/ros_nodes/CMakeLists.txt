@@ -14,3 +14,13 @@ add_executable(strata_explore_node explore_node.cpp)
 target_link_libraries(strata_explore_node PRIVATE strata_ros_nodes)
 strata_configure_target(strata_explore_node)
 install(TARGETS strata_explore_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The ROS package folder roslaunch finds (ros/package.xml): the nodes are built into it, its
+# launch/ and data/ are links to the source tree. scripts/ros_explore.sh puts its parent on
+# ROS_PACKAGE_PATH.
+set(STRATA_ROS_PACKAGE_DIR ${PROJECT_BINARY_DIR}/ros_package/strata)
+file(MAKE_DIRECTORY ${STRATA_ROS_PACKAGE_DIR})
+configure_file(${PROJECT_SOURCE_DIR}/ros/package.xml ${STRATA_ROS_PACKAGE_DIR}/package.xml COPYONLY)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/ros/launch ${STRATA_ROS_PACKAGE_DIR}/launch SYMBOLIC)
+file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${STRATA_ROS_PACKAGE_DIR}/data SYMBOLIC)
+set_target_properties(strata_explore_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${STRATA_ROS_PACKAGE_DIR})

@@ -34,20 +34,27 @@ CoverageReference::CoverageReference(mapping::MlsMap truth, const Eigen::Vector3
 
 double CoverageReference::coverage(const mapping::MlsMap& built, const ExplorationLayer& layer,
                                    const Eigen::Isometry3d& T_map_world) const {
+  return coverage(
+      [&](const Eigen::Vector3d& p, double tolerance) {
+        const mapping::CellIndex c = built.cell_at(p.x(), p.y());
+        const mapping::PatchRange patches = built.patches(c);
+        for (int i = 0; i < static_cast<int>(patches.size()); ++i) {
+          if (std::abs(patches[i].mean - p.z()) > tolerance) continue;
+          const std::optional<PatchState> s = layer.state({c, i});
+          if (s && *s == PatchState::explored) return true;
+        }
+        return false;
+      },
+      T_map_world);
+}
+
+double CoverageReference::coverage(
+    const std::function<bool(const Eigen::Vector3d&, double)>& explored,
+    const Eigen::Isometry3d& T_map_world) const {
   if (points_.empty()) return 0.0;
   std::size_t covered = 0;
   for (const Eigen::Vector3d& p_world : points_) {
-    const Eigen::Vector3d p = T_map_world * p_world;
-    const mapping::CellIndex c = built.cell_at(p.x(), p.y());
-    const mapping::PatchRange patches = built.patches(c);
-    for (int i = 0; i < static_cast<int>(patches.size()); ++i) {
-      if (std::abs(patches[i].mean - p.z()) > params_.height_tolerance) continue;
-      const std::optional<PatchState> s = layer.state({c, i});
-      if (s && *s == PatchState::explored) {
-        ++covered;
-        break;
-      }
-    }
+    if (explored(T_map_world * p_world, params_.height_tolerance)) ++covered;
   }
   return static_cast<double>(covered) / static_cast<double>(points_.size());
 }

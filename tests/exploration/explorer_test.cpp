@@ -22,19 +22,7 @@ namespace strata::exploration {
 namespace {
 
 using strata::test::aabb_model;
-
-/// Two rooms side by side, 5 x 4 m and 4 x 4 m inside, walls 2.5 m high and 0.2 m thick, no
-/// ceiling, joined by a door `door` m wide; the robot starts in the west room.
-std::string two_rooms_models(double door = 1.2) {
-  const double h = 0.5 * door;
-  return aabb_model("floor", -2.7, -2.2, -0.2, 7.2, 2.2, 0.0) +
-         aabb_model("wall_west", -2.7, -2.2, 0.0, -2.5, 2.2, 2.5) +
-         aabb_model("wall_east", 7.0, -2.2, 0.0, 7.2, 2.2, 2.5) +
-         aabb_model("wall_north", -2.5, 2.0, 0.0, 7.0, 2.2, 2.5) +
-         aabb_model("wall_south", -2.5, -2.2, 0.0, 7.0, -2.0, 2.5) +
-         aabb_model("divider_n", 2.5, h, 0.0, 2.7, 2.0, 2.5) +
-         aabb_model("divider_s", 2.5, -2.0, 0.0, 2.7, -h, 2.5);
-}
+using strata::test::two_rooms_models;
 
 /// A robot in a world, with the truth coverage is judged on.
 struct Trial {

@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cstddef>
+#include <functional>
 #include <strata/exploration/exploration_layer.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/traversability.hpp>
@@ -48,6 +49,11 @@ class CoverageReference {
   /// the same cell within height_tolerance. `T_map_world` maps world points into the built
   /// map's frame. In [0, 1]; 0 for an empty reference.
   double coverage(const mapping::MlsMap& built, const ExplorationLayer& layer,
+                  const Eigen::Isometry3d& T_map_world) const;
+  /// The same judged by `explored(p, tolerance)`: does the built map hold an explored patch in
+  /// the cell of p (map frame) within `tolerance` of p.z()? For maps known only by what was
+  /// published of them (a ROS node's map cloud).
+  double coverage(const std::function<bool(const Eigen::Vector3d&, double)>& explored,
                   const Eigen::Isometry3d& T_map_world) const;
 
   /// Height error of the built map's horizontal patches against the truth.

@@ -1,0 +1,179 @@
+// The whole system over ROS: strata_sim_node as the robot, strata_explore_node exploring it, on a
+// master of the test's own. The run must end by itself with the map published, and cover what
+// the direct run (the same loop on the simulator in-process) covers, within a small margin.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sensor_msgs/PointCloud2.h>
+#include <strata/exploration/coverage.hpp>
+#include <strata/exploration/explorer.hpp>
+#include <strata/robot/robot_model.hpp>
+#include <strata/sim/ground_truth.hpp>
+#include <strata/sim/simulated_robot.hpp>
+#include <strata/sim/world.hpp>
+#include <unordered_map>
+
+#include "explore/explore_run.hpp"
+#include "robot/robot_fixtures.hpp"
+#include "robot/sim_worlds.hpp"
+#include "ros/child_process.hpp"
+#include "ros/ros_environment.hpp"
+#include "test_support.hpp"
+
+namespace strata::ros {
+namespace {
+
+const auto* const kEnvironment = test::RosEnvironment::instance();
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+/// Explored patch tops of a published map cloud, by cell.
+class PublishedMap {
+ public:
+  PublishedMap(const sensor_msgs::PointCloud2& cloud, double resolution) : grid_(params(resolution)) {
+    int x = -1, y = -1, z = -1, state = -1;
+    for (const auto& f : cloud.fields) {
+      const int o = static_cast<int>(f.offset);
+      if (f.name == "x") x = o;
+      if (f.name == "y") y = o;
+      if (f.name == "z") z = o;
+      if (f.name == "state") state = o;
+    }
+    EXPECT_TRUE(x >= 0 && y >= 0 && z >= 0 && state >= 0) << "map cloud lacks x, y, z or state";
+    for (std::size_t i = 0; i + cloud.point_step <= cloud.data.size(); i += cloud.point_step) {
+      auto at = [&](int o) {
+        float v;
+        std::memcpy(&v, &cloud.data[i + o], 4);
+        return v;
+      };
+      ++patches_;
+      if (at(state) != 1.0f) continue;  // explored only
+      const mapping::CellIndex c = grid_.cell_at(at(x), at(y));
+      tops_[key(c)].push_back(at(z));
+    }
+  }
+  bool explored(const Eigen::Vector3d& p, double tolerance) const {
+    const auto it = tops_.find(key(grid_.cell_at(p.x(), p.y())));
+    if (it == tops_.end()) return false;
+    for (const float z : it->second) {
+      if (std::abs(z - p.z()) <= tolerance) return true;
+    }
+    return false;
+  }
+  std::size_t patches() const { return patches_; }
+
+ private:
+  static mapping::MlsParams params(double resolution) {
+    mapping::MlsParams p;
+    p.resolution = resolution;
+    return p;
+  }
+  static std::int64_t key(mapping::CellIndex c) {
+    return (static_cast<std::int64_t>(c.x) << 32) ^ static_cast<std::uint32_t>(c.y);
+  }
+  mapping::MlsMap grid_;  // only for its cell geometry
+  std::unordered_map<std::int64_t, std::vector<float>> tops_;
+  std::size_t patches_ = 0;
+};
+
+TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
+  const auto dir = strata::test::temp_dir("explore_over_ros");
+  const std::string world = strata::test::write_world(dir, "two_rooms.sdf",
+                                                      strata::test::two_rooms_models());
+  const std::string urdf_path = strata::test::pioneer_urdf();
+  const robot::RobotModel model = robot::load_robot_model(urdf_path);
+  const double start_x = -1.0, start_y = 0.0;
+
+  // The direct run: the loop on the simulator in this process, as `strata explore` runs it.
+  apps::ExploreOptions options;
+  options.world = world;
+  options.robot = urdf_path;
+  const apps::config::StackConfig config = apps::explore_config(options, model);
+  exploration::ExplorerParams params;
+  params.exploration = config.exploration;
+  params.loop = config.loop;
+  params.planner = config.planner;
+  params.pipeline = config.pipeline;
+  const sim::RayCaster caster(sim::load_world(world));
+  sim::SimulatedRobot direct_robot(caster, model, start_x, start_y, 0.0, config.sim.robot);
+  exploration::CoverageParams cp;
+  cp.traversability = config.planner.traversability;
+  cp.cost = config.planner.cost;
+  const exploration::CoverageReference reference(
+      sim::ground_truth_map(caster),
+      direct_robot.true_pose_for_evaluation() * Eigen::Vector3d(0, 0, model.ground_z()), cp);
+  const Eigen::Isometry3d T_map_world = direct_robot.T_world_odom_for_evaluation().inverse();
+  exploration::Explorer direct(direct_robot, params);
+  const exploration::ExplorationResult dr = direct.run();
+  ASSERT_EQ(dr.terminated_reason, "no candidates") << dr.detail;
+  const double direct_coverage =
+      reference.coverage(direct.pipeline().map(), direct.layer(), T_map_world);
+
+  // The same over ROS.
+  ::ros::NodeHandle nh;
+  nh.setParam("/use_sim_time", true);
+  nh.setParam("/robot_description", read_text(urdf_path));
+  const std::string out = (dir / "ros_out").string();
+  std::mutex mutex;
+  sensor_msgs::PointCloud2 last_map;
+  int maps = 0;
+  const ::ros::Subscriber sub =
+      nh.subscribe<sensor_msgs::PointCloud2>("/explore/map", 2, [&](const auto& m) {
+        std::lock_guard<std::mutex> lock(mutex);
+        last_map = *m;
+        ++maps;
+      });
+  ::ros::AsyncSpinner spinner(1);
+  spinner.start();
+  test::ChildProcess sim({STRATA_SIM_NODE, "__name:=sim", "_world:=" + world,
+                          "_start_x:=" + std::to_string(start_x),
+                          "_start_y:=" + std::to_string(start_y), "_real_time_factor:=20"},
+                         (dir / "sim.log").string());
+  test::ChildProcess explore({STRATA_EXPLORE_NODE, "__name:=explore", "_out:=" + out,
+                              "_force:=true", "_events_topic:=/sim/events"},
+                             (dir / "explore.log").string());
+  const std::optional<int> code = explore.wait(std::chrono::minutes(5));
+  ASSERT_TRUE(code.has_value()) << "the exploration over ROS did not end within 5 minutes\n"
+                                << explore.output();
+  EXPECT_EQ(*code, 0) << explore.output() << "\n--- sim ---\n" << sim.output();
+
+  const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  EXPECT_EQ(summary["terminated_reason"], "no candidates") << summary.dump(2);
+  EXPECT_EQ(summary["falls"], 0);
+  EXPECT_EQ(summary["collisions"], 0);
+  EXPECT_GE(summary["viewpoints"].get<int>(), 1);
+  EXPECT_TRUE(std::filesystem::is_regular_file(out + "/map.mls"));
+
+  // The map was published after every scan, and the last one is the final map.
+  std::lock_guard<std::mutex> lock(mutex);
+  EXPECT_GE(maps, 1);
+  const PublishedMap published(last_map, config.pipeline.map.resolution);
+  EXPECT_EQ(published.patches(), summary["patches"].get<std::size_t>());
+  const double ros_coverage = reference.coverage(
+      [&](const Eigen::Vector3d& p, double tol) { return published.explored(p, tol); },
+      T_map_world);
+  EXPECT_GE(ros_coverage, 0.9);
+  EXPECT_NEAR(ros_coverage, direct_coverage, 0.05)
+      << "over ROS " << ros_coverage << ", direct " << direct_coverage;
+}
+
+TEST(ExploreOverRos, AMissingRobotDescriptionIsOneLineAndNoHang) {
+  const auto dir = strata::test::temp_dir("explore_no_urdf");
+  test::ChildProcess explore({STRATA_EXPLORE_NODE, "__ns:=/lonely", "__name:=explore"},
+                             (dir / "explore.log").string());
+  const std::optional<int> code = explore.wait(std::chrono::seconds(30));
+  ASSERT_TRUE(code.has_value()) << "the node hung without robot_description";
+  EXPECT_NE(*code, 0);
+  const std::string log = explore.output();
+  EXPECT_NE(log.find("/lonely/robot_description"), std::string::npos) << log;
+}
+
+}  // namespace
+}  // namespace strata::ros
