@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <strata/sim/simulated_robot.hpp>
 #include <strata/sim/world.hpp>
 
@@ -229,6 +230,125 @@ TEST(SimulatedRobot, ScanIsPosedByOdometryAndTakesTime) {
   EXPECT_TRUE(s.scan.T_world_sensor.isApprox(r.odometry() * r.model().T_base_sensor()));
   EXPECT_NEAR(s.scan.stamp, r.time(), 1e-12);
   EXPECT_GT(r.time(), 324.0 / 75.0);  // 324 lines at 75 Hz plus the drive
+}
+
+// Velocity control (step_velocity): what a ROS base does with cmd_vel, one control period at a
+// time.
+constexpr double kDt = 1.0 / 75.0;  // one laser line: strata_sim_node's tick
+
+// Steps (v, w) for `seconds`; the first stop, or nullopt.
+std::optional<robot::FollowResult> drive_for(SimulatedRobot& r, double v, double w,
+                                             double seconds) {
+  const int n = static_cast<int>(std::lround(seconds / kDt));
+  for (int i = 0; i < n; ++i) {
+    if (auto stop = r.step_velocity(v, w, kDt)) return stop;
+  }
+  return std::nullopt;
+}
+
+TEST(SimulatedRobotVelocity, StraightRunEndsWhereTheSegmentDoes) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(test::write_world(dir, "room.sdf", test::box_room_models())));
+  SimulatedRobot by_segment(rc, pioneer(), -1, 0.5, 0, exact_params());
+  SimulatedRobot by_velocity(rc, pioneer(), -1, 0.5, 0, exact_params());
+  ASSERT_EQ(by_segment.follow_segment({2, 0}).reason, robot::StopReason::reached);
+  EXPECT_FALSE(drive_for(by_velocity, 0.3, 0.0, 2.0 / 0.3));  // 500 steps of 4 mm
+  EXPECT_TRUE(
+      by_velocity.true_pose_for_evaluation().isApprox(by_segment.true_pose_for_evaluation(), 1e-9));
+  EXPECT_TRUE(by_velocity.odometry().isApprox(by_segment.odometry(), 1e-9));
+  EXPECT_NEAR(by_velocity.time(), 500 * kDt, 1e-9);
+}
+
+TEST(SimulatedRobotVelocity, TurnsAtTheCommandedRateAndClampsToTheLimits) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(test::write_world(dir, "room.sdf", test::box_room_models())));
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
+  EXPECT_FALSE(drive_for(r, 0.0, 0.3, 1.0));  // 0.3 rad
+  const Eigen::Matrix3d R = r.odometry().linear();
+  EXPECT_NEAR(std::atan2(R(1, 0), R(0, 0)), 0.3, 1e-9);
+  // 5 m/s and 5 rad/s are clamped to 0.3 m/s and 0.6 rad/s.
+  EXPECT_FALSE(r.step_velocity(5.0, 0.0, 1.0));
+  EXPECT_NEAR(r.odometry().translation().head<2>().norm(), 0.3, 1e-9);
+  EXPECT_FALSE(r.step_velocity(0.0, -5.0, 0.5));
+  const Eigen::Matrix3d R2 = r.odometry().linear();
+  EXPECT_NEAR(std::atan2(R2(1, 0), R2(0, 0)), 0.0, 1e-9);
+  EXPECT_THROW(r.step_velocity(0.1, 0.0, 0.0), std::invalid_argument);
+  EXPECT_THROW(r.step_velocity(NAN, 0.0, kDt), std::invalid_argument);
+}
+
+TEST(SimulatedRobotVelocity, AWallStopsItWithACollisionAndItCanBackAway) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(test::write_world(dir, "room.sdf", test::box_room_models())));
+  SimulatedRobot r(rc, pioneer(), 0, 0, M_PI / 2, exact_params());  // facing the north wall
+  const auto stop = drive_for(r, 0.3, 0.0, 10.0);
+  ASSERT_TRUE(stop);
+  EXPECT_EQ(stop->reason, robot::StopReason::collision) << stop->detail;
+  EXPECT_NE(stop->detail.find("wall_north"), std::string::npos) << stop->detail;
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().y(), 2.0 - 0.25, 0.06);
+  // It stands there: pushing on gets nowhere, backing away works.
+  const double y = r.true_pose_for_evaluation().translation().y();
+  EXPECT_TRUE(r.step_velocity(0.3, 0.0, kDt));
+  EXPECT_EQ(r.true_pose_for_evaluation().translation().y(), y);
+  EXPECT_FALSE(drive_for(r, -0.3, 0.0, 1.0));
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().y(), y - 0.3, 1e-6);
+}
+
+TEST(SimulatedRobotVelocity, AnAbysmIsAFallAtTheEdge) {
+  const auto dir = test::temp_dir("simrobot");
+  const std::string world =
+      test::write_world(dir, "pit.sdf",
+                        test::aabb_model("ground_a", -5, -3, -2.2, 3, 3, 0) +
+                            test::aabb_model("ground_b", 6, -3, -2.2, 10, 3, 0) +
+                            test::aabb_model("pit_floor", 3, -3, -2.2, 6, 3, -2.0));
+  const RayCaster rc(load_world(world));
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
+  const auto stop = drive_for(r, 0.3, 0.0, 20.0);
+  ASSERT_TRUE(stop);
+  EXPECT_EQ(stop->reason, robot::StopReason::fall) << stop->detail;
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().x(), 3.0 - 0.134, 0.06);
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.11, 1e-4);  // at the edge
+}
+
+TEST(SimulatedRobotVelocity, AHighStepIsACollisionALowOneIsClimbed) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(
+      load_world(test::write_world(dir, "steps.sdf",
+                                   test::aabb_model("ground", -5, -3, -0.2, 10, 3, 0) +
+                                       test::aabb_model("low_step", 2, -3, 0, 10, 3, 0.06) +
+                                       test::aabb_model("high_step", 4, -3, 0.06, 10, 3, 0.165))));
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
+  const auto stop = drive_for(r, 0.3, 0.0, 30.0);
+  ASSERT_TRUE(stop);
+  EXPECT_EQ(stop->reason, robot::StopReason::collision) << stop->detail;
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().x(), 4.0 - 0.134, 0.06);
+  EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.17, 1e-4);  // on the low step
+}
+
+TEST(SimulatedRobotVelocity, DriftIsDrawnOncePerMotionFromAStandstill) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(
+      test::write_world(dir, "flat.sdf", test::aabb_model("ground", -10, -10, -0.2, 10, 10, 0))));
+  SimRobotParams p;  // default noise
+  p.seed = 77;
+  p.step = 0.3 * kDt;  // the heading drifts per step: equal steps, equal paths
+  // The same seed: one motion of 3 m drifts exactly as one segment of 3 m.
+  SimulatedRobot by_segment(rc, pioneer(), -2, 0, 0, p);
+  SimulatedRobot by_velocity(rc, pioneer(), -2, 0, 0, p);
+  ASSERT_EQ(by_segment.follow_segment({3, 0}).reason, robot::StopReason::reached);
+  EXPECT_FALSE(drive_for(by_velocity, 0.3, 0.0, 10.0));
+  EXPECT_TRUE(
+      by_velocity.true_pose_for_evaluation().isApprox(by_segment.true_pose_for_evaluation(), 1e-9));
+  EXPECT_GT((by_velocity.true_pose_for_evaluation().translation() -
+             by_velocity.T_world_odom_for_evaluation() * by_velocity.odometry().translation())
+                .norm(),
+            1e-4);  // there is drift
+  // Stopping and starting again is a second motion with a drift of its own, as is a second
+  // segment.
+  by_velocity.step_velocity(0.0, 0.0, kDt);
+  EXPECT_FALSE(drive_for(by_velocity, 0.3, 0.0, 10.0));
+  ASSERT_EQ(by_segment.follow_segment({6, 0}).reason, robot::StopReason::reached);
+  EXPECT_TRUE(
+      by_velocity.true_pose_for_evaluation().isApprox(by_segment.true_pose_for_evaluation(), 1e-9));
 }
 
 }  // namespace

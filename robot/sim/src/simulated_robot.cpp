@@ -155,6 +155,7 @@ robot::RobotScan SimulatedRobot::take_scan(const data::TiltScanPattern& pattern)
   robot::RobotScan out;
   out.scan = simulate_scan(*world_, model_, lines, pose_.T_world_base, lp);
   time_ += static_cast<double>(lines.size()) / model_.laser().update_rate;
+  motion_.reset();  // scanning is standing still
   out.T_odom_base = odometry();
   out.T_base_sensor = model_.T_base_sensor();
   out.scan.T_world_sensor = out.T_odom_base * out.T_base_sensor;
@@ -189,7 +190,6 @@ std::optional<SimulatedRobot::Stop> SimulatedRobot::turn_in_place(double turn, d
   pose_ = *q.pose;
   true_yaw_ = new_true_yaw;
   odom_yaw_ = wrap_angle(odom_yaw_ + turn);
-  time_ += std::abs(turn) / params_.turn_rate;
   return std::nullopt;
 }
 
@@ -233,8 +233,18 @@ std::optional<SimulatedRobot::Stop> SimulatedRobot::drive_step(double ds, double
   true_y_ = ny;
   odom_x_ += ds * horizontal * std::cos(odom_yaw_);
   odom_y_ += ds * horizontal * std::sin(odom_yaw_);
-  time_ += std::abs(ds) / params_.speed;
   return std::nullopt;
+}
+
+SimulatedRobot::Drift SimulatedRobot::draw_drift() {
+  // Always three draws in this order, so that a seed gives the same drift to a segment and to a
+  // velocity-controlled motion.
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Drift d;
+  d.e_dist = params_.odometry.translation * normal(rng_);
+  d.e_yaw_rate = params_.odometry.yaw_per_metre * normal(rng_);
+  d.e_turn = params_.odometry.yaw_per_turn * normal(rng_);
+  return d;
 }
 
 robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal,
@@ -251,27 +261,69 @@ robot::FollowResult SimulatedRobot::follow_segment(const Eigen::Vector2d& goal,
     r.detail = std::move(detail);
     return r;
   };
+  motion_.reset();  // a segment starts and ends at a standstill
   if (length <= params_.goal_tolerance) return finish(robot::StopReason::reached, "already there");
 
-  // Drift of this segment (OdometryNoise).
-  std::normal_distribution<double> normal(0.0, 1.0);
-  const double e_dist = params_.odometry.translation * normal(rng_);
-  const double e_yaw_rate = params_.odometry.yaw_per_metre * normal(rng_);
-  const double e_turn = params_.odometry.yaw_per_turn * normal(rng_);
-
+  const Drift drift = draw_drift();
   const bool backward = direction == robot::Direction::backward;
   const double facing = std::atan2(delta.y(), delta.x()) + (backward ? M_PI : 0.0);
   const double turn = wrap_angle(facing - odom_yaw_);
   if (std::abs(turn) > 1e-12) {
-    if (const auto stop = turn_in_place(turn, e_turn)) return finish(stop->reason, stop->detail);
+    if (const auto stop = turn_in_place(turn, drift.e_turn))
+      return finish(stop->reason, stop->detail);
+    time_ += std::abs(turn) / params_.turn_rate;
   }
   while (travelled < length - params_.goal_tolerance) {
     const double ds = std::min(params_.step, length - travelled);
-    if (const auto stop = drive_step(backward ? -ds : ds, e_dist, e_yaw_rate))
+    if (const auto stop = drive_step(backward ? -ds : ds, drift.e_dist, drift.e_yaw_rate))
       return finish(stop->reason, stop->detail);
     travelled += ds;
+    time_ += ds / params_.speed;
   }
   return finish(robot::StopReason::reached, "");
+}
+
+std::optional<robot::FollowResult> SimulatedRobot::step_velocity(double v, double w, double dt) {
+  if (!(std::isfinite(dt) && dt > 0.0)) {
+    throw std::invalid_argument("SimulatedRobot::step_velocity: dt must be finite and > 0 s, not " +
+                                std::to_string(dt));
+  }
+  if (!std::isfinite(v) || !std::isfinite(w)) {
+    throw std::invalid_argument("SimulatedRobot::step_velocity: velocities must be finite");
+  }
+  v = std::clamp(v, -params_.speed, params_.speed);
+  w = std::clamp(w, -params_.turn_rate, params_.turn_rate);
+  // Time passes at the commanded pace whether or not the robot gets anywhere.
+  time_ += dt;
+  if (v == 0.0 && w == 0.0) {
+    motion_.reset();
+    return std::nullopt;
+  }
+  if (!motion_) motion_ = draw_drift();
+  const double length = std::abs(v) * dt;
+  double travelled = 0.0;
+  auto stopped = [&](const Stop& stop) {
+    motion_.reset();
+    robot::FollowResult r;
+    r.reason = stop.reason;
+    r.distance = travelled;
+    r.progress = length > 0.0 ? std::min(1.0, travelled / length) : 0.0;
+    r.T_odom_base = odometry();
+    r.detail = stop.detail;
+    return r;
+  };
+  if (w != 0.0) {
+    if (const auto stop = turn_in_place(w * dt, motion_->e_turn)) return stopped(*stop);
+  }
+  while (travelled < length) {
+    // The last step may be shorter; a remainder below a nanometre is rounding.
+    const double ds = std::min(params_.step, length - travelled);
+    if (ds < 1e-9) break;
+    if (const auto stop = drive_step(v < 0.0 ? -ds : ds, motion_->e_dist, motion_->e_yaw_rate))
+      return stopped(*stop);
+    travelled += ds;
+  }
+  return std::nullopt;
 }
 
 }  // namespace strata::sim

@@ -13,7 +13,8 @@
 
 namespace strata::sim {
 
-/// Odometry drift, drawn once per path segment: the distance driven is misjudged by a relative
+/// Odometry drift, drawn once per path segment (or, under velocity control, once per motion from a
+/// standstill; SimulatedRobot::step_velocity): the distance driven is misjudged by a relative
 /// error and the heading drifts at a constant rate, so that over a straight segment of length d
 /// the distance error has standard deviation `translation` * d and the heading error
 /// `yaw_per_metre` * d.
@@ -61,6 +62,21 @@ class SimulatedRobot final : public robot::Robot {
       const Eigen::Vector2d& goal_odom,
       robot::Direction direction = robot::Direction::forward) override;
 
+  /// Velocity control for one control period of `dt` [s], as a wheeled base executes a twist:
+  /// turns in place by w * dt [rad/s * s], then drives v * dt straight along the new heading
+  /// (backwards when v < 0) in steps of at most `step`, with the same terrain, fall, collision and
+  /// slope checks as follow_segment. v and w are clamped to +-speed and +-turn_rate; time()
+  /// advances by dt whatever happens. Odometry noise (OdometryNoise) is drawn once per motion,
+  /// when the robot starts moving from a standstill: after construction, a call with v = w = 0,
+  /// a stop, follow_segment or take_scan. A straight run from a standstill therefore drifts as
+  /// one segment of its length does, and with the same seed exactly as that segment would.
+  /// @return nullopt when the whole step was made; otherwise why the robot stopped, where it
+  /// stands (it stays there) and `distance`, the part of |v| dt driven (`progress`: its fraction).
+  /// @throws std::invalid_argument when dt is not finite and > 0 or v, w are not finite.
+  std::optional<robot::FollowResult> step_velocity(double v, double w, double dt);
+
+  const SimRobotParams& params() const { return params_; }
+
   /// Ground truth, for evaluation only: the true T_world_base.
   const Eigen::Isometry3d& true_pose_for_evaluation() const { return pose_.T_world_base; }
   /// Ground truth, for evaluation only: where the odometry frame lies in the world.
@@ -76,7 +92,13 @@ class SimulatedRobot final : public robot::Robot {
     robot::StopReason reason;
     std::string detail;
   };
+  // The drift of one segment or motion (OdometryNoise), drawn from rng_.
+  struct Drift {
+    double e_dist = 0, e_yaw_rate = 0, e_turn = 0;
+  };
+  Drift draw_drift();
   // One in-place turn by `turn` [rad] (true turn scaled by 1 + e_turn); a stop, or nullopt.
+  // Neither helper advances time_: their callers know how long the motion took.
   std::optional<Stop> turn_in_place(double turn, double e_turn);
   // One step of `ds` [m] by odometry along the heading; a stop, or nullopt after moving.
   std::optional<Stop> drive_step(double ds, double e_dist, double e_yaw_rate);
@@ -93,6 +115,8 @@ class SimulatedRobot final : public robot::Robot {
   double true_x_ = 0, true_y_ = 0, true_yaw_ = 0;
   double time_ = 0;
   std::uint64_t scans_ = 0;
+  // Velocity control: the drift of the current motion; none while standing still.
+  std::optional<Drift> motion_;
 };
 
 }  // namespace strata::sim
