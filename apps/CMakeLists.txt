@@ -56,3 +56,8 @@ add_executable(strata
 target_link_libraries(strata PRIVATE strata_app_run strata_app_config strata::mapping strata::planning strata::estimation strata::data strata::robot strata::sim strata::viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
 strata_configure_target(strata)
 install(TARGETS strata RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# strata_sim_node (issue 12): only with ROS 1 installed (cmake/StrataRos.cmake).
+if(STRATA_HAVE_ROS)
+  add_subdirectory(ros)
+endif()
