@@ -202,7 +202,7 @@ void SimNode::cloud_tick(bool commanded, double t) {
 
 void SimNode::tick() {
   double v = 0.0, w = 0.0;
-  if (command_ && robot_->time() - command_->received <= cmd_timeout) {
+  if (command_ && robot_->time() - command_->received <= config_.cmd_vel_timeout) {
     const sim::SimRobotParams& p = robot_->params();
     v = std::clamp(command_->v, -p.speed, p.speed);
     w = std::clamp(command_->w, -p.turn_rate, p.turn_rate);

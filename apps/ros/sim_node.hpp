@@ -27,7 +27,7 @@ namespace strata_sim_node {
 /// the URDF's laser) and is published on /clock, so every other node runs with use_sim_time.
 /// Each tick it
 ///   - moves the base by the latest cmd_vel (SimulatedRobot::step_velocity; a command older than
-///     cmd_timeout of simulated time counts as zero, as real bases stop without commands);
+///     ~cmd_vel_timeout of simulated time counts as zero, as real bases stop without commands);
 ///   - moves the pan and tilt joints towards their joint_command targets at the URDF's velocity
 ///     limits (lines mode);
 ///   - publishes /clock, odom + tf odom -> base, tf base -> laser link, joint_states,
@@ -39,7 +39,6 @@ namespace strata_sim_node {
 /// steep ground leaves the robot where the simulator stopped it and is reported once on ~events.
 class SimNode {
  public:
-  static constexpr double cmd_timeout = 0.5;              ///< [s], simulated
   static constexpr double standstill_before_sweep = 0.5;  ///< [s], simulated
 
   /// Loads the world and the robot and places it at the start pose; a URDF read from ~robot is

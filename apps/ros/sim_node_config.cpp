@@ -45,6 +45,10 @@ SimNodeConfig read_sim_node_config(const ros::NodeHandle& nh, const ros::NodeHan
   if (!(c.real_time_factor > 0.0))
     throw std::runtime_error("~real_time_factor must be > 0, not " +
                              std::to_string(c.real_time_factor));
+  c.cmd_vel_timeout = finite_param(pnh, "cmd_vel_timeout", c.cmd_vel_timeout);
+  if (!(c.cmd_vel_timeout > 0.0))
+    throw std::runtime_error("~cmd_vel_timeout must be > 0 s, not " +
+                             std::to_string(c.cmd_vel_timeout));
   const std::string mode = param(pnh, "scan_mode", std::string("lines"), "a string");
   try {
     c.scan_mode = strata::ros::scan_mode_from_string(mode);

@@ -19,6 +19,9 @@ struct SimNodeConfig {
   std::uint64_t seed = 1;         ///< ~seed: odometry and laser noise streams.
   bool noise = true;              ///< ~noise: odometry drift and laser range noise.
   double real_time_factor = 1.0;  ///< ~real_time_factor: simulated seconds per wall second.
+  /// ~cmd_vel_timeout [s] of simulated time: an older cmd_vel counts as zero (diff_drive_controller
+  /// has the same safety timeout, 0.5 s by default).
+  double cmd_vel_timeout = 0.5;
   strata::ros::ScanMode scan_mode = strata::ros::ScanMode::lines;  ///< ~scan_mode
 };
 

@@ -1,6 +1,7 @@
 // strata_sim_node: strata's simulator as a ROS 1 robot (ros/include/strata/ros/contract.hpp).
-//   rosrun-style: strata_sim_node _world:=world.sdf _robot:=robot.urdf [_start_x:=0 _start_y:=0
-//   _start_yaw:=0 _seed:=1 _noise:=true _real_time_factor:=1 _scan_mode:=lines|cloud]
+//   strata_sim_node _world:=world.sdf _robot:=robot.urdf [_start_x:=0 _start_y:=0 _start_yaw:=0
+//     _seed:=1 _noise:=true _real_time_factor:=1 _cmd_vel_timeout:=0.5 _scan_mode:=lines|cloud]
+// (sim_node_config.hpp); without _robot the URDF is read from robot_description.
 // Other nodes run with /use_sim_time true: this node publishes /clock.
 
 #include <ros/ros.h>

@@ -104,8 +104,7 @@ bool spin_until(const std::function<bool()>& done, double wall_seconds) {
   return false;
 }
 
-// Publishes `msg` every 2 ms of wall time (the node's command timeout is 0.5 simulated s, 25 ms
-// at 20 x real time) until `done`.
+// Publishes `msg` every 2 ms of wall time until `done`.
 template <class M>
 bool publish_until(const ros::Publisher& pub, const M& msg, const std::function<bool()>& done,
                    double wall_seconds) {
@@ -150,11 +149,13 @@ class SimNodeTest : public ::testing::Test {
   }
 
   // The node in namespace `ns` with the world, the Pioneer (unless `with_robot` is false), no
-  // noise, 20 x real time, and `params` on top.
+  // noise, 20 x real time, and `params` on top. The command timeout is 2 s rather than 0.5 s:
+  // at 20 x real time 0.5 s are 25 ms of wall time, which a loaded machine may let pass between
+  // two of the test's commands.
   std::unique_ptr<NodeProcess> start(const std::string& ns, std::vector<std::string> params,
                                      bool with_world = true, bool with_robot = true) {
     std::vector<std::string> args{"__name:=sim", "__ns:=" + ns, "_noise:=false",
-                                  "_real_time_factor:=20"};
+                                  "_real_time_factor:=20", "_cmd_vel_timeout:=2.0"};
     if (with_world) args.push_back("_world:=" + world_);
     if (with_robot) args.push_back("_robot:=" + pioneer_urdf_path());
     args.insert(args.end(), params.begin(), params.end());
@@ -213,6 +214,26 @@ TEST_F(SimNodeTest, DrivesByCmdVelAsOdometryAndGroundTruthSay) {
   ASSERT_FALSE(clock.empty());
   EXPECT_GE(clock.last().clock.toSec(), t0 + 3.0);
   EXPECT_LT(wall_seconds, 1.5);
+
+  // One command and no more: the base stops on its own after the timeout, 2 s here.
+  const std::size_t before = odom.msgs.size();
+  cmd.publish(twist(0.3));
+  ASSERT_TRUE(spin_until(
+      [&] {
+        for (std::size_t i = before; i < odom.msgs.size(); ++i) {
+          if (odom.msgs[i]->twist.twist.linear.x != 0.0) return true;
+        }
+        return false;
+      },
+      10));
+  const double t_cmd = stamp(odom.last());
+  ASSERT_TRUE(spin_until([&] { return stamp(odom.last()) >= t_cmd + 3.0; }, 10));
+  int after = 0;
+  for (std::size_t i = before; i < odom.msgs.size(); ++i) {
+    if (odom.msgs[i]->twist.twist.linear.x != 0.0) ++after;
+  }
+  EXPECT_NEAR(after * kDt, 2.0, 2 * kDt);
+  EXPECT_EQ(odom.last().twist.twist.linear.x, 0.0);
 }
 
 TEST_F(SimNodeTest, JointsFollowJointCommandAndTheScanSeesTheWallWhereItIs) {
@@ -417,6 +438,7 @@ TEST_F(SimNodeTest, BadParametersEndTheNodeWithOneFatalLine) {
       {{"_start_x:=2.1"}, true, true, "inside geometry"},
       {{"_scan_mode:=sweep"}, true, true, "~scan_mode"},
       {{"_noise:=1"}, true, true, "~noise must be a bool"},
+      {{"_cmd_vel_timeout:=-1"}, true, true, "~cmd_vel_timeout"},
   };
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const Case& c = cases[i];
