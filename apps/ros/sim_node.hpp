@@ -35,8 +35,11 @@ namespace strata_sim_node {
 /// In cloud mode the robot owns its pan-tilt instead: once it has stood still for
 /// standstill_before_sweep after being commanded to move (or after the start), it sweeps the
 /// default data::TiltScanPattern, one line per tick, and publishes one PointCloud2 in the base
-/// frame stamped at the sweep's end; a motion command aborts a sweep. A fall, collision or too
-/// steep ground leaves the robot where the simulator stopped it and is reported once on ~events.
+/// frame stamped at the sweep's end; a motion command aborts a sweep, and joint_command is
+/// ignored. The cloud is latched: a client subscribing late to a standing robot still gets the
+/// cloud of where it stands, and a client that has just stopped waits for one stamped after its
+/// stop. A fall, collision or too steep ground leaves the robot where the simulator stopped it and
+/// is reported once on ~events (again only after it has moved since).
 class SimNode {
  public:
   static constexpr double standstill_before_sweep = 0.5;  ///< [s], simulated
