@@ -57,6 +57,7 @@ target_link_libraries(strata PRIVATE strata_app_run strata_app_config strata::ma
 strata_configure_target(strata)
 install(TARGETS strata RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
+# The ROS 1 nodes (issue 12): only with ROS 1 installed (cmake/StrataRos.cmake).
 if(STRATA_HAVE_ROS)
   add_subdirectory(ros_nodes)
 endif()

@@ -13,7 +13,17 @@ strata_configure_target(strata_ros_nodes)
 add_executable(strata_explore_node explore_node.cpp)
 target_link_libraries(strata_explore_node PRIVATE strata_ros_nodes)
 strata_configure_target(strata_explore_node)
-install(TARGETS strata_explore_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The simulator behind the same topics a real robot of that shape uses (strata/ros/contract.hpp).
+add_executable(strata_sim_node
+  sim_node_main.cpp
+  sim_node_config.cpp
+  sim_node.cpp
+  sim_messages.cpp
+)
+target_link_libraries(strata_sim_node PRIVATE strata::ros strata::sim strata::robot strata::data)
+strata_configure_target(strata_sim_node)
+install(TARGETS strata_explore_node strata_sim_node RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The ROS package folder roslaunch finds (ros/package.xml): the nodes are built into it, its
 # launch/ and data/ are links to the source tree. scripts/ros_explore.sh puts its parent on
@@ -23,4 +33,5 @@ file(MAKE_DIRECTORY ${STRATA_ROS_PACKAGE_DIR})
 configure_file(${PROJECT_SOURCE_DIR}/ros/package.xml ${STRATA_ROS_PACKAGE_DIR}/package.xml COPYONLY)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/ros/launch ${STRATA_ROS_PACKAGE_DIR}/launch SYMBOLIC)
 file(CREATE_LINK ${PROJECT_SOURCE_DIR}/data ${STRATA_ROS_PACKAGE_DIR}/data SYMBOLIC)
-set_target_properties(strata_explore_node PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${STRATA_ROS_PACKAGE_DIR})
+set_target_properties(strata_explore_node strata_sim_node PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${STRATA_ROS_PACKAGE_DIR})

@@ -9,6 +9,8 @@
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Trigger.h>
+#include <thread>
 #include <strata/exploration/coverage.hpp>
 #include <strata/exploration/explorer.hpp>
 #include <strata/robot/robot_model.hpp>
@@ -20,7 +22,7 @@
 #include "explore/explore_run.hpp"
 #include "robot/robot_fixtures.hpp"
 #include "robot/sim_worlds.hpp"
-#include "ros/child_process.hpp"
+#include "ros/node_process.hpp"
 #include "ros/ros_environment.hpp"
 #include "test_support.hpp"
 
@@ -132,17 +134,51 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
       });
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
-  test::ChildProcess sim({STRATA_SIM_NODE, "__name:=sim", "_world:=" + world,
-                          "_start_x:=" + std::to_string(start_x),
-                          "_start_y:=" + std::to_string(start_y), "_real_time_factor:=20"},
-                         (dir / "sim.log").string());
-  test::ChildProcess explore({STRATA_EXPLORE_NODE, "__name:=explore", "_out:=" + out,
-                              "_force:=true", "_events_topic:=/sim/events"},
-                             (dir / "explore.log").string());
-  const std::optional<int> code = explore.wait(std::chrono::minutes(5));
+  test::NodeProcess sim(STRATA_SIM_NODE,
+                        {"__name:=sim", "_world:=" + world, "_start_x:=" + std::to_string(start_x),
+                         "_start_y:=" + std::to_string(start_y), "_real_time_factor:=20",
+                         "_cmd_vel_timeout:=2.0"},
+                        dir / "sim.log");
+  test::NodeProcess explore(STRATA_EXPLORE_NODE,
+                            {"__name:=explore", "_out:=" + out, "_force:=true",
+                             "_events_topic:=/sim/events"},
+                            dir / "explore.log");
+  // Pause once the first map is out: no scan while paused, the map saved on request, then on.
+  const auto wall_until = [](int seconds) {
+    return std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
+  };
+  for (const auto until = wall_until(120); std::chrono::steady_clock::now() < until;) {
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (maps > 0) break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  std_srvs::Trigger pause, save, resume;
+  ASSERT_TRUE(::ros::service::waitForService("/explore/pause", 10000));
+  ASSERT_TRUE(::ros::service::call("/explore/pause", pause)) << explore.log();
+  EXPECT_TRUE(pause.response.success) << pause.response.message;
+  std::this_thread::sleep_for(std::chrono::seconds(3));  // reaches its safe point, then stands
+  int maps_paused;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    maps_paused = maps;
+  }
+  ASSERT_TRUE(::ros::service::call("/explore/save_map", save));
+  EXPECT_TRUE(save.response.success) << save.response.message;
+  EXPECT_TRUE(std::filesystem::is_regular_file(out + "/map.mls")) << save.response.message;
+  std::this_thread::sleep_for(std::chrono::seconds(2));
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    EXPECT_EQ(maps, maps_paused) << "scans were taken while paused";
+  }
+  ASSERT_TRUE(::ros::service::call("/explore/resume", resume));
+  EXPECT_TRUE(resume.response.success) << resume.response.message;
+
+  const std::optional<int> code = explore.wait_exit(std::chrono::minutes(5));
   ASSERT_TRUE(code.has_value()) << "the exploration over ROS did not end within 5 minutes\n"
-                                << explore.output();
-  EXPECT_EQ(*code, 0) << explore.output() << "\n--- sim ---\n" << sim.output();
+                                << explore.log();
+  EXPECT_EQ(*code, 0) << explore.log() << "\n--- sim ---\n" << sim.log();
 
   const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
   EXPECT_EQ(summary["terminated_reason"], "no candidates") << summary.dump(2);
@@ -166,12 +202,12 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
 
 TEST(ExploreOverRos, AMissingRobotDescriptionIsOneLineAndNoHang) {
   const auto dir = strata::test::temp_dir("explore_no_urdf");
-  test::ChildProcess explore({STRATA_EXPLORE_NODE, "__ns:=/lonely", "__name:=explore"},
-                             (dir / "explore.log").string());
-  const std::optional<int> code = explore.wait(std::chrono::seconds(30));
+  test::NodeProcess explore(STRATA_EXPLORE_NODE, {"__ns:=/lonely", "__name:=explore"},
+                            dir / "explore.log");
+  const std::optional<int> code = explore.wait_exit(std::chrono::seconds(30));
   ASSERT_TRUE(code.has_value()) << "the node hung without robot_description";
   EXPECT_NE(*code, 0);
-  const std::string log = explore.output();
+  const std::string log = explore.log();
   EXPECT_NE(log.find("/lonely/robot_description"), std::string::npos) << log;
 }
 

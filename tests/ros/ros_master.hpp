@@ -4,6 +4,7 @@
 /// so suites run in parallel with each other and with a ROS installation in use.
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -61,12 +62,16 @@ class RosMaster {
       ::setenv("ROS_IP", "127.0.0.1", 1);
       ::setenv("ROS_HOME", home_.c_str(), 1);
       ::setenv("ROS_LOG_DIR", (home_ / "log").c_str(), 1);
+      const std::string port = std::to_string(port_);
+      const std::string log = (home_ / "master.log").string();
       const pid_t pid = ::fork();
       if (pid == 0) {
-        const std::string port = std::to_string(port_);
-        const std::string log = (home_ / "master.log").string();
-        if (FILE* f = std::freopen(log.c_str(), "w", stdout)) (void)f;
-        ::dup2(::fileno(stdout), 2);
+        // Only async-signal-safe calls between fork and exec.
+        const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        if (fd >= 0) {
+          ::dup2(fd, 1);
+          ::dup2(fd, 2);
+        }
         ::execlp("rosmaster", "rosmaster", "--core", "-p", port.c_str(), "-w", "2", nullptr);
         std::_Exit(127);
       }
