@@ -14,6 +14,8 @@ const char* to_string(SourceFormat format) {
       return "kitti";
     case SourceFormat::pcd_folder:
       return "pcd_folder";
+    case SourceFormat::rosbag:
+      return "rosbag";
   }
   return "unknown";
 }
@@ -64,6 +66,10 @@ std::unique_ptr<ScanSource> open_scan_source(const std::string& dir,
       return open_kitti_folder(dir, options.kitti);
     case SourceFormat::pcd_folder:
       return open_pcd_folder(dir, options.trajectory, options.pcd);
+    case SourceFormat::rosbag:
+      throw std::invalid_argument(
+          "open_scan_source: a ROS bag is opened by strata::ros "
+          "(ros::open_rosbag), not by the data module");
   }
   throw std::invalid_argument("open_scan_source: unknown format");
 }

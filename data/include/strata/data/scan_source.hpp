@@ -21,9 +21,11 @@
 
 namespace strata::data {
 
-enum class SourceFormat { scan_log, threedtk, kitti, pcd_folder };
+/// rosbag: a ROS 1 bag, opened by strata::ros (ros/include/strata/ros/bag_source.hpp); the data
+/// module itself knows no ROS, so open_scan_source refuses it.
+enum class SourceFormat { scan_log, threedtk, kitti, pcd_folder, rosbag };
 
-/// "scan_log", "3dtk", "kitti", "pcd_folder".
+/// "scan_log", "3dtk", "kitti", "pcd_folder", "rosbag".
 const char* to_string(SourceFormat format);
 
 /// What a source says about its sensor. Formats that state nothing use these defaults; options
@@ -147,7 +149,7 @@ struct ScanSourceOptions {
 
 /// Opens `dir` as `options.format` (what `strata build-map --log|--3dtk|--kitti|--pcd` calls).
 /// @throws as the opener of that format; std::invalid_argument when a trajectory is missing for
-///         pcd_folder or given for another format.
+///         pcd_folder or given for another format, or for rosbag (strata::ros opens bags).
 std::unique_ptr<ScanSource> open_scan_source(const std::string& dir,
                                              const ScanSourceOptions& options);
 
