@@ -3,5 +3,11 @@
 strata_add_module(ros
   SOURCES
     src/conversions.cpp
+    src/cloud_points.cpp
+    src/line_sweeps.cpp
+    src/bag_poses.cpp
+    src/bag_clouds.cpp
+    src/bag_lines.cpp
+    src/bag_source.cpp
   PUBLIC_DEPS strata::robot strata::data Eigen3::Eigen strata_ros_deps
 )
