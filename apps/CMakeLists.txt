@@ -36,6 +36,11 @@ target_link_libraries(strata_app_run PUBLIC strata_app_config strata::exploratio
   strata::mapping strata::sim strata::data PRIVATE strata::viewer nlohmann_json::nlohmann_json)
 # explore's defaults: the world and the robot shipped in data/.
 target_compile_definitions(strata_app_run PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# build-map --rosbag (issue 12) reads bags through strata::ros where ROS 1 is installed.
+if(STRATA_HAVE_ROS)
+  target_link_libraries(strata_app_run PUBLIC strata::ros)
+  target_compile_definitions(strata_app_run PRIVATE STRATA_HAVE_ROS)
+endif()
 strata_configure_target(strata_app_run)
 
 add_executable(strata
@@ -54,5 +59,8 @@ add_executable(strata
   parse_position.hpp
 )
 target_link_libraries(strata PRIVATE strata_app_run strata_app_config strata::mapping strata::planning strata::estimation strata::data strata::robot strata::sim strata::viewer CLI11::CLI11 nlohmann_json::nlohmann_json)
+if(STRATA_HAVE_ROS)
+  target_link_libraries(strata PRIVATE strata::ros)
+endif()
 strata_configure_target(strata)
 install(TARGETS strata RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

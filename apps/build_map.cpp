@@ -16,8 +16,9 @@ namespace {
 
 struct BuildMapFlags {
   BuildMapOptions options;
-  std::string log, threedtk, kitti, pcd;
+  std::string log, threedtk, kitti, pcd, rosbag;
   double resolution = 0.0;
+  double base_height = 0.0;  // --base-height, taken when given
   bool print_config = false;
 };
 
@@ -33,10 +34,29 @@ void select_source(BuildMapFlags& f) {
   take(f.threedtk, data::SourceFormat::threedtk);
   take(f.kitti, data::SourceFormat::kitti);
   take(f.pcd, data::SourceFormat::pcd_folder);
-  if (given > 1) throw CLI::ParseError("give one of --log, --3dtk, --kitti, --pcd", CLI::ExitCodes::ValidationError);
+  take(f.rosbag, data::SourceFormat::rosbag);
+  if (given > 1) {
+    throw CLI::ParseError("give one of --log, --3dtk, --kitti, --pcd, --rosbag",
+                          CLI::ExitCodes::ValidationError);
+  }
+  if (!f.rosbag.empty()) {
+    if (!build_map_reads_rosbags()) {
+      throw CLI::ParseError(
+          "--rosbag: this strata was built without ROS (install ROS 1 with "
+          "scripts/install_deps.sh and rebuild)",
+          CLI::ExitCodes::ValidationError);
+    }
+    const RosbagSourceFlags& b = f.options.rosbag;
+    if (b.cloud_topic.empty() == b.scan_topic.empty()) {
+      throw CLI::ParseError("--rosbag needs one of --cloud-topic T and --scan-topic T",
+                            CLI::ExitCodes::RequiredError);
+    }
+  }
   if (f.print_config) return;  // prints the configuration, with or without a source
   if (given == 0) {
-    throw CLI::ParseError("give one of --log DIR, --3dtk DIR, --kitti DIR or --pcd DIR", CLI::ExitCodes::RequiredError);
+    throw CLI::ParseError(
+        "give one of --log DIR, --3dtk DIR, --kitti DIR, --pcd DIR or --rosbag FILE",
+        CLI::ExitCodes::RequiredError);
   }
   if (f.options.out.empty()) throw CLI::ParseError("--out is required", CLI::ExitCodes::RequiredError);
   if (!f.pcd.empty() && f.options.trajectory.empty()) {
@@ -96,6 +116,39 @@ void add_build_map(CLI::App& app) {
   cmd->add_option("--trajectory", f->options.trajectory, "TUM file: one T_world_sensor per PCD scan")
       ->check(CLI::ExistingFile)
       ->needs(pcd);
+  auto* rosbag = cmd->add_option("--rosbag", f->rosbag,
+                                 "ROS 1 bag (with --cloud-topic or --scan-topic; poses from "
+                                 "--odom-topic or the bag's tf)")
+                     ->check(CLI::ExistingFile);
+  RosbagSourceFlags& b = f->options.rosbag;
+  cmd->add_option("--cloud-topic", b.cloud_topic,
+                  "Bag: sensor_msgs/PointCloud2 topic, one scan a message")
+      ->needs(rosbag);
+  cmd->add_option("--scan-topic", b.scan_topic,
+                  "Bag: sensor_msgs/LaserScan lines of a tilting laser, assembled into 3D scans "
+                  "(a scan per gap or per repeated tilt sweep)")
+      ->needs(rosbag);
+  cmd->add_option("--odom-topic", b.odom_topic,
+                  "Bag: nav_msgs/Odometry topic (default: tf odom -> base)")
+      ->needs(rosbag);
+  cmd->add_option("--odom-frame", b.odom_frame, "Bag: odometry frame in tf")
+      ->capture_default_str()
+      ->needs(rosbag);
+  cmd->add_option("--base-frame", b.base_frame,
+                  "Bag: robot base frame (default: the odometry's child frame, or base_link)")
+      ->needs(rosbag);
+  cmd->add_option("--sensor-frame", b.sensor_frame,
+                  "Bag, lines: frame of the assembled scans (default: the base)")
+      ->needs(rosbag);
+  cmd->add_option("--max-line-gap", b.max_line_gap,
+                  "Bag, lines: a longer pause between lines starts a scan [s]")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber)
+      ->needs(rosbag);
+  auto* base_height = cmd->add_option("--base-height", f->base_height,
+                                      "Bag: base origin above the ground [m], for MCL (default: tf "
+                                      "base_footprint -> base, if any)")
+                          ->needs(rosbag);
   cmd->add_option("--out", f->options.out, "Output folder");
   cmd->add_option("--resolution", f->resolution, "Cell size [m] (default: the configuration's, 0.1)")
       ->check(CLI::PositiveNumber);
@@ -107,8 +160,9 @@ void add_build_map(CLI::App& app) {
   cmd->add_flag("--print-config", f->print_config,
                 "Print the configuration the run would use (with a source: its settings) as YAML, and exit");
   auto* resolution = cmd->get_option("--resolution");
-  cmd->callback([f, resolution] {
+  cmd->callback([f, resolution, base_height] {
     if (resolution->count() > 0) f->options.resolution = f->resolution;
+    if (base_height->count() > 0) f->options.rosbag.base_height = f->base_height;
     run(*f);
   });
 }

@@ -49,6 +49,10 @@ std::string mcl_note(const data::SourceInfo* info) {
     return "MCL off: sensor.yaml records no base_height (a log written before strata recorded "
            "it), so the robot cannot be stood on the map";
   }
+  if (info->format == data::SourceFormat::rosbag) {
+    return "MCL off: the bag's tf has no base_footprint frame and no --base-height was given, so "
+           "the robot cannot be stood on the map";
+  }
   return std::string("MCL off: a ") + data::to_string(info->format) +
          " source gives sensor poses only, no robot base on the ground";
 }

@@ -7,6 +7,10 @@
 #include <stdexcept>
 #include <strata/data/parse_error.hpp>
 
+#ifdef STRATA_HAVE_ROS
+#include <strata/ros/bag_source.hpp>
+#endif
+
 #include "build_map/build_map_config.hpp"
 #include "build_map/build_map_outputs.hpp"
 #include "run/interrupt.hpp"
@@ -21,7 +25,29 @@ using Clock = std::chrono::steady_clock;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+std::unique_ptr<data::ScanSource> open_rosbag(const BuildMapOptions& o) {
+#ifdef STRATA_HAVE_ROS
+  const RosbagSourceFlags& f = o.rosbag;
+  ros::BagSourceOptions b;
+  b.cloud_topic = f.cloud_topic;
+  b.scan_topic = f.scan_topic;
+  b.odom_topic = f.odom_topic;
+  b.odom_frame = f.odom_frame;
+  b.base_frame = f.base_frame;
+  b.sensor_frame = f.sensor_frame;
+  b.max_line_gap = f.max_line_gap;
+  b.base_height = f.base_height;
+  b.sensor = f.sensor;
+  return ros::open_rosbag(o.source_dir, b);
+#else
+  throw std::runtime_error("cannot read " + o.source_dir +
+                           ": this strata was built without ROS (install ROS 1 with "
+                           "scripts/install_deps.sh and rebuild)");
+#endif
+}
+
 std::unique_ptr<data::ScanSource> open_source(const BuildMapOptions& o) {
+  if (o.format == data::SourceFormat::rosbag) return open_rosbag(o);
   data::ScanSourceOptions so;
   so.format = o.format;
   so.trajectory = o.trajectory;
@@ -39,6 +65,14 @@ estimation::ScanInput pipeline_input(data::SourceScan&& s) {
 }
 
 }  // namespace
+
+bool build_map_reads_rosbags() {
+#ifdef STRATA_HAVE_ROS
+  return true;
+#else
+  return false;
+#endif
+}
 
 config::StackConfig build_map_effective_config(const BuildMapOptions& o,
                                                std::vector<std::string>* notes) {

@@ -52,6 +52,9 @@ struct BuildMapResult {
   std::vector<std::string> written;  ///< Output files, in the order written.
 };
 
+/// Whether this build reads ROS bags (strata::ros was built: ROS 1 was installed).
+bool build_map_reads_rosbags();
+
 /// The configuration a run of `options` uses (what --print-config prints): opens the source to
 /// learn what it says about its sensor when a source is given.
 config::StackConfig build_map_effective_config(const BuildMapOptions& options,
@@ -61,7 +64,8 @@ config::StackConfig build_map_effective_config(const BuildMapOptions& options,
 /// SIGTERM stops after the current scan, and the outputs are written for what was processed
 /// (result.interrupted).
 /// @throws data::ParseError naming file and line for a source that cannot be opened (a
-/// trajectory with too few poses, an unparsable line); config::ConfigError; std::runtime_error
+/// trajectory with too few poses, an unparsable line, a bag without the topic or a frame);
+/// config::ConfigError; std::runtime_error for a bag when built without ROS; std::runtime_error
 /// when --out already holds a run (without --force), when no scan could be read, or when an
 /// output cannot be written.
 BuildMapResult run_build_map(const BuildMapOptions& options);
