@@ -6,5 +6,12 @@ strata_add_module(ros
     src/scan_messages.cpp
     src/ros_robot.cpp
     src/map_messages.cpp
-  PUBLIC_DEPS strata::exploration strata::mapping strata::robot strata::data Eigen3::Eigen strata_ros_deps
+    src/cloud_points.cpp
+    src/line_sweeps.cpp
+    src/bag_poses.cpp
+    src/bag_clouds.cpp
+    src/bag_lines.cpp
+    src/bag_source.cpp
+  PUBLIC_DEPS strata::exploration strata::mapping strata::robot strata::data Eigen3::Eigen
+    strata_ros_deps
 )

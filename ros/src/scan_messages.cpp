@@ -2,6 +2,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <string>
+#include <strata/ros/cloud_points.hpp>
 #include <strata/ros/scan_messages.hpp>
 
 namespace strata::ros {
@@ -19,58 +20,20 @@ void append_line_points(const sensor_msgs::LaserScan& line, const Eigen::Isometr
   }
 }
 
-namespace {
-
-const sensor_msgs::PointField& float_field(const sensor_msgs::PointCloud2& cloud,
-                                           const char* name) {
-  for (const sensor_msgs::PointField& f : cloud.fields) {
-    if (f.name != name) continue;
-    if (f.datatype != sensor_msgs::PointField::FLOAT32) {
-      throw std::invalid_argument(std::string("point cloud field '") + name + "' is not float32");
-    }
-    if (f.offset + 4u > cloud.point_step) {
-      throw std::invalid_argument(std::string("point cloud field '") + name +
-                                  "' lies outside point_step");
-    }
-    return f;
-  }
-  throw std::invalid_argument(std::string("point cloud has no field '") + name + "'");
-}
-
-}  // namespace
-
 std::vector<Eigen::Vector3f> cloud_points(const sensor_msgs::PointCloud2& cloud,
                                           const Eigen::Isometry3f& T_out_cloud, double min_range,
                                           double max_range) {
-  if (cloud.is_bigendian) throw std::invalid_argument("big-endian point clouds are not supported");
-  const std::uint32_t ox = float_field(cloud, "x").offset, oy = float_field(cloud, "y").offset,
-                      oz = float_field(cloud, "z").offset;
-  const std::uint64_t rows = cloud.height, cols = cloud.width;
-  if (cols * cloud.point_step > cloud.row_step || rows * cloud.row_step > cloud.data.size()) {
-    throw std::invalid_argument("point cloud data (" + std::to_string(cloud.data.size()) +
-                                " bytes) does not hold " + std::to_string(cols) + " x " +
-                                std::to_string(rows) + " points of " +
-                                std::to_string(cloud.point_step) + " bytes");
-  }
-  std::vector<Eigen::Vector3f> out;
-  out.reserve(rows * cols);
+  std::vector<Eigen::Vector3f> points = cloud_points(cloud, "point cloud");
   const float lo2 = static_cast<float>(min_range * min_range);
   const float hi2 = static_cast<float>(max_range * max_range);
-  for (std::uint64_t r = 0; r < rows; ++r) {
-    const std::uint8_t* row = cloud.data.data() + r * cloud.row_step;
-    for (std::uint64_t c = 0; c < cols; ++c) {
-      const std::uint8_t* pt = row + c * cloud.point_step;
-      Eigen::Vector3f p;
-      std::memcpy(&p.x(), pt + ox, 4);
-      std::memcpy(&p.y(), pt + oy, 4);
-      std::memcpy(&p.z(), pt + oz, 4);
-      if (!p.allFinite()) continue;
-      const float d2 = p.squaredNorm();
-      if (d2 < lo2 || d2 > hi2) continue;
-      out.push_back(T_out_cloud * p);
-    }
+  std::size_t kept = 0;
+  for (const Eigen::Vector3f& p : points) {
+    const float d2 = p.squaredNorm();
+    if (d2 < lo2 || d2 > hi2) continue;
+    points[kept++] = T_out_cloud * p;
   }
-  return out;
+  points.resize(kept);
+  return points;
 }
 
 sensor_msgs::PointCloud2 make_cloud(const std::vector<CloudField>& fields,

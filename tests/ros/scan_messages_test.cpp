@@ -41,26 +41,11 @@ TEST(ScanMessages, CloudWithExtraFieldsAndPaddingGivesItsFinitePoints) {
   EXPECT_TRUE(pts[0].isApprox(Eigen::Vector3f(11.0f, 2.0f, 3.0f)));
 }
 
-TEST(ScanMessages, MalformedCloudsAreOneLineErrors) {
-  const Eigen::Isometry3f I = Eigen::Isometry3f::Identity();
-  sensor_msgs::PointCloud2 c = make_cloud({{"x"}, {"y"}}, {1.0f, 2.0f});
-  EXPECT_THROW(cloud_points(c, I, 0.0, 10.0), std::invalid_argument);  // no z
-  c = make_cloud({{"x"}, {"y"}, {"z"}}, {1.0f, 2.0f, 3.0f});
-  c.is_bigendian = true;
-  EXPECT_THROW(cloud_points(c, I, 0.0, 10.0), std::invalid_argument);
-  c.is_bigendian = false;
-  c.width = 5;  // claims more points than it holds
-  c.row_step = c.width * c.point_step;
-  EXPECT_THROW(cloud_points(c, I, 0.0, 10.0), std::invalid_argument);
-  c = make_cloud({{"x"}, {"y"}, {"z"}}, {1.0f, 2.0f, 3.0f});
-  c.fields[2].datatype = sensor_msgs::PointField::FLOAT64;
-  try {
-    cloud_points(c, I, 0.0, 10.0);
-    FAIL() << "a float64 field was read as float32";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("'z'"), std::string::npos) << e.what();
-  }
+TEST(ScanMessages, MakeCloudNeedsWholePoints) {
   EXPECT_THROW(make_cloud({{"x"}, {"y"}, {"z"}}, {1.0f, 2.0f}), std::invalid_argument);
+  // A cloud it makes decodes (cloud_points_test.cpp tests the decoder's errors).
+  const sensor_msgs::PointCloud2 c = make_cloud({{"x"}, {"y"}, {"z"}}, {1.0f, 2.0f, 3.0f});
+  EXPECT_EQ(cloud_points(c, Eigen::Isometry3f::Identity(), 0.0, 10.0).size(), 1u);
 }
 
 }  // namespace

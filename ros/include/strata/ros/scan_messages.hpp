@@ -15,11 +15,9 @@ namespace strata::ros {
 void append_line_points(const sensor_msgs::LaserScan& line, const Eigen::Isometry3f& T_out_laser,
                         double min_range, double max_range, std::vector<Eigen::Vector3f>& out);
 
-/// The points of a PointCloud2 with float32 x, y, z fields (any other fields, any point_step,
-/// organised or not), mapped by `T_out_cloud`; non-finite points and points farther than
-/// max_range or closer than min_range from the cloud's origin are left out.
-/// @throws std::invalid_argument on a big-endian cloud, missing or non-float32 x/y/z fields, or
-/// a data size that does not match width, height, point_step and row_step.
+/// The points of a PointCloud2 (cloud_points.hpp decodes it), mapped by `T_out_cloud`; points
+/// farther than max_range or closer than min_range from the cloud's origin are left out.
+/// @throws std::invalid_argument as cloud_points(cloud, what) does.
 std::vector<Eigen::Vector3f> cloud_points(const sensor_msgs::PointCloud2& cloud,
                                           const Eigen::Isometry3f& T_out_cloud, double min_range,
                                           double max_range);
