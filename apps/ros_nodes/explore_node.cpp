@@ -132,6 +132,7 @@ int run_node(int argc, char** argv) {
   prepare_output_folder(options.out, explore_node_outputs(), options.force);
 
   ros::RosRobot robot(nh, model, rp);
+  robot.interrupt_requested = [] { return InterruptRequest::requested() || !::ros::ok(); };
   exploration::Explorer explorer(robot, params);
   Publishers pub;
   pub.frame = rp.frames.map;
@@ -148,7 +149,9 @@ int run_node(int argc, char** argv) {
   map_odom.transform.rotation.w = 1.0;
   const ::ros::WallTimer tf_timer = nh.createWallTimer(::ros::WallDuration(0.1), [&](const auto&) {
     std::lock_guard<std::mutex> lock(tf_mutex);
-    map_odom.header.stamp = ::ros::Time::now();
+    const ::ros::Time now = ::ros::Time::now();
+    if (now <= map_odom.header.stamp) return;  // the clock stood still: tf takes no repeats
+    map_odom.header.stamp = now;
     tf.sendTransform(map_odom);
   });
 
@@ -176,7 +179,17 @@ int run_node(int argc, char** argv) {
     return InterruptRequest::requested() || !::ros::ok();
   };
 
-  exploration::ExplorationResult result = explorer.run();
+  exploration::ExplorationResult result;
+  try {
+    result = explorer.run();
+  } catch (const std::runtime_error& e) {
+    // The robot stopped answering (or Ctrl-C came while waiting for it): what was explored so
+    // far is still written.
+    result.terminated_reason = "robot error";
+    result.detail = e.what();
+    result.scans = static_cast<int>(scan_stamps.size());
+    ROS_ERROR("strata_explore_node: %s", e.what());
+  }
   if (InterruptRequest::requested() || !::ros::ok()) result.terminated_reason = "interrupted";
   pub.publish_map(explorer);
   write_explore_node_outputs(options.out, explorer, result, config, scan_stamps);
@@ -184,6 +197,7 @@ int run_node(int argc, char** argv) {
            result.terminated_reason.c_str(), result.detail.empty() ? "" : ": ",
            result.detail.c_str(), result.scans, result.distance, options.out.c_str());
   const bool failed = result.terminated_reason == "interrupted" ||
+                      result.terminated_reason == "robot error" ||
                       result.terminated_reason == "fall" ||
                       result.terminated_reason == "collision";
   if (!param(pnh, "exit_when_done", true)) {

@@ -40,7 +40,8 @@ double yaw_of(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), 
 }  // namespace
 
 void SimNode::Joint::step(double dt) {
-  const double delta = std::clamp(target - position, -max_velocity * dt, max_velocity * dt);
+  const double v = commanded_velocity > 0.0 ? std::min(commanded_velocity, max_velocity) : max_velocity;
+  const double delta = std::clamp(target - position, -v * dt, v * dt);
   position += delta;
   velocity = delta / dt;
 }
@@ -146,6 +147,10 @@ void SimNode::on_joint_command(const sensor_msgs::JointState& msg) {
       continue;
     }
     joint->target = std::clamp(msg.position[i], joint->lower, joint->upper);
+    // A velocity with the target (as position-velocity controllers take it) sets the speed of
+    // this move, capped at the limit; none, 0 or an invalid one: the limit.
+    const double v = i < msg.velocity.size() ? msg.velocity[i] : 0.0;
+    joint->commanded_velocity = std::isfinite(v) && v > 0.0 ? v : 0.0;
   }
 }
 

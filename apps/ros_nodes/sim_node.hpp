@@ -28,8 +28,8 @@ namespace strata_sim_node {
 /// Each tick it
 ///   - moves the base by the latest cmd_vel (SimulatedRobot::step_velocity; a command older than
 ///     ~cmd_vel_timeout of simulated time counts as zero, as real bases stop without commands);
-///   - moves the pan and tilt joints towards their joint_command targets at the URDF's velocity
-///     limits (lines mode);
+///   - moves the pan and tilt joints towards their joint_command targets at the command's
+///     velocity, or the URDF's velocity limit where it gives none or more (lines mode);
 ///   - publishes /clock, odom + tf odom -> base, tf base -> laser link, joint_states,
 ///     ground_truth, and the laser line on `scan` (lines mode).
 /// In cloud mode the robot owns its pan-tilt instead: once it has stood still for
@@ -60,6 +60,7 @@ class SimNode {
     std::string name;
     double position = 0.0, target = 0.0, velocity = 0.0;
     double lower = 0.0, upper = 0.0, max_velocity = 0.0;
+    double commanded_velocity = 0.0;  ///< Of the current move; 0: max_velocity [rad/s].
     void step(double dt);
   };
   struct Command {

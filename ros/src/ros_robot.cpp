@@ -92,10 +92,18 @@ struct RosRobot::Impl {
   ::ros::Time joints_stamp;
   std::uint64_t joints_count = 0;
   std::deque<sensor_msgs::LaserScan::ConstPtr> lines;
+  bool collecting = false;  // a sweep is under way: keep the lines
   sensor_msgs::PointCloud2::ConstPtr cloud;
   std::string event;
   std::uint64_t event_count = 0;
   std::string callback_error;  // a malformed message, reported by the next wait
+  const std::function<bool()>* interrupt = nullptr;  // RosRobot::interrupt_requested
+
+  void check_interrupt(const std::string& what) const {
+    if (interrupt && *interrupt && (*interrupt)()) {
+      throw RobotInterrupted("interrupted while waiting for " + what);
+    }
+  }
 
   Impl(::ros::NodeHandle& parent, robot::RobotModel m, const RosRobotParams& p)
       : model(std::move(m)),
@@ -119,7 +127,12 @@ struct RosRobot::Impl {
     while (!ready()) {
       if (!callback_error.empty()) throw std::runtime_error(callback_error);
       if (!::ros::ok()) throw std::runtime_error("ROS shut down while waiting for " + what);
-      if (changed.wait_until(lock, until) == std::cv_status::timeout && !ready()) {
+      check_interrupt(what);
+      // Woken by every message; the 0.1 s bound keeps an interrupt from waiting for the timeout.
+      const auto step = std::min(until, std::chrono::steady_clock::now() +
+                                            std::chrono::milliseconds(100));
+      if (changed.wait_until(lock, step) == std::cv_status::timeout && !ready() &&
+          std::chrono::steady_clock::now() >= until) {
         std::ostringstream s;
         s << "timed out after " << params.message_timeout << " s waiting for " << what;
         throw std::runtime_error(s.str());
@@ -152,9 +165,76 @@ struct RosRobot::Impl {
 
   void on_line(const sensor_msgs::LaserScan::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex);
+    if (!collecting) return;  // lines are kept only while a sweep wants them
     lines.push_back(msg);
-    while (lines.size() > 16) lines.pop_front();
     changed.notify_all();
+  }
+
+  void command_joints(double pan_target, double tilt_target, double tilt_speed) {
+    sensor_msgs::JointState cmd;
+    cmd.header.stamp = ::ros::Time::now();
+    cmd.name = {model.pan_joint().name, model.tilt_joint().name};
+    cmd.position = {pan_target, tilt_target};
+    if (tilt_speed > 0.0) cmd.velocity = {0.0, tilt_speed};  // 0: the pan's own limit
+    joint_command.publish(cmd);
+  }
+
+  bool joints_at(double pan_target, double tilt_target) const {
+    const double tol = params.joint_tolerance;
+    return std::abs(wrap(pan - pan_target)) <= tol && std::abs(tilt - tilt_target) <= tol;
+  }
+
+  /// One tilt sweep at `pan_target` from `tilt_from` to `tilt_to` at `tilt_speed` [rad/s]: the
+  /// returns of every line measured on the way, by tf at the line's stamp, into `points`.
+  void sweep(double pan_target, double tilt_from, double tilt_to, double tilt_speed,
+             const Eigen::Isometry3d& T_sensor_base, std::vector<Eigen::Vector3f>& points,
+             double& stamp) {
+    const std::string joints_what = "the laser joints '" + model.pan_joint().name + "' and '" +
+                                    model.tilt_joint().name + "' on '" + joints_sub.getTopic() +
+                                    "'";
+    command_joints(pan_target, tilt_from, 0.0);
+    ::ros::Time start;
+    {
+      std::unique_lock<std::mutex> lock(mutex);
+      wait(lock, [&] { return joints_at(pan_target, tilt_from); },
+           joints_what + " at pan " + std::to_string(pan_target) + ", tilt " +
+               std::to_string(tilt_from) + " rad");
+      start = joints_stamp;
+      lines.clear();
+      collecting = true;
+    }
+    command_joints(pan_target, tilt_to, tilt_speed);
+    std::optional<::ros::Time> arrived;  // when the joints reached the sweep's end
+    bool done = false;
+    std::vector<sensor_msgs::LaserScan::ConstPtr> batch;
+    while (!done) {
+      {
+        std::unique_lock<std::mutex> lock(mutex);
+        try {
+          wait(lock, [&] { return !lines.empty(); },
+               "a laser line on '" + scan_sub.getTopic() + "' while " + joints_what +
+                   " sweep to tilt " + std::to_string(tilt_to) + " rad");
+        } catch (...) {
+          collecting = false;
+          throw;
+        }
+        batch.assign(lines.begin(), lines.end());
+        lines.clear();
+        if (!arrived && joints_at(pan_target, tilt_to)) arrived = joints_stamp;
+      }
+      for (const auto& line : batch) {
+        if (line->header.stamp <= start) continue;  // measured before the sweep began
+        const Eigen::Isometry3d T_base_laser =
+            lookup(base_frame, line->header.frame_id, line->header.stamp);
+        append_line_points(*line, (T_sensor_base * T_base_laser).cast<float>(),
+                           model.laser().min_range, model.laser().max_range, points);
+        stamp = line->header.stamp.toSec();
+        if (arrived && line->header.stamp >= *arrived) done = true;  // the last tilt's line
+      }
+    }
+    std::lock_guard<std::mutex> lock(mutex);
+    collecting = false;
+    lines.clear();
   }
 
   void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
@@ -189,6 +269,7 @@ struct RosRobot::Impl {
         return from_transform_msg(tf.lookupTransform(target, source, stamp).transform, "tf");
       }
       if (!::ros::ok()) throw std::runtime_error("ROS shut down while waiting for tf");
+      check_interrupt("tf '" + target + "' -> '" + source + "'");
       if (std::chrono::steady_clock::now() > until) {
         std::ostringstream s;
         s << "timed out after " << params.message_timeout << " s waiting for tf '" << target
@@ -224,6 +305,7 @@ RosRobot::RosRobot(::ros::NodeHandle& nh, robot::RobotModel model, const RosRobo
   }
   impl_ = std::make_unique<Impl>(nh, std::move(model), params);
   Impl& d = *impl_;
+  d.interrupt = &interrupt_requested;
   const RobotTopics& t = params.topics;
   d.cmd_vel = d.nh.advertise<geometry_msgs::Twist>(t.cmd_vel, 1);
   d.joint_command = d.nh.advertise<sensor_msgs::JointState>(t.joint_command, 1);
@@ -265,6 +347,7 @@ const std::string& RosRobot::base_frame() const { return impl_->base_frame; }
 
 robot::RobotScan RosRobot::take_scan(const data::TiltScanPattern& pattern) {
   Impl& d = *impl_;
+  const double t_scan = time();
   d.command(0.0, 0.0);
   robot::RobotScan out;
   out.T_base_sensor = d.model.T_base_sensor();
@@ -291,42 +374,24 @@ robot::RobotScan RosRobot::take_scan(const data::TiltScanPattern& pattern) {
   } else {
     const std::vector<robot::LineCommand> lines =
         robot::scan_lines(robot::scan_pattern_for(d.model.laser(), pattern), d.model);
-    sensor_msgs::JointState cmd;
-    cmd.name = {d.model.pan_joint().name, d.model.tilt_joint().name};
-    for (const robot::LineCommand& line : lines) {
-      cmd.header.stamp = ::ros::Time::now();
-      cmd.position = {line.pan, line.tilt};
-      d.joint_command.publish(cmd);
-      sensor_msgs::LaserScan::ConstPtr msg;
-      {
-        std::unique_lock<std::mutex> lock(d.mutex);
-        const double tol = d.params.joint_tolerance;
-        d.wait(lock,
-               [&] {
-                 return std::abs(wrap(d.pan - line.pan)) <= tol &&
-                        std::abs(d.tilt - line.tilt) <= tol;
-               },
-               "the laser joints at pan " + std::to_string(line.pan) + ", tilt " +
-                   std::to_string(line.tilt) + " rad on '" + d.joints_sub.getTopic() + "'");
-        // The first line measured once the joints were there.
-        const ::ros::Time there = d.joints_stamp;
-        d.lines.clear();
-        d.wait(lock,
-               [&] {
-                 for (const auto& l : d.lines) {
-                   if (l->header.stamp > there) return (msg = l), true;
-                 }
-                 return false;
-               },
-               "a laser line on '" + d.scan_sub.getTopic() + "'");
-      }
-      const Eigen::Isometry3d T_base_laser =
-          d.lookup(d.base_frame, msg->header.frame_id, msg->header.stamp);
-      append_line_points(*msg, (T_sensor_base * T_base_laser).cast<float>(),
-                         d.model.laser().min_range, d.model.laser().max_range, points);
-      stamp = msg->header.stamp.toSec();
+    // The lines come pan-major: one tilt sweep per pan angle. Each sweep is driven as a real
+    // nodding laser is: to its first tilt at full speed, then on to its last at the speed that
+    // gives one line per tilt step, placing every line measured on the way by tf at its stamp.
+    const double line_rate = d.model.laser().update_rate;
+    std::size_t first = 0;
+    while (first < lines.size()) {
+      std::size_t last = first;
+      while (last + 1 < lines.size() && lines[last + 1].pan == lines[first].pan) ++last;
+      const double span = lines[last].tilt - lines[first].tilt;
+      const double tilt_speed =
+          last > first ? std::abs(span) / static_cast<double>(last - first) * line_rate : 0.0;
+      d.sweep(lines[first].pan, lines[first].tilt, lines[last].tilt, tilt_speed, T_sensor_base,
+            points, stamp);
+      first = last + 1;
     }
   }
+  ROS_DEBUG("strata: scan of %zu points took %.2f s of robot time", points.size(),
+            time() - t_scan);
   out.scan.points = std::move(points);
   out.T_odom_base = d.odometry_now();
   out.scan.T_world_sensor = out.T_odom_base * out.T_base_sensor;

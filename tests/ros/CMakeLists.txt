@@ -43,3 +43,11 @@ if(TARGET strata)
             SRC=${PROJECT_SOURCE_DIR} bash ${CMAKE_CURRENT_SOURCE_DIR}/build_map_rosbag_cli_test.sh)
   set_tests_properties(cli.build_map_rosbag PROPERTIES LABELS ros TIMEOUT 600)
 endif()
+
+# The shipped launch file through roslaunch (ros/launch/sim_explore.launch).
+if(TARGET strata_sim_node AND TARGET strata_explore_node)
+  add_test(NAME ros.roslaunch
+    COMMAND ${CMAKE_COMMAND} -E env PACKAGE_PATH=${PROJECT_BINARY_DIR}/ros_package
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/roslaunch_test.sh)
+  set_tests_properties(ros.roslaunch PROPERTIES LABELS ros TIMEOUT 700)
+endif()

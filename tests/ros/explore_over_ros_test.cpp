@@ -3,6 +3,7 @@
 // the direct run (the same loop on the simulator in-process) covers, within a small margin.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -198,6 +199,41 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
   EXPECT_GE(ros_coverage, 0.9);
   EXPECT_NEAR(ros_coverage, direct_coverage, 0.05)
       << "over ROS " << ros_coverage << ", direct " << direct_coverage;
+}
+
+TEST(ExploreOverRos, CtrlCWritesWhatWasExploredAndExitsNonZero) {
+  const auto dir = strata::test::temp_dir("explore_over_ros_sigint");
+  const std::string world = strata::test::write_world(dir, "two_rooms.sdf",
+                                                      strata::test::two_rooms_models());
+  ::ros::NodeHandle nh("/sigint");
+  nh.setParam("/use_sim_time", true);
+  nh.setParam("robot_description", read_text(strata::test::pioneer_urdf()));
+  std::atomic<int> maps{0};
+  const ::ros::Subscriber sub = nh.subscribe<sensor_msgs::PointCloud2>(
+      "/sigint/explore/map", 2, [&](const auto&) { ++maps; });
+  ::ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const std::string out = (dir / "out").string();
+  test::NodeProcess sim(STRATA_SIM_NODE,
+                        {"__ns:=/sigint", "__name:=sim", "_world:=" + world, "_start_x:=-1.0",
+                         "_real_time_factor:=20", "_cmd_vel_timeout:=2.0"},
+                        dir / "sim.log");
+  test::NodeProcess explore(STRATA_EXPLORE_NODE,
+                            {"__ns:=/sigint", "__name:=explore", "_out:=" + out,
+                             "_events_topic:=/sigint/sim/events"},
+                            dir / "explore.log");
+  for (const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
+       maps == 0 && std::chrono::steady_clock::now() < until;) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_GT(maps, 0) << explore.log();
+  const int code = explore.stop();  // SIGINT, as Ctrl-C
+  EXPECT_EQ(code, 1) << explore.log();
+  const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  EXPECT_EQ(summary["terminated_reason"], "interrupted") << summary.dump(2);
+  EXPECT_GE(summary["scans"].get<int>(), 1);
+  EXPECT_TRUE(std::filesystem::is_regular_file(out + "/map.mls"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(out + "/trajectory.tum"));
 }
 
 TEST(ExploreOverRos, AMissingRobotDescriptionIsOneLineAndNoHang) {

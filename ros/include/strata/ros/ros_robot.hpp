@@ -1,7 +1,9 @@
 #pragma once
 /// @file A robot::Robot over ROS 1 topics and tf (contract.hpp): a real robot, or strata_sim_node.
 
+#include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <strata/robot/robot.hpp>
 #include <strata/ros/contract.hpp>
@@ -41,6 +43,12 @@ struct RosRobotParams {
 /// Empty when usable, otherwise a one-line description of the first bad value.
 std::string validate(const RosRobotParams& params);
 
+/// A wait for the robot ended by RosRobot::interrupt_requested.
+class RobotInterrupted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The robot model from a URDF on the parameter server, as ROS robots publish it.
 /// @throws std::runtime_error naming the parameter when it is missing or not a string, and the
 /// model loader's one-line error when the URDF is not of DESIGN.md section 6's shape.
@@ -72,6 +80,10 @@ class RosRobot final : public robot::Robot {
   /// events topic. @throws std::runtime_error when odometry stops arriving.
   robot::FollowResult follow_segment(const Eigen::Vector2d& goal_odom,
                                      robot::Direction direction) override;
+
+  /// Asked while waiting for messages; true ends the wait with RobotInterrupted (a node's
+  /// Ctrl-C, when the robot behind the topics may be gone already).
+  std::function<bool()> interrupt_requested;
 
   /// The base frame in use (params.frames.base, or the URDF's root link).
   const std::string& base_frame() const;
