@@ -3,12 +3,11 @@
 // candidates, the chosen viewpoint and the planned path are published latched after every scan
 // and decision, map -> odom on tf from the localization. Services ~pause, ~resume and ~save_map.
 // When the run ends it writes map.mls, map.ply, trajectory.tum and summary.json to ~out.
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/TransformStamped.h>
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
 #include <tf2_ros/transform_broadcaster.h>
-
-#include <geometry_msgs/PoseStamped.h>
-#include <geometry_msgs/TransformStamped.h>
 
 #include <cstdio>
 #include <exception>
@@ -50,11 +49,24 @@ ros::RosRobotParams robot_params(::ros::NodeHandle& pnh) {
   return p;
 }
 
-const std::set<std::string> kNodeKeys{
-    "config",     "strategy",     "alpha",      "seed",         "max_scans",
-    "out",        "force",        "scan_mode",  "odometry_from_topic", "events_topic",
-    "speed",      "turn_rate",    "message_timeout", "stall_time", "map_frame",
-    "odom_frame", "base_frame",   "exit_when_done"};
+const std::set<std::string> kNodeKeys{"config",
+                                      "strategy",
+                                      "alpha",
+                                      "seed",
+                                      "max_scans",
+                                      "out",
+                                      "force",
+                                      "scan_mode",
+                                      "odometry_from_topic",
+                                      "events_topic",
+                                      "speed",
+                                      "turn_rate",
+                                      "message_timeout",
+                                      "stall_time",
+                                      "map_frame",
+                                      "odom_frame",
+                                      "base_frame",
+                                      "exit_when_done"};
 
 struct Publishers {
   ::ros::Publisher map, markers, frontiers, candidates, viewpoint, path;
@@ -82,7 +94,8 @@ struct Publishers {
     markers.publish(boxes);
   }
   void publish_decision(const exploration::Explorer& e, const exploration::DecisionEvent& d) {
-    sensor_msgs::PointCloud2 f = ros::frontier_cloud(e.pipeline().map(), d.decision_data->frontiers);
+    sensor_msgs::PointCloud2 f =
+        ros::frontier_cloud(e.pipeline().map(), d.decision_data->frontiers);
     stamp(f);
     frontiers.publish(f);
     sensor_msgs::PointCloud2 c = ros::candidate_cloud(*d.decision_data);
@@ -198,8 +211,7 @@ int run_node(int argc, char** argv) {
            result.detail.c_str(), result.scans, result.distance, options.out.c_str());
   const bool failed = result.terminated_reason == "interrupted" ||
                       result.terminated_reason == "robot error" ||
-                      result.terminated_reason == "fall" ||
-                      result.terminated_reason == "collision";
+                      result.terminated_reason == "fall" || result.terminated_reason == "collision";
   if (!param(pnh, "exit_when_done", true)) {
     // Keep the latched map and the services up until shut down.
     while (::ros::ok() && !InterruptRequest::requested()) {

@@ -42,7 +42,8 @@ void write_explore_node_outputs(const std::string& dir, const exploration::Explo
   data::write_tum((out / "trajectory.tum").string(), estimate);
   const auto& ds = r.decision_seconds;
   const double mean =
-      ds.empty() ? 0.0 : std::accumulate(ds.begin(), ds.end(), 0.0) / static_cast<double>(ds.size());
+      ds.empty() ? 0.0
+                 : std::accumulate(ds.begin(), ds.end(), 0.0) / static_cast<double>(ds.size());
   const nlohmann::json j{
       {"terminated_reason", r.terminated_reason},
       {"detail", r.detail},

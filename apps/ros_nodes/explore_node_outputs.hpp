@@ -1,10 +1,11 @@
 #pragma once
 /// @file What strata_explore_node writes: the map (map.mls, map.ply), the estimated trajectory
-/// (trajectory.tum, one pose per scan in the map frame, stamped with the scans' robot times) and summary.json; every file atomically.
-/// With no ground truth on a real robot there is no coverage, map error or APE in the summary.
+/// (trajectory.tum, one pose per scan in the map frame, stamped with the scans' robot times) and
+/// summary.json; every file atomically. With no ground truth on a real robot there is no coverage,
+/// map error or APE in the summary.
 
-#include <string>
 #include <strata/exploration/explorer.hpp>
+#include <string>
 #include <vector>
 
 #include "config/stack_config.hpp"

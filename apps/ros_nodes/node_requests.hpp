@@ -12,8 +12,8 @@
 #include <condition_variable>
 #include <functional>
 #include <mutex>
-#include <string>
 #include <strata/exploration/explorer.hpp>
+#include <string>
 
 namespace strata::apps {
 

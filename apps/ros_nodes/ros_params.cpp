@@ -71,7 +71,8 @@ void apply_ros_params(::ros::NodeHandle& pnh, const std::set<std::string>& node_
   std::set<std::string> seen;
   for (const std::string& full : names) {
     if (full.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string key = full.substr(prefix.size(), full.find('/', prefix.size()) - prefix.size());
+    const std::string key =
+        full.substr(prefix.size(), full.find('/', prefix.size()) - prefix.size());
     if (!seen.insert(key).second) continue;
     if (node_keys.count(key)) continue;
     if (!sections.count(key)) {

@@ -4,9 +4,10 @@
 /// configuration does (config/stack_config.hpp) and are loaded by the same code, so unknown
 /// keys, wrong types and invalid values give the same one-line errors.
 
+#include <xmlrpcpp/XmlRpcValue.h>
+
 #include <set>
 #include <string>
-#include <xmlrpcpp/XmlRpcValue.h>
 
 #include "config/stack_config.hpp"
 

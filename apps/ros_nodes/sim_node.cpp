@@ -40,7 +40,8 @@ double yaw_of(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), 
 }  // namespace
 
 void SimNode::Joint::step(double dt) {
-  const double v = commanded_velocity > 0.0 ? std::min(commanded_velocity, max_velocity) : max_velocity;
+  const double v =
+      commanded_velocity > 0.0 ? std::min(commanded_velocity, max_velocity) : max_velocity;
   const double delta = std::clamp(target - position, -v * dt, v * dt);
   position += delta;
   velocity = delta / dt;

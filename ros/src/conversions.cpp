@@ -21,8 +21,8 @@ Eigen::Quaterniond checked_rotation(const Quaternion& q, const char* what) {
   const Eigen::Quaterniond r(q.w, q.x, q.y, q.z);
   const double n = r.norm();
   if (!std::isfinite(n) || n < 1e-6) {
-    throw std::invalid_argument(std::string(what) + ": orientation is not a rotation (|q| = " +
-                                std::to_string(n) + ")");
+    throw std::invalid_argument(
+        std::string(what) + ": orientation is not a rotation (|q| = " + std::to_string(n) + ")");
   }
   return r.normalized();
 }

@@ -37,15 +37,14 @@ sensor_msgs::PointCloud2 map_cloud(const mapping::MlsMap& map,
       const mapping::PatchRef ref{c, i};
       std::optional<float> t;
       if (traversability) t = traversability->value(ref);
-      v.insert(v.end(), {static_cast<float>(xy.x()), static_cast<float>(xy.y()), p.mean, p.depth,
-                         p.variance, t ? *t : NAN, state_value(layer, ref),
-                         p.is_vertical() ? 1.0f : 0.0f});
+      v.insert(v.end(),
+               {static_cast<float>(xy.x()), static_cast<float>(xy.y()), p.mean, p.depth, p.variance,
+                t ? *t : NAN, state_value(layer, ref), p.is_vertical() ? 1.0f : 0.0f});
     }
   });
-  sensor_msgs::PointCloud2 cloud =
-      make_cloud({{"x"}, {"y"}, {"z"}, {"depth"}, {"variance"}, {"traversability"}, {"state"},
-                  {"vertical"}},
-                 v);
+  sensor_msgs::PointCloud2 cloud = make_cloud(
+      {{"x"}, {"y"}, {"z"}, {"depth"}, {"variance"}, {"traversability"}, {"state"}, {"vertical"}},
+      v);
   cloud.is_dense = false;  // NaN fields
   return cloud;
 }
@@ -127,10 +126,10 @@ sensor_msgs::PointCloud2 candidate_cloud(const exploration::Decision& decision) 
   for (std::size_t i = 0; i < decision.evaluated.size(); ++i) {
     const exploration::Evaluation& e = decision.evaluated[i];
     const Eigen::Vector3d& s = decision.candidates.candidates[e.candidate].sensor;
-    v.insert(v.end(), {static_cast<float>(s.x()), static_cast<float>(s.y()),
-                       static_cast<float>(s.z()), static_cast<float>(e.gain),
-                       static_cast<float>(e.cost), static_cast<float>(e.utility),
-                       decision.chosen && *decision.chosen == i ? 1.0f : 0.0f});
+    v.insert(v.end(),
+             {static_cast<float>(s.x()), static_cast<float>(s.y()), static_cast<float>(s.z()),
+              static_cast<float>(e.gain), static_cast<float>(e.cost), static_cast<float>(e.utility),
+              decision.chosen && *decision.chosen == i ? 1.0f : 0.0f});
   }
   return make_cloud({{"x"}, {"y"}, {"z"}, {"gain"}, {"cost"}, {"utility"}, {"chosen"}}, v);
 }

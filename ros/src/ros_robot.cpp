@@ -1,38 +1,35 @@
-#include <ros/callback_queue.h>
-#include <ros/ros.h>
-#include <tf2_ros/buffer.h>
-#include <tf2_ros/transform_listener.h>
-
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
+#include <ros/callback_queue.h>
+#include <ros/ros.h>
 #include <sensor_msgs/JointState.h>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/String.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
 #include <deque>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <thread>
-#include <optional>
-#include <algorithm>
 #include <strata/robot/scan_pattern.hpp>
 #include <strata/ros/conversions.hpp>
 #include <strata/ros/ros_robot.hpp>
 #include <strata/ros/scan_messages.hpp>
+#include <thread>
 
 namespace strata::ros {
 
 namespace {
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
-double yaw_of(const Eigen::Isometry3d& T) {
-  return std::atan2(T.linear()(1, 0), T.linear()(0, 0));
-}
+double yaw_of(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), T.linear()(0, 0)); }
 bool positive(double v) { return std::isfinite(v) && v > 0.0; }
 
 }  // namespace
@@ -53,8 +50,10 @@ std::string validate(const RosRobotParams& p) {
     if (s->empty()) return "the cmd_vel, joint_command and joint_states topics must be named";
   }
   if (p.odometry_from_topic && t.odom.empty()) return "odometry from a topic needs its name";
-  if (p.scan_mode == ScanMode::lines && t.scan.empty()) return "scan mode 'lines' needs a scan topic";
-  if (p.scan_mode == ScanMode::cloud && t.cloud.empty()) return "scan mode 'cloud' needs a cloud topic";
+  if (p.scan_mode == ScanMode::lines && t.scan.empty())
+    return "scan mode 'lines' needs a scan topic";
+  if (p.scan_mode == ScanMode::cloud && t.cloud.empty())
+    return "scan mode 'cloud' needs a cloud topic";
   if (p.frames.odom.empty()) return "the odom frame must be named";
   return {};
 }
@@ -129,8 +128,8 @@ struct RosRobot::Impl {
       if (!::ros::ok()) throw std::runtime_error("ROS shut down while waiting for " + what);
       check_interrupt(what);
       // Woken by every message; the 0.1 s bound keeps an interrupt from waiting for the timeout.
-      const auto step = std::min(until, std::chrono::steady_clock::now() +
-                                            std::chrono::milliseconds(100));
+      const auto step =
+          std::min(until, std::chrono::steady_clock::now() + std::chrono::milliseconds(100));
       if (changed.wait_until(lock, step) == std::cv_status::timeout && !ready() &&
           std::chrono::steady_clock::now() >= until) {
         std::ostringstream s;
@@ -196,9 +195,10 @@ struct RosRobot::Impl {
     ::ros::Time start;
     {
       std::unique_lock<std::mutex> lock(mutex);
-      wait(lock, [&] { return joints_at(pan_target, tilt_from); },
-           joints_what + " at pan " + std::to_string(pan_target) + ", tilt " +
-               std::to_string(tilt_from) + " rad");
+      wait(
+          lock, [&] { return joints_at(pan_target, tilt_from); },
+          joints_what + " at pan " + std::to_string(pan_target) + ", tilt " +
+              std::to_string(tilt_from) + " rad");
       start = joints_stamp;
       lines.clear();
       collecting = true;
@@ -211,9 +211,10 @@ struct RosRobot::Impl {
       {
         std::unique_lock<std::mutex> lock(mutex);
         try {
-          wait(lock, [&] { return !lines.empty(); },
-               "a laser line on '" + scan_sub.getTopic() + "' while " + joints_what +
-                   " sweep to tilt " + std::to_string(tilt_to) + " rad");
+          wait(
+              lock, [&] { return !lines.empty(); },
+              "a laser line on '" + scan_sub.getTopic() + "' while " + joints_what +
+                  " sweep to tilt " + std::to_string(tilt_to) + " rad");
         } catch (...) {
           collecting = false;
           throw;
@@ -294,7 +295,8 @@ struct RosRobot::Impl {
       return seen + 1;
     }
     std::unique_lock<std::mutex> lock(mutex);
-    wait(lock, [&] { return odom_count > seen; }, "odometry on '" + odom_sub.getTopic() + "'");
+    wait(
+        lock, [&] { return odom_count > seen; }, "odometry on '" + odom_sub.getTopic() + "'");
     return odom_count;
   }
 };
@@ -324,12 +326,14 @@ RosRobot::RosRobot(::ros::NodeHandle& nh, robot::RobotModel model, const RosRobo
 
   std::unique_lock<std::mutex> lock(d.mutex);
   if (params.odometry_from_topic) {
-    d.wait(lock, [&] { return d.odom_count > 0; },
-           "odometry on '" + d.odom_sub.getTopic() + "' (nav_msgs/Odometry)");
+    d.wait(
+        lock, [&] { return d.odom_count > 0; },
+        "odometry on '" + d.odom_sub.getTopic() + "' (nav_msgs/Odometry)");
   }
-  d.wait(lock, [&] { return std::isfinite(d.pan) && std::isfinite(d.tilt); },
-         "joint states of '" + d.model.pan_joint().name + "' and '" + d.model.tilt_joint().name +
-             "' on '" + d.joints_sub.getTopic() + "'");
+  d.wait(
+      lock, [&] { return std::isfinite(d.pan) && std::isfinite(d.tilt); },
+      "joint states of '" + d.model.pan_joint().name + "' and '" + d.model.tilt_joint().name +
+          "' on '" + d.joints_sub.getTopic() + "'");
   lock.unlock();
   if (!params.odometry_from_topic) d.odometry_now();  // tf odom -> base arrives, or an error
 }
@@ -361,9 +365,10 @@ robot::RobotScan RosRobot::take_scan(const data::TiltScanPattern& pattern) {
     sensor_msgs::PointCloud2::ConstPtr cloud;
     {
       std::unique_lock<std::mutex> lock(d.mutex);
-      d.wait(lock, [&] { return d.cloud && d.cloud->header.stamp > asked; },
-             "a point cloud on '" + d.cloud_sub.getTopic() + "' after " +
-                 std::to_string(asked.toSec()) + " s");
+      d.wait(
+          lock, [&] { return d.cloud && d.cloud->header.stamp > asked; },
+          "a point cloud on '" + d.cloud_sub.getTopic() + "' after " +
+              std::to_string(asked.toSec()) + " s");
       cloud = d.cloud;
     }
     const Eigen::Isometry3d T_base_cloud =
@@ -386,12 +391,11 @@ robot::RobotScan RosRobot::take_scan(const data::TiltScanPattern& pattern) {
       const double tilt_speed =
           last > first ? std::abs(span) / static_cast<double>(last - first) * line_rate : 0.0;
       d.sweep(lines[first].pan, lines[first].tilt, lines[last].tilt, tilt_speed, T_sensor_base,
-            points, stamp);
+              points, stamp);
       first = last + 1;
     }
   }
-  ROS_DEBUG("strata: scan of %zu points took %.2f s of robot time", points.size(),
-            time() - t_scan);
+  ROS_DEBUG("strata: scan of %zu points took %.2f s of robot time", points.size(), time() - t_scan);
   out.scan.points = std::move(points);
   out.T_odom_base = d.odometry_now();
   out.scan.T_world_sensor = out.T_odom_base * out.T_base_sensor;
@@ -413,8 +417,8 @@ robot::FollowResult RosRobot::follow_segment(const Eigen::Vector2d& goal_odom,
   const Eigen::Isometry3d T0 = d.odometry_now();
   const Eigen::Vector2d start = T0.translation().head<2>();
   const double length = (goal_odom - start).norm();
-  const Eigen::Vector2d along = length > 1e-9 ? Eigen::Vector2d((goal_odom - start) / length)
-                                              : Eigen::Vector2d::UnitX();
+  const Eigen::Vector2d along =
+      length > 1e-9 ? Eigen::Vector2d((goal_odom - start) / length) : Eigen::Vector2d::UnitX();
   // Facing the goal (forward) or turning the rear to it (backward).
   const double heading = std::atan2(sign * along.y(), sign * along.x());
   Eigen::Vector2d last = start;

@@ -1,9 +1,9 @@
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
-#include <string>
 #include <strata/ros/cloud_points.hpp>
 #include <strata/ros/scan_messages.hpp>
+#include <string>
 
 namespace strata::ros {
 
@@ -40,8 +40,8 @@ sensor_msgs::PointCloud2 make_cloud(const std::vector<CloudField>& fields,
                                     const std::vector<float>& values) {
   if (fields.empty() || values.size() % fields.size() != 0) {
     throw std::invalid_argument("make_cloud: " + std::to_string(values.size()) +
-                                " values are not whole points of " +
-                                std::to_string(fields.size()) + " fields");
+                                " values are not whole points of " + std::to_string(fields.size()) +
+                                " fields");
   }
   sensor_msgs::PointCloud2 c;
   for (std::size_t i = 0; i < fields.size(); ++i) {

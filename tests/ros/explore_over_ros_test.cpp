@@ -2,6 +2,8 @@
 // master of the test's own. The run must end by itself with the map published, and cover what
 // the direct run (the same loop on the simulator in-process) covers, within a small margin.
 #include <gtest/gtest.h>
+#include <sensor_msgs/PointCloud2.h>
+#include <std_srvs/Trigger.h>
 
 #include <atomic>
 #include <cmath>
@@ -9,15 +11,13 @@
 #include <iterator>
 #include <mutex>
 #include <nlohmann/json.hpp>
-#include <sensor_msgs/PointCloud2.h>
-#include <std_srvs/Trigger.h>
-#include <thread>
 #include <strata/exploration/coverage.hpp>
 #include <strata/exploration/explorer.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/sim/ground_truth.hpp>
 #include <strata/sim/simulated_robot.hpp>
 #include <strata/sim/world.hpp>
+#include <thread>
 #include <unordered_map>
 
 #include "explore/explore_run.hpp"
@@ -40,7 +40,8 @@ std::string read_text(const std::string& path) {
 /// Explored patch tops of a published map cloud, by cell.
 class PublishedMap {
  public:
-  PublishedMap(const sensor_msgs::PointCloud2& cloud, double resolution) : grid_(params(resolution)) {
+  PublishedMap(const sensor_msgs::PointCloud2& cloud, double resolution)
+      : grid_(params(resolution)) {
     int x = -1, y = -1, z = -1, state = -1;
     for (const auto& f : cloud.fields) {
       const int o = static_cast<int>(f.offset);
@@ -88,8 +89,8 @@ class PublishedMap {
 
 TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
   const auto dir = strata::test::temp_dir("explore_over_ros");
-  const std::string world = strata::test::write_world(dir, "two_rooms.sdf",
-                                                      strata::test::two_rooms_models());
+  const std::string world =
+      strata::test::write_world(dir, "two_rooms.sdf", strata::test::two_rooms_models());
   const std::string urdf_path = strata::test::pioneer_urdf();
   const robot::RobotModel model = robot::load_robot_model(urdf_path);
   const double start_x = -1.0, start_y = 0.0;
@@ -135,15 +136,15 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
       });
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
-  test::NodeProcess sim(STRATA_SIM_NODE,
-                        {"__name:=sim", "_world:=" + world, "_start_x:=" + std::to_string(start_x),
-                         "_start_y:=" + std::to_string(start_y), "_real_time_factor:=20",
-                         "_cmd_vel_timeout:=2.0"},
-                        dir / "sim.log");
-  test::NodeProcess explore(STRATA_EXPLORE_NODE,
-                            {"__name:=explore", "_out:=" + out, "_force:=true",
-                             "_events_topic:=/sim/events"},
-                            dir / "explore.log");
+  test::NodeProcess sim(
+      STRATA_SIM_NODE,
+      {"__name:=sim", "_world:=" + world, "_start_x:=" + std::to_string(start_x),
+       "_start_y:=" + std::to_string(start_y), "_real_time_factor:=20", "_cmd_vel_timeout:=2.0"},
+      dir / "sim.log");
+  test::NodeProcess explore(
+      STRATA_EXPLORE_NODE,
+      {"__name:=explore", "_out:=" + out, "_force:=true", "_events_topic:=/sim/events"},
+      dir / "explore.log");
   // Pause once the first map is out: no scan while paused, the map saved on request, then on.
   const auto wall_until = [](int seconds) {
     return std::chrono::steady_clock::now() + std::chrono::seconds(seconds);
@@ -203,8 +204,8 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
 
 TEST(ExploreOverRos, CtrlCWritesWhatWasExploredAndExitsNonZero) {
   const auto dir = strata::test::temp_dir("explore_over_ros_sigint");
-  const std::string world = strata::test::write_world(dir, "two_rooms.sdf",
-                                                      strata::test::two_rooms_models());
+  const std::string world =
+      strata::test::write_world(dir, "two_rooms.sdf", strata::test::two_rooms_models());
   ::ros::NodeHandle nh("/sigint");
   nh.setParam("/use_sim_time", true);
   nh.setParam("robot_description", read_text(strata::test::pioneer_urdf()));
@@ -218,10 +219,10 @@ TEST(ExploreOverRos, CtrlCWritesWhatWasExploredAndExitsNonZero) {
                         {"__ns:=/sigint", "__name:=sim", "_world:=" + world, "_start_x:=-1.0",
                          "_real_time_factor:=20", "_cmd_vel_timeout:=2.0"},
                         dir / "sim.log");
-  test::NodeProcess explore(STRATA_EXPLORE_NODE,
-                            {"__ns:=/sigint", "__name:=explore", "_out:=" + out,
-                             "_events_topic:=/sigint/sim/events"},
-                            dir / "explore.log");
+  test::NodeProcess explore(
+      STRATA_EXPLORE_NODE,
+      {"__ns:=/sigint", "__name:=explore", "_out:=" + out, "_events_topic:=/sigint/sim/events"},
+      dir / "explore.log");
   for (const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(120);
        maps == 0 && std::chrono::steady_clock::now() < until;) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -1,11 +1,12 @@
 // The parameter server onto the stack's parameter structs, through the YAML loader.
+#include "ros_nodes/ros_params.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
 
 #include "config/yaml_config.hpp"
 #include "ros/ros_environment.hpp"
-#include "ros_nodes/ros_params.hpp"
 
 namespace strata::apps {
 namespace {

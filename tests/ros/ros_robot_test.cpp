@@ -4,17 +4,17 @@
 // odometry, laser joints that go where they are told, a wall that stops it. What the robot
 // does over real topics, with known truth; the simulator behind the same topics is
 // strata_sim_node's test.
+#include <geometry_msgs/Twist.h>
 #include <gtest/gtest.h>
+#include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
+#include <sensor_msgs/JointState.h>
+#include <std_msgs/String.h>
 
 #include <atomic>
 #include <chrono>
 #include <cmath>
-#include <geometry_msgs/Twist.h>
 #include <mutex>
-#include <nav_msgs/Odometry.h>
-#include <sensor_msgs/JointState.h>
-#include <std_msgs/String.h>
 #include <strata/robot/robot_model.hpp>
 #include <strata/ros/conversions.hpp>
 #include <strata/ros/ros_robot.hpp>
@@ -57,12 +57,12 @@ class FakeBase {
       v_ = m->linear.x;
       w_ = m->angular.z;
     });
-    jcmd_ = nh_.subscribe<sensor_msgs::JointState>(ns + "/joint_command", 10,
-                                                    [this](const auto& m) {
-                                                      std::lock_guard<std::mutex> lock(mutex_);
-                                                      pan_ = m->position.at(0);
-                                                      tilt_ = m->position.at(1);
-                                                    });
+    jcmd_ =
+        nh_.subscribe<sensor_msgs::JointState>(ns + "/joint_command", 10, [this](const auto& m) {
+          std::lock_guard<std::mutex> lock(mutex_);
+          pan_ = m->position.at(0);
+          tilt_ = m->position.at(1);
+        });
     spinner_.start();
     thread_ = std::thread([this] { loop(); });
   }
@@ -126,8 +126,8 @@ TEST(RosRobot, DrivesASegmentToItsEndByOdometry) {
   FakeBase base("/drive", model);
   ::ros::NodeHandle nh;
   RosRobot robot(nh, model, params_for("/drive"));
-  const robot::FollowResult r = robot.follow_segment(Eigen::Vector2d(0.0, 0.6),
-                                                     robot::Direction::forward);
+  const robot::FollowResult r =
+      robot.follow_segment(Eigen::Vector2d(0.0, 0.6), robot::Direction::forward);
   EXPECT_EQ(r.reason, robot::StopReason::reached) << r.detail;
   EXPECT_NEAR(r.progress, 1.0, 0.05);
   const Eigen::Vector3d p = base.pose();
@@ -137,8 +137,8 @@ TEST(RosRobot, DrivesASegmentToItsEndByOdometry) {
   EXPECT_NEAR(r.distance, 0.6, 0.05);
   EXPECT_TRUE(r.T_odom_base.translation().isApprox(robot.odometry().translation(), 1e-2));
   // Backwards it keeps its heading and retraces the way.
-  const robot::FollowResult back = robot.follow_segment(Eigen::Vector2d(0.0, 0.0),
-                                                        robot::Direction::backward);
+  const robot::FollowResult back =
+      robot.follow_segment(Eigen::Vector2d(0.0, 0.0), robot::Direction::backward);
   EXPECT_EQ(back.reason, robot::StopReason::reached) << back.detail;
   EXPECT_NEAR(base.pose().y(), 0.0, 0.03);
   EXPECT_NEAR(base.pose().z(), M_PI / 2, 0.05);
@@ -149,8 +149,8 @@ TEST(RosRobot, AStallIsACollisionAndAnEventEndsTheSegmentWithItsReason) {
   FakeBase base("/stall", model, 0.3);
   ::ros::NodeHandle nh;
   RosRobot robot(nh, model, params_for("/stall"));
-  const robot::FollowResult r = robot.follow_segment(Eigen::Vector2d(1.0, 0.0),
-                                                     robot::Direction::forward);
+  const robot::FollowResult r =
+      robot.follow_segment(Eigen::Vector2d(1.0, 0.0), robot::Direction::forward);
   EXPECT_EQ(r.reason, robot::StopReason::collision);
   EXPECT_NE(r.detail.find("no progress"), std::string::npos) << r.detail;
   EXPECT_NEAR(r.progress, 0.3, 0.05);
@@ -159,8 +159,8 @@ TEST(RosRobot, AStallIsACollisionAndAnEventEndsTheSegmentWithItsReason) {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     base.report("fall: a wheel went over the edge of 'ledge'");
   });
-  const robot::FollowResult f = robot.follow_segment(Eigen::Vector2d(0.0, -2.0),
-                                                     robot::Direction::forward);
+  const robot::FollowResult f =
+      robot.follow_segment(Eigen::Vector2d(0.0, -2.0), robot::Direction::forward);
   reporter.join();
   EXPECT_EQ(f.reason, robot::StopReason::fall);
   EXPECT_NE(f.detail.find("ledge"), std::string::npos) << f.detail;

@@ -32,8 +32,8 @@ TEST(ScanMessages, LineReturnsLieAtTheirBeamAnglesAndInvalidOnesAreDropped) {
 
 TEST(ScanMessages, CloudWithExtraFieldsAndPaddingGivesItsFinitePoints) {
   sensor_msgs::PointCloud2 c =
-      make_cloud({{"intensity"}, {"x"}, {"y"}, {"z"}}, {7.0f, 1.0f, 2.0f, 3.0f,   //
-                                                        7.0f, NAN, 0.0f, 0.0f,    //
+      make_cloud({{"intensity"}, {"x"}, {"y"}, {"z"}}, {7.0f, 1.0f, 2.0f, 3.0f,     //
+                                                        7.0f, NAN, 0.0f, 0.0f,      //
                                                         7.0f, 0.0f, 0.0f, 40.0f});  // too far
   const Eigen::Isometry3f T(Eigen::Translation3f(10.0f, 0.0f, 0.0f));
   const std::vector<Eigen::Vector3f> pts = cloud_points(c, T, 0.1, 30.0);

@@ -8,7 +8,8 @@
 ///   publishes  odom          nav_msgs/Odometry      odom -> base, also on tf
 ///              joint_states  sensor_msgs/JointState the pan and tilt joints' positions
 ///              scan          sensor_msgs/LaserScan  one line of the tilting laser, in the laser's
-///                                                   link frame; tf gives base -> laser at its stamp
+///                                                   link frame; tf gives base -> laser at its
+///                                                   stamp
 ///              cloud         sensor_msgs/PointCloud2 (instead of scan lines) an assembled 3D scan
 ///   subscribes cmd_vel       geometry_msgs/Twist    linear.x [m/s], angular.z [rad/s]
 ///              joint_command sensor_msgs/JointState targets of the pan and tilt joints by name
@@ -44,7 +45,7 @@ ScanMode scan_mode_from_string(const std::string& text);
 struct Frames {
   std::string map = "map";
   std::string odom = "odom";
-  std::string base;  ///< Empty: the URDF's root link (base_link on most robots).
+  std::string base;             ///< Empty: the URDF's root link (base_link on most robots).
   std::string world = "world";  ///< The simulator's ground-truth frame.
 };
 

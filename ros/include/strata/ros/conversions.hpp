@@ -1,9 +1,10 @@
 #pragma once
 /// @file Eigen poses to and from ROS messages.
 
-#include <Eigen/Geometry>
 #include <geometry_msgs/Pose.h>
 #include <geometry_msgs/Transform.h>
+
+#include <Eigen/Geometry>
 
 namespace strata::ros {
 

@@ -3,13 +3,14 @@
 
 #include <nav_msgs/Path.h>
 #include <sensor_msgs/PointCloud2.h>
-#include <string>
+#include <visualization_msgs/MarkerArray.h>
+
 #include <strata/exploration/exploration_layer.hpp>
 #include <strata/exploration/viewpoint_selector.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/traversability.hpp>
+#include <string>
 #include <vector>
-#include <visualization_msgs/MarkerArray.h>
 
 namespace strata::ros {
 

@@ -4,9 +4,9 @@
 #include <functional>
 #include <memory>
 #include <stdexcept>
-#include <string>
 #include <strata/robot/robot.hpp>
 #include <strata/ros/contract.hpp>
+#include <string>
 
 namespace ros {
 class NodeHandle;
@@ -24,11 +24,11 @@ struct RosRobotParams {
   /// starts with "fall", "collision" or "too_steep" ends the segment with that reason
   /// (strata_sim_node's ~events; a real robot's cliff sensor or bumper). Empty: none.
   std::string events_topic;
-  double speed = 0.3;       ///< Commanded driving speed [m/s].
-  double turn_rate = 0.6;   ///< Commanded turning rate [rad/s].
-  double heading_gain = 2.0;     ///< Turn rate per heading error while driving [1/s].
-  double yaw_tolerance = 0.01;   ///< A turn in place ends this close to the heading [rad].
-  double goal_tolerance = 0.01;  ///< A segment ends this close to its end [m].
+  double speed = 0.3;              ///< Commanded driving speed [m/s].
+  double turn_rate = 0.6;          ///< Commanded turning rate [rad/s].
+  double heading_gain = 2.0;       ///< Turn rate per heading error while driving [1/s].
+  double yaw_tolerance = 0.01;     ///< A turn in place ends this close to the heading [rad].
+  double goal_tolerance = 0.01;    ///< A segment ends this close to its end [m].
   double joint_tolerance = 0.005;  ///< A laser joint counts as there within this [rad].
   /// A segment ends ("collision") when the robot moved or turned less than stall_distance /
   /// stall_angle in this much robot time while commanded [s].

@@ -1,9 +1,10 @@
 #pragma once
 /// @file Laser lines and point clouds from ROS messages into strata's points.
 
-#include <Eigen/Geometry>
 #include <sensor_msgs/LaserScan.h>
 #include <sensor_msgs/PointCloud2.h>
+
+#include <Eigen/Geometry>
 #include <vector>
 
 namespace strata::ros {
