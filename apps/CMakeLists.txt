@@ -33,7 +33,7 @@ add_library(strata_app_run STATIC
 )
 target_include_directories(strata_app_run PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_app_run PUBLIC strata_app_config strata::exploration strata::estimation
-  strata::mapping strata::sim strata::data PRIVATE strata::viewer nlohmann_json::nlohmann_json)
+  strata::mapping strata::sim strata::data nlohmann_json::nlohmann_json PRIVATE strata::viewer)
 # explore's defaults: the world and the robot shipped in data/.
 target_compile_definitions(strata_app_run PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # build-map --rosbag (issue 12) reads bags through strata::ros where ROS 1 is installed.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <nlohmann/json.hpp>
 #include <numeric>
@@ -78,8 +79,9 @@ std::string paths_json(const ExploreRun& run) {
 
 }  // namespace
 
-std::string explore_summary_json(const ExploreRun& run) {
-  const exploration::ExplorationResult& r = run.result;
+std::string result_summary_json(const exploration::ExplorationResult& r, std::size_t patches,
+                                const config::StackConfig& config,
+                                const std::function<void(nlohmann::json&)>& more) {
   const auto& ds = r.decision_seconds;
   const double mean =
       ds.empty() ? 0.0
@@ -92,11 +94,7 @@ std::string explore_summary_json(const ExploreRun& run) {
       {"viewpoints", r.viewpoints},
       {"scans", r.scans},
       {"decisions", r.decisions},
-      {"patches", run.scans.empty() ? 0 : run.scans.back().patches},
-      {"coverage", run.coverage},
-      {"reference_patches", run.reference_patches},
-      {"map_rmse_m", run.map_error.rmse},
-      {"map_error_matched_patches", run.map_error.matched},
+      {"patches", patches},
       {"falls", r.falls},
       {"collisions", r.collisions},
       {"replans", r.replans},
@@ -104,18 +102,29 @@ std::string explore_summary_json(const ExploreRun& run) {
       {"decision_seconds_mean", mean},
       {"decision_seconds_max", max},
       {"compute_seconds", r.compute_seconds},
-      {"wall_seconds", run.wall_seconds},
-      {"localization_ape_m", run.localization_ape},
-      {"world", run.options.world},
-      {"robot", run.options.robot},
-      {"strategy", exploration::to_string(run.config.exploration.utility.strategy)},
-      {"alpha", exploration::strategy_alpha(run.config.exploration.utility)},
-      {"seed", run.options.seed},
+      {"strategy", exploration::to_string(config.exploration.utility.strategy)},
+      {"alpha", exploration::strategy_alpha(config.exploration.utility)},
   };
   if (const auto peak = peak_memory_bytes()) j["peak_memory_bytes"] = *peak;
+  if (more) more(j);
   return j.dump(2) + "\n";
 }
 
+std::string explore_summary_json(const ExploreRun& run) {
+  return result_summary_json(
+      run.result, run.scans.empty() ? 0 : run.scans.back().patches, run.config,
+      [&](nlohmann::json& j) {
+        j["coverage"] = run.coverage;
+        j["reference_patches"] = run.reference_patches;
+        j["map_rmse_m"] = run.map_error.rmse;
+        j["map_error_matched_patches"] = run.map_error.matched;
+        j["wall_seconds"] = run.wall_seconds;
+        j["localization_ape_m"] = run.localization_ape;
+        j["world"] = run.options.world;
+        j["robot"] = run.options.robot;
+        j["seed"] = run.options.seed;
+      });
+}
 void write_explore_outputs(ExploreRun& run, const exploration::Explorer& explorer) {
   const std::filesystem::path out(run.options.out);
   const auto path = [&](const std::string& name) {

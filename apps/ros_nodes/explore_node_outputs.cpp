@@ -1,5 +1,7 @@
 #include "ros_nodes/explore_node_outputs.hpp"
 
+#include "explore/explore_outputs.hpp"
+
 #include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -40,29 +42,9 @@ void write_explore_node_outputs(const std::string& dir, const exploration::Explo
     estimate.poses.push_back(data::StampedPose::from(stamp, poses[k]));
   }
   data::write_tum((out / "trajectory.tum").string(), estimate);
-  const auto& ds = r.decision_seconds;
-  const double mean =
-      ds.empty() ? 0.0
-                 : std::accumulate(ds.begin(), ds.end(), 0.0) / static_cast<double>(ds.size());
-  const nlohmann::json j{
-      {"terminated_reason", r.terminated_reason},
-      {"detail", r.detail},
-      {"distance_m", r.distance},
-      {"viewpoints", r.viewpoints},
-      {"scans", r.scans},
-      {"decisions", r.decisions},
-      {"patches", explorer.pipeline().map().patch_count()},
-      {"falls", r.falls},
-      {"collisions", r.collisions},
-      {"replans", r.replans},
-      {"back_outs", r.back_outs},
-      {"decision_seconds_mean", mean},
-      {"decision_seconds_max", ds.empty() ? 0.0 : *std::max_element(ds.begin(), ds.end())},
-      {"compute_seconds", r.compute_seconds},
-      {"strategy", exploration::to_string(config.exploration.utility.strategy)},
-      {"alpha", exploration::strategy_alpha(config.exploration.utility)},
-  };
-  data::write_file_atomically((out / "summary.json").string(), j.dump(2) + "\n");
+  data::write_file_atomically(
+      (out / "summary.json").string(),
+      result_summary_json(r, explorer.pipeline().map().patch_count(), config));
 }
 
 }  // namespace strata::apps

@@ -6,24 +6,8 @@
 set -u
 : "${STRATA:?set STRATA to the strata binary}" "${CHECK:?set CHECK to check_outputs}" "${SRC:?set SRC to the source tree}"
 data="${STRATA_DATA_DIR:-${STRATA_DATA_DIR_DEFAULT:-}}"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0 failed=0
-
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
-
-expect() {  # expect NAME RC COMMAND...: exit code exactly RC; on failure one line on stderr
-  local name=$1 want=$2; shift 2
-  "$@" >"$work/out" 2>"$work/err"
-  local rc=$? lines
-  lines=$(grep -cv '^build-map: ' "$work/err")  # progress lines aside
-  if [ $rc -eq "$want" ] && { [ "$want" = 0 ] || [ "$lines" -eq 1 ]; }; then pass; else
-    fail "$name (exit $rc, want $want; stderr $lines lines)"; cat "$work/err"; fi
-}
-err_has() {  # err_has NAME TEXT: the last command's stderr holds TEXT
-  if grep -qF -- "$2" "$work/err"; then pass; else fail "$1: stderr lacks '$2'"; cat "$work/err"; fi
-}
+# shellcheck source=../apps/build_map_expect.sh
+source "$(dirname "$0")/build_map_expect.sh"
 
 # A drive through the foyer and the corridor of indoor.sdf: 10 scans.
 "$STRATA" sim drive --world "$SRC/data/worlds/indoor.sdf" --robot "$SRC/data/robots/pioneer2at.urdf" \

@@ -4,20 +4,8 @@
 # line. Prints "N passed, M failed" and exits non-zero on any failure.
 set -u
 : "${STRATA:?set STRATA to the strata binary}" "${TO_BAG:?set TO_BAG to scan_log_to_bag}" "${SRC:?set SRC to the source tree}"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-passed=0 failed=0
-pass() { passed=$((passed + 1)); }
-fail() { failed=$((failed + 1)); echo "FAIL: $*"; }
-expect() {  # expect NAME RC COMMAND...: exit code exactly RC; on failure one line on stderr
-  local name=$1 want=$2; shift 2
-  "$@" >"$work/out" 2>"$work/err"
-  local rc=$? lines
-  lines=$(grep -cv '^build-map: ' "$work/err")
-  if [ $rc -eq "$want" ] && { [ "$want" = 0 ] || [ "$lines" -eq 1 ]; }; then pass; else
-    fail "$name (exit $rc, want $want; stderr $lines lines)"; cat "$work/err"; fi
-}
-err_has() { if grep -qF -- "$2" "$work/err"; then pass; else fail "$1: stderr lacks '$2'"; cat "$work/err"; fi; }
+# shellcheck source=../apps/build_map_expect.sh
+source "$(dirname "$0")/../apps/build_map_expect.sh"
 patches() { sed -n 's/^  "patches": \([0-9]*\),$/\1/p' "$1/summary.json"; }
 
 "$STRATA" sim drive --world "$SRC/data/worlds/indoor.sdf" --robot "$SRC/data/robots/pioneer2at.urdf" \
