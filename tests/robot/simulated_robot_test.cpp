@@ -79,15 +79,16 @@ TEST(SimulatedRobot, TooSteepSlopeStopsTheRobot) {
   EXPECT_LT(res.distance, 3.5);
 }
 
+/// Ground with a 2 m deep pit at x in [3, 6].
+std::string pit_world() {
+  return test::write_world(test::temp_dir("simrobot"), "pit.sdf",
+                           test::aabb_model("ground_a", -5, -3, -2.2, 3, 3, 0) +
+                               test::aabb_model("ground_b", 6, -3, -2.2, 10, 3, 0) +
+                               test::aabb_model("pit_floor", 3, -3, -2.2, 6, 3, -2.0));
+}
+
 TEST(SimulatedRobot, DrivingIntoAnAbysmIsAFall) {
-  const auto dir = test::temp_dir("simrobot");
-  // Ground with a 2 m deep pit at x in [3, 6].
-  const std::string world =
-      test::write_world(dir, "pit.sdf",
-                        test::aabb_model("ground_a", -5, -3, -2.2, 3, 3, 0) +
-                            test::aabb_model("ground_b", 6, -3, -2.2, 10, 3, 0) +
-                            test::aabb_model("pit_floor", 3, -3, -2.2, 6, 3, -2.0));
-  const RayCaster rc(load_world(world));
+  const RayCaster rc(load_world(pit_world()));
   SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
   const robot::FollowResult res = r.follow_segment({8, 0});
   EXPECT_EQ(res.reason, robot::StopReason::fall) << res.detail;
@@ -294,13 +295,7 @@ TEST(SimulatedRobotVelocity, AWallStopsItWithACollisionAndItCanBackAway) {
 }
 
 TEST(SimulatedRobotVelocity, AnAbysmIsAFallAtTheEdge) {
-  const auto dir = test::temp_dir("simrobot");
-  const std::string world =
-      test::write_world(dir, "pit.sdf",
-                        test::aabb_model("ground_a", -5, -3, -2.2, 3, 3, 0) +
-                            test::aabb_model("ground_b", 6, -3, -2.2, 10, 3, 0) +
-                            test::aabb_model("pit_floor", 3, -3, -2.2, 6, 3, -2.0));
-  const RayCaster rc(load_world(world));
+  const RayCaster rc(load_world(pit_world()));
   SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
   const auto stop = drive_for(r, 0.3, 0.0, 20.0);
   ASSERT_TRUE(stop);
