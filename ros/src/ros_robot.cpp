@@ -92,6 +92,7 @@ struct RosRobot::Impl {
   std::uint64_t joints_count = 0;
   std::deque<sensor_msgs::LaserScan::ConstPtr> lines;
   bool collecting = false;  // a sweep is under way: keep the lines
+  ::ros::Time rested;       // when the last segment ended (0: none yet)
   sensor_msgs::PointCloud2::ConstPtr cloud;
   std::string event;
   std::uint64_t event_count = 0;
@@ -360,15 +361,16 @@ robot::RobotScan RosRobot::take_scan(const data::TiltScanPattern& pattern) {
   double stamp = 0.0;
 
   if (d.params.scan_mode == ScanMode::cloud) {
-    // The robot sweeps by itself; the scan is the first cloud that starts after it stopped.
-    const ::ros::Time asked = ::ros::Time::now();
+    // The robot sweeps by itself while it stands; the scan is the first cloud stamped after it
+    // came to rest under our commands (before the first segment: any cloud, the latched one of
+    // where it stands).
+    const ::ros::Time rested = d.rested;
     sensor_msgs::PointCloud2::ConstPtr cloud;
     {
       std::unique_lock<std::mutex> lock(d.mutex);
-      d.wait(
-          lock, [&] { return d.cloud && d.cloud->header.stamp > asked; },
-          "a point cloud on '" + d.cloud_sub.getTopic() + "' after " +
-              std::to_string(asked.toSec()) + " s");
+      d.wait(lock, [&] { return d.cloud && d.cloud->header.stamp > rested; },
+             "a point cloud on '" + d.cloud_sub.getTopic() + "' stamped after " +
+                 std::to_string(rested.toSec()) + " s (when the robot stopped)");
       cloud = d.cloud;
     }
     const Eigen::Isometry3d T_base_cloud =
@@ -431,6 +433,7 @@ robot::FollowResult RosRobot::follow_segment(const Eigen::Vector2d& goal_odom,
 
   auto finish = [&](robot::StopReason reason, std::string detail) {
     d.command(0.0, 0.0);
+    d.rested = ::ros::Time::now();
     r.reason = reason;
     r.detail = std::move(detail);
     r.T_odom_base = d.odometry_now();

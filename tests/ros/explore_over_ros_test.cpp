@@ -237,6 +237,34 @@ TEST(ExploreOverRos, CtrlCWritesWhatWasExploredAndExitsNonZero) {
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/trajectory.tum"));
 }
 
+TEST(ExploreOverRos, AssembledCloudsExploreTwoRoomsToTheEnd) {
+  // The robot sweeps by itself whenever it stands and publishes PointCloud2s (scan_mode cloud on
+  // both sides): every scan is the first cloud after the robot came to rest.
+  const auto dir = strata::test::temp_dir("explore_over_ros_cloud");
+  const std::string world = strata::test::write_world(dir, "two_rooms.sdf",
+                                                      strata::test::two_rooms_models());
+  ::ros::NodeHandle nh("/cloud_mode");
+  nh.setParam("/use_sim_time", true);
+  nh.setParam("robot_description", read_text(strata::test::pioneer_urdf()));
+  const std::string out = (dir / "out").string();
+  test::NodeProcess sim(STRATA_SIM_NODE,
+                        {"__ns:=/cloud_mode", "__name:=sim", "_world:=" + world,
+                         "_start_x:=-1.0", "_real_time_factor:=20", "_scan_mode:=cloud", "_cmd_vel_timeout:=2.0"},
+                        dir / "sim.log");
+  test::NodeProcess explore(STRATA_EXPLORE_NODE,
+                            {"__ns:=/cloud_mode", "__name:=explore", "_out:=" + out,
+                             "_scan_mode:=cloud", "_events_topic:=/cloud_mode/sim/events"},
+                            dir / "explore.log");
+  const std::optional<int> code = explore.wait_exit(std::chrono::minutes(3));
+  ASSERT_TRUE(code.has_value()) << explore.log();
+  EXPECT_EQ(*code, 0) << explore.log() << "\n--- sim ---\n" << sim.log();
+  const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  EXPECT_EQ(summary["terminated_reason"], "no candidates") << summary.dump(2);
+  EXPECT_EQ(summary["falls"], 0);
+  EXPECT_EQ(summary["collisions"], 0);
+  EXPECT_GT(summary["distance_m"].get<double>(), 3.0);  // through the door into the east room
+}
+
 TEST(ExploreOverRos, AMissingRobotDescriptionIsOneLineAndNoHang) {
   const auto dir = strata::test::temp_dir("explore_no_urdf");
   test::NodeProcess explore(STRATA_EXPLORE_NODE, {"__ns:=/lonely", "__name:=explore"},
