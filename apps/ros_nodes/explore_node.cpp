@@ -116,6 +116,10 @@ struct Publishers {
 
 int run_node(int argc, char** argv) {
   ::ros::init(argc, argv, "strata_explore", ::ros::init_options::NoSigintHandler);
+  if (!::ros::master::check()) {
+    throw std::runtime_error("no ROS master at " + ::ros::master::getURI() +
+                             " (start roscore, or set ROS_MASTER_URI)");
+  }
   ::ros::NodeHandle nh, pnh("~");
   const InterruptRequest interrupt;  // SIGINT/SIGTERM: finish the step, write, exit non-zero
   ::ros::AsyncSpinner spinner(1);
@@ -226,6 +230,10 @@ int run_node(int argc, char** argv) {
 }  // namespace strata::apps
 
 int main(int argc, char** argv) {
+  // Lines reach roslaunch's screen (a pipe) as they are written.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
+  // Without a master every parameter lookup would wait for one forever.
+  ::ros::master::setRetryTimeout(::ros::WallDuration(3.0));
   try {
     return strata::apps::run_node(argc, argv);
   } catch (const std::exception& e) {

@@ -4,6 +4,7 @@
 // (sim_node_config.hpp); without _robot the URDF is read from robot_description.
 // Other nodes run with /use_sim_time true: this node publishes /clock.
 
+#include <cstdio>
 #include <ros/ros.h>
 
 #include <algorithm>
@@ -24,6 +25,7 @@ std::string one_line(std::string text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);  // lines reach roslaunch's screen as written
   // Without a master, ros::init (it sets the _param:= arguments) and every parameter lookup
   // would wait for one forever: bounded while starting, unbounded again once it answered.
   ros::master::setRetryTimeout(ros::WallDuration(3.0));
