@@ -4,10 +4,10 @@
 // (sim_node_config.hpp); without _robot the URDF is read from robot_description.
 // Other nodes run with /use_sim_time true: this node publishes /clock.
 
-#include <cstdio>
 #include <ros/ros.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <exception>
 #include <string>
 
