@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <mutex>
@@ -197,6 +198,8 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
   const double ros_coverage = reference.coverage(
       [&](const Eigen::Vector3d& p, double tol) { return published.explored(p, tol); },
       T_map_world);
+  std::printf("coverage over ROS %.3f (%zu patches), direct %.3f\n", ros_coverage,
+              published.patches(), direct_coverage);
   EXPECT_GE(ros_coverage, 0.9);
   EXPECT_NEAR(ros_coverage, direct_coverage, 0.05)
       << "over ROS " << ros_coverage << ", direct " << direct_coverage;
