@@ -21,7 +21,8 @@ endif()
 if(TARGET strata_sim_node AND TARGET strata_explore_node)
   add_executable(ros_system_tests explore_over_ros_test.cpp)
   target_link_libraries(ros_system_tests PRIVATE strata::ros strata_app_run strata_app_config
-    strata::sim nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+    strata::sim nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main
+    topic_tools)  # ShapeShifter: subscribing to any type, to count messages
   target_include_directories(ros_system_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
   target_compile_definitions(ros_system_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     STRATA_DEFAULT_DATA_DIR="${STRATA_DEFAULT_DATA_DIR}"

@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <std_srvs/Trigger.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+#include <topic_tools/shape_shifter.h>
 
 #include <atomic>
 #include <cmath>
@@ -135,6 +138,22 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
         last_map = *m;
         ++maps;
       });
+  // Everything else the node publishes, counted.
+  std::atomic<int> markers{0}, frontiers{0}, candidates{0}, viewpoints{0}, paths{0};
+  std::vector<::ros::Subscriber> others;
+  for (const auto& [topic, n] : std::vector<std::pair<std::string, std::atomic<int>*>>{
+           {"/explore/map_markers", &markers},
+           {"/explore/frontiers", &frontiers},
+           {"/explore/candidates", &candidates},
+           {"/explore/viewpoint", &viewpoints},
+           {"/explore/path", &paths}}) {
+    std::atomic<int>* counter = n;
+    others.push_back(nh.subscribe<topic_tools::ShapeShifter>(
+        topic, 2,
+        [counter](const topic_tools::ShapeShifter::ConstPtr&) { ++*counter; }));
+  }
+  tf2_ros::Buffer tf_buffer;
+  tf2_ros::TransformListener tf_listener(tf_buffer);
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
   test::NodeProcess sim(
@@ -190,9 +209,17 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
   EXPECT_GE(summary["viewpoints"].get<int>(), 1);
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/map.mls"));
 
-  // The map was published after every scan, and the last one is the final map.
+  // The map was published after every scan, and the last one is the final map; the boxes, the
+  // frontiers, the candidates, the viewpoint, the path and map -> odom came too.
+  EXPECT_GE(markers, 1);
+  EXPECT_GE(frontiers, 1);
+  EXPECT_GE(candidates, 1);
+  EXPECT_GE(viewpoints, 1);
+  EXPECT_GE(paths, 1);
+  EXPECT_TRUE(tf_buffer._frameExists("map") && tf_buffer._frameExists("odom"))
+      << tf_buffer.allFramesAsString();
   std::lock_guard<std::mutex> lock(mutex);
-  EXPECT_GE(maps, 1);
+  EXPECT_GE(maps, summary["scans"].get<int>());
   const PublishedMap published(last_map, config.pipeline.map.resolution);
   EXPECT_EQ(published.patches(), summary["patches"].get<std::size_t>());
   const double ros_coverage = reference.coverage(
