@@ -32,6 +32,11 @@ PY
 port=$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
 export ROS_MASTER_URI="http://127.0.0.1:$port" ROS_IP=127.0.0.1 ROS_HOME="$work/ros_home"
 export ROS_PACKAGE_PATH="$PACKAGE_PATH${ROS_PACKAGE_PATH:+:$ROS_PACKAGE_PATH}"
+# The real-robot launch file parses and maps its arguments onto the node.
+roslaunch --dump-params strata explore.launch cmd_vel:=/base/cmd_vel speed:=0.5 > "$work/params" 2>&1 ||
+  { cat "$work/params" >&2; fail "explore.launch does not parse"; }
+grep -q '^/explore/speed: 0.5$' "$work/params" || { cat "$work/params" >&2; fail "explore.launch lost speed"; }
+
 set +e
 timeout 600 roslaunch -p "$port" strata sim_explore.launch world:="$work/closet.sdf" \
   real_time_factor:=20 out:="$work/out" > "$work/launch.log" 2>&1
