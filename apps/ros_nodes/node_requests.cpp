@@ -14,8 +14,16 @@ NodeRequests::NodeRequests(::ros::NodeHandle& pnh, Save save) : save_(std::move(
 }
 
 bool NodeRequests::on_pause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  res.success = !paused_.exchange(true);
-  res.message = res.success ? "paused at the next scan or decision" : "already paused";
+  if (paused_.exchange(true)) {
+    res.success = false;
+    res.message = "already paused";
+    return true;
+  }
+  // Answered once the loop stands at its safe point, so that the caller knows nothing moves.
+  std::unique_lock<std::mutex> lock(mutex_);
+  res.success = done_.wait_for(lock, std::chrono::seconds(120), [&] { return standing_; });
+  res.message = res.success ? "paused: the robot stands until ~resume"
+                            : "pause requested; the loop did not reach a safe point within 120 s";
   return true;
 }
 
@@ -56,11 +64,19 @@ void NodeRequests::serve_saves() {
 
 void NodeRequests::serve(const exploration::Explorer&) {
   serve_saves();
-  if (paused_) ROS_INFO("paused; call ~resume to go on");
+  if (!paused_) return;
+  ROS_INFO("paused; call ~resume to go on");
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    standing_ = true;
+    done_.notify_all();
+  }
   while (paused_ && ::ros::ok() && !InterruptRequest::requested()) {
     ::ros::WallDuration(0.05).sleep();
     serve_saves();
   }
+  std::lock_guard<std::mutex> lock(mutex_);
+  standing_ = false;
 }
 
 }  // namespace strata::apps

@@ -3,7 +3,8 @@
 /// arrive on the spinner's thread while the loop runs on the main thread, and the loop is not
 /// thread-safe, so a service call only records the request; the main thread serves it at its
 /// next safe point (after a scan, after a decision, between steps) and the caller waits for
-/// that. While paused the loop stays at its safe point: the robot stands, the services answer.
+/// that. While paused the loop stays at its safe point: the robot stands, the services answer;
+/// ~pause answers once it stands there.
 
 #include <ros/ros.h>
 #include <std_srvs/Trigger.h>
@@ -42,6 +43,7 @@ class NodeRequests {
   std::uint64_t asked_ = 0, served_ = 0;
   std::string answer_;
   bool answer_ok_ = false;
+  bool standing_ = false;  // the main thread waits in the pause
   ::ros::ServiceServer pause_, resume_, save_srv_;
 };
 

@@ -180,7 +180,8 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
   ASSERT_TRUE(::ros::service::waitForService("/explore/pause", 10000));
   ASSERT_TRUE(::ros::service::call("/explore/pause", pause)) << explore.log();
   EXPECT_TRUE(pause.response.success) << pause.response.message;
-  std::this_thread::sleep_for(std::chrono::seconds(3));  // reaches its safe point, then stands
+  // The answer came once the loop stood at its safe point: from here on nothing is scanned.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // a map in flight arrives
   int maps_paused;
   {
     std::lock_guard<std::mutex> lock(mutex);
