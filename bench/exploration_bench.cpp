@@ -198,6 +198,7 @@ int main(int argc, char** argv) {
     report["decision"] = {{"seconds", t_decide.best_s},
                           {"evaluated", decision.evaluated.size()},
                           {"gain_s", decision.seconds.gain},
+                          {"confirm_s", decision.seconds.confirm},
                           {"candidates_s", decision.seconds.candidates},
                           {"travel_s", decision.seconds.travel}};
     std::printf("frontier: %zu patches in %zu clusters (%.2f ms); travel costs %.1f ms\n",
@@ -205,8 +206,11 @@ int main(int argc, char** argv) {
                 t_costs.best_s * 1e3);
     std::printf("candidates: %zu from %zu frontier patches, %zu beams, in %.1f ms\n", candidates.candidates.size(),
                 candidates.stats.sources, candidates.stats.beams, t_cand.best_s * 1e3);
-    std::printf("one decision (%zu candidates evaluated): %.1f ms, of which gain %.1f ms\n\n",
-                decision.evaluated.size(), t_decide.best_s * 1e3, decision.seconds.gain * 1e3);
+    std::printf(
+        "one decision (%zu candidates evaluated): %.1f ms, of which gain %.1f ms, confirming the "
+        "sample %.1f ms\n\n",
+        decision.evaluated.size(), t_decide.best_s * 1e3, decision.seconds.gain * 1e3,
+        decision.seconds.confirm * 1e3);
 
     // 3. The layer after the last scan: from its delta, and recomputed in full.
     exploration::ExplorationLayer updated;

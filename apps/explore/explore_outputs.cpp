@@ -54,14 +54,16 @@ std::string decisions_csv(const ExploreRun& run) {
   std::ostringstream out;
   out << std::setprecision(9);
   out << "decision,scan,x,y,z,gain,cost,utility,candidates,seconds,evaluated,clusters,plan,message,"
-         "frontier_seconds,travel_seconds,candidate_seconds,gain_seconds,plan_seconds\n";
+         "frontier_seconds,travel_seconds,candidate_seconds,gain_seconds,plan_seconds,"
+         "confirm_seconds\n";
   for (const DecisionRow& r : run.decisions) {
     if (!r.chosen) continue;  // the last decision, which found nothing, is in summary.json
     out << r.decision << ',' << r.scan << ',' << r.viewpoint.x() << ',' << r.viewpoint.y() << ','
         << r.viewpoint.z() << ',' << r.gain << ',' << r.cost << ',' << r.utility << ','
         << r.candidates << ',' << r.seconds << ',' << r.evaluated << ',' << r.clusters << ','
         << csv_text(r.plan_status) << ',' << csv_text(r.plan_message) << ',' << r.frontier_s << ','
-        << r.travel_s << ',' << r.candidates_s << ',' << r.gain_s << ',' << r.plan_s << '\n';
+        << r.travel_s << ',' << r.candidates_s << ',' << r.gain_s << ',' << r.plan_s << ','
+        << r.confirm_s << '\n';
   }
   return out.str();
 }

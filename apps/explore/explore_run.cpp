@@ -165,6 +165,7 @@ ExploreRun run_explore(const ExploreOptions& options) {
     row.frontier_s = d.seconds.frontiers;
     row.travel_s = d.seconds.travel;
     row.candidates_s = d.seconds.candidates;
+    row.confirm_s = d.seconds.confirm;
     row.gain_s = d.seconds.gain;
     row.plan_s = std::max(0.0, e.seconds - d.seconds.total);
     if (d.chosen) {

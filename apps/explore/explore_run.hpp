@@ -56,8 +56,9 @@ struct DecisionRow {
   bool chosen = false;
   Eigen::Vector3d viewpoint = Eigen::Vector3d::Zero();
   double gain = 0, cost = 0, utility = 0, seconds = 0;
-  /// Of `seconds`: frontier clusters, travel costs, candidates, information gain, planning.
-  double frontier_s = 0, travel_s = 0, candidates_s = 0, gain_s = 0, plan_s = 0;
+  /// Of `seconds`: frontier clusters, travel costs, candidates, confirming the sample,
+  /// information gain, planning.
+  double frontier_s = 0, travel_s = 0, candidates_s = 0, confirm_s = 0, gain_s = 0, plan_s = 0;
   std::string plan_status, plan_message;
   std::vector<Eigen::Vector3d> path;
 };

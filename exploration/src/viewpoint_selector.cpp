@@ -217,12 +217,13 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
   const bool nearest = params_.utility.strategy == Strategy::nearest_frontier;
   const std::uint64_t seed = params_.candidates.seed + 0x9E3779B97F4A7C15ull * decision;
   const std::vector<std::size_t> picked = draw_sample(grid, out.candidates, nearest, seed);
+  out.seconds.confirm = seconds_since(t0);
   const std::vector<Candidate>& cands = out.candidates.candidates;
   if (picked.empty()) {
-    out.seconds.gain = seconds_since(t0);
     out.seconds.total = seconds_since(t_start);
     return out;
   }
+  t0 = std::chrono::steady_clock::now();
   for (const std::size_t i : picked) {
     Evaluation e;
     e.candidate = i;

@@ -41,6 +41,8 @@ struct Decision {
     double frontiers = 0.0;   ///< Clustering.
     double travel = 0.0;      ///< Patch graph and Dijkstra.
     double candidates = 0.0;  ///< Virtual beams, line of sight, unseen area.
+    /// Drawing the sample: each draw's line of sight and unseen area, and the footprint test.
+    double confirm = 0.0;
     double gain = 0.0;        ///< Information gain of the evaluated candidates.
     double total = 0.0;
   } seconds;
