@@ -1,0 +1,79 @@
+// The loop's parameters: validation, and the defaults fitted to a robot's size and sensor.
+#include <algorithm>
+#include <cmath>
+#include <strata/exploration/explorer.hpp>
+#include <string>
+
+namespace strata::exploration {
+
+std::string validate(const LoopParams& p) {
+  if (!(p.scan_interval >= 0.0) || !std::isfinite(p.scan_interval))
+    return "scan_interval must be finite and >= 0 (0: no scans on the way)";
+  if (!(p.explored_scan_interval >= 0.0) || !std::isfinite(p.explored_scan_interval))
+    return "explored_scan_interval must be finite and >= 0 (0: no scans on the way)";
+  if (p.max_scans < 1) return "max_scans must be >= 1, got " + std::to_string(p.max_scans);
+  if (p.max_decisions < 0)
+    return "max_decisions must be >= 0, got " + std::to_string(p.max_decisions);
+  if (!(p.useless_gain_ratio >= 0.0 && p.useless_gain_ratio <= 1.0))
+    return "useless_gain_ratio must be in [0, 1]";
+  if (!(p.blocked_radius >= 0.0) || !std::isfinite(p.blocked_radius))
+    return "blocked_radius must be finite and >= 0";
+  if (!(p.failed_radius >= 0.0) || !std::isfinite(p.failed_radius))
+    return "failed_radius must be finite and >= 0";
+  if (p.max_failures_per_decision < 1) return "max_failures_per_decision must be >= 1";
+  if (!(p.back_out_distance >= 0.0) || !std::isfinite(p.back_out_distance))
+    return "back_out_distance must be finite and >= 0 (0: never back out)";
+  if (p.max_back_outs < 0) return "max_back_outs must be >= 0";
+  if (!(p.stand_radius >= 0.0) || !std::isfinite(p.stand_radius))
+    return "stand_radius must be finite and >= 0";
+  return {};
+}
+
+std::string validate(const ExplorerParams& p) {
+  std::string problem = validate(p.exploration);
+  if (!problem.empty()) return "exploration." + problem;
+  problem = validate(p.loop);
+  if (!problem.empty()) return "loop." + problem;
+  problem = planning::validate(p.planner);
+  if (!problem.empty()) return "planner." + problem;
+  problem = estimation::validate(p.pipeline);
+  if (!problem.empty()) return "pipeline." + problem;
+  return {};
+}
+
+planning::Footprint footprint_of(const robot::RobotModel& model, const planning::Footprint& base) {
+  planning::Footprint f = base;
+  const robot::BodyBox& b = model.body();
+  f.length = 2.0 * std::max(std::abs(b.min.x()), std::abs(b.max.x()));
+  f.width = 2.0 * std::max(std::abs(b.min.y()), std::abs(b.max.y()));
+  f.robot_height = model.height();
+  return f;
+}
+
+planning::PlannerParams loop_planner_defaults() {
+  planning::PlannerParams p;
+  p.time_limit = 0.25;
+  return p;
+}
+
+ExplorerParams params_for(const robot::RobotModel& model, const ExplorerParams& base) {
+  ExplorerParams p = base;
+  p.planner.footprint = footprint_of(model, p.planner.footprint);
+  for (mapping::TraversabilityParams* t : {&p.planner.traversability, &p.pipeline.traversability}) {
+    t->robot_radius = 0.5 * p.planner.footprint.width;
+    t->robot_height = p.planner.footprint.robot_height;
+  }
+  p.pipeline.base_height = -model.ground_z();
+  // MCL refreshes its candidate patches as far as a change moves traversability.
+  p.pipeline.mcl.update_margin_cells =
+      std::max(p.pipeline.mcl.update_margin_cells,
+               mapping::change_reach(p.pipeline.traversability, p.pipeline.map.resolution));
+  return p;
+}
+
+ExplorerParams params_for(const robot::RobotModel& model) {
+  const ExplorerParams defaults;
+  return params_for(model, defaults);
+}
+
+}  // namespace strata::exploration
