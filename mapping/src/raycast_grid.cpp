@@ -36,7 +36,7 @@ void clip_axis(double o, double d, double lo, double hi, double& enter, double& 
 }  // namespace
 
 RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
-    : map_(&map), params_(params), revision_(map.revision()) {
+    : map_(&map), params_(params), revision_(map.revision()), height_bounds_(map.height_bounds()) {
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("RaycastGrid: " + problem);
   const auto bounds = map.tile_bounds();
@@ -163,7 +163,7 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
 
   RaycastResult result;
   std::uint32_t unknown = 0, visited = 0;
-  const auto hb = map_->height_bounds();
+  const auto& hb = height_bounds_;
 
   const double gx = origin.x() * inv_res, gy = origin.y() * inv_res;
   auto ix = static_cast<std::int32_t>(std::floor(gx));

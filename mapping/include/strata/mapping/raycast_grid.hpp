@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace strata::mapping {
@@ -83,6 +85,9 @@ class RaycastGrid {
   RaycastParams params_;
   std::uint64_t revision_ = 0;
   std::size_t patch_count_ = 0;
+  // The map's height bounds, read once: every cast needs them, and the grid follows one
+  // revision of the map.
+  std::optional<std::pair<float, float>> height_bounds_;
   std::int32_t tile_x0_ = 0, tile_y0_ = 0, tiles_x_ = 0, tiles_y_ = 0;
   std::vector<TileInfo> infos_;
   std::vector<const TileInfo*> table_;  // row-major over the tile bounds; nullptr: no tile
