@@ -97,6 +97,7 @@ struct RosRobot::Impl {
   std::string event;
   std::uint64_t event_count = 0;
   std::string callback_error;  // a malformed message, reported by the next wait
+  ::ros::Time tf_odom_stamp;   // the last tf odom -> base a segment used (odometry by tf)
   const std::function<bool()>* interrupt = nullptr;  // RosRobot::interrupt_requested
 
   void check_interrupt(const std::string& what) const {
@@ -292,8 +293,29 @@ struct RosRobot::Impl {
   /// Waits for the next odometry after `seen`; returns its count.
   std::uint64_t next_odometry(std::uint64_t seen) {
     if (!params.odometry_from_topic) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      return seen + 1;
+      // The next tf odom -> base, newer than the last one used: the latest stays in the buffer
+      // when the robot stops sending, and driving on it would be driving blind.
+      const std::string what = "a newer tf '" + params.frames.odom + "' -> '" + base_frame + "'";
+      const auto until = deadline();
+      while (true) {
+        if (!::ros::ok()) throw std::runtime_error("ROS shut down while waiting for " + what);
+        check_interrupt(what);
+        ::ros::Time latest;
+        try {
+          latest = tf.lookupTransform(params.frames.odom, base_frame, ::ros::Time(0)).header.stamp;
+        } catch (const tf2::TransformException&) {
+        }
+        if (latest > tf_odom_stamp) {
+          tf_odom_stamp = latest;
+          return seen + 1;
+        }
+        if (std::chrono::steady_clock::now() > until) {
+          std::ostringstream s;
+          s << "timed out after " << params.message_timeout << " s waiting for " << what;
+          throw std::runtime_error(s.str());
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));
+      }
     }
     std::unique_lock<std::mutex> lock(mutex);
     wait(

@@ -10,6 +10,7 @@
 #include <ros/callback_queue.h>
 #include <sensor_msgs/JointState.h>
 #include <std_msgs/String.h>
+#include <tf2_ros/transform_broadcaster.h>
 
 #include <atomic>
 #include <chrono>
@@ -197,6 +198,57 @@ TEST(RosRobot, ATfFrameThatNeverArrivesTimesOutNamingIt) {
     EXPECT_NE(m.find("'odom'"), std::string::npos) << m;
     EXPECT_NE(m.find("'" + model.base_link() + "'"), std::string::npos) << m;
   }
+}
+
+TEST(RosRobot, OdometryByTfEndsASegmentOnAnInterruptOrWhenTfStops) {
+  const robot::RobotModel model = pioneer();
+  FakeBase base("/tfodom", model);
+  std::atomic<bool> broadcasting{true}, stop{false};
+  std::thread tf_thread([&] {
+    tf2_ros::TransformBroadcaster tf;
+    while (!stop) {
+      if (broadcasting) {
+        const Eigen::Vector3d q = base.pose();
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = Eigen::AngleAxisd(q.z(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+        T.translation() = Eigen::Vector3d(q.x(), q.y(), 0.0);
+        geometry_msgs::TransformStamped t;
+        t.header.stamp = ::ros::Time::now();
+        t.header.frame_id = "odom";
+        t.child_frame_id = model.base_link();
+        t.transform = to_transform_msg(T);
+        tf.sendTransform(t);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  });
+  RosRobotParams p = params_for("/tfodom");
+  p.odometry_from_topic = false;
+  p.message_timeout = 0.5;
+  p.stall_time = 30.0;  // neither end may come from a stall
+  ::ros::NodeHandle nh;
+  {
+    RosRobot robot(nh, model, p);
+    robot.interrupt_requested = [] { return true; };
+    EXPECT_THROW(robot.follow_segment(Eigen::Vector2d(1.0, 0.0), robot::Direction::forward),
+                 RobotInterrupted);
+    robot.interrupt_requested = nullptr;
+    broadcasting = false;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      const robot::FollowResult r =
+          robot.follow_segment(Eigen::Vector2d(2.0, 0.0), robot::Direction::forward);
+      ADD_FAILURE() << "a segment without tf ended with " << robot::to_string(r.reason) << ": "
+                    << r.detail;
+    } catch (const std::runtime_error& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("timed out"), std::string::npos) << m;
+      EXPECT_NE(m.find("'" + model.base_link() + "'"), std::string::npos) << m;
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+  }
+  stop = true;
+  tf_thread.join();
 }
 
 TEST(RosRobot, TheModelComesFromRobotDescriptionOrAClearError) {
