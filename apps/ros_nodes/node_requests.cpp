@@ -13,6 +13,13 @@ NodeRequests::NodeRequests(::ros::NodeHandle& pnh, Save save) : save_(std::move(
   save_srv_ = pnh.advertiseService("save_map", &NodeRequests::on_save, this);
 }
 
+NodeRequests::~NodeRequests() {
+  // The servers' destructors wait for the callbacks under way, which wait for this.
+  std::lock_guard<std::mutex> lock(mutex_);
+  closing_ = true;
+  done_.notify_all();
+}
+
 bool NodeRequests::on_pause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
   if (paused_.exchange(true)) {
     res.success = false;
@@ -21,8 +28,10 @@ bool NodeRequests::on_pause(std_srvs::Trigger::Request&, std_srvs::Trigger::Resp
   }
   // Answered once the loop stands at its safe point, so that the caller knows nothing moves.
   std::unique_lock<std::mutex> lock(mutex_);
-  res.success = done_.wait_for(lock, std::chrono::seconds(120), [&] { return standing_; });
+  done_.wait_for(lock, std::chrono::seconds(120), [&] { return standing_ || closing_; });
+  res.success = standing_;
   res.message = res.success ? "paused: the robot stands until ~resume"
+                : closing_  ? "the exploration loop has ended"
                             : "pause requested; the loop did not reach a safe point within 120 s";
   return true;
 }
@@ -38,9 +47,11 @@ bool NodeRequests::on_save(std_srvs::Trigger::Request&, std_srvs::Trigger::Respo
   const std::uint64_t ticket = ++asked_;
   // The loop reaches a safe point at least after every scan and decision; a drive between two
   // scans takes well under this.
-  if (!done_.wait_for(lock, std::chrono::seconds(120), [&] { return served_ >= ticket; })) {
+  done_.wait_for(lock, std::chrono::seconds(120), [&] { return served_ >= ticket || closing_; });
+  if (served_ < ticket) {
     res.success = false;
-    res.message = "the exploration loop did not reach a safe point within 120 s";
+    res.message = closing_ ? "the exploration loop has ended"
+                           : "the exploration loop did not reach a safe point within 120 s";
     return true;
   }
   res.success = answer_ok_;

@@ -24,6 +24,8 @@ class NodeRequests {
   /// file written; it throws on failure.
   using Save = std::function<std::string(const std::string& dir)>;
   NodeRequests(::ros::NodeHandle& pnh, Save save);
+  /// Answers the calls still waiting for a safe point: the loop that would serve them is gone.
+  ~NodeRequests();
 
   /// Serves pending save requests; while paused, waits here (serving) until resumed or shut down.
   void serve(const exploration::Explorer& explorer);
@@ -44,6 +46,7 @@ class NodeRequests {
   std::string answer_;
   bool answer_ok_ = false;
   bool standing_ = false;  // the main thread waits in the pause
+  bool closing_ = false;   // no safe point comes any more
   ::ros::ServiceServer pause_, resume_, save_srv_;
 };
 

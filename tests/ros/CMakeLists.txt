@@ -7,7 +7,7 @@ set(ros_test_sources conversions_test.cpp cloud_points_test.cpp scan_messages_te
 set(ros_test_deps strata::ros strata::robot)
 if(TARGET strata_app_run AND TARGET strata_ros_nodes)
   list(APPEND ros_test_sources bag_writer.cpp bag_source_test.cpp line_sweeps_test.cpp
-    ros_params_test.cpp)
+    node_requests_test.cpp ros_params_test.cpp)
   list(APPEND ros_test_deps strata_app_run strata_ros_nodes strata::sim)
 endif()
 strata_add_test_suite(ros SOURCES ${ros_test_sources} DEPS ${ros_test_deps})
