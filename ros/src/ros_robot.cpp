@@ -397,8 +397,13 @@ robot::RobotScan RosRobot::take_scan(const data::TiltScanPattern& pattern) {
     }
     const Eigen::Isometry3d T_base_cloud =
         d.lookup(d.base_frame, cloud->header.frame_id, cloud->header.stamp);
-    points = cloud_points(*cloud, (T_sensor_base * T_base_cloud).cast<float>(),
-                          d.model.laser().min_range, d.model.laser().max_range);
+    try {
+      points = cloud_points(*cloud, (T_sensor_base * T_base_cloud).cast<float>(),
+                            d.model.laser().min_range, d.model.laser().max_range);
+    } catch (const std::invalid_argument& e) {
+      // A robot error like a missing message, not a caller's mistake.
+      throw std::runtime_error("topic '" + d.cloud_sub.getTopic() + "': " + e.what());
+    }
     stamp = cloud->header.stamp.toSec();
   } else {
     const std::vector<robot::LineCommand> lines =

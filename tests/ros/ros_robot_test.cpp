@@ -9,6 +9,7 @@
 #include <nav_msgs/Odometry.h>
 #include <ros/callback_queue.h>
 #include <sensor_msgs/JointState.h>
+#include <sensor_msgs/PointCloud2.h>
 #include <std_msgs/String.h>
 #include <tf2_ros/transform_broadcaster.h>
 
@@ -249,6 +250,29 @@ TEST(RosRobot, OdometryByTfEndsASegmentOnAnInterruptOrWhenTfStops) {
   }
   stop = true;
   tf_thread.join();
+}
+
+TEST(RosRobot, AMalformedCloudIsARobotErrorNamingItsTopic) {
+  const robot::RobotModel model = pioneer();
+  FakeBase base("/badcloud", model);
+  RosRobotParams p = params_for("/badcloud");
+  p.scan_mode = ScanMode::cloud;
+  p.topics.cloud = "/badcloud/cloud";
+  ::ros::NodeHandle nh;
+  const ::ros::Publisher clouds = nh.advertise<sensor_msgs::PointCloud2>(p.topics.cloud, 1, true);
+  sensor_msgs::PointCloud2 cloud;  // no x, y, z fields
+  cloud.header.stamp = ::ros::Time::now();
+  cloud.header.frame_id = model.base_link();
+  clouds.publish(cloud);
+  RosRobot robot(nh, model, p);
+  try {
+    robot.take_scan(data::TiltScanPattern{});
+    ADD_FAILURE() << "a cloud without points was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/badcloud/cloud"), std::string::npos) << e.what();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a runtime_error (the node writes its outputs on those): " << e.what();
+  }
 }
 
 TEST(RosRobot, TheModelComesFromRobotDescriptionOrAClearError) {
