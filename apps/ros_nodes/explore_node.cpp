@@ -122,7 +122,9 @@ int run_node(int argc, char** argv) {
   }
   ::ros::NodeHandle nh, pnh("~");
   const InterruptRequest interrupt;  // SIGINT/SIGTERM: finish the step, write, exit non-zero
-  ::ros::AsyncSpinner spinner(1);
+  // Two threads: a service call waiting for the loop's safe point must not stop the map -> odom
+  // timer.
+  ::ros::AsyncSpinner spinner(2);
   spinner.start();
 
   // Everything that can be wrong is found before the robot moves.

@@ -205,28 +205,42 @@ struct RosRobot::Impl {
       lines.clear();
       collecting = true;
     }
+    // Whatever ends the sweep (its last line, an error), the lines are no longer kept.
+    struct StopCollecting {
+      Impl& d;
+      ~StopCollecting() {
+        std::lock_guard<std::mutex> lock(d.mutex);
+        d.collecting = false;
+        d.lines.clear();
+      }
+    } stop_collecting{*this};
     command_joints(pan_target, tilt_to, tilt_speed);
+    // A joint that stops short of the end (a controller's dead band, a limit) would keep the
+    // sweep going for ever while the lines flow: it must arrive within twice the sweep's time
+    // plus message_timeout, by the lines' stamps.
+    const double sweep_time = tilt_speed > 0.0 ? std::abs(tilt_to - tilt_from) / tilt_speed : 0.0;
+    const ::ros::Time give_up = start + ::ros::Duration(2.0 * sweep_time + params.message_timeout);
     std::optional<::ros::Time> arrived;  // when the joints reached the sweep's end
     bool done = false;
     std::vector<sensor_msgs::LaserScan::ConstPtr> batch;
     while (!done) {
       {
         std::unique_lock<std::mutex> lock(mutex);
-        try {
-          wait(
-              lock, [&] { return !lines.empty(); },
-              "a laser line on '" + scan_sub.getTopic() + "' while " + joints_what +
-                  " sweep to tilt " + std::to_string(tilt_to) + " rad");
-        } catch (...) {
-          collecting = false;
-          throw;
-        }
+        wait(
+            lock, [&] { return !lines.empty(); },
+            "a laser line on '" + scan_sub.getTopic() + "' while " + joints_what +
+                " sweep to tilt " + std::to_string(tilt_to) + " rad");
         batch.assign(lines.begin(), lines.end());
         lines.clear();
         if (!arrived && joints_at(pan_target, tilt_to)) arrived = joints_stamp;
       }
       for (const auto& line : batch) {
         if (line->header.stamp <= start) continue;  // measured before the sweep began
+        if (!arrived && line->header.stamp > give_up) {
+          throw std::runtime_error(joints_what + " did not reach tilt " + std::to_string(tilt_to) +
+                                   " rad within " + std::to_string((give_up - start).toSec()) +
+                                   " s of robot time (tilt now " + std::to_string(tilt) + ")");
+        }
         const Eigen::Isometry3d T_base_laser =
             lookup(base_frame, line->header.frame_id, line->header.stamp);
         append_line_points(*line, (T_sensor_base * T_base_laser).cast<float>(),
@@ -235,9 +249,6 @@ struct RosRobot::Impl {
         if (arrived && line->header.stamp >= *arrived) done = true;  // the last tilt's line
       }
     }
-    std::lock_guard<std::mutex> lock(mutex);
-    collecting = false;
-    lines.clear();
   }
 
   void on_cloud(const sensor_msgs::PointCloud2::ConstPtr& msg) {
@@ -512,7 +523,8 @@ robot::FollowResult RosRobot::follow_segment(const Eigen::Vector2d& goal_odom,
       const double err = wrap(heading - yaw_of(T));
       if (std::abs(err) <= p.yaw_tolerance) break;
       const double w = std::clamp(p.heading_gain * err, -p.turn_rate, p.turn_rate);
-      d.command(0.0, std::abs(w) < 0.1 ? std::copysign(0.1, err) : w);
+      const double least = std::min(0.1, p.turn_rate);  // below it a base may not turn at all
+      d.command(0.0, std::abs(w) < least ? std::copysign(least, err) : w);
     }
   }
   // Drive, steering towards the goal, slowing down over the last 0.2 m.

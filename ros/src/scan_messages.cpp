@@ -15,6 +15,7 @@ void append_line_points(const sensor_msgs::LaserScan& line, const Eigen::Isometr
     const double r = line.ranges[i];
     if (!std::isfinite(r) || r < lo || r > hi) continue;
     const double a = line.angle_min + static_cast<double>(i) * line.angle_increment;
+    if (!std::isfinite(a)) continue;  // a line with non-finite angles gives no points
     out.push_back(T_out_laser * Eigen::Vector3f(static_cast<float>(r * std::cos(a)),
                                                 static_cast<float>(r * std::sin(a)), 0.0f));
   }
@@ -27,10 +28,13 @@ std::vector<Eigen::Vector3f> cloud_points(const sensor_msgs::PointCloud2& cloud,
   const float lo2 = static_cast<float>(min_range * min_range);
   const float hi2 = static_cast<float>(max_range * max_range);
   std::size_t kept = 0;
+  // The range is the distance from the output frame's origin (the sensor), wherever the cloud's
+  // own frame lies (a cloud in base_link or odom).
   for (const Eigen::Vector3f& p : points) {
-    const float d2 = p.squaredNorm();
+    const Eigen::Vector3f q = T_out_cloud * p;
+    const float d2 = q.squaredNorm();
     if (d2 < lo2 || d2 > hi2) continue;
-    points[kept++] = T_out_cloud * p;
+    points[kept++] = q;
   }
   points.resize(kept);
   return points;

@@ -17,7 +17,8 @@ void append_line_points(const sensor_msgs::LaserScan& line, const Eigen::Isometr
                         double min_range, double max_range, std::vector<Eigen::Vector3f>& out);
 
 /// The points of a PointCloud2 (cloud_points.hpp decodes it), mapped by `T_out_cloud`; points
-/// farther than max_range or closer than min_range from the cloud's origin are left out.
+/// farther than max_range or closer than min_range from the output frame's origin (the sensor)
+/// are left out.
 /// @throws std::invalid_argument as cloud_points(cloud, what) does.
 std::vector<Eigen::Vector3f> cloud_points(const sensor_msgs::PointCloud2& cloud,
                                           const Eigen::Isometry3f& T_out_cloud, double min_range,
