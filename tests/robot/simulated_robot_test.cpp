@@ -126,14 +126,16 @@ TEST(SimulatedRobot, BackingUpKeepsTheHeadingAndStopsAtAWallBehind) {
   EXPECT_NE(hit.detail.find("wall_west"), std::string::npos) << hit.detail;
   EXPECT_NEAR(hit.distance, 0.75, 0.06);
 }
+/// Ground, a 6 cm step at x = 2 and a 10.5 cm one (just over the 10 cm limit) at x = 4.
+std::string steps_world() {
+  return test::write_world(test::temp_dir("simrobot"), "steps.sdf",
+                           test::aabb_model("ground", -5, -3, -0.2, 10, 3, 0) +
+                               test::aabb_model("low_step", 2, -3, 0, 10, 3, 0.06) +
+                               test::aabb_model("high_step", 4, -3, 0.06, 10, 3, 0.165));
+}
+
 TEST(SimulatedRobot, StepsBelowTheLimitAreClimbedHigherOnesStopTheRobot) {
-  const auto dir = test::temp_dir("simrobot");
-  // Ground, a 6 cm step at x = 2 and a 10.5 cm one (just over the 10 cm limit) at x = 4.
-  const RayCaster rc(
-      load_world(test::write_world(dir, "steps.sdf",
-                                   test::aabb_model("ground", -5, -3, -0.2, 10, 3, 0) +
-                                       test::aabb_model("low_step", 2, -3, 0, 10, 3, 0.06) +
-                                       test::aabb_model("high_step", 4, -3, 0.06, 10, 3, 0.165))));
+  const RayCaster rc(load_world(steps_world()));
   SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
   EXPECT_EQ(r.follow_segment({3, 0}).reason, robot::StopReason::reached);
   EXPECT_NEAR(r.true_pose_for_evaluation().translation().z(), 0.17, 1e-4);
@@ -305,12 +307,7 @@ TEST(SimulatedRobotVelocity, AnAbysmIsAFallAtTheEdge) {
 }
 
 TEST(SimulatedRobotVelocity, AHighStepIsACollisionALowOneIsClimbed) {
-  const auto dir = test::temp_dir("simrobot");
-  const RayCaster rc(
-      load_world(test::write_world(dir, "steps.sdf",
-                                   test::aabb_model("ground", -5, -3, -0.2, 10, 3, 0) +
-                                       test::aabb_model("low_step", 2, -3, 0, 10, 3, 0.06) +
-                                       test::aabb_model("high_step", 4, -3, 0.06, 10, 3, 0.165))));
+  const RayCaster rc(load_world(steps_world()));
   SimulatedRobot r(rc, pioneer(), 0, 0, 0, exact_params());
   const auto stop = drive_for(r, 0.3, 0.0, 30.0);
   ASSERT_TRUE(stop);

@@ -131,12 +131,7 @@ TEST_F(BagSource, BuildMapOnTheBagGivesTheMapOfTheLog) {
   EXPECT_TRUE(from_bag.config.pipeline.use_mcl);
   EXPECT_EQ(from_bag.scans.size(), from_log.scans.size());
   EXPECT_EQ(from_bag.patches, from_log.patches);
-  ASSERT_EQ(from_bag.trajectory.size(), from_log.trajectory.size());
-  for (std::size_t i = 0; i < from_bag.trajectory.size(); ++i) {
-    EXPECT_LT((from_bag.trajectory[i].translation() - from_log.trajectory[i].translation()).norm(),
-              1e-3)
-        << i;
-  }
+  EXPECT_LT(test::largest_position_difference(from_bag.trajectory, from_log.trajectory), 1e-3);
   EXPECT_EQ(test::differing_patches((*dir_ / "out_log" / "map.mls").string(),
                                     (*dir_ / "out_bag" / "map.mls").string(), 1e-4f),
             0u);

@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <strata/mapping/map_file.hpp>
 #include <strata/ros/conversions.hpp>
@@ -118,6 +119,16 @@ void write_lines_bag(const std::string& bag_file, const std::vector<TestLine>& l
     s.ranges = l.ranges;
     bag.write("/scan", ::ros::Time(l.stamp), s);
   }
+}
+
+double largest_position_difference(const std::vector<Eigen::Isometry3d>& a,
+                                   const std::vector<Eigen::Isometry3d>& b) {
+  if (a.size() != b.size()) return std::numeric_limits<double>::infinity();
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    worst = std::max(worst, (a[i].translation() - b[i].translation()).norm());
+  }
+  return worst;
 }
 
 std::size_t differing_patches(const std::string& a, const std::string& b, float tolerance) {

@@ -47,4 +47,9 @@ void write_lines_bag(const std::string& bag_file, const std::vector<TestLine>& l
 /// height, plus cells only one of them has.
 std::size_t differing_patches(const std::string& a, const std::string& b, float tolerance);
 
+/// Largest distance between the positions of two trajectories of the same length [m]; infinity
+/// when the lengths differ.
+double largest_position_difference(const std::vector<Eigen::Isometry3d>& a,
+                                   const std::vector<Eigen::Isometry3d>& b);
+
 }  // namespace strata::test
