@@ -124,7 +124,9 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
   const double direct_coverage =
       reference.coverage(direct.pipeline().map(), direct.layer(), T_map_world);
 
-  // The same over ROS.
+  // The same over ROS. 10 times real time and the simulator's 0.5 s command timeout: a command
+  // that arrives late on a loaded machine runs on for at most 0.5 s of robot time (at 20 times
+  // with a 2 s timeout a starved controller overshot its turns and the run ended "stuck").
   ::ros::NodeHandle nh;
   nh.setParam("/use_sim_time", true);
   nh.setParam("/robot_description", read_text(urdf_path));
@@ -156,11 +158,10 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
   tf2_ros::TransformListener tf_listener(tf_buffer);
   ::ros::AsyncSpinner spinner(1);
   spinner.start();
-  test::NodeProcess sim(
-      STRATA_SIM_NODE,
-      {"__name:=sim", "_world:=" + world, "_start_x:=" + std::to_string(start_x),
-       "_start_y:=" + std::to_string(start_y), "_real_time_factor:=20", "_cmd_vel_timeout:=2.0"},
-      dir / "sim.log");
+  test::NodeProcess sim(STRATA_SIM_NODE,
+                        {"__name:=sim", "_world:=" + world, "_start_x:=" + std::to_string(start_x),
+                         "_start_y:=" + std::to_string(start_y), "_real_time_factor:=10"},
+                        dir / "sim.log");
   test::NodeProcess explore(
       STRATA_EXPLORE_NODE,
       {"__name:=explore", "_out:=" + out, "_force:=true", "_events_topic:=/sim/events"},
@@ -279,8 +280,8 @@ TEST(ExploreOverRos, AssembledCloudsExploreTwoRoomsToTheEnd) {
   nh.setParam("robot_description", read_text(strata::test::pioneer_urdf()));
   const std::string out = (dir / "out").string();
   test::NodeProcess sim(STRATA_SIM_NODE,
-                        {"__ns:=/cloud_mode", "__name:=sim", "_world:=" + world,
-                         "_start_x:=-1.0", "_real_time_factor:=20", "_scan_mode:=cloud", "_cmd_vel_timeout:=2.0"},
+                        {"__ns:=/cloud_mode", "__name:=sim", "_world:=" + world, "_start_x:=-1.0",
+                         "_real_time_factor:=10", "_scan_mode:=cloud"},
                         dir / "sim.log");
   test::NodeProcess explore(STRATA_EXPLORE_NODE,
                             {"__ns:=/cloud_mode", "__name:=explore", "_out:=" + out,
