@@ -197,8 +197,19 @@ struct RosRobot::Impl {
     ::ros::Time start;
     {
       std::unique_lock<std::mutex> lock(mutex);
+      // The target is sent again every 0.5 s while the joints are not there: a position target
+      // is idempotent, and one lost message must not cost the scan.
+      auto resent = std::chrono::steady_clock::now();
       wait(
-          lock, [&] { return joints_at(pan_target, tilt_from); },
+          lock,
+          [&] {
+            if (joints_at(pan_target, tilt_from)) return true;
+            if (std::chrono::steady_clock::now() - resent > std::chrono::milliseconds(500)) {
+              command_joints(pan_target, tilt_from, 0.0);
+              resent = std::chrono::steady_clock::now();
+            }
+            return false;
+          },
           joints_what + " at pan " + std::to_string(pan_target) + ", tilt " +
               std::to_string(tilt_from) + " rad");
       start = joints_stamp;
@@ -370,6 +381,22 @@ RosRobot::RosRobot(::ros::NodeHandle& nh, robot::RobotModel model, const RosRobo
           "' on '" + d.joints_sub.getTopic() + "'");
   lock.unlock();
   if (!params.odometry_from_topic) d.odometry_now();  // tf odom -> base arrives, or an error
+  // A message published before a subscriber has connected is lost: the first command to the
+  // joints would be, on a loaded machine. Nobody listening at all is an error naming the topic.
+  const std::vector<const ::ros::Publisher*> commands{&d.cmd_vel, &d.joint_command};
+  for (const ::ros::Publisher* pub : commands) {
+    if (pub == &d.joint_command && params.scan_mode == ScanMode::cloud) continue;
+    const auto until = d.deadline();
+    while (pub->getNumSubscribers() == 0) {
+      if (std::chrono::steady_clock::now() > until || !::ros::ok()) {
+        std::ostringstream m;
+        m << "timed out after " << params.message_timeout << " s waiting for the robot to "
+          << "subscribe to '" << pub->getTopic() << "'";
+        throw std::runtime_error(m.str());
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+  }
 }
 
 RosRobot::~RosRobot() {

@@ -249,7 +249,7 @@ TEST(ExploreOverRos, CtrlCWritesWhatWasExploredAndExitsNonZero) {
   const std::string out = (dir / "out").string();
   test::NodeProcess sim(STRATA_SIM_NODE,
                         {"__ns:=/sigint", "__name:=sim", "_world:=" + world, "_start_x:=-1.0",
-                         "_real_time_factor:=20", "_cmd_vel_timeout:=2.0"},
+                         "_real_time_factor:=10"},
                         dir / "sim.log");
   test::NodeProcess explore(
       STRATA_EXPLORE_NODE,
