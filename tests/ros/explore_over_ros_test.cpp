@@ -11,10 +11,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iterator>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <strata/data/atomic_file.hpp>
 #include <strata/exploration/coverage.hpp>
 #include <strata/exploration/explorer.hpp>
 #include <strata/robot/robot_model.hpp>
@@ -35,11 +35,6 @@ namespace strata::ros {
 namespace {
 
 const auto* const kEnvironment = test::RosEnvironment::instance();
-
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 /// Explored patch tops of a published map cloud, by cell.
 class PublishedMap {
@@ -129,7 +124,7 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
   // with a 2 s timeout a starved controller overshot its turns and the run ended "stuck").
   ::ros::NodeHandle nh;
   nh.setParam("/use_sim_time", true);
-  nh.setParam("/robot_description", read_text(urdf_path));
+  nh.setParam("/robot_description", data::read_file(urdf_path));
   const std::string out = (dir / "ros_out").string();
   std::mutex mutex;
   sensor_msgs::PointCloud2 last_map;
@@ -204,7 +199,7 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
                                 << explore.log();
   EXPECT_EQ(*code, 0) << explore.log() << "\n--- sim ---\n" << sim.log();
 
-  const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(data::read_file(out + "/summary.json"));
   EXPECT_EQ(summary["terminated_reason"], "no candidates") << summary.dump(2);
   EXPECT_EQ(summary["falls"], 0);
   EXPECT_EQ(summary["collisions"], 0);
@@ -240,7 +235,7 @@ TEST(ExploreOverRos, CtrlCWritesWhatWasExploredAndExitsNonZero) {
       strata::test::write_world(dir, "two_rooms.sdf", strata::test::two_rooms_models());
   ::ros::NodeHandle nh("/sigint");
   nh.setParam("/use_sim_time", true);
-  nh.setParam("robot_description", read_text(strata::test::pioneer_urdf()));
+  nh.setParam("robot_description", data::read_file(strata::test::pioneer_urdf()));
   std::atomic<int> maps{0};
   const ::ros::Subscriber sub = nh.subscribe<sensor_msgs::PointCloud2>(
       "/sigint/explore/map", 2, [&](const auto&) { ++maps; });
@@ -262,7 +257,7 @@ TEST(ExploreOverRos, CtrlCWritesWhatWasExploredAndExitsNonZero) {
   ASSERT_GT(maps, 0) << explore.log();
   const int code = explore.stop();  // SIGINT, as Ctrl-C
   EXPECT_EQ(code, 1) << explore.log();
-  const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(data::read_file(out + "/summary.json"));
   EXPECT_EQ(summary["terminated_reason"], "interrupted") << summary.dump(2);
   EXPECT_GE(summary["scans"].get<int>(), 1);
   EXPECT_TRUE(std::filesystem::is_regular_file(out + "/map.mls"));
@@ -277,7 +272,7 @@ TEST(ExploreOverRos, AssembledCloudsExploreTwoRoomsToTheEnd) {
                                                       strata::test::two_rooms_models());
   ::ros::NodeHandle nh("/cloud_mode");
   nh.setParam("/use_sim_time", true);
-  nh.setParam("robot_description", read_text(strata::test::pioneer_urdf()));
+  nh.setParam("robot_description", data::read_file(strata::test::pioneer_urdf()));
   const std::string out = (dir / "out").string();
   test::NodeProcess sim(STRATA_SIM_NODE,
                         {"__ns:=/cloud_mode", "__name:=sim", "_world:=" + world, "_start_x:=-1.0",
@@ -290,7 +285,7 @@ TEST(ExploreOverRos, AssembledCloudsExploreTwoRoomsToTheEnd) {
   const std::optional<int> code = explore.wait_exit(std::chrono::minutes(3));
   ASSERT_TRUE(code.has_value()) << explore.log();
   EXPECT_EQ(*code, 0) << explore.log() << "\n--- sim ---\n" << sim.log();
-  const nlohmann::json summary = nlohmann::json::parse(read_text(out + "/summary.json"));
+  const nlohmann::json summary = nlohmann::json::parse(data::read_file(out + "/summary.json"));
   EXPECT_EQ(summary["terminated_reason"], "no candidates") << summary.dump(2);
   EXPECT_EQ(summary["falls"], 0);
   EXPECT_EQ(summary["collisions"], 0);

@@ -1,6 +1,4 @@
 // RosRobot against a fake base in the test: a differential drive integrating cmd_vel into
-#include <fstream>
-#include <iterator>
 // odometry, laser joints that go where they are told, a wall that stops it. What the robot
 // does over real topics, with known truth; the simulator behind the same topics is
 // strata_sim_node's test.
@@ -17,6 +15,7 @@
 #include <chrono>
 #include <cmath>
 #include <mutex>
+#include <strata/data/atomic_file.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/ros/conversions.hpp>
 #include <strata/ros/ros_robot.hpp>
@@ -284,9 +283,7 @@ TEST(RosRobot, TheModelComesFromRobotDescriptionOrAClearError) {
     EXPECT_NE(std::string(e.what()).find("/model_test/robot_description"), std::string::npos)
         << e.what();
   }
-  std::ifstream in(strata::test::pioneer_urdf());
-  const std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  nh.setParam("robot_description", urdf);
+  nh.setParam("robot_description", data::read_file(strata::test::pioneer_urdf()));
   EXPECT_EQ(model_from_parameter(nh).name(), pioneer().name());
   nh.setParam("robot_description", std::string("<robot name='x'/>"));
   EXPECT_ANY_THROW(model_from_parameter(nh));

@@ -20,12 +20,14 @@
 #include <functional>
 #include <memory>
 #include <sstream>
+#include <strata/data/atomic_file.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/ros/conversions.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "robot/robot_fixtures.hpp"
 #include "robot/sim_worlds.hpp"
 #include "ros/node_process.hpp"
 #include "ros/ros_environment.hpp"
@@ -42,16 +44,6 @@ constexpr const char* kSimNode = "";
 #endif
 constexpr double kDt = 1.0 / 75.0;  // the Pioneer's laser line period: the node's tick
 constexpr double kWallX = 2.0;      // the wall's face, world frame [m]
-
-std::string pioneer_urdf_path() {
-  return std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf";
-}
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // The suite's master and ROS client (ros_environment.hpp); the nodes under test run on the
 // simulator's clock, this client on wall time.
@@ -152,7 +144,7 @@ class SimNodeTest : public ::testing::Test {
     std::vector<std::string> args{"__name:=sim", "__ns:=" + ns, "_noise:=false",
                                   "_real_time_factor:=20", "_cmd_vel_timeout:=2.0"};
     if (with_world) args.push_back("_world:=" + world_);
-    if (with_robot) args.push_back("_robot:=" + pioneer_urdf_path());
+    if (with_robot) args.push_back("_robot:=" + strata::test::pioneer_urdf());
     args.insert(args.end(), params.begin(), params.end());
     return std::make_unique<NodeProcess>(kSimNode, args, dir_ / (ns.substr(1) + ".log"));
   }
@@ -273,8 +265,8 @@ TEST_F(SimNodeTest, JointsFollowJointCommandAndTheScanSeesTheWallWhereItIs) {
   EXPECT_FLOAT_EQ(scan.range_max, 30.0f);
 
   // tf base -> laser at the scan's stamp is the URDF's forward kinematics at the joints.
-  const strata::robot::RobotModel model =
-      strata::robot::parse_robot_model(read_text(pioneer_urdf_path()), "pioneer2at.urdf");
+  const strata::robot::RobotModel model = strata::robot::parse_robot_model(
+      strata::data::read_file(strata::test::pioneer_urdf()), "pioneer2at.urdf");
   const Eigen::Isometry3d T_base_laser = model.T_base_laser(pan, tilt);
   bool found = false;
   for (auto it = tf.msgs.rbegin(); it != tf.msgs.rend() && !found; ++it) {
@@ -350,7 +342,8 @@ TEST_F(SimNodeTest, DrivingIntoTheWallIsOneCollisionEventAndTheRobotStandsThere)
 
 TEST_F(SimNodeTest, CloudModePublishesOneCloudPerStandstill) {
   // The URDF from robot_description this time, not ~robot.
-  ros::param::set("/cloud/robot_description", read_text(pioneer_urdf_path()));
+  ros::param::set("/cloud/robot_description",
+                  strata::data::read_file(strata::test::pioneer_urdf()));
   Inbox<nav_msgs::Odometry> odom("/cloud/odom"), truth("/cloud/ground_truth");
   Inbox<sensor_msgs::PointCloud2> clouds("/cloud/cloud");
   Inbox<sensor_msgs::LaserScan> scans("/cloud/scan");
@@ -412,7 +405,7 @@ TEST_F(SimNodeTest, CloudModePublishesOneCloudPerStandstill) {
 }
 
 TEST_F(SimNodeTest, BadParametersEndTheNodeWithOneFatalLine) {
-  std::string no_tilt = read_text(pioneer_urdf_path());
+  std::string no_tilt = strata::data::read_file(strata::test::pioneer_urdf());
   const std::string tilt = "<joint name=\"tilt_joint\" type=\"revolute\">";
   ASSERT_NE(no_tilt.find(tilt), std::string::npos);
   no_tilt.replace(no_tilt.find(tilt), tilt.size(), "<joint name=\"tilt_joint\" type=\"fixed\">");
