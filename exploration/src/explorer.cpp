@@ -17,6 +17,17 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
+// OMPL's path counts as a detour when it is longer than this many times the patch path plus
+// the slack [m] (turning room and smoothing make a good path somewhat longer).
+constexpr double kDetourFactor = 1.5;
+constexpr double kDetourSlack = 2.0;
+
+double polyline_length(const std::vector<Eigen::Vector3d>& points) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
 double yaw_of(const Eigen::Isometry3d& T) {
   const Eigen::Vector3d x = T.linear().col(0);
   return std::atan2(x.y(), x.x());
@@ -254,21 +265,31 @@ planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, doubl
   // From `p`: OMPL, then the patch path. From the places ahead only the patch path: OMPL
   // already had its time from the start, and each further query could take as long again.
   const auto from = [&](const Eigen::Vector3d& p, bool ompl) {
+    std::vector<Eigen::Vector3d> chain{p};
+    chain.insert(chain.end(), along.begin(), along.end());
     planning::PlanResult r;
     if (ompl) {
       r = planner->plan(p, goal, yaw);
-      if (r.status == planning::PlanStatus::exact || r.status == planning::PlanStatus::invalid_goal)
+      if (r.status == planning::PlanStatus::invalid_goal) return r;
+      // A time-bounded OMPL query can return its first, roundabout solution: through another
+      // room when the roadmap had no poses in a door on the way (indoor.sdf showed a 21 m
+      // drive to a viewpoint 2.4 m away). The Dijkstra's patch path is the shortest way there;
+      // when OMPL's is much longer, its straight segments are tried first.
+      if (r.status == planning::PlanStatus::exact &&
+          r.length <= kDetourFactor * polyline_length(chain) + kDetourSlack)
         return r;
     } else {
       r.status = planning::PlanStatus::no_path;
       r.message = "no path from here";
     }
-    std::vector<Eigen::Vector3d> chain{p};
-    chain.insert(chain.end(), along.begin(), along.end());
     planning::PlanResult f = straight_segments_along(*planner, chain, yaw);
     if (f.status != planning::PlanStatus::exact) return r;
+    if (r.status == planning::PlanStatus::exact && f.length >= r.length) return r;
     f.message =
-        std::string("OMPL: ") + planning::to_string(r.status) + "; following the patch path";
+        r.status == planning::PlanStatus::exact
+            ? "OMPL's path " + std::to_string(r.length).substr(0, 5) +
+                  " m; following the patch path"
+            : std::string("OMPL: ") + planning::to_string(r.status) + "; following the patch path";
     return f;
   };
   planning::PlanResult first = from(start, true);
@@ -425,6 +446,10 @@ bool Explorer::Impl::drive(Goal& goal) {
       const planning::Revalidation r = planner->revalidate(rest, yaw_of(T_map_base()));
       if (r.replanned) ++result.replans;
       keep = r.plan.status == planning::PlanStatus::exact;
+      // A replanned detour: deciding anew plans along the Dijkstra's path instead.
+      if (keep && r.replanned &&
+          r.plan.length > kDetourFactor * polyline_length(rest) + kDetourSlack)
+        keep = false;
       if (keep) {
         goal.waypoints = r.plan.waypoints;
         next = 1;

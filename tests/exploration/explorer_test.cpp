@@ -72,9 +72,26 @@ TEST(Explorer, ExploresTwoRoomsByItselfWithNoisyOdometryAndStaysLocalized) {
   std::vector<Eigen::Isometry3d> truth;
   int decisions = 0;
   explorer.on_scan = [&](const ScanEvent&) { truth.push_back(t.robot.true_pose_for_evaluation()); };
-  explorer.on_decision = [&](const DecisionEvent&) { ++decisions; };
+  // No roundabout drives: a path taken is at most 1.5 times the Dijkstra's patch path plus
+  // 2 m of slack and the robot's length (a plan may start up to that far ahead).
+  double worst_detour = 0.0;
+  explorer.on_decision = [&](const DecisionEvent& e) {
+    ++decisions;
+    if (e.plan.status != planning::PlanStatus::exact || e.plan.waypoints.empty()) return;
+    const mapping::MlsMap& map = explorer.pipeline().map();
+    std::vector<Eigen::Vector3d> along{e.plan.waypoints.front()};
+    for (const mapping::PatchRef& ref : e.decision_data->path) {
+      const Eigen::Vector2d xy = map.cell_center(ref.cell);
+      along.emplace_back(xy.x(), xy.y(), map.patches(ref.cell)[ref.index].mean);
+    }
+    along.push_back(e.viewpoint);
+    double patch_path = 0.0;
+    for (std::size_t i = 1; i < along.size(); ++i) patch_path += (along[i] - along[i - 1]).norm();
+    worst_detour = std::max(worst_detour, e.plan.length - (1.5 * patch_path + 2.0 + 0.55));
+  };
   const ExplorationResult r = explorer.run();
 
+  EXPECT_LE(worst_detour, 0.0) << "a planned path was longer than the detour bound by this [m]";
   EXPECT_EQ(r.terminated_reason, "no candidates") << r.detail;
   EXPECT_EQ(r.falls, 0);
   EXPECT_EQ(r.collisions, 0);
