@@ -21,6 +21,11 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
+// MCL's guess counts as the odometry's when it is this close [m, rad]: registering from both
+// would find the same minimum.
+constexpr double kSameGuessTranslation = 0.02;
+constexpr double kSameGuessRotation = 0.005;
+
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 Eigen::Matrix3d rot_z(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
@@ -166,6 +171,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
     const Eigen::Isometry3d T_pred =
         graph_.nodes.back().T_world_node * prev.T_odom_base.inverse() * scan.T_odom_base;
     Eigen::Isometry3d init = T_pred;
+    bool mcl_moved = false;  // MCL's guess differs from the odometry's
     t = Clock::now();
     if (mcl_) {
       mcl_->predict(prev.T_odom_base, scan.T_odom_base);
@@ -187,6 +193,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
                             params_.acceptance.max_translation_per_metre * (m.driven_since_registration + 2.0);
       if (e.converged && dt <= gate_t && dr <= params_.acceptance.max_rotation + 0.1) {
         init = T_mcl;
+        mcl_moved = dt > kSameGuessTranslation || dr > kSameGuessRotation;
       }
     }
     r.seconds.mcl = since(t);
@@ -194,13 +201,23 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
     r.verdict = ScanVerdict::unregistered;
     if (params_.register_scans) {
       t = Clock::now();
-      const RegistrationResult reg =
-          to_scans ? register_scans(meta,
-                                    m.metascan.target([&](std::size_t k) {
-                                      return graph_.nodes[k].T_world_node * m.scans[k].T_base_sensor;
-                                    }),
-                                    init * T_bs, params_.registration)
-                   : register_scan_to_map(pre.points, map_, walls_, init * T_bs, params_.registration);
+      const auto register_from = [&](const Eigen::Isometry3d& guess) {
+        return to_scans ? register_scans(meta, m.metascan.target([&](std::size_t k) {
+          return graph_.nodes[k].T_world_node * m.scans[k].T_base_sensor;
+        }),
+                                         guess * T_bs, params_.registration)
+                        : register_scan_to_map(pre.points, map_, walls_, guess * T_bs,
+                                               params_.registration);
+      };
+      RegistrationResult reg = register_from(init);
+      // MCL can converge along a corridor to a place its walls cannot tell apart, and the
+      // registration then settles there too (the indoor world showed 0.2 m off in a door).
+      // From the odometry's guess as well, the one that fits the map better wins.
+      if (mcl_moved) {
+        RegistrationResult from_odometry = register_from(T_pred);
+        if (from_odometry.ok() && (!reg.ok() || from_odometry.fitness < reg.fitness))
+          reg = std::move(from_odometry);
+      }
       r.seconds.registration = since(t);
       r.inlier_ratio = reg.inlier_ratio;
       r.fitness = reg.fitness;
