@@ -93,6 +93,9 @@ void add_explore(CLI::App& app) {
   cmd->add_flag("--quiet", f->options.quiet, "No line per decision");
   cmd->add_option("--out", f->options.out, "Output folder (default out/explore)");
   cmd->add_flag("--force", f->options.force, "Replace the run an --out folder already holds");
+  cmd->add_flag("--log", f->options.write_log,
+                "Also write the scans, odometry and ground truth as a scan log in OUT/log "
+                "(for strata build-map)");
   cmd->add_flag("--print-config", f->print_config,
                 "Print the configuration the run would use as YAML, and exit");
   cmd->callback([f, strategy, alpha, max_scans] {

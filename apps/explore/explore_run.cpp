@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
+#include <strata/data/scan_log.hpp>
 #include <strata/estimation/trajectory_error.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/sim/ground_truth.hpp>
@@ -132,10 +133,25 @@ ExploreRun run_explore(const ExploreOptions& options) {
                                                  cp);
   run.reference_patches = reference.size();
 
-  prepare_output_folder(o.out, explore_outputs(), o.force);
+  // With the optional log/ folder: an earlier run's log is replaced too, never left beside.
+  std::vector<std::string> outputs = explore_outputs();
+  outputs.push_back("log");
+  prepare_output_folder(o.out, outputs, o.force);
+
+  // The scans as the pipeline got them, for `strata build-map` to rebuild the run offline.
+  data::ScanLog log;
+  log.sensor.robot = model.name();
+  log.sensor.range_sigma = model.laser().noise_stddev;
+  log.sensor.min_range = model.laser().min_range;
+  log.sensor.max_range = model.laser().max_range;
+  log.sensor.base_height = -model.ground_z();
 
   exploration::Explorer explorer(robot, params);
   explorer.on_scan = [&](const exploration::ScanEvent& e) {
+    if (o.write_log) {
+      data::add_scan(log, e.input->points_sensor, e.input->stamp, e.input->T_odom_base,
+                     e.input->T_base_sensor, robot.true_pose_for_evaluation());
+    }
     ScanRow row;
     row.scan = e.scan;
     row.time = e.time;
@@ -211,6 +227,10 @@ ExploreRun run_explore(const ExploreOptions& options) {
   run.localization_ape = estimation::trajectory_error(estimate, truth).ape.rmse;
   run.wall_seconds = std::chrono::duration<double>(Clock::now() - t_start).count();
   write_explore_outputs(run, explorer);
+  if (o.write_log) {
+    data::write_scan_log((std::filesystem::path(o.out) / "log").string(), log);
+    run.written.push_back("log");
+  }
   return run;
 }
 

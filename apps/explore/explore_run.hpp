@@ -27,6 +27,7 @@ struct ExploreOptions {
   bool quiet = false;     ///< No line per decision.
   std::string out = "out/explore";
   bool force = false;
+  bool write_log = false;  ///< Also write every scan as a scan log into out/log.
 };
 
 /// The defaults of the source tree, with what the options override.

@@ -35,7 +35,8 @@ void prepare_output_folder(const std::string& dir, const std::vector<std::string
   }
   if (ec) throw std::runtime_error("cannot list the output folder " + dir + ": " + ec.message());
   for (const fs::path& p : doomed) {
-    if (!fs::remove(p, ec) && ec) {
+    fs::remove_all(p, ec);  // a file, or a folder such as explore's log/
+    if (ec) {
       throw std::runtime_error("cannot remove " + p.string() + ": " + ec.message());
     }
   }

@@ -139,6 +139,7 @@ struct Explorer::Impl {
       e.viewpoints = result.viewpoints;
       e.at_viewpoint = at_viewpoint;
       e.report = &report;
+      e.input = &in;
       on_scan(e);
     }
   }

@@ -51,7 +51,7 @@ cp "$work/out" "$work/config.yaml"
 check "config loads back" 0 "$STRATA" explore --config "$work/config.yaml" --print-config
 expect "config round trip" cmp -s "$work/out" "$work/config.yaml"
 
-check "explore two rooms" 0 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$work/run" --quiet
+check "explore two rooms" 0 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$work/run" --quiet --log
 for f in map.mls map.ply map_height.png map_traversability.png map_exploration.png trajectory.tum \
          ground_truth.tum metrics.csv decisions.csv paths.json graph.g2o report.html summary.json; do
   expect "run wrote $f" test -s "$work/run/$f"
@@ -65,6 +65,20 @@ expect "metrics has a row per scan" test "$(($(wc -l <"$work/run/metrics.csv") -
   "$(sed -n 's/.*"scans": \([0-9]*\).*/\1/p' "$work/run/summary.json")"
 check "refuses an earlier run" 1 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$work/run"
 check "map of the run loads" 0 "$STRATA" map info "$work/run/map.mls"
+
+# --log: the scans as the pipeline got them; build-map with the run's pipeline configuration
+# rebuilds the same trajectory from them.
+expect "log has a scan per scan" test "$(ls "$work/run/log/scans" | wc -l)" -eq \
+  "$(sed -n 's/.*"scans": \([0-9]*\).*/\1/p' "$work/run/summary.json")"
+"$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --print-config |
+  awk '/^pipeline:/ { p = 1 } /^[a-z]/ && !/^pipeline:/ { p = 0 } p' >"$work/pipeline.yaml"
+check "build-map rebuilds the run from its log" 0 "$STRATA" build-map --log "$work/run/log" \
+  --config "$work/pipeline.yaml" --out "$work/rebuilt"
+expect "the rebuilt trajectory is the run's" awk '
+  FNR == 1 { file++ } /^#/ { next }
+  file == 1 { for (i = 2; i <= 4; i++) a[FNR, i] = $i; n1 = FNR; next }
+  { n2 = FNR; for (i = 2; i <= 4; i++) { d = $i - a[FNR, i]; if (d > 1e-6 || d < -1e-6) bad = 1 } }
+  END { exit (bad || n1 != n2 || n1 < 2) }' "$work/run/trajectory.tum" "$work/rebuilt/trajectory.tum"
 
 # SIGKILL at moments of the run (when an output appears, or after some seconds): every output
 # is absent or complete, never half written. STRATA_TEST_LEAN=1 (the sanitizer pass) kills at two

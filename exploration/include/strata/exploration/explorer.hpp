@@ -95,6 +95,9 @@ struct ScanEvent {
   int viewpoints = 0;         ///< Viewpoints reached so far.
   bool at_viewpoint = false;  ///< Taken at a viewpoint (or the start), not on the way.
   const estimation::ScanReport* report = nullptr;  ///< The pipeline's account.
+  /// What the pipeline was given: the points in the sensor frame (the robot's scan and the
+  /// ground under it), the odometry and the sensor mount.
+  const estimation::ScanInput* input = nullptr;
 };
 
 /// One decision of the run.
