@@ -10,6 +10,11 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 strata="${STRATA:-$root/build/apps/strata}"
+# A copy, so that a rebuild during the comparison neither breaks a run nor mixes two builds.
+copy=$(mktemp -d)
+trap 'rm -rf "$copy"' EXIT
+cp "$strata" "$copy/strata"
+strata="$copy/strata"
 out="${OUT:-$root/out/explore_compare}"
 seeds="${SEEDS:-1 2 3}"
 strategies="${STRATEGIES:-paper nearest-frontier max-gain}"
