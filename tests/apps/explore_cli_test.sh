@@ -79,6 +79,11 @@ expect "the rebuilt trajectory is the run's" awk '
   file == 1 { for (i = 2; i <= 4; i++) a[FNR, i] = $i; n1 = FNR; next }
   { n2 = FNR; for (i = 2; i <= 4; i++) { d = $i - a[FNR, i]; if (d > 1e-6 || d < -1e-6) bad = 1 } }
   END { exit (bad || n1 != n2 || n1 < 2) }' "$work/run/trajectory.tum" "$work/rebuilt/trajectory.tum"
+check "--force replaces a run with a log" 0 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 \
+  --out "$work/forced" --quiet --max-scans 1 --log
+check "--force again, without --log" 0 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 \
+  --out "$work/forced" --quiet --max-scans 1 --force
+expect "the earlier run's log is gone" test ! -e "$work/forced/log"
 
 # SIGKILL at moments of the run (when an output appears, or after some seconds): every output
 # is absent or complete, never half written. STRATA_TEST_LEAN=1 (the sanitizer pass) kills at two
