@@ -22,12 +22,6 @@ double seconds_since(Clock::time_point t0) {
 constexpr double kDetourFactor = 1.5;
 constexpr double kDetourSlack = 2.0;
 
-double polyline_length(const std::vector<Eigen::Vector3d>& points) {
-  double length = 0.0;
-  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
-  return length;
-}
-
 double yaw_of(const Eigen::Isometry3d& T) {
   const Eigen::Vector3d x = T.linear().col(0);
   return std::atan2(x.y(), x.x());

@@ -5,6 +5,12 @@
 
 namespace strata::exploration {
 
+double polyline_length(const std::vector<Eigen::Vector3d>& points) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
 planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner,
                                              const std::vector<Eigen::Vector3d>& points,
                                              std::optional<double> start_yaw) {
@@ -80,8 +86,7 @@ planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner
   }
   out.status = planning::PlanStatus::exact;
   out.waypoints = w;
-  out.length = 0.0;
-  for (std::size_t k = 1; k < w.size(); ++k) out.length += (w[k] - w[k - 1]).norm();
+  out.length = polyline_length(w);
   out.cost = out.length;
   return out;
 }

@@ -9,6 +9,9 @@
 
 namespace strata::exploration {
 
+/// Sum of the segment lengths through `points` [m].
+double polyline_length(const std::vector<Eigen::Vector3d>& points);
+
 /// Straight segments through `points` (map frame; the first is the robot's ground point): from
 /// each waypoint the segment reaches as far along the chain as the planner's check_path allows
 /// (footprint at every cell, step rule, room to turn at the waypoint). Status exact with the

@@ -141,6 +141,23 @@ struct RosRobot::Impl {
     }
   }
 
+  /// Polls `ready()` every `period` until it holds or message_timeout passes, then throws
+  /// naming `what()` (for what no callback announces: tf, subscribers).
+  template <class Ready, class What>
+  void poll(Ready ready, What what, std::chrono::milliseconds period) {
+    const auto until = deadline();
+    while (!ready()) {
+      if (!::ros::ok()) throw std::runtime_error("ROS shut down while waiting for " + what());
+      check_interrupt(what());
+      if (std::chrono::steady_clock::now() > until) {
+        std::ostringstream s;
+        s << "timed out after " << params.message_timeout << " s waiting for " << what();
+        throw std::runtime_error(s.str());
+      }
+      std::this_thread::sleep_for(period);
+    }
+  }
+
   void on_odom(const nav_msgs::Odometry::ConstPtr& msg) {
     std::lock_guard<std::mutex> lock(mutex);
     try {
@@ -287,22 +304,13 @@ struct RosRobot::Impl {
   /// T_target_source at `stamp` (0: the latest), waiting up to message_timeout for it.
   Eigen::Isometry3d lookup(const std::string& target, const std::string& source,
                            const ::ros::Time& stamp) {
-    const auto until = deadline();
     std::string error;
-    while (true) {
-      if (tf.canTransform(target, source, stamp, &error)) {
-        return from_transform_msg(tf.lookupTransform(target, source, stamp).transform, "tf");
-      }
-      if (!::ros::ok()) throw std::runtime_error("ROS shut down while waiting for tf");
-      check_interrupt("tf '" + target + "' -> '" + source + "'");
-      if (std::chrono::steady_clock::now() > until) {
-        std::ostringstream s;
-        s << "timed out after " << params.message_timeout << " s waiting for tf '" << target
-          << "' -> '" << source << "'" << (error.empty() ? "" : ": ") << error;
-        throw std::runtime_error(s.str());
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    }
+    poll([&] { return tf.canTransform(target, source, stamp, &error); },
+         [&] {
+           return "tf '" + target + "' -> '" + source + "'" + (error.empty() ? "" : ": ") + error;
+         },
+         std::chrono::milliseconds(2));
+    return from_transform_msg(tf.lookupTransform(target, source, stamp).transform, "tf");
   }
 
   void command(double v, double w) {
@@ -318,26 +326,20 @@ struct RosRobot::Impl {
       // The next tf odom -> base, newer than the last one used: the latest stays in the buffer
       // when the robot stops sending, and driving on it would be driving blind.
       const std::string what = "a newer tf '" + params.frames.odom + "' -> '" + base_frame + "'";
-      const auto until = deadline();
-      while (true) {
-        if (!::ros::ok()) throw std::runtime_error("ROS shut down while waiting for " + what);
-        check_interrupt(what);
-        ::ros::Time latest;
-        try {
-          latest = tf.lookupTransform(params.frames.odom, base_frame, ::ros::Time(0)).header.stamp;
-        } catch (const tf2::TransformException&) {
-        }
-        if (latest > tf_odom_stamp) {
-          tf_odom_stamp = latest;
-          return seen + 1;
-        }
-        if (std::chrono::steady_clock::now() > until) {
-          std::ostringstream s;
-          s << "timed out after " << params.message_timeout << " s waiting for " << what;
-          throw std::runtime_error(s.str());
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(2));
-      }
+      poll(
+          [&] {
+            ::ros::Time latest;
+            try {
+              latest =
+                  tf.lookupTransform(params.frames.odom, base_frame, ::ros::Time(0)).header.stamp;
+            } catch (const tf2::TransformException&) {
+            }
+            if (latest <= tf_odom_stamp) return false;
+            tf_odom_stamp = latest;
+            return true;
+          },
+          [&] { return what; }, std::chrono::milliseconds(2));
+      return seen + 1;
     }
     std::unique_lock<std::mutex> lock(mutex);
     wait(
@@ -386,16 +388,9 @@ RosRobot::RosRobot(::ros::NodeHandle& nh, robot::RobotModel model, const RosRobo
   const std::vector<const ::ros::Publisher*> commands{&d.cmd_vel, &d.joint_command};
   for (const ::ros::Publisher* pub : commands) {
     if (pub == &d.joint_command && params.scan_mode == ScanMode::cloud) continue;
-    const auto until = d.deadline();
-    while (pub->getNumSubscribers() == 0) {
-      if (std::chrono::steady_clock::now() > until || !::ros::ok()) {
-        std::ostringstream m;
-        m << "timed out after " << params.message_timeout << " s waiting for the robot to "
-          << "subscribe to '" << pub->getTopic() << "'";
-        throw std::runtime_error(m.str());
-      }
-      std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    }
+    d.poll([&] { return pub->getNumSubscribers() > 0; },
+           [&] { return "the robot to subscribe to '" + pub->getTopic() + "'"; },
+           std::chrono::milliseconds(10));
   }
 }
 
