@@ -12,6 +12,7 @@ strata_add_module(exploration
     src/viewpoint_selector.cpp
     src/follow_path.cpp
     src/explorer.cpp
+    src/explorer_paths.cpp
     src/explorer_params.cpp
     src/coverage.cpp
   PUBLIC_DEPS strata::estimation strata::planning strata::mapping strata::robot strata::data Eigen3::Eigen

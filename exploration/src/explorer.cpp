@@ -6,26 +6,11 @@
 #include <strata/exploration/scan_rays.hpp>
 #include <strata/mapping/raycast_grid.hpp>
 
+#include "explorer_impl.hpp"
 #include "follow_path.hpp"
 
 namespace strata::exploration {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-// OMPL's path counts as a detour when it is longer than this many times the patch path plus
-// the slack [m] (turning room and smoothing make a good path somewhat longer).
-constexpr double kDetourFactor = 1.5;
-constexpr double kDetourSlack = 2.0;
-
-double yaw_of(const Eigen::Isometry3d& T) {
-  const Eigen::Vector3d x = T.linear().col(0);
-  return std::atan2(x.y(), x.x());
-}
 
 // Points of the level ground under the base over a disc of `radius` [m], in the sensor frame
 // (the frame of a scan's points): a grid of half the cell side `res`, so that every cell the
@@ -47,122 +32,75 @@ std::vector<Eigen::Vector3f> ground_disc(const robot::RobotModel& model, double 
 
 }  // namespace
 
-struct Explorer::Impl {
-  robot::Robot& robot;
-  const ExplorerParams& params;
-  estimation::MappingPipeline pipeline;
-  ExplorationLayer layer;
-  ViewpointSelector selector;
-  std::unique_ptr<planning::MlsPlanner> planner;
-  std::vector<Eigen::Vector3f> stand_points;  // the ground under the robot, sensor frame
-  std::vector<Eigen::Vector3f> start_points;  // the same out to the laser's blind radius
-  ExplorationResult result;                   // its scan_positions are the places scanned from
-  std::vector<Eigen::Vector3d> failed;        // viewpoints no path reached
-  bool interrupted = false;
+using detail::Clock;
+using detail::kDetourFactor;
+using detail::kDetourSlack;
+using detail::seconds_since;
+using detail::yaw_of;
 
-  Impl(robot::Robot& r, const ExplorerParams& p)
-      : robot(r),
-        params(p),
-        pipeline(p.pipeline),
-        layer(p.exploration.frontier),
-        selector(r.model(), p.exploration) {
-    const robot::RobotModel& model = r.model();
-    const double res = p.pipeline.map.resolution;
-    const planning::Footprint& f = p.planner.footprint;
-    const double radius =
-        p.loop.stand_radius > 0.0 ? p.loop.stand_radius : 0.5 * std::hypot(f.length, f.width) + res;
-    stand_points = ground_disc(model, radius, res);
-    // Where the lowest laser line first meets level ground around the robot; before the first
-    // scan nothing closer was ever seen.
-    const double tilt = std::abs(std::min(p.exploration.scan_pattern.tilt_min, -1e-3));
-    const double blind = std::min(sensor_height(model) / std::tan(tilt), 3.0) + 2.0 * res;
-    start_points = ground_disc(model, std::max(radius, blind), res);
+Explorer::Impl::Impl(robot::Robot& r, const ExplorerParams& p)
+    : robot(r),
+      params(p),
+      pipeline(p.pipeline),
+      layer(p.exploration.frontier),
+      selector(r.model(), p.exploration) {
+  const robot::RobotModel& model = r.model();
+  const double res = p.pipeline.map.resolution;
+  const planning::Footprint& f = p.planner.footprint;
+  const double radius =
+      p.loop.stand_radius > 0.0 ? p.loop.stand_radius : 0.5 * std::hypot(f.length, f.width) + res;
+  stand_points = ground_disc(model, radius, res);
+  // Where the lowest laser line first meets level ground around the robot; before the first
+  // scan nothing closer was ever seen.
+  const double tilt = std::abs(std::min(p.exploration.scan_pattern.tilt_min, -1e-3));
+  const double blind = std::min(sensor_height(model) / std::tan(tilt), 3.0) + 2.0 * res;
+  start_points = ground_disc(model, std::max(radius, blind), res);
+}
+
+void Explorer::Impl::scan(bool at_viewpoint) {
+  const auto t0 = Clock::now();
+  const robot::RobotScan rs = robot.take_scan(params.exploration.scan_pattern);
+  estimation::ScanInput in;
+  const std::vector<Eigen::Vector3f>& ground = result.scans == 0 ? start_points : stand_points;
+  in.points_sensor.reserve(rs.scan.points.size() + ground.size());
+  in.points_sensor.assign(rs.scan.points.begin(), rs.scan.points.end());
+  in.points_sensor.insert(in.points_sensor.end(), ground.begin(), ground.end());
+  in.T_odom_base = rs.T_odom_base;
+  in.T_base_sensor = rs.T_base_sensor;
+  in.stamp = rs.scan.stamp;
+  in.name = "scan" + std::to_string(result.scans);
+  const estimation::ScanReport report = pipeline.add_scan(in);
+  if (!planner) {  // the first scan: the map now has ground to plan on
+    planning::PlannerParams pp = params.planner;
+    pp.traversability = params.pipeline.traversability;
+    planner = std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
+    pipeline.attach(layer);
+    pipeline.attach(*planner);
+    const double h = selector.sensor_height();
+    // As plan() judges the goal (headings tried from the one the robot arrives with), and
+    // with room to turn: a viewpoint where the robot fits only as it arrived leaves it stuck
+    // once the scan taken there shows the walls a few centimetres closer.
+    selector.set_admissible([this, h](const Candidate& c) {
+      const Eigen::Vector3d from = ground_point(T_map_base());
+      const Eigen::Vector3d at = c.sensor - Eigen::Vector3d(0.0, 0.0, h);
+      return planner->can_stand(at, std::atan2(at.y() - from.y(), at.x() - from.x()), true);
+    });
   }
-
-  Eigen::Isometry3d T_map_base() const { return pipeline.T_map_odom() * robot.odometry(); }
-  Eigen::Vector3d ground_point(const Eigen::Isometry3d& T) const {
-    return T * Eigen::Vector3d(0.0, 0.0, robot.model().ground_z());
+  result.compute_seconds += seconds_since(t0);
+  result.scan_positions.push_back(ground_point(report.T_map_base));
+  ++result.scans;
+  if (on_scan) {
+    ScanEvent e;
+    e.scan = result.scans - 1;
+    e.time = robot.time();
+    e.distance = result.distance;
+    e.viewpoints = result.viewpoints;
+    e.at_viewpoint = at_viewpoint;
+    e.report = &report;
+    e.input = &in;
+    on_scan(e);
   }
-
-  std::vector<Eigen::Vector3d> track_odom;  // where the robot drove, odometry frame
-  int backouts = 0;                         // since the last viewpoint reached
-
-  void track_odometry() {
-    result.odometry_path.push_back(T_map_base().translation());
-    track_odom.push_back(robot.odometry().translation());
-  }
-
-  void scan(bool at_viewpoint) {
-    const auto t0 = Clock::now();
-    const robot::RobotScan rs = robot.take_scan(params.exploration.scan_pattern);
-    estimation::ScanInput in;
-    const std::vector<Eigen::Vector3f>& ground = result.scans == 0 ? start_points : stand_points;
-    in.points_sensor.reserve(rs.scan.points.size() + ground.size());
-    in.points_sensor.assign(rs.scan.points.begin(), rs.scan.points.end());
-    in.points_sensor.insert(in.points_sensor.end(), ground.begin(), ground.end());
-    in.T_odom_base = rs.T_odom_base;
-    in.T_base_sensor = rs.T_base_sensor;
-    in.stamp = rs.scan.stamp;
-    in.name = "scan" + std::to_string(result.scans);
-    const estimation::ScanReport report = pipeline.add_scan(in);
-    if (!planner) {  // the first scan: the map now has ground to plan on
-      planning::PlannerParams pp = params.planner;
-      pp.traversability = params.pipeline.traversability;
-      planner =
-          std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
-      pipeline.attach(layer);
-      pipeline.attach(*planner);
-      const double h = selector.sensor_height();
-      // As plan() judges the goal (headings tried from the one the robot arrives with), and
-      // with room to turn: a viewpoint where the robot fits only as it arrived leaves it stuck
-      // once the scan taken there shows the walls a few centimetres closer.
-      selector.set_admissible([this, h](const Candidate& c) {
-        const Eigen::Vector3d from = ground_point(T_map_base());
-        const Eigen::Vector3d at = c.sensor - Eigen::Vector3d(0.0, 0.0, h);
-        return planner->can_stand(at, std::atan2(at.y() - from.y(), at.x() - from.x()), true);
-      });
-    }
-    result.compute_seconds += seconds_since(t0);
-    result.scan_positions.push_back(ground_point(report.T_map_base));
-    ++result.scans;
-    if (on_scan) {
-      ScanEvent e;
-      e.scan = result.scans - 1;
-      e.time = robot.time();
-      e.distance = result.distance;
-      e.viewpoints = result.viewpoints;
-      e.at_viewpoint = at_viewpoint;
-      e.report = &report;
-      e.input = &in;
-      on_scan(e);
-    }
-  }
-
-  std::function<void(const ScanEvent&)> on_scan;
-  std::function<void(const DecisionEvent&)> on_decision;
-  std::function<bool()> stop_requested;
-
-  // One decision and a path to its viewpoint; false when nothing is left to explore.
-  struct Goal {
-    Eigen::Vector3d viewpoint;
-    double yaw = 0.0;
-    double gain = 0.0;
-    std::vector<Eigen::Vector3d> waypoints;
-  };
-  std::optional<Goal> decide(int& failures);
-  planning::PlanResult plan_to(const Eigen::Vector3d& start, double yaw,
-                               const Eigen::Vector3d& goal,
-                               const std::vector<Eigen::Vector3d>& along, int failures);
-  // Drives to the goal, scanning on the way; true when it got there.
-  bool drive(Goal& goal);
-  bool back_out();
-  bool scan_due(double since_scan) const;
-  bool still_useful(const Goal& goal);
-  void end(const std::string& reason, const std::string& detail = {}) {
-    result.terminated_reason = reason;
-    result.detail = detail;
-  }
-};
+}
 
 std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
   while (true) {
@@ -240,128 +178,6 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
       return std::nullopt;
     }
   }
-}
-
-// A path from the robot to `goal`, in stages: OMPL; straight segments along the Dijkstra's
-// patch path `along` (when OMPL finds none in its time: a door the roadmap has no poses in);
-// the patch path again from a little ahead along the heading; and after half the failures
-// allowed, OMPL with the first turn unchecked.
-//
-// Starting ahead: the map's cells may make the footprint at the robot's own pose touch a wall
-// it passed within centimetres (a door), so that no turn is allowed there. Driving straight on
-// by less than the robot's length sweeps only what its body covers now (free: it stands there)
-// and what its footprint covers ahead, which is what is checked. Turning in place where the
-// footprint does not fit is not planned before that last stage: the simulator showed such
-// turns, even by 22 degrees, to hit the wall.
-planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, double yaw,
-                                             const Eigen::Vector3d& goal,
-                                             const std::vector<Eigen::Vector3d>& along,
-                                             int failures) {
-  // From `p`: OMPL, then the patch path. From the places ahead only the patch path: OMPL
-  // already had its time from the start, and each further query could take as long again.
-  const auto from = [&](const Eigen::Vector3d& p, bool ompl) {
-    std::vector<Eigen::Vector3d> chain{p};
-    chain.insert(chain.end(), along.begin(), along.end());
-    planning::PlanResult r;
-    if (ompl) {
-      r = planner->plan(p, goal, yaw);
-      if (r.status == planning::PlanStatus::invalid_goal) return r;
-      // A time-bounded OMPL query can return its first, roundabout solution: through another
-      // room when the roadmap had no poses in a door on the way (indoor.sdf showed a 21 m
-      // drive to a viewpoint 2.4 m away). The Dijkstra's patch path is the shortest way there;
-      // when OMPL's is much longer, its straight segments are tried first.
-      if (r.status == planning::PlanStatus::exact &&
-          r.length <= kDetourFactor * polyline_length(chain) + kDetourSlack)
-        return r;
-    } else {
-      r.status = planning::PlanStatus::no_path;
-      r.message = "no path from here";
-    }
-    planning::PlanResult f = straight_segments_along(*planner, chain, yaw);
-    if (f.status != planning::PlanStatus::exact) return r;
-    if (r.status == planning::PlanStatus::exact && f.length >= r.length) return r;
-    f.message =
-        r.status == planning::PlanStatus::exact
-            ? "OMPL's path " + std::to_string(r.length).substr(0, 5) +
-                  " m; following the patch path"
-            : std::string("OMPL: ") + planning::to_string(r.status) + "; following the patch path";
-    return f;
-  };
-  planning::PlanResult first = from(start, true);
-  if (first.status == planning::PlanStatus::exact ||
-      first.status == planning::PlanStatus::invalid_goal)
-    return first;
-  const Eigen::Vector3d heading(std::cos(yaw), std::sin(yaw), 0.0);
-  const double res = pipeline.map().resolution();
-  for (double d = res; d <= params.planner.footprint.length + 1e-9; d += res) {
-    const Eigen::Vector3d ahead = start + d * heading;
-    if (!planner->check_path({ahead, ahead + 0.01 * heading}, yaw).valid) continue;
-    planning::PlanResult moved = from(ahead, false);
-    if (moved.status != planning::PlanStatus::exact) continue;
-    moved.waypoints.insert(moved.waypoints.begin(), start);
-    moved.length += d;
-    moved.message += (moved.message.empty() ? "" : "; ") + std::string("starts ") +
-                     std::to_string(d).substr(0, 4) + " m ahead";
-    return moved;
-  }
-  if (failures >= params.loop.max_failures_per_decision / 2) {
-    // The robot stands there, so the map errs by at most a cell about the space around it; the
-    // turn may still touch a wall, which ends the run as a collision.
-    planning::PlanResult unchecked = planner->plan(start, goal);
-    if (unchecked.status == planning::PlanStatus::exact) {
-      unchecked.message = "recovery: the first turn is unchecked";
-      return unchecked;
-    }
-  }
-  return first;
-}
-
-// No plan starts where the footprint does not fit (in a door the map's cells may make it touch
-// the frame it passed within centimetres): the robot backs out along its own track, which is
-// free since it drove there, to the nearest place with room to turn within
-// LoopParams::back_out_distance.
-bool Explorer::Impl::back_out() {
-  const Eigen::Isometry3d T_map_odom = pipeline.T_map_odom();
-  const Eigen::Vector3d down(0.0, 0.0, robot.model().ground_z());
-  const double res = pipeline.map().resolution();
-  std::vector<Eigen::Vector3d> route{robot.odometry().translation()};  // odometry frame
-  double behind = 0.0;
-  for (std::size_t i = track_odom.size(); i-- > 0;) {
-    const Eigen::Vector3d from = route.back(), to = track_odom[i];
-    const double len = (to - from).head<2>().norm();
-    if (len < 1e-3) continue;
-    // Facing as it drove: from the older point `to` towards `from`.
-    const Eigen::Vector3d dir = (from - to) / len;
-    const double yaw = std::atan2(dir.y(), dir.x());
-    for (double s = res; s <= len + 1e-9; s += res) {
-      if (behind + s > params.loop.back_out_distance) return false;
-      const Eigen::Vector3d p = from - s * dir;
-      if (!planner->can_stand(T_map_odom * p + down, yaw, true)) continue;
-      route.push_back(p);
-      for (std::size_t k = 1; k < route.size(); ++k) {
-        const robot::FollowResult f =
-            robot.follow_segment(route[k].head<2>(), robot::Direction::backward);
-        result.distance += f.distance;
-        track_odometry();
-        if (f.reason == robot::StopReason::fall) {
-          ++result.falls;
-          end("fall", "backing out: " + f.detail);
-          return false;
-        }
-        if (f.reason == robot::StopReason::collision) {
-          ++result.collisions;
-          end("collision", "backing out: " + f.detail);
-          return false;
-        }
-        if (f.reason != robot::StopReason::reached) return false;  // too steep: stays there
-      }
-      ++result.back_outs;
-      return true;
-    }
-    behind += len;
-    route.push_back(to);
-  }
-  return false;
 }
 
 bool Explorer::Impl::scan_due(double since_scan) const {

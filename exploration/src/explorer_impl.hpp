@@ -1,0 +1,93 @@
+#pragma once
+// Internal: the state of the exploration loop, shared by explorer.cpp (scans, decisions, driving)
+// and explorer_paths.cpp (the plans to a viewpoint and the back-out).
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <strata/exploration/explorer.hpp>
+#include <string>
+#include <vector>
+
+namespace strata::exploration::detail {
+
+using Clock = std::chrono::steady_clock;
+
+inline double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+// OMPL's path counts as a detour when it is longer than this many times the patch path plus
+// the slack [m] (turning room and smoothing make a good path somewhat longer).
+constexpr double kDetourFactor = 1.5;
+constexpr double kDetourSlack = 2.0;
+
+inline double yaw_of(const Eigen::Isometry3d& T) {
+  const Eigen::Vector3d x = T.linear().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+}  // namespace strata::exploration::detail
+
+namespace strata::exploration {
+
+struct Explorer::Impl {
+  robot::Robot& robot;
+  const ExplorerParams& params;
+  estimation::MappingPipeline pipeline;
+  ExplorationLayer layer;
+  ViewpointSelector selector;
+  std::unique_ptr<planning::MlsPlanner> planner;
+  std::vector<Eigen::Vector3f> stand_points;  // the ground under the robot, sensor frame
+  std::vector<Eigen::Vector3f> start_points;  // the same out to the laser's blind radius
+  ExplorationResult result;                   // its scan_positions are the places scanned from
+  std::vector<Eigen::Vector3d> failed;        // viewpoints no path reached
+  bool interrupted = false;
+
+  Impl(robot::Robot& r, const ExplorerParams& p);
+
+  Eigen::Isometry3d T_map_base() const { return pipeline.T_map_odom() * robot.odometry(); }
+  Eigen::Vector3d ground_point(const Eigen::Isometry3d& T) const {
+    return T * Eigen::Vector3d(0.0, 0.0, robot.model().ground_z());
+  }
+
+  std::vector<Eigen::Vector3d> track_odom;  // where the robot drove, odometry frame
+  int backouts = 0;                         // since the last viewpoint reached
+
+  void track_odometry() {
+    result.odometry_path.push_back(T_map_base().translation());
+    track_odom.push_back(robot.odometry().translation());
+  }
+
+  // A 3D scan, localized and inserted through the pipeline; on_scan is told.
+  void scan(bool at_viewpoint);
+
+  std::function<void(const ScanEvent&)> on_scan;
+  std::function<void(const DecisionEvent&)> on_decision;
+  std::function<bool()> stop_requested;
+
+  // One decision and a path to its viewpoint; false when nothing is left to explore.
+  struct Goal {
+    Eigen::Vector3d viewpoint;
+    double yaw = 0.0;
+    double gain = 0.0;
+    std::vector<Eigen::Vector3d> waypoints;
+  };
+  std::optional<Goal> decide(int& failures);
+  planning::PlanResult plan_to(const Eigen::Vector3d& start, double yaw,
+                               const Eigen::Vector3d& goal,
+                               const std::vector<Eigen::Vector3d>& along, int failures);
+  // Drives to the goal, scanning on the way; true when it got there.
+  bool drive(Goal& goal);
+  bool back_out();
+  bool scan_due(double since_scan) const;
+  bool still_useful(const Goal& goal);
+  void end(const std::string& reason, const std::string& detail = {}) {
+    result.terminated_reason = reason;
+    result.detail = detail;
+  }
+};
+
+}  // namespace strata::exploration
