@@ -8,25 +8,15 @@
 #include <limits>
 #include <stdexcept>
 
+#include "ray_walk.hpp"
+
 namespace strata::mapping {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using detail::clip_axis;
+using detail::leaves_box;
 
-// Parameter interval [enter, exit] in which the 2D ray o + t d lies inside [lo, hi] on one axis.
-void clip_axis(double o, double d, double lo, double hi, double& enter, double& exit) {
-  if (d == 0.0) {
-    if (o < lo || o > hi) {
-      enter = kInf;
-      exit = -kInf;
-    }
-    return;
-  }
-  double a = (lo - o) / d, b = (hi - o) / d;
-  if (a > b) std::swap(a, b);
-  enter = std::max(enter, a);
-  exit = std::min(exit, b);
-}
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -152,7 +142,8 @@ RaycastResult raycast(const MlsMap& map, const Eigen::Vector3d& origin,
     }
     if (last) break;
 
-    if (t1 >= box_exit && !unknown) {
+    const bool along_x = next_x < next_y;  // the next step's axis
+    if (!unknown && leaves_box(ix, iy, along_x, step_x, step_y, bx0, bx1, by0, by1, box_exit)) {
       // Past the map for good: the remaining cells of the walk are all unknown.
       if (params.count_unknown) {
         result.unknown_cells += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
@@ -163,7 +154,7 @@ RaycastResult raycast(const MlsMap& map, const Eigen::Vector3d& origin,
       const double z1 = origin.z() + d.z() * t1;
       if ((d.z() >= 0 && z1 > top_bound) || (d.z() <= 0 && z1 < bottom_bound)) break;
     }
-    if (next_x < next_y) {
+    if (along_x) {
       ix += step_x;
       next_x += delta_x;
     } else {

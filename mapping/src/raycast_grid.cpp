@@ -9,29 +9,19 @@
 #include <limits>
 #include <stdexcept>
 
+#include "ray_walk.hpp"
+
 namespace strata::mapping {
 namespace {
+
+using detail::clip_axis;
+using detail::leaves_box;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kNoStep = 1e300;
 // Margin of the per-tile skip test [m]: far above the rounding of the per-cell heights, far below
 // anything a patch test could distinguish.
 constexpr double kSkipMargin = 1e-4;
-
-// As in raycast.cpp: the parameter interval in which o + t d lies inside [lo, hi] on one axis.
-void clip_axis(double o, double d, double lo, double hi, double& enter, double& exit) {
-  if (d == 0.0) {
-    if (o < lo || o > hi) {
-      enter = kInf;
-      exit = -kInf;
-    }
-    return;
-  }
-  double a = (lo - o) / d, b = (hi - o) / d;
-  if (a > b) std::swap(a, b);
-  enter = std::max(enter, a);
-  exit = std::min(exit, b);
-}
 
 }  // namespace
 
@@ -60,6 +50,8 @@ RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
     const int blocks_per_side = size >> kBlockLog2;
     ti.blocks.assign(static_cast<std::size_t>(blocks_per_side * blocks_per_side), Block{});
     ti.empty.assign((static_cast<std::size_t>(cells) + 63) / 64, 0);
+    ti.spans.assign(static_cast<std::size_t>(cells), CellSpan{});
+    const auto thickness = static_cast<float>(params_.horizontal_thickness);
     std::uint32_t n = 0;
     for (int c = 0; c < cells; ++c) {
       ti.first[static_cast<std::size_t>(c)] = n;
@@ -74,7 +66,14 @@ RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
         continue;
       }
       b.max_top = std::max(b.max_top, r[r.size() - 1].mean);
-      for (const Patch& p : r) b.min_bottom = std::min(b.min_bottom, p.bottom());
+      CellSpan& span = ti.spans[static_cast<std::size_t>(c)];
+      for (const Patch& p : r) {
+        b.min_bottom = std::min(b.min_bottom, p.bottom());
+        // As the cell walk tests a patch (raycast.cpp), so that a ray clear of the span is
+        // clear of every patch in the cell.
+        span.top = std::max(span.top, p.mean);
+        span.bottom = std::min(span.bottom, p.mean - std::max(p.depth, thickness));
+      }
     }
     ti.first[static_cast<std::size_t>(cells)] = n;
     next_id += n;
@@ -121,6 +120,17 @@ enum class Mode : std::uint8_t {
   none,        // nothing can be hit, no cell is empty: jump, counting nothing
   all_empty,   // no patch at all: jump, counting every cell
 };
+
+// Crossing times in the cell-by-cell walks as fixed-point integers, 2^44 units per metre
+// (0.06 pm): a step is then an integer compare and conditional adds, where doubles put a
+// compare, a conversion, a multiply and an add (about 17 cycles) between one step and the next.
+// Times are clamped to +-2^17 m, far beyond any range, so that no sum overflows.
+constexpr double kFixedScale = 17592186044416.0;  // 2^44
+constexpr double kFixedLimit = 131072.0;          // 2^17 m
+std::int64_t to_fixed(double t) {
+  return static_cast<std::int64_t>(std::clamp(t, -kFixedLimit, kFixedLimit) * kFixedScale);
+}
+double from_fixed(std::int64_t f) { return static_cast<double>(f) * (1.0 / kFixedScale); }
 
 // Crossings k = 0, 1, ... at times next + k delta before T (strictly when `strict`), at most cap;
 // inv_delta = 1 / delta.
@@ -185,7 +195,13 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
   double next_y = step_y > 0 ? (iy + 1 - gy) * delta_y : (step_y < 0 ? (gy - iy) * delta_y : kNoStep);
 
   double box_exit = -kInf;
+  // The box of the tiles' cells (empty without tiles).
+  std::int32_t bx0 = 1, bx1 = 0, by0 = 1, by1 = 0;
   if (!infos_.empty()) {
+    bx0 = tile_x0_ * s;
+    bx1 = (tile_x0_ + tiles_x_) * s - 1;
+    by0 = tile_y0_ * s;
+    by1 = (tile_y0_ + tiles_y_) * s - 1;
     double enter = 0.0, exit = range;
     clip_axis(origin.x(), d.x(), tile_x0_ * s * res, (tile_x0_ + tiles_x_) * s * res, enter, exit);
     clip_axis(origin.y(), d.y(), tile_y0_ * s * res, (tile_y0_ + tiles_y_) * s * res, enter, exit);
@@ -219,7 +235,9 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
         const double zb = origin.z() + d.z() * std::min(std::max(std::min(tx, ty), t0), range);
         const double lo = std::min(za, zb), hi = std::max(za, zb);
         const bool clear = lo > b.max_top + kSkipMargin || hi < b.min_bottom - thickness - kSkipMargin;
-        mode = !clear ? Mode::test : (b.empty == 0 ? Mode::none : Mode::empty_only);
+        // Past counting, a block nothing in it can be hit in is jumped whatever its empty cells.
+        const bool past_counting = count_unknown && t0 >= count_end;
+        mode = !clear ? Mode::test : (b.empty == 0 || past_counting ? Mode::none : Mode::empty_only);
       }
     }
 
@@ -275,58 +293,76 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
       continue;
     }
 
-    // Cell by cell through the block, as raycast() walks.
-    const Tile* cells = tile ? tile->tile : nullptr;
+    // Cell by cell through the block, as raycast() walks, with the crossing times in fixed
+    // point; the doubles are written back when the walk leaves the block.
     const std::uint64_t* empty = tile ? tile->empty.data() : nullptr;
     std::int64_t rx = nx, ry = ny;  // steps left before the block is left
+    const std::int64_t fdx = to_fixed(delta_x), fdy = to_fixed(delta_y);
+    const std::int64_t fx0 = to_fixed(next_x), fy0 = to_fixed(next_y);
+    std::int64_t fx = fx0, fy = fy0;
+    const auto write_back = [&] {
+      if (fx != fx0) next_x = from_fixed(fx);
+      if (fy != fy0) next_y = from_fixed(fy);
+    };
     if (mode == Mode::empty_only && count_unknown) {
       // Nothing can be hit: count the empty cells for as long as no limit (range, map, counting)
       // is reached; the general walk below takes the cell where one is.
       // The cells are collected as bits of the block and counted against its empty cells.
-      const double t_limit = std::min(std::min(range, box_exit), count_end);
+      const std::int64_t limit = to_fixed(std::min(std::min(range, box_exit), count_end));
       const Block& b = tile->blocks[static_cast<std::size_t>(((iy & mask) >> kBlockLog2) * blocks_per_side +
                                                              ((ix & mask) >> kBlockLog2))];
       std::uint64_t path = 0;
       int bit = ((iy & (kB - 1)) << kBlockLog2) | (ix & (kB - 1));
       const int bit_x = step_x, bit_y = step_y * kB;
       bool left = false;
+      std::int64_t f0 = -1;
       for (;;) {
-        const double t1 = std::min(next_x, next_y);
-        if (t1 >= t_limit) break;
+        const std::int64_t f1 = std::min(fx, fy);
+        if (f1 >= limit) break;
         ++visited;
         path |= std::uint64_t{1} << bit;
-        const std::int32_t ax = next_x < next_y, ay = 1 - ax;
-        ix += ax * step_x;
-        iy += ay * step_y;
-        bit += ax * bit_x + ay * bit_y;
-        next_x += static_cast<double>(ax) * delta_x;
-        next_y += static_cast<double>(ay) * delta_y;
-        rx -= ax;
-        ry -= ay;
-        t0 = t1;
+        // All-ones when the step is along x (masks keep the compiler from branching).
+        const std::int64_t mx = -static_cast<std::int64_t>(fx < fy), my = ~mx;
+        const auto m32 = static_cast<std::int32_t>(mx);
+        ix += step_x & m32;
+        iy += step_y & ~m32;
+        bit += (bit_x & m32) | (bit_y & ~m32);
+        fx += fdx & mx;
+        fy += fdy & my;
+        rx += mx;
+        ry += my;
+        f0 = f1;
         if (rx == 0 || ry == 0) {
           left = true;
           break;
         }
       }
       unknown += static_cast<std::uint32_t>(std::bitset<64>(path & b.empty_bits).count());
-      if (left) continue;
+      if (f0 >= 0) t0 = from_fixed(f0);
+      if (left) {
+        write_back();
+        continue;
+      }
     }
+    const CellSpan* spans = tile ? tile->spans.data() : nullptr;
+    const std::int64_t frange = to_fixed(range);
     for (;;) {
-      double t1 = std::min(next_x, next_y);
-      const bool last = t1 >= range;
-      if (last) t1 = range;
+      const std::int64_t f1 = std::min(fx, fy);
+      const bool last = f1 >= frange;
+      const double t1 = last ? range : from_fixed(f1);
       ++visited;
       const bool counting = !count_unknown || t0 < count_end;
       const int local = ((iy & mask) << log2) | (ix & mask);
+      const std::uint32_t is_empty =
+          empty ? static_cast<std::uint32_t>((empty[local >> 6] >> (local & 63)) & 1u) : 1u;
       if (mode == Mode::test) {
-        const PatchRange patches = cells->patches(local);
-        if (patches.empty()) {
-          unknown += counting;
-        } else {
-          const double z0 = origin.z() + d.z() * t0, z1 = origin.z() + d.z() * t1;
-          const float lo = static_cast<float>(std::min(z0, z1));
-          const float hi = static_cast<float>(std::max(z0, z1));
+        const double z0 = origin.z() + d.z() * t0, z1 = origin.z() + d.z() * t1;
+        const float lo = static_cast<float>(std::min(z0, z1));
+        const float hi = static_cast<float>(std::max(z0, z1));
+        const CellSpan span = spans[local];
+        // Clear of the span, clear of every patch (and an empty cell's span is clear of all).
+        if (!(hi < span.bottom || lo > span.top)) {
+          const PatchRange patches = tile->tile->patches(local);
           double best = kInf;
           int best_i = -1;
           for (int i = 0; i < patches.size(); ++i) {
@@ -354,11 +390,11 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
             return result;
           }
         }
-      } else if (counting) {
-        unknown += empty ? static_cast<std::uint32_t>((empty[local >> 6] >> (local & 63)) & 1u) : 1u;
       }
+      unknown += counting ? is_empty : 0u;
       if (last) goto done;
-      if (t1 >= box_exit) {
+      const bool ax = fx < fy;  // the next step's axis
+      if (leaves_box(ix, iy, ax, step_x, step_y, bx0, bx1, by0, by1, box_exit)) {
         if (count_unknown && t1 < count_end) unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
         goto done;
       }
@@ -366,17 +402,20 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
         const double z1 = origin.z() + d.z() * t1;
         if ((d.z() >= 0 && z1 > top_bound) || (d.z() <= 0 && z1 < bottom_bound)) goto done;
       }
-      // The step, without a branch on the axis (which alternates unpredictably).
-      const std::int32_t ax = next_x < next_y, ay = 1 - ax;
-      ix += ax * step_x;
-      iy += ay * step_y;
-      next_x += static_cast<double>(ax) * delta_x;
-      next_y += static_cast<double>(ay) * delta_y;
-      rx -= ax;
-      ry -= ay;
+      // The step: an integer compare and masks, no branch on the axis (which alternates
+      // unpredictably).
+      const std::int64_t mx = -static_cast<std::int64_t>(ax), my = ~mx;
+      const auto m32 = static_cast<std::int32_t>(mx);
+      ix += step_x & m32;
+      iy += step_y & ~m32;
+      fx += fdx & mx;
+      fy += fdy & my;
+      rx += mx;
+      ry += my;
       t0 = t1;
       if (rx == 0 || ry == 0) break;
     }
+    write_back();
   }
 done:
   result.unknown_cells = unknown;

@@ -66,12 +66,20 @@ class RaycastGrid {
     std::uint16_t empty = 0;      // cells holding no patch
     std::uint64_t empty_bits = 0; // bit (y % 8) * 8 + (x % 8): cell (x, y) holds no patch
   };
+  // The height span of a cell's patches as the ray test sees them: a ray through the cell
+  // entirely above `top` or below `bottom` hits none of them. An empty cell has top = -inf and
+  // bottom = +inf, so every ray passes it.
+  struct CellSpan {
+    float top = -INFINITY;    // highest patch top [m]
+    float bottom = INFINITY;  // lowest patch bottom, horizontal ones as slabs [m]
+  };
   struct TileInfo {
     const Tile* tile = nullptr;
     std::uint32_t id_base = 0;         // dense number of the tile's first patch
     std::vector<std::uint32_t> first;  // per cell: offset of its first patch (cells + 1)
     std::vector<Block> blocks;         // row-major, (size / 8)^2
     std::vector<std::uint64_t> empty;  // bit per cell: holds no patch
+    std::vector<CellSpan> spans;       // per cell
   };
   const TileInfo* info(std::int32_t tx, std::int32_t ty) const {
     if (tx < tile_x0_ || ty < tile_y0_ || tx >= tile_x0_ + tiles_x_ || ty >= tile_y0_ + tiles_y_) {
