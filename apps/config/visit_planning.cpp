@@ -14,6 +14,7 @@ void visit(Visitor& v, planning::Footprint& p) {
   v.value("width", p.width);
   v.value("robot_height", p.robot_height);
   v.value("max_slope", p.max_slope);
+  v.value("clearance", p.clearance);
 }
 
 void visit(Visitor& v, planning::PlannerParams& p) {

@@ -76,6 +76,12 @@ void Explorer::Impl::scan(bool at_viewpoint) {
     planner = std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
     pipeline.attach(layer);
     pipeline.attach(*planner);
+    if (pp.footprint.clearance > 0.0) {
+      pp.footprint.clearance = 0.0;
+      close_planner =
+          std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
+      pipeline.attach(*close_planner);
+    }
     const double h = selector.sensor_height();
     // As plan() judges the goal (headings tried from the one the robot arrives with), and
     // with room to turn: a viewpoint where the robot fits only as it arrived leaves it stuck
@@ -141,7 +147,18 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
         along.emplace_back(xy.x(), xy.y(), pipeline.map().patches(ref.cell)[ref.index].mean);
       }
       along.push_back(g.viewpoint);
-      e.plan = plan_to(ground_point(T), yaw_of(T), g.viewpoint, along, failures);
+      e.plan = plan_to(*planner, ground_point(T), yaw_of(T), g.viewpoint, along, failures);
+      g.planner = planner.get();
+      if (e.plan.status != planning::PlanStatus::exact && close_planner) {
+        planning::PlanResult close =
+            plan_to(*close_planner, ground_point(T), yaw_of(T), g.viewpoint, along, failures);
+        if (close.status == planning::PlanStatus::exact) {
+          close.message = "without clearance (" + e.plan.message + ")" +
+                          (close.message.empty() ? "" : "; " + close.message);
+          e.plan = close;
+          g.planner = close_planner.get();
+        }
+      }
       const bool ok = e.plan.status == planning::PlanStatus::exact;
       if (ok) {
         g.waypoints = e.plan.waypoints;
@@ -254,7 +271,7 @@ bool Explorer::Impl::drive(Goal& goal) {
                 goal.waypoints.end());
     bool keep = still_useful(goal);
     if (keep) {
-      const planning::Revalidation r = planner->revalidate(rest, yaw_of(T_map_base()));
+      const planning::Revalidation r = goal.planner->revalidate(rest, yaw_of(T_map_base()));
       if (r.replanned) ++result.replans;
       keep = r.plan.status == planning::PlanStatus::exact;
       // A replanned detour: deciding anew plans along the Dijkstra's path instead.

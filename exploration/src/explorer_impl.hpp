@@ -40,6 +40,9 @@ struct Explorer::Impl {
   ExplorationLayer layer;
   ViewpointSelector selector;
   std::unique_ptr<planning::MlsPlanner> planner;
+  // The same without the footprint's clearance (when it has one): the way through where the
+  // clearance leaves none, a door the map shows narrower than it is, or a start close to a wall.
+  std::unique_ptr<planning::MlsPlanner> close_planner;
   std::vector<Eigen::Vector3f> stand_points;  // the ground under the robot, sensor frame
   std::vector<Eigen::Vector3f> start_points;  // the same out to the laser's blind radius
   ExplorationResult result;                   // its scan_positions are the places scanned from
@@ -74,9 +77,10 @@ struct Explorer::Impl {
     double yaw = 0.0;
     double gain = 0.0;
     std::vector<Eigen::Vector3d> waypoints;
+    planning::MlsPlanner* planner = nullptr;  // the one that planned the waypoints
   };
   std::optional<Goal> decide(int& failures);
-  planning::PlanResult plan_to(const Eigen::Vector3d& start, double yaw,
+  planning::PlanResult plan_to(planning::MlsPlanner& pl, const Eigen::Vector3d& start, double yaw,
                                const Eigen::Vector3d& goal,
                                const std::vector<Eigen::Vector3d>& along, int failures);
   // Drives to the goal, scanning on the way; true when it got there.

@@ -53,6 +53,9 @@ planning::Footprint footprint_of(const robot::RobotModel& model, const planning:
 planning::PlannerParams loop_planner_defaults() {
   planning::PlannerParams p;
   p.time_limit = 0.25;
+  // A wall's surface lies anywhere in the cell that holds it and the pose is some centimetres
+  // off: paths keep this much more room where they can (Explorer falls back to none).
+  p.footprint.clearance = 0.03;
   return p;
 }
 

@@ -22,8 +22,8 @@ using detail::kDetourSlack;
 // and what its footprint covers ahead, which is what is checked. Turning in place where the
 // footprint does not fit is not planned before that last stage: the simulator showed such
 // turns, even by 22 degrees, to hit the wall.
-planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, double yaw,
-                                             const Eigen::Vector3d& goal,
+planning::PlanResult Explorer::Impl::plan_to(planning::MlsPlanner& pl, const Eigen::Vector3d& start,
+                                             double yaw, const Eigen::Vector3d& goal,
                                              const std::vector<Eigen::Vector3d>& along,
                                              int failures) {
   // From `p`: OMPL, then the patch path. From the places ahead only the patch path: OMPL
@@ -33,7 +33,7 @@ planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, doubl
     chain.insert(chain.end(), along.begin(), along.end());
     planning::PlanResult r;
     if (ompl) {
-      r = planner->plan(p, goal, yaw);
+      r = pl.plan(p, goal, yaw);
       if (r.status == planning::PlanStatus::invalid_goal) return r;
       // A time-bounded OMPL query can return its first, roundabout solution: through another
       // room when the roadmap had no poses in a door on the way (indoor.sdf showed a 21 m
@@ -46,7 +46,7 @@ planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, doubl
       r.status = planning::PlanStatus::no_path;
       r.message = "no path from here";
     }
-    planning::PlanResult f = straight_segments_along(*planner, chain, yaw);
+    planning::PlanResult f = straight_segments_along(pl, chain, yaw);
     if (f.status != planning::PlanStatus::exact) return r;
     if (r.status == planning::PlanStatus::exact && f.length >= r.length) return r;
     f.message =
@@ -64,7 +64,7 @@ planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, doubl
   const double res = pipeline.map().resolution();
   for (double d = res; d <= params.planner.footprint.length + 1e-9; d += res) {
     const Eigen::Vector3d ahead = start + d * heading;
-    if (!planner->check_path({ahead, ahead + 0.01 * heading}, yaw).valid) continue;
+    if (!pl.check_path({ahead, ahead + 0.01 * heading}, yaw).valid) continue;
     planning::PlanResult moved = from(ahead, false);
     if (moved.status != planning::PlanStatus::exact) continue;
     moved.waypoints.insert(moved.waypoints.begin(), start);
@@ -76,7 +76,7 @@ planning::PlanResult Explorer::Impl::plan_to(const Eigen::Vector3d& start, doubl
   if (failures >= params.loop.max_failures_per_decision / 2) {
     // The robot stands there, so the map errs by at most a cell about the space around it; the
     // turn may still touch a wall, which ends the run as a collision.
-    planning::PlanResult unchecked = planner->plan(start, goal);
+    planning::PlanResult unchecked = pl.plan(start, goal);
     if (unchecked.status == planning::PlanStatus::exact) {
       unchecked.message = "recovery: the first turn is unchecked";
       return unchecked;

@@ -82,6 +82,9 @@ std::string validate(const PlannerParams& p) {
     return "footprint must have a size > 0 m, got " + std::to_string(p.footprint.length) + " x " +
            std::to_string(p.footprint.width);
   }
+  if (!(p.footprint.clearance >= 0.0) || !std::isfinite(p.footprint.clearance)) {
+    return "footprint.clearance must be >= 0 m, got " + std::to_string(p.footprint.clearance);
+  }
   return mapping::validate(p.traversability);
 }
 

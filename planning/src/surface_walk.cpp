@@ -48,7 +48,8 @@ bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x
   const mapping::MlsMap& map = *s.map;
   const mapping::Patch& base = map.patches(centre.cell)[centre.index];
   const double c = std::cos(yaw), sn = std::sin(yaw);
-  const double hl = 0.5 * s.footprint.length, hw = 0.5 * s.footprint.width;
+  const double hl = 0.5 * s.footprint.length + s.footprint.clearance;
+  const double hw = 0.5 * s.footprint.width + s.footprint.clearance;
   const double h = 0.5 * map.resolution();
   // Half extents of the rectangle along x and y, and of a cell along the rectangle's axes.
   const double ex = hl * std::abs(c) + hw * std::abs(sn), ey = hl * std::abs(sn) + hw * std::abs(c);
@@ -75,7 +76,8 @@ bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x
 bool turning_room(const Surface& s, const mapping::PatchRef& centre, double x, double y) {
   const mapping::MlsMap& map = *s.map;
   const mapping::Patch& base = map.patches(centre.cell)[centre.index];
-  const double reach = 0.5 * std::hypot(s.footprint.length, s.footprint.width);
+  const double reach =
+      0.5 * std::hypot(s.footprint.length, s.footprint.width) + s.footprint.clearance;
   const double h = 0.5 * map.resolution();
   const double slope = std::tan(s.footprint.max_slope);
   const mapping::CellIndex lo = map.cell_at(x - reach, y - reach), hi = map.cell_at(x + reach, y + reach);

@@ -112,6 +112,32 @@ TEST(Explorer, ExploresTwoRoomsByItselfWithNoisyOdometryAndStaysLocalized) {
   EXPECT_TRUE(east);
 }
 
+TEST(Explorer, GoesWithoutTheClearanceWhereTheClearanceLeavesNoWay) {
+  // The footprint with its clearance (0.49 + 2 x 0.4 m) does not fit through the 1.2 m door;
+  // the bare one does, and the east room gets explored through it.
+  Trial t(world_path("explore_clearance", two_rooms_models()),
+          robot::load_robot_model(strata::test::pioneer_urdf()), -1.0, 0.0, 0.0);
+  ExplorerParams p = t.params();
+  p.planner.footprint.clearance = 0.4;
+  Explorer explorer(t.robot, p);
+  int without = 0;
+  explorer.on_decision = [&](const DecisionEvent& e) {
+    without += e.plan.message.find("without clearance") != std::string::npos;
+  };
+  const ExplorationResult r = explorer.run();
+  EXPECT_EQ(r.terminated_reason, "no candidates") << r.detail;
+  EXPECT_EQ(r.falls + r.collisions, 0);
+  EXPECT_GE(without, 1);
+  double east = -1e9;  // the easternmost mapped cell, world frame [m]
+  explorer.pipeline().map().for_each_cell([&](mapping::CellIndex c, mapping::PatchRange) {
+    const Eigen::Vector2d xy = explorer.pipeline().map().cell_center(c);
+    east = std::max(
+        east, (t.robot.T_world_odom_for_evaluation() * Eigen::Vector3d(xy.x(), xy.y(), 0.0)).x());
+  });
+  EXPECT_GT(east, 5.5);
+  EXPECT_GE(t.coverage(explorer), 0.9);
+}
+
 TEST(Explorer, EndsAtOnceWhereNothingIsLeftToSee) {
   // A closed 2.4 x 2.4 m room: the first scan sees all of it.
   const std::string models = aabb_model("floor", -1.4, -1.4, -0.2, 1.4, 1.4, 0.0) +

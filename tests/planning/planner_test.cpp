@@ -138,6 +138,27 @@ TEST(Planner, DoorSlightlyTooNarrowIsNoPath) {
   EXPECT_EQ(planner.plan(at(10, 20), at(50, 20)).status, PlanStatus::no_path);
 }
 
+TEST(Planner, TheClearanceIsKeptFreeBesideTheFootprint) {
+  const Scene s = door_scene(6);  // 0.60 m: the footprint's 0.49 m plus 2 x 3 cm fit
+  PlannerParams p = quick();
+  p.time_limit = 5.0;
+  p.footprint.clearance = 0.03;
+  MlsPlanner planner(s.map, s.layer, p);
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(50, 20)), at(10, 20),
+                                at(50, 20));
+  p.footprint.clearance = 0.06;  // 0.61 m
+  p.time_limit = 0.5;
+  MlsPlanner tight(s.map, s.layer, p);
+  EXPECT_NE(tight.plan(at(10, 20), at(50, 20)).status, PlanStatus::exact);
+  // Standing in the door on its axis, across it: 0.275 m to either side fits 0.30 m, 0.305 m
+  // does not.
+  const Eigen::Vector3d in_door(3.05, 2.0, 0.0);
+  EXPECT_TRUE(planner.can_stand(in_door, 0.0, false));
+  EXPECT_FALSE(tight.can_stand(in_door, 0.0, false));
+  p.footprint.clearance = -0.01;
+  EXPECT_NE(validate(p).find("footprint.clearance"), std::string::npos);
+}
+
 // Road at z = 0 everywhere; a bridge along x over y in [10, 20): a 10 degree ramp up from x = 14
 // (it reaches the deck's height just before x = 60), a deck at kDeck over x in [60, 90) with the
 // road passing beneath it, and a ramp down to x = 136.

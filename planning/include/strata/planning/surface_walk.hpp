@@ -21,6 +21,8 @@ struct Footprint {
   double robot_height = 0.60;   ///< Free space needed above each patch under it [m].
   double max_slope = 25.0 * M_PI / 180.0;  ///< Height differences under the footprint may
                                            ///< follow this slope (plus max_step) [rad].
+  /// Kept free around the rectangle on every side [m], in the footprint and the turning tests.
+  double clearance = 0.0;
 };
 
 /// What a planner needs to know about the surface. The map and layer must outlive it.
