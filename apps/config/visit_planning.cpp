@@ -24,6 +24,7 @@ void visit(Visitor& v, planning::PlannerParams& p) {
                  {PlannerType::lazyprmstar, "lazyprmstar"},
                  {PlannerType::rrtstar, "rrtstar"}});
   v.value("time_limit", p.time_limit);
+  v.value("max_checks", p.max_checks);
   v.value("roadmap_density", p.roadmap_density);
   v.value("roadmap_min_vertices", p.roadmap_min_vertices);
   v.value("roadmap_neighbours", p.roadmap_neighbours);

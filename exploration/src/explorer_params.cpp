@@ -52,7 +52,10 @@ planning::Footprint footprint_of(const robot::RobotModel& model, const planning:
 
 planning::PlannerParams loop_planner_defaults() {
   planning::PlannerParams p;
-  p.time_limit = 0.25;
+  // A budget of checks rather than of time, so that a seeded run repeats on any machine under
+  // any load (each query at most 2 s all the same).
+  p.max_checks = 10000;
+  p.time_limit = 2.0;
   // A wall's surface lies anywhere in the cell that holds it and the pose is some centimetres
   // off: paths keep this much more room where they can (Explorer falls back to none).
   p.footprint.clearance = 0.03;

@@ -300,10 +300,20 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   m.objective->setCostThreshold(ob::Cost(m.params.type == PlannerType::rrtstar ? 0.0
                                                                                 : std::numeric_limits<double>::infinity()));
   m.ensure_ready(pdef);
-  const ob::PlannerStatus status = m.planner->solve(ob::timedPlannerTerminationCondition(m.params.time_limit));
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::duration<double>(m.params.time_limit);
+  std::size_t checks = 0;
+  const ob::PlannerTerminationCondition ptc([&] {
+    return (m.params.max_checks > 0 && ++checks > m.params.max_checks) ||
+           std::chrono::steady_clock::now() > deadline;
+  });
+  const ob::PlannerStatus status = m.planner->solve(ptc);
   const bool exact = status == ob::PlannerStatus::EXACT_SOLUTION && !pdef->hasApproximateSolution();
   PlanStatus result = PlanStatus::timeout;
-  std::string message = "no path found within " + std::to_string(m.params.time_limit) + " s";
+  std::string message =
+      m.params.max_checks > 0 && checks > m.params.max_checks
+          ? "no path found within " + std::to_string(m.params.max_checks) + " checks"
+          : "no path found within " + std::to_string(m.params.time_limit) + " s";
   if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL) {
     result = status == ob::PlannerStatus::INVALID_START ? PlanStatus::invalid_start : PlanStatus::invalid_goal;
     message = std::string("OMPL rejected the ") + (result == PlanStatus::invalid_start ? "start" : "goal") + " state";

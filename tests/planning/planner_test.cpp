@@ -138,6 +138,33 @@ TEST(Planner, DoorSlightlyTooNarrowIsNoPath) {
   EXPECT_EQ(planner.plan(at(10, 20), at(50, 20)).status, PlanStatus::no_path);
 }
 
+TEST(Planner, ABudgetOfChecksGivesTheSameAnswerOnEveryRun) {
+  // A door 0.1 m wider than the robot between ends off its axis: the query grows the roadmap while
+  // it searches, so a budget of time would end it wherever the machine got to.
+  const Scene s = door_scene(6);
+  PlannerParams p = quick();
+  p.roadmap_min_vertices = 10;
+  p.roadmap_density = 0.1;
+  p.time_limit = 60.0;
+  p.max_checks = 2000;
+  std::vector<PlanResult> runs;
+  for (int i = 0; i < 2; ++i) {
+    MlsPlanner planner(s.map, s.layer, p);
+    runs.push_back(planner.plan(at(10, 5), at(50, 35)));
+  }
+  EXPECT_EQ(runs[0].status, PlanStatus::exact) << runs[0].message;
+  EXPECT_EQ(runs[1].status, PlanStatus::exact) << runs[1].message;
+  EXPECT_EQ(runs[0].waypoints, runs[1].waypoints);
+  EXPECT_EQ(runs[0].message, runs[1].message);
+  // One check is no search at all: the budget, not the time, ends it, and says so.
+  p.max_checks = 1;
+  MlsPlanner starved(s.map, s.layer, p);
+  const PlanResult r = starved.plan(at(10, 5), at(50, 35));
+  EXPECT_EQ(r.status, PlanStatus::timeout);
+  EXPECT_NE(r.message.find("within 1 checks"), std::string::npos) << r.message;
+  EXPECT_LT(r.seconds, 5.0);
+}
+
 TEST(Planner, TheClearanceIsKeptFreeBesideTheFootprint) {
   const Scene s = door_scene(6);  // 0.60 m: the footprint's 0.49 m plus 2 x 3 cm fit
   PlannerParams p = quick();

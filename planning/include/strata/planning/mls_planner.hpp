@@ -33,6 +33,11 @@ struct PlannerParams {
   /// Per query [s]. LazyPRM* and PRM* stop at their first solution on the kept roadmap (its
   /// cheapest path that validates), or here; RRT* refines its tree for the whole time.
   double time_limit = 1.0;
+  /// Also ends a query after this many of OMPL's termination checks (0: by time alone): a
+  /// budget that does not depend on the machine's speed or load, so that a seeded run repeats
+  /// anywhere. A LazyPRM* query that finds its path on the kept roadmap needs one; on indoor.sdf
+  /// 10,000 take about 0.15-0.45 s.
+  std::size_t max_checks = 0;
   /// The roadmap (PRM*, LazyPRM*) is grown to this many vertices per m^2 of traversable ground
   /// when the planner is made and after map updates; denser gives cheaper paths, slower queries.
   double roadmap_density = 2.5;
