@@ -82,7 +82,8 @@ struct Explorer::Impl {
   std::optional<Goal> decide(int& failures);
   planning::PlanResult plan_to(planning::MlsPlanner& pl, const Eigen::Vector3d& start, double yaw,
                                const Eigen::Vector3d& goal,
-                               const std::vector<Eigen::Vector3d>& along, int failures);
+                               const std::vector<Eigen::Vector3d>& along, int failures,
+                               bool unchecked_turn);
   // Drives to the goal, scanning on the way; true when it got there.
   bool drive(Goal& goal);
   bool back_out();

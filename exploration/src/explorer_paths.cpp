@@ -14,7 +14,7 @@ using detail::kDetourSlack;
 // A path from the robot to `goal`, in stages: OMPL; straight segments along the Dijkstra's
 // patch path `along` (when OMPL finds none in its time: a door the roadmap has no poses in);
 // the patch path again from a little ahead along the heading; and after half the failures
-// allowed, OMPL with the first turn unchecked.
+// allowed (and `unchecked_turn`), OMPL with the first turn unchecked.
 //
 // Starting ahead: the map's cells may make the footprint at the robot's own pose touch a wall
 // it passed within centimetres (a door), so that no turn is allowed there. Driving straight on
@@ -25,7 +25,7 @@ using detail::kDetourSlack;
 planning::PlanResult Explorer::Impl::plan_to(planning::MlsPlanner& pl, const Eigen::Vector3d& start,
                                              double yaw, const Eigen::Vector3d& goal,
                                              const std::vector<Eigen::Vector3d>& along,
-                                             int failures) {
+                                             int failures, bool unchecked_turn) {
   // From `p`: OMPL, then the patch path. From the places ahead only the patch path: OMPL
   // already had its time from the start, and each further query could take as long again.
   const auto from = [&](const Eigen::Vector3d& p, bool ompl) {
@@ -73,7 +73,7 @@ planning::PlanResult Explorer::Impl::plan_to(planning::MlsPlanner& pl, const Eig
                      std::to_string(d).substr(0, 4) + " m ahead";
     return moved;
   }
-  if (failures >= params.loop.max_failures_per_decision / 2) {
+  if (unchecked_turn && failures >= params.loop.max_failures_per_decision / 2) {
     // The robot stands there, so the map errs by at most a cell about the space around it; the
     // turn may still touch a wall, which ends the run as a collision.
     planning::PlanResult unchecked = pl.plan(start, goal);
