@@ -5,6 +5,7 @@ strata_add_module(ros
     src/conversions.cpp
     src/scan_messages.cpp
     src/ros_robot.cpp
+    src/ros_robot_scan.cpp
     src/map_messages.cpp
     src/cloud_points.cpp
     src/line_sweeps.cpp
