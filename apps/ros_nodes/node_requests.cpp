@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <exception>
+#include <thread>
 
 #include "run/interrupt.hpp"
 
@@ -14,10 +15,19 @@ NodeRequests::NodeRequests(::ros::NodeHandle& pnh, Save save) : save_(std::move(
 }
 
 NodeRequests::~NodeRequests() {
-  // The servers' destructors wait for the callbacks under way, which wait for this.
-  std::lock_guard<std::mutex> lock(mutex_);
-  closing_ = true;
-  done_.notify_all();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+    done_.notify_all();
+  }
+  // A server's shutdown drops its connections before it waits for the callbacks under way, so
+  // an answer given just now could be lost: the waiting calls get their answers out first (a
+  // callback writes its response as it returns, on the spinner's thread).
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (waiting_ > 0 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
 }
 
 bool NodeRequests::on_pause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
@@ -28,7 +38,9 @@ bool NodeRequests::on_pause(std_srvs::Trigger::Request&, std_srvs::Trigger::Resp
   }
   // Answered once the loop stands at its safe point, so that the caller knows nothing moves.
   std::unique_lock<std::mutex> lock(mutex_);
+  ++waiting_;
   done_.wait_for(lock, std::chrono::seconds(120), [&] { return standing_ || closing_; });
+  --waiting_;
   res.success = standing_;
   res.message = res.success ? "paused: the robot stands until ~resume"
                 : closing_  ? "the exploration loop has ended"
@@ -47,7 +59,9 @@ bool NodeRequests::on_save(std_srvs::Trigger::Request&, std_srvs::Trigger::Respo
   const std::uint64_t ticket = ++asked_;
   // The loop reaches a safe point at least after every scan and decision; a drive between two
   // scans takes well under this.
+  ++waiting_;
   done_.wait_for(lock, std::chrono::seconds(120), [&] { return served_ >= ticket || closing_; });
+  --waiting_;
   if (served_ < ticket) {
     res.success = false;
     res.message = closing_ ? "the exploration loop has ended"

@@ -31,6 +31,8 @@ class NodeRequests {
   void serve(const exploration::Explorer& explorer);
 
   bool paused() const { return paused_; }
+  /// Service calls received and waiting for a safe point (or for the node to close).
+  int waiting() const { return waiting_; }
 
  private:
   bool on_pause(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
@@ -40,6 +42,7 @@ class NodeRequests {
 
   Save save_;
   std::atomic<bool> paused_{false};
+  std::atomic<int> waiting_{0};
   std::mutex mutex_;
   std::condition_variable done_;
   std::uint64_t asked_ = 0, served_ = 0;

@@ -36,8 +36,15 @@ TEST(NodeRequests, APendingPauseAndSaveEndWhenTheNodeCloses) {
     ::ros::service::call("/requests_test/save_map", save);
     ++answered;
   });
-  // Both calls wait for a safe point of a loop that never comes (it has ended).
-  std::this_thread::sleep_for(std::chrono::milliseconds(1000));
+  // Both calls wait for a safe point of a loop that never comes (it has ended). Closing before
+  // a call has reached the server would fail that call instead (a loaded machine may take over
+  // a second to connect it), so the test waits until both are there.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (requests->waiting() < 2 && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  EXPECT_EQ(requests->waiting(), 2);
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
   EXPECT_EQ(answered, 0);
   const auto t0 = std::chrono::steady_clock::now();
   requests.reset();
