@@ -40,6 +40,7 @@ RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
   std::sort(order.begin(), order.end(), [](TileIndex a, TileIndex b) { return tile_key(a) < tile_key(b); });
   infos_.resize(order.size());
   const int cells = 1 << (2 * map.tile_log2());
+  const auto thickness = static_cast<float>(params_.horizontal_thickness);
   std::uint32_t next_id = 0;
   for (std::size_t i = 0; i < order.size(); ++i) {
     TileInfo& ti = infos_[i];
@@ -51,7 +52,6 @@ RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
     ti.blocks.assign(static_cast<std::size_t>(blocks_per_side * blocks_per_side), Block{});
     ti.empty.assign((static_cast<std::size_t>(cells) + 63) / 64, 0);
     ti.spans.assign(static_cast<std::size_t>(cells), CellSpan{});
-    const auto thickness = static_cast<float>(params_.horizontal_thickness);
     std::uint32_t n = 0;
     for (int c = 0; c < cells; ++c) {
       ti.first[static_cast<std::size_t>(c)] = n;
@@ -227,9 +227,11 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
       tile = info(tile_ix, tile_iy);
     }
     Mode mode = Mode::all_empty;
+    const Block* block = nullptr;
     if (tile) {
-      const Block& b = tile->blocks[static_cast<std::size_t>(((iy & mask) >> kBlockLog2) * blocks_per_side +
-                                                             ((ix & mask) >> kBlockLog2))];
+      block = &tile->blocks[static_cast<std::size_t>(((iy & mask) >> kBlockLog2) * blocks_per_side +
+                                                     ((ix & mask) >> kBlockLog2))];
+      const Block& b = *block;
       if (b.empty != kB * kB) {
         const double za = origin.z() + d.z() * t0;
         const double zb = origin.z() + d.z() * std::min(std::max(std::min(tx, ty), t0), range);
@@ -304,13 +306,24 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
       if (fx != fx0) next_x = from_fixed(fx);
       if (fy != fy0) next_y = from_fixed(fy);
     };
+    // One step along x (`along_x`) or y, with masks instead of a branch on the axis (which
+    // alternates unpredictably); returns the mask, all ones along x.
+    const auto step = [&](bool along_x) {
+      const std::int64_t mx = -static_cast<std::int64_t>(along_x), my = ~mx;
+      const auto m32 = static_cast<std::int32_t>(mx);
+      ix += step_x & m32;
+      iy += step_y & ~m32;
+      fx += fdx & mx;
+      fy += fdy & my;
+      rx += mx;
+      ry += my;
+      return m32;
+    };
     if (mode == Mode::empty_only && count_unknown) {
       // Nothing can be hit: count the empty cells for as long as no limit (range, map, counting)
       // is reached; the general walk below takes the cell where one is.
       // The cells are collected as bits of the block and counted against its empty cells.
       const std::int64_t limit = to_fixed(std::min(std::min(range, box_exit), count_end));
-      const Block& b = tile->blocks[static_cast<std::size_t>(((iy & mask) >> kBlockLog2) * blocks_per_side +
-                                                             ((ix & mask) >> kBlockLog2))];
       std::uint64_t path = 0;
       int bit = ((iy & (kB - 1)) << kBlockLog2) | (ix & (kB - 1));
       const int bit_x = step_x, bit_y = step_y * kB;
@@ -321,23 +334,15 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
         if (f1 >= limit) break;
         ++visited;
         path |= std::uint64_t{1} << bit;
-        // All-ones when the step is along x (masks keep the compiler from branching).
-        const std::int64_t mx = -static_cast<std::int64_t>(fx < fy), my = ~mx;
-        const auto m32 = static_cast<std::int32_t>(mx);
-        ix += step_x & m32;
-        iy += step_y & ~m32;
+        const std::int32_t m32 = step(fx < fy);
         bit += (bit_x & m32) | (bit_y & ~m32);
-        fx += fdx & mx;
-        fy += fdy & my;
-        rx += mx;
-        ry += my;
         f0 = f1;
         if (rx == 0 || ry == 0) {
           left = true;
           break;
         }
       }
-      unknown += static_cast<std::uint32_t>(std::bitset<64>(path & b.empty_bits).count());
+      unknown += static_cast<std::uint32_t>(std::bitset<64>(path & block->empty_bits).count());
       if (f0 >= 0) t0 = from_fixed(f0);
       if (left) {
         write_back();
@@ -402,16 +407,7 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
         const double z1 = origin.z() + d.z() * t1;
         if ((d.z() >= 0 && z1 > top_bound) || (d.z() <= 0 && z1 < bottom_bound)) goto done;
       }
-      // The step: an integer compare and masks, no branch on the axis (which alternates
-      // unpredictably).
-      const std::int64_t mx = -static_cast<std::int64_t>(ax), my = ~mx;
-      const auto m32 = static_cast<std::int32_t>(mx);
-      ix += step_x & m32;
-      iy += step_y & ~m32;
-      fx += fdx & mx;
-      fy += fdy & my;
-      rx += mx;
-      ry += my;
+      step(ax);
       t0 = t1;
       if (rx == 0 || ry == 0) break;
     }
