@@ -26,10 +26,8 @@ constexpr float kRoadmapHeightChange = 0.02f;  // [m]
 
 void MlsPlanner::Impl::invalidate_roadmap(const std::vector<CellChange>& changes) {
   Impl& m = *this;
-  const Footprint& fp = m.params.footprint;
   const int reach =
-      1 + static_cast<int>(
-              std::ceil((0.5 * std::hypot(fp.length, fp.width) + fp.clearance) / map.resolution()));
+      1 + static_cast<int>(std::ceil(turning_radius(m.params.footprint) / map.resolution()));
   std::vector<mapping::CellIndex> changed;
   for (const CellChange& c : changes) {
     if (c.traversability > kRoadmapTraversabilityChange || c.height > kRoadmapHeightChange) changed.push_back(c.cell);

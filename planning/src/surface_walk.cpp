@@ -76,8 +76,7 @@ bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x
 bool turning_room(const Surface& s, const mapping::PatchRef& centre, double x, double y) {
   const mapping::MlsMap& map = *s.map;
   const mapping::Patch& base = map.patches(centre.cell)[centre.index];
-  const double reach =
-      0.5 * std::hypot(s.footprint.length, s.footprint.width) + s.footprint.clearance;
+  const double reach = turning_radius(s.footprint);
   const double h = 0.5 * map.resolution();
   const double slope = std::tan(s.footprint.max_slope);
   const mapping::CellIndex lo = map.cell_at(x - reach, y - reach), hi = map.cell_at(x + reach, y + reach);

@@ -9,6 +9,7 @@
 #include <strata/planning/step_cost.hpp>
 
 #include <Eigen/Core>
+#include <cmath>
 #include <optional>
 #include <string>
 
@@ -24,6 +25,12 @@ struct Footprint {
   /// Kept free around the rectangle on every side [m], in the footprint and the turning tests.
   double clearance = 0.0;
 };
+
+/// Radius of the disc that every rotation of the footprint covers, clearance included [m]: the
+/// reach of the turning test and of a map change on the planner's verdicts.
+inline double turning_radius(const Footprint& f) {
+  return 0.5 * std::hypot(f.length, f.width) + f.clearance;
+}
 
 /// What a planner needs to know about the surface. The map and layer must outlive it.
 struct Surface {
