@@ -15,14 +15,17 @@ NodeRequests::NodeRequests(::ros::NodeHandle& pnh, Save save) : save_(std::move(
 }
 
 NodeRequests::~NodeRequests() {
+  bool answering = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     closing_ = true;
+    answering = waiting_ > 0;
     done_.notify_all();
   }
   // A server's shutdown drops its connections before it waits for the callbacks under way, so
   // an answer given just now could be lost: the waiting calls get their answers out first (a
   // callback writes its response as it returns, on the spinner's thread).
+  if (!answering) return;
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   while (waiting_ > 0 && std::chrono::steady_clock::now() < deadline) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
