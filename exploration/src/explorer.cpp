@@ -147,21 +147,7 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
         along.emplace_back(xy.x(), xy.y(), pipeline.map().patches(ref.cell)[ref.index].mean);
       }
       along.push_back(g.viewpoint);
-      // With the clearance first; an unchecked first turn only after the planner without it
-      // found no checked plan either.
-      e.plan = plan_to(*planner, ground_point(T), yaw_of(T), g.viewpoint, along, failures,
-                       !close_planner);
-      g.planner = planner.get();
-      if (e.plan.status != planning::PlanStatus::exact && close_planner) {
-        planning::PlanResult close =
-            plan_to(*close_planner, ground_point(T), yaw_of(T), g.viewpoint, along, failures, true);
-        if (close.status == planning::PlanStatus::exact) {
-          close.message = "without clearance (" + e.plan.message + ")" +
-                          (close.message.empty() ? "" : "; " + close.message);
-          e.plan = close;
-          g.planner = close_planner.get();
-        }
-      }
+      e.plan = plan_goal(g, T, along, failures);
       const bool ok = e.plan.status == planning::PlanStatus::exact;
       if (ok) {
         g.waypoints = e.plan.waypoints;

@@ -80,6 +80,10 @@ struct Explorer::Impl {
     planning::MlsPlanner* planner = nullptr;  // the one that planned the waypoints
   };
   std::optional<Goal> decide(int& failures);
+  // The plan from the robot at T to the goal's viewpoint: plan_to with the clearance, and where
+  // that finds none, without it; sets goal.planner to the one that planned it.
+  planning::PlanResult plan_goal(Goal& goal, const Eigen::Isometry3d& T,
+                                 const std::vector<Eigen::Vector3d>& along, int failures);
   planning::PlanResult plan_to(planning::MlsPlanner& pl, const Eigen::Vector3d& start, double yaw,
                                const Eigen::Vector3d& goal,
                                const std::vector<Eigen::Vector3d>& along, int failures,

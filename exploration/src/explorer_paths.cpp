@@ -85,6 +85,26 @@ planning::PlanResult Explorer::Impl::plan_to(planning::MlsPlanner& pl, const Eig
   return first;
 }
 
+planning::PlanResult Explorer::Impl::plan_goal(Goal& goal, const Eigen::Isometry3d& T,
+                                               const std::vector<Eigen::Vector3d>& along,
+                                               int failures) {
+  const Eigen::Vector3d start = ground_point(T);
+  const double yaw = detail::yaw_of(T);
+  // With the clearance first; an unchecked first turn only after the planner without it found
+  // no checked plan either.
+  planning::PlanResult r =
+      plan_to(*planner, start, yaw, goal.viewpoint, along, failures, !close_planner);
+  goal.planner = planner.get();
+  if (r.status == planning::PlanStatus::exact || !close_planner) return r;
+  planning::PlanResult close =
+      plan_to(*close_planner, start, yaw, goal.viewpoint, along, failures, true);
+  if (close.status != planning::PlanStatus::exact) return r;
+  close.message =
+      "without clearance (" + r.message + ")" + (close.message.empty() ? "" : "; " + close.message);
+  goal.planner = close_planner.get();
+  return close;
+}
+
 // No plan starts where the footprint does not fit (in a door the map's cells may make it touch
 // the frame it passed within centimetres): the robot backs out along its own track, which is
 // free since it drove there, to the nearest place with room to turn within
