@@ -58,7 +58,8 @@ void select_source(BuildMapFlags& f) {
         "give one of --log DIR, --3dtk DIR, --kitti DIR, --pcd DIR or --rosbag FILE",
         CLI::ExitCodes::RequiredError);
   }
-  if (f.options.out.empty()) throw CLI::ParseError("--out is required", CLI::ExitCodes::RequiredError);
+  if (f.options.out.empty())
+    throw CLI::ParseError("--out is required", CLI::ExitCodes::RequiredError);
   if (!f.pcd.empty() && f.options.trajectory.empty()) {
     throw CLI::ParseError("--pcd needs --trajectory FILE.tum", CLI::ExitCodes::RequiredError);
   }
@@ -67,19 +68,25 @@ void select_source(BuildMapFlags& f) {
 void print_result(const BuildMapResult& r) {
   const estimation::PipelineCounts& c = r.counts;
   const std::size_t n = r.scans.size();
-  const double pipeline_s = c.seconds.total + c.seconds.optimization + c.seconds.refinement + c.seconds.rebuild;
+  const double pipeline_s =
+      c.seconds.total + c.seconds.optimization + c.seconds.refinement + c.seconds.rebuild;
   std::printf("scans: %zu of %zu (%zu skipped), %zu registered, %zu registration failures\n", n,
               r.source_scans, r.skipped.size(), c.registered, c.registration_failures);
   std::printf("loop closures: %zu (%zu tried), optimisations %zu, rebuilds %zu\n", c.loop_closures,
               c.loop_candidates, c.optimizations, c.rebuilds);
   std::printf("points: %zu, patches: %zu\n", c.points, r.patches);
-  std::printf("time: %.3f s per scan in the pipeline (registration %.3f, loop closure %.3f), %.1f s in all\n",
-              n ? pipeline_s / static_cast<double>(n) : 0.0, n ? c.seconds.registration / static_cast<double>(n) : 0.0,
-              n ? c.seconds.loop_closure / static_cast<double>(n) : 0.0, r.wall_seconds);
-  if (r.peak_memory_bytes) std::printf("peak memory: %.1f MiB\n", static_cast<double>(*r.peak_memory_bytes) / 1048576.0);
+  std::printf(
+      "time: %.3f s per scan in the pipeline (registration %.3f, loop closure %.3f), %.1f s in "
+      "all\n",
+      n ? pipeline_s / static_cast<double>(n) : 0.0,
+      n ? c.seconds.registration / static_cast<double>(n) : 0.0,
+      n ? c.seconds.loop_closure / static_cast<double>(n) : 0.0, r.wall_seconds);
+  if (r.peak_memory_bytes)
+    std::printf("peak memory: %.1f MiB\n", static_cast<double>(*r.peak_memory_bytes) / 1048576.0);
   for (const std::string& note : r.notes) std::printf("note: %s\n", note.c_str());
   std::printf("wrote %s (", r.options.out.c_str());
-  for (std::size_t k = 0; k < r.written.size(); ++k) std::printf("%s%s", k ? ", " : "", r.written[k].c_str());
+  for (std::size_t k = 0; k < r.written.size(); ++k)
+    std::printf("%s%s", k ? ", " : "", r.written[k].c_str());
   std::printf(")\n");
 }
 
@@ -92,9 +99,9 @@ void run(BuildMapFlags& f) {
   const BuildMapResult r = run_build_map(f.options);
   print_result(r);
   if (r.interrupted) {
-    throw std::runtime_error("interrupted by " + r.signal + " after " + std::to_string(r.scans.size()) + " of " +
-                             std::to_string(r.source_scans) + " scans; wrote the outputs for those to " +
-                             r.options.out);
+    throw std::runtime_error(
+        "interrupted by " + r.signal + " after " + std::to_string(r.scans.size()) + " of " +
+        std::to_string(r.source_scans) + " scans; wrote the outputs for those to " + r.options.out);
   }
 }
 
@@ -113,7 +120,8 @@ void add_build_map(CLI::App& app) {
   cmd->add_option("--pcd", f->pcd, "Folder of .pcd scans (with --trajectory)")
       ->check(CLI::ExistingDirectory);
   auto* pcd = cmd->get_option("--pcd");
-  cmd->add_option("--trajectory", f->options.trajectory, "TUM file: one T_world_sensor per PCD scan")
+  cmd->add_option("--trajectory", f->options.trajectory,
+                  "TUM file: one T_world_sensor per PCD scan")
       ->check(CLI::ExistingFile)
       ->needs(pcd);
   auto* rosbag = cmd->add_option("--rosbag", f->rosbag,
@@ -150,15 +158,19 @@ void add_build_map(CLI::App& app) {
                                       "base_footprint -> base, if any)")
                           ->needs(rosbag);
   cmd->add_option("--out", f->options.out, "Output folder");
-  cmd->add_option("--resolution", f->resolution, "Cell size [m] (default: the configuration's, 0.1)")
+  cmd->add_option("--resolution", f->resolution,
+                  "Cell size [m] (default: the configuration's, 0.1)")
       ->check(CLI::PositiveNumber);
-  cmd->add_option("--config", f->options.config, "YAML file overriding parameters (see --print-config)")
+  cmd->add_option("--config", f->options.config,
+                  "YAML file overriding parameters (see --print-config)")
       ->check(CLI::ExistingFile);
-  cmd->add_flag("--no-register", f->options.no_register, "Insert every scan at its source pose (or MCL's)");
+  cmd->add_flag("--no-register", f->options.no_register,
+                "Insert every scan at its source pose (or MCL's)");
   cmd->add_flag("--no-loops", f->options.no_loops, "No loop-closure search");
   cmd->add_flag("--force", f->options.force, "Replace the run an --out folder already holds");
-  cmd->add_flag("--print-config", f->print_config,
-                "Print the configuration the run would use (with a source: its settings) as YAML, and exit");
+  cmd->add_flag(
+      "--print-config", f->print_config,
+      "Print the configuration the run would use (with a source: its settings) as YAML, and exit");
   auto* resolution = cmd->get_option("--resolution");
   cmd->callback([f, resolution, base_height] {
     if (resolution->count() > 0) f->options.resolution = f->resolution;

@@ -7,7 +7,7 @@ namespace strata::apps {
 
 const std::vector<std::string>& build_map_outputs() {
   static const std::vector<std::string> names = {
-      "map.mls",   "map.ply",   "map_height.png", "map_traversability.png",
+      "map.mls",        "map.ply",   "map_height.png", "map_traversability.png",
       "trajectory.tum", "graph.g2o", "report.html",    "summary.json"};
   return names;
 }
@@ -35,8 +35,9 @@ void apply_source_profile(const data::SourceInfo& info, config::StackConfig& con
     p.metascan.refinement_rounds = 1;
     p.acceptance.max_translation = 1.0;
     p.acceptance.max_rotation = 15.0 * M_PI / 180.0;
-    notes.push_back("3dtk: registration against the latest scans (metascan, 0.03 m voxels), one round of "
-                    "joint refinement, correction gates 1 m and 15 deg (the .pose files are rough guesses)");
+    notes.push_back(
+        "3dtk: registration against the latest scans (metascan, 0.03 m voxels), one round of "
+        "joint refinement, correction gates 1 m and 15 deg (the .pose files are rough guesses)");
   }
 }
 

@@ -2,8 +2,8 @@
 /// @file The configuration build-map runs with: the stack's defaults, then what the source says
 /// about its sensor, then the --config file, then the flags.
 
-#include <string>
 #include <strata/data/scan_source.hpp>
+#include <string>
 #include <vector>
 
 #include "build_map/build_map_options.hpp"

@@ -24,16 +24,16 @@ struct RosbagSourceFlags {
 
 struct BuildMapOptions {
   data::SourceFormat format = data::SourceFormat::scan_log;
-  std::string source_dir;   ///< --log, --3dtk, --kitti or --pcd folder, or the --rosbag file
-  std::string trajectory;   ///< --trajectory (PCD folders)
+  std::string source_dir;    ///< --log, --3dtk, --kitti or --pcd folder, or the --rosbag file
+  std::string trajectory;    ///< --trajectory (PCD folders)
   RosbagSourceFlags rosbag;  ///< format rosbag
-  std::string out;          ///< Output folder.
+  std::string out;           ///< Output folder.
   std::optional<double> resolution;  ///< --resolution; else the configuration's.
-  std::string config;       ///< --config YAML file; empty: none.
+  std::string config;                ///< --config YAML file; empty: none.
   bool no_register = false;
   bool no_loops = false;
-  bool force = false;       ///< Replace an earlier run in `out`.
-  bool progress = true;     ///< Progress on stderr.
+  bool force = false;    ///< Replace an earlier run in `out`.
+  bool progress = true;  ///< Progress on stderr.
 };
 
 /// The files of a run, in the order they are written (summary.json last).

@@ -24,7 +24,8 @@ std::optional<std::vector<Eigen::Isometry3d>> truth_in_map_frame(const BuildMapR
   for (const BuiltScan& s : r.scans) {
     if (!s.T_world_base_true) return std::nullopt;
   }
-  const Eigen::Isometry3d T_map_world = r.trajectory.front() * r.scans.front().T_world_base_true->inverse();
+  const Eigen::Isometry3d T_map_world =
+      r.trajectory.front() * r.scans.front().T_world_base_true->inverse();
   std::vector<Eigen::Isometry3d> out;
   for (const BuiltScan& s : r.scans) out.push_back(T_map_world * *s.T_world_base_true);
   return out;

@@ -23,7 +23,9 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 std::unique_ptr<data::ScanSource> open_rosbag(const BuildMapOptions& o) {
 #ifdef STRATA_HAVE_ROS
@@ -119,7 +121,8 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
     } catch (const data::ParseError& e) {
       r.read_seconds += since(t);
       r.skipped.push_back({i, source->name(i), e.what()});
-      if (o.progress) progress.message("strata: warning: skipped scan " + std::to_string(i) + ": " + e.what());
+      if (o.progress)
+        progress.message("strata: warning: skipped scan " + std::to_string(i) + ": " + e.what());
       continue;
     }
     r.read_seconds += since(t);
@@ -134,7 +137,8 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
       rep = pipeline.add_scan(pipeline_input(std::move(s)));
     } catch (const std::invalid_argument& e) {  // points or poses no sensor gives: corrupt
       r.skipped.push_back({i, source->name(i), e.what()});
-      if (o.progress) progress.message("strata: warning: skipped scan " + std::to_string(i) + ": " + e.what());
+      if (o.progress)
+        progress.message("strata: warning: skipped scan " + std::to_string(i) + ": " + e.what());
       continue;
     }
     b.verdict = rep.verdict;

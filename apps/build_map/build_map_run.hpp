@@ -38,9 +38,9 @@ struct BuildMapResult {
   BuildMapOptions options;
   data::SourceInfo source;
   std::size_t source_scans = 0;
-  config::StackConfig config;       ///< What the pipeline ran with.
-  std::vector<std::string> notes;   ///< Source-specific choices.
-  std::vector<BuiltScan> scans;     ///< In order; scan k is pose-graph node k.
+  config::StackConfig config;      ///< What the pipeline ran with.
+  std::vector<std::string> notes;  ///< Source-specific choices.
+  std::vector<BuiltScan> scans;    ///< In order; scan k is pose-graph node k.
   std::vector<SkippedScan> skipped;
   estimation::PipelineCounts counts;
   std::vector<Eigen::Isometry3d> trajectory;  ///< Corrected T_map_base of scans[k].
@@ -48,7 +48,7 @@ struct BuildMapResult {
   double read_seconds = 0.0, output_seconds = 0.0, wall_seconds = 0.0;
   std::optional<std::size_t> peak_memory_bytes;
   bool interrupted = false;
-  std::string signal;  ///< "SIGINT" or "SIGTERM" when interrupted.
+  std::string signal;                ///< "SIGINT" or "SIGTERM" when interrupted.
   std::vector<std::string> written;  ///< Output files, in the order written.
 };
 

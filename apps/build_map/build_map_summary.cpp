@@ -44,10 +44,12 @@ nlohmann::ordered_json scan_list(const BuildMapResult& r, bool rejected) {
 
 // APE of the corrected trajectory and of the source's own poses against the ground truth,
 // both in the map frame (anchored at the first scan).
-nlohmann::ordered_json ground_truth(const BuildMapResult& r, const estimation::PoseGraphReport& report) {
+nlohmann::ordered_json ground_truth(const BuildMapResult& r,
+                                    const estimation::PoseGraphReport& report) {
   if (!report.ground_truth_error) return nullptr;
   std::vector<Eigen::Isometry3d> odometry, truth;
-  const Eigen::Isometry3d T_map_world = r.trajectory.front() * r.scans.front().T_world_base_true->inverse();
+  const Eigen::Isometry3d T_map_world =
+      r.trajectory.front() * r.scans.front().T_world_base_true->inverse();
   for (const BuiltScan& s : r.scans) {
     odometry.push_back(s.T_odom_base);
     truth.push_back(T_map_world * *s.T_world_base_true);
@@ -61,15 +63,17 @@ nlohmann::ordered_json ground_truth(const BuildMapResult& r, const estimation::P
 
 }  // namespace
 
-std::string build_map_summary_json(const BuildMapResult& r, const estimation::PoseGraphReport& report) {
+std::string build_map_summary_json(const BuildMapResult& r,
+                                   const estimation::PoseGraphReport& report) {
   const estimation::MappingPipelineParams& p = r.config.pipeline;
   const std::size_t n = r.scans.size();
   nlohmann::ordered_json j;
-  j["source"] = {{"format", data::to_string(r.source.format)},
-                 {"dir", r.source.dir},
-                 {"trajectory", r.options.trajectory.empty() ? nlohmann::ordered_json(nullptr)
-                                                              : nlohmann::ordered_json(r.options.trajectory)},
-                 {"scans", r.source_scans}};
+  j["source"] = {
+      {"format", data::to_string(r.source.format)},
+      {"dir", r.source.dir},
+      {"trajectory", r.options.trajectory.empty() ? nlohmann::ordered_json(nullptr)
+                                                  : nlohmann::ordered_json(r.options.trajectory)},
+      {"scans", r.source_scans}};
   j["scans"] = n;
   j["scans_skipped"] = r.skipped.size();
   j["skipped"] = scan_list(r, false);
@@ -85,22 +89,23 @@ std::string build_map_summary_json(const BuildMapResult& r, const estimation::Po
   j["refinement_rounds"] = r.counts.refinement_rounds;
   j["refinement_rejected"] = r.counts.refinement_rejected;
   j["seconds"] = stage_seconds(r);
-  const double pipeline_s = r.counts.seconds.total + r.counts.seconds.optimization + r.counts.seconds.refinement +
-                            r.counts.seconds.rebuild;
+  const double pipeline_s = r.counts.seconds.total + r.counts.seconds.optimization +
+                            r.counts.seconds.refinement + r.counts.seconds.rebuild;
   j["seconds_per_scan"] = n ? pipeline_s / static_cast<double>(n) : 0.0;
-  j["peak_memory_bytes"] = r.peak_memory_bytes ? nlohmann::ordered_json(*r.peak_memory_bytes) : nlohmann::ordered_json(nullptr);
+  j["peak_memory_bytes"] = r.peak_memory_bytes ? nlohmann::ordered_json(*r.peak_memory_bytes)
+                                               : nlohmann::ordered_json(nullptr);
   j["options"] = {{"register", p.register_scans},
                   {"loops", p.loops.enabled && p.register_scans},
                   {"mcl", p.use_mcl},
                   {"base_height_m", p.base_height},
                   {"registration_target", estimation::to_string(p.registration_target)},
-                  {"coarse_registration", p.registration.coarse.method == estimation::CoarseMethod::none
-                                              ? "none"
-                                              : p.registration.coarse.method == estimation::CoarseMethod::icp
-                                                    ? "icp"
-                                                    : "gicp"},
+                  {"coarse_registration",
+                   p.registration.coarse.method == estimation::CoarseMethod::none  ? "none"
+                   : p.registration.coarse.method == estimation::CoarseMethod::icp ? "icp"
+                                                                                   : "gicp"},
                   {"resolution_m", p.map.resolution},
-                  {"config", r.options.config.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.options.config)},
+                  {"config", r.options.config.empty() ? nlohmann::ordered_json(nullptr)
+                                                      : nlohmann::ordered_json(r.options.config)},
                   {"force", r.options.force}};
   j["notes"] = r.notes;
   j["interrupted"] = r.interrupted;
