@@ -1,12 +1,24 @@
 #pragma once
 // What raycast() and RaycastGrid::cast() share of their cell walk, so that both decide alike.
 
+#include <strata/mapping/patch.hpp>
+
 #include <algorithm>
 #include <cstdint>
 #include <limits>
 #include <utility>
 
 namespace strata::mapping::detail {
+
+/// Lowest height at which a ray meets patch `p`, the `lowest` of its cell: every patch is solid
+/// from `thickness` below the lowest point measured on it up to its top. A horizontal patch is so
+/// a slab; a wall reaches as far below its lowest measured point, so that a ray skimming the
+/// floor cannot slip under the wall's foot (between the floor's slab and the wall's bottom, both
+/// measured with noise). The lowest patch of a cell, when vertical, reaches `foot` further down
+/// (RaycastParams::vertical_foot).
+inline float solid_bottom(const Patch& p, bool lowest, float thickness, float foot) {
+  return p.bottom() - thickness - (lowest && p.is_vertical() ? foot : 0.0f);
+}
 
 /// Parameter interval [enter, exit] in which the 2D ray o + t d lies inside [lo, hi] on one axis.
 inline void clip_axis(double o, double d, double lo, double hi, double& enter, double& exit) {

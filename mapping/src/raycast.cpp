@@ -27,6 +27,9 @@ std::string validate(const RaycastParams& p) {
   if (!(p.horizontal_thickness >= 0.0) || !std::isfinite(p.horizontal_thickness)) {
     return "horizontal_thickness must be >= 0 m, got " + std::to_string(p.horizontal_thickness);
   }
+  if (!(p.vertical_foot >= 0.0) || !std::isfinite(p.vertical_foot)) {
+    return "vertical_foot must be >= 0 m, got " + std::to_string(p.vertical_foot);
+  }
   return {};
 }
 
@@ -51,6 +54,7 @@ RaycastResult raycast(const MlsMap& map, const Eigen::Vector3d& origin,
   const double res = map.resolution();
   const double inv_res = 1.0 / res;
   const float thickness = static_cast<float>(params.horizontal_thickness);
+  const float foot = static_cast<float>(params.vertical_foot);
   const int log2 = map.tile_log2();
   const std::int32_t mask = (1 << log2) - 1;
 
@@ -86,7 +90,7 @@ RaycastResult raycast(const MlsMap& map, const Eigen::Vector3d& origin,
     box_exit = enter <= exit ? exit : -kInf;
   }
   const float top_bound = hb ? hb->second : -INFINITY;
-  const float bottom_bound = hb ? hb->first - thickness : INFINITY;
+  const float bottom_bound = hb ? hb->first - thickness - foot : INFINITY;
 
   const Tile* tile = nullptr;
   std::int32_t tile_x = std::numeric_limits<std::int32_t>::min(), tile_y = tile_x;
@@ -120,7 +124,7 @@ RaycastResult raycast(const MlsMap& map, const Eigen::Vector3d& origin,
       for (int i = 0; i < patches.size(); ++i) {
         const Patch& p = patches[i];
         const float top = p.mean;
-        const float bottom = p.mean - std::max(p.depth, thickness);
+        const float bottom = detail::solid_bottom(p, i == 0, thickness, foot);
         if (hi < bottom || lo > top) continue;
         double th;
         if (z0 >= bottom && z0 <= top) {

@@ -41,6 +41,7 @@ RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
   infos_.resize(order.size());
   const int cells = 1 << (2 * map.tile_log2());
   const auto thickness = static_cast<float>(params_.horizontal_thickness);
+  const auto foot = static_cast<float>(params_.vertical_foot);
   std::uint32_t next_id = 0;
   for (std::size_t i = 0; i < order.size(); ++i) {
     TileInfo& ti = infos_[i];
@@ -67,13 +68,11 @@ RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
       }
       b.max_top = std::max(b.max_top, r[r.size() - 1].mean);
       CellSpan& span = ti.spans[static_cast<std::size_t>(c)];
-      for (const Patch& p : r) {
-        b.min_bottom = std::min(b.min_bottom, p.bottom());
-        // As the cell walk tests a patch (raycast.cpp), so that a ray clear of the span is
-        // clear of every patch in the cell.
-        span.top = std::max(span.top, p.mean);
-        span.bottom = std::min(span.bottom, p.mean - std::max(p.depth, thickness));
-      }
+      // As the cell walk tests a patch (raycast.cpp), so that a ray clear of the span is clear
+      // of every patch in the cell. The lowest patch has the lowest solid bottom.
+      span.top = r[r.size() - 1].mean;
+      span.bottom = detail::solid_bottom(r[0], true, thickness, foot);
+      b.min_bottom = std::min(b.min_bottom, span.bottom);
     }
     ti.first[static_cast<std::size_t>(cells)] = n;
     next_id += n;
@@ -164,6 +163,7 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
   const double res = map_->resolution();
   const double inv_res = 1.0 / res;
   const float thickness = static_cast<float>(params_.horizontal_thickness);
+  const float foot = static_cast<float>(params_.vertical_foot);
   const bool count_unknown = params_.count_unknown;
   const int log2 = map_->tile_log2();
   const std::int32_t mask = (1 << log2) - 1;
@@ -208,7 +208,7 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
     box_exit = enter <= exit ? exit : -kInf;
   }
   const float top_bound = hb ? hb->second : -INFINITY;
-  const float bottom_bound = hb ? hb->first - thickness : INFINITY;
+  const float bottom_bound = hb ? hb->first - thickness - foot : INFINITY;
   const std::int64_t kNever = std::numeric_limits<std::int32_t>::max();
 
   const TileInfo* tile = nullptr;
@@ -236,7 +236,7 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
         const double za = origin.z() + d.z() * t0;
         const double zb = origin.z() + d.z() * std::min(std::max(std::min(tx, ty), t0), range);
         const double lo = std::min(za, zb), hi = std::max(za, zb);
-        const bool clear = lo > b.max_top + kSkipMargin || hi < b.min_bottom - thickness - kSkipMargin;
+        const bool clear = lo > b.max_top + kSkipMargin || hi < b.min_bottom - kSkipMargin;
         // Past counting, a block nothing in it can be hit in is jumped whatever its empty cells.
         const bool past_counting = count_unknown && t0 >= count_end;
         mode = !clear ? Mode::test : (b.empty == 0 || past_counting ? Mode::none : Mode::empty_only);
@@ -373,7 +373,7 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
           for (int i = 0; i < patches.size(); ++i) {
             const Patch& p = patches[i];
             const float top = p.mean;
-            const float bottom = p.mean - std::max(p.depth, thickness);
+            const float bottom = detail::solid_bottom(p, i == 0, thickness, foot);
             if (hi < bottom || lo > top) continue;
             double th;
             if (z0 >= bottom && z0 <= top) {

@@ -43,9 +43,11 @@ TEST(RaycastGrid, GivesExactlyWhatRaycastGives) {
   const MlsMap map = room_map();
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> x(-8.0, 8.0), y(-6.0, 6.0), z(-0.5, 4.0), u(-1.0, 1.0);
-  for (const bool count_unknown : {true, false}) {
+  for (const int variant : {0, 1, 2}) {
+    const bool count_unknown = variant != 1;
     RaycastParams p;
     p.count_unknown = count_unknown;
+    if (variant == 2) p.vertical_foot = 0.0;  // the walls whose feet the room's shadows hid
     p.max_range = 12.0;
     const RaycastGrid grid(map, p);
     int hits = 0, skipped_above = 0;

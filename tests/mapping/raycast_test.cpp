@@ -84,6 +84,41 @@ TEST(Raycast, PassesUnderABridgeDeckAndHitsItFromAbove) {
   EXPECT_NEAR(between.hit->distance, 1.0, 1e-5);
 }
 
+TEST(Raycast, AWallWhoseFootWasHiddenStandsOnTheGround) {
+  // The floor ends short of a wall measured only from 0.35 m up (a bench hid its foot); behind
+  // the wall nothing is known. A ray skimming the floor reaches the wall's cell at 0.15 m.
+  std::vector<Eigen::Vector3f> pts = test::flat(-1.0f, 1.5f, -1.0f, 1.0f, 0.0f);
+  test::append(pts, test::wall_x(1.55f, -1.0f, 1.0f, 0.35f, 2.0f));
+  const MlsMap map = map_of(pts);
+  const CellIndex wall{15, 0};
+  ASSERT_EQ(map.patches(wall).size(), 1);
+  ASSERT_TRUE(map.patches(wall)[0].is_vertical());
+  ASSERT_NEAR(map.patches(wall)[0].bottom(), 0.35, 0.02);
+  const Eigen::Vector3d o(0.05, 0.05, 0.3), d(1.0, 0.0, -0.1);
+  const RaycastResult r = raycast(map, o, d);
+  ASSERT_TRUE(r.hit);
+  EXPECT_EQ(r.hit->cell, wall);
+  EXPECT_EQ(r.unknown_cells, 0u);
+  // Taken at its measured bottom, the wall lets the ray under it into the unknown behind.
+  RaycastParams bare;
+  bare.vertical_foot = 0.0;
+  const RaycastResult under = raycast(map, o, d, bare);
+  EXPECT_FALSE(under.hit);
+  EXPECT_GT(under.unknown_cells, 10u);
+  // Over a known floor the wall is no cell's lowest patch: a ray passes beneath an overhang.
+  std::vector<Eigen::Vector3f> deck = test::flat(-1.0f, 4.0f, -1.0f, 1.0f, 0.0f);
+  test::append(deck, test::wall_x(1.55f, -1.0f, 1.0f, 0.35f, 2.0f));
+  const MlsMap over = map_of(deck);
+  ASSERT_EQ(over.patches(wall).size(), 2);
+  const RaycastResult beneath = raycast(over, o, d);
+  ASSERT_TRUE(beneath.hit);
+  EXPECT_EQ(beneath.hit->cell.x, 30);  // the floor beyond (z = 0 at x = 3.05), not the overhang
+  EXPECT_EQ(beneath.hit->patch, 0);
+  RaycastParams bad;
+  bad.vertical_foot = -0.1;
+  EXPECT_THROW(raycast(map, o, d, bad), std::invalid_argument);
+}
+
 TEST(Raycast, HitsATableTopFromBelowAtItsUnderside) {
   std::vector<Eigen::Vector3f> pts = test::flat(-1.0f, 1.0f, -1.0f, 1.0f, 0.0f);
   test::append(pts, test::flat(0.5f, 1.0f, -1.0f, 1.0f, 0.75f));
@@ -114,8 +149,13 @@ TEST(Raycast, AgreesWithAFineMarchOnRandomRays) {
     std::optional<double> march;
     for (double t = 0.0; t <= params.max_range && !march; t += 0.001) {
       const Eigen::Vector3d p = o + t * d;
-      for (const Patch& q : map.patches(map.cell_at(p.x(), p.y()))) {
-        const double bottom = q.mean - std::max<double>(q.depth, params.horizontal_thickness);
+      const PatchRange patches = map.patches(map.cell_at(p.x(), p.y()));
+      for (int i = 0; i < patches.size(); ++i) {
+        // Solid from the slab thickness below the lowest point measured; a cell's lowest
+        // vertical patch (the wall) reaches vertical_foot further down.
+        const Patch& q = patches[i];
+        const double foot = i == 0 && q.is_vertical() ? params.vertical_foot : 0.0;
+        const double bottom = q.bottom() - params.horizontal_thickness - foot;
         if (p.z() <= q.mean && p.z() >= bottom) march = t;
       }
     }

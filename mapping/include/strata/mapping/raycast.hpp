@@ -18,6 +18,11 @@ struct RaycastParams {
   /// Walk to the hit or max range counting unknown cells. Off, the walk also ends as soon as no
   /// patch can be hit any more (above the highest top going up, past the map going away).
   bool count_unknown = true;
+  /// The lowest patch of a cell, when vertical, reaches this much further down [m]: a wall whose
+  /// foot was hidden (behind a bench, say) is taken to stand on the ground, so that a ray cannot
+  /// pass under it into the unknown space behind the wall. A bridge deck's face hangs higher
+  /// above the road than this, so rays still pass under the deck.
+  double vertical_foot = 0.5;
 };
 
 /// Empty when usable, otherwise a one-line description of the first bad value.
@@ -39,7 +44,8 @@ struct RaycastResult {
 ///
 /// Amanatides-Woo traversal of the 2D cells under the ray; in each cell the height interval the
 /// ray covers there is tested against the patches' spans [mean - depth, mean] (horizontal ones as
-/// slabs of `horizontal_thickness`), so a ray that passes under a bridge deck does not hit it.
+/// slabs of `horizontal_thickness`, a cell's lowest vertical patch down to vertical_foot below its
+/// bottom), so a ray that passes under a bridge deck does not hit it.
 /// Unknown cells beyond the map's tiles are counted without being visited. Cells whose ray
 /// interval is a single point (exact corner crossings) may be counted as either neighbour.
 /// @param unknown if not null, receives every unknown cell crossed (the walk then visits them).

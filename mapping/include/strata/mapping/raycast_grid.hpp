@@ -62,7 +62,7 @@ class RaycastGrid {
   static constexpr int kBlockLog2 = 3;  // blocks of 8 x 8 cells
   struct Block {
     float max_top = -INFINITY;    // highest patch top [m]
-    float min_bottom = INFINITY;  // lowest patch bottom [m]
+    float min_bottom = INFINITY;  // lowest solid bottom of its patches (ray_walk.hpp) [m]
     std::uint16_t empty = 0;      // cells holding no patch
     std::uint64_t empty_bits = 0; // bit (y % 8) * 8 + (x % 8): cell (x, y) holds no patch
   };
@@ -71,7 +71,7 @@ class RaycastGrid {
   // bottom = +inf, so every ray passes it.
   struct CellSpan {
     float top = -INFINITY;    // highest patch top [m]
-    float bottom = INFINITY;  // lowest patch bottom, horizontal ones as slabs [m]
+    float bottom = INFINITY;  // lowest solid bottom of its patches (ray_walk.hpp) [m]
   };
   struct TileInfo {
     const Tile* tile = nullptr;
