@@ -25,8 +25,8 @@ inline bool is_explored(const mapping::Patch& p, int neighbours, const PatchHist
 }
 
 /// One observation of patch `p`, which now has `neighbours` neighbours; `first` when the patch
-/// is new. Improvement: more neighbours, or an entropy that fell by min_entropy_decrease while it
-/// was still at or above explored_entropy.
+/// is new. Improvement: more neighbours than ever before, or an entropy that fell by
+/// min_entropy_decrease below its lowest yet while that was still at or above explored_entropy.
 inline void observe(PatchHistory& h, bool first, const mapping::Patch& p, int neighbours,
                     const FrontierParams& params) {
   const double entropy = mapping::patch_entropy(p.variance);
@@ -40,8 +40,13 @@ inline void observe(PatchHistory& h, bool first, const mapping::Patch& p, int ne
                        ? std::uint8_t{0}
                        : static_cast<std::uint8_t>(std::min(255, h.stagnation + 1));
   }
-  h.entropy = static_cast<float>(entropy);
-  h.neighbours = static_cast<std::uint8_t>(neighbours);
+  // The best so far, not the last: a count that goes 4, 5, 4, 5 as a wall's top is measured a
+  // little higher or lower would otherwise restart the count at every 5, and the wall stay a
+  // frontier that no scan improves, for the robot to chase to the end of the run.
+  h.entropy =
+      first ? static_cast<float>(entropy) : std::min(h.entropy, static_cast<float>(entropy));
+  h.neighbours =
+      static_cast<std::uint8_t>(first ? neighbours : std::max<int>(h.neighbours, neighbours));
   h.observations = static_cast<std::uint16_t>(std::min(65535, h.observations + 1));
 }
 

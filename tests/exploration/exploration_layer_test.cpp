@@ -139,6 +139,33 @@ TEST(ExplorationLayer, StagnationMakesAPatchExploredAfterThreeObservationsWithou
   EXPECT_EQ(state_at(never, 5, 0), PatchState::frontier);
 }
 
+TEST(ExplorationLayer, ANeighbourCountThatComesAndGoesImprovesOnlyOnce) {
+  // Edge patch (2, 0) has 5 neighbours; cell (2, -1) below it is measured, cleared, measured...
+  // (a wall's top seen a little higher, then lower). Only the first 6 beats the best so far, so
+  // the patch stagnates from there on and is explored after three more observations; compared
+  // with the previous observation instead, every 6 would restart the count.
+  MlsMap map = terrain(0, 10, 0, 5, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
+  ExplorationLayer layer = layer_for(map);
+  float v = 9e-5f;
+  const auto observe = [&](bool with_neighbour) {
+    v -= 1e-5f;  // the patch itself changes: an observation
+    std::vector<Patch> below;
+    if (with_neighbour) below.push_back(surface_patch(0));
+    layer.update(
+        map, mapping::apply_edits(map, {{{2, 0}, {patch_with_variance(0, v)}}, {{2, -1}, below}}));
+  };
+  observe(true);
+  EXPECT_EQ(layer.history({{2, 0}, 0})->stagnation, 0);
+  EXPECT_EQ(layer.history({{2, 0}, 0})->neighbours, 6);
+  const bool with[] = {false, true, false};
+  for (int k = 0; k < 3; ++k) {
+    observe(with[k]);
+    EXPECT_EQ(layer.history({{2, 0}, 0})->stagnation, k + 1) << k;
+    EXPECT_EQ(layer.history({{2, 0}, 0})->neighbours, 6) << k;  // the most it ever had
+  }
+  EXPECT_EQ(state_at(layer, 2, 0), PatchState::explored);
+}
+
 TEST(ExplorationLayer, FallingEntropyAboveTheThresholdIsAnImprovement) {
   // A rough edge patch (sigma 0.2 m) whose variance halves at each observation keeps improving;
   // one whose variance stays put (a changed count only) stagnates.

@@ -31,11 +31,11 @@ const char* to_string(PatchState state);
 /// is new, it absorbed other patches, or its mean, variance, depth or count differ from before.
 /// A scan that only touched its cell (say, it measured the table top above the floor) does not
 /// observe the floor patch. At each observation the patch's entropy and neighbour count are
-/// compared with those of its previous observation; when neither improved, `stagnation` counts
-/// up, otherwise it restarts at 0.
+/// compared with the best of its earlier observations (lowest entropy, most neighbours); when
+/// neither improved on them, `stagnation` counts up, otherwise it restarts at 0.
 struct PatchHistory {
-  float entropy = 0.0f;          ///< At the last observation [nat].
-  std::uint8_t neighbours = 0;   ///< At the last observation (0..8).
+  float entropy = 0.0f;          ///< Lowest at any observation [nat].
+  std::uint8_t neighbours = 0;   ///< Most at any observation (0..8).
   std::uint8_t stagnation = 0;   ///< Observations in a row that improved neither (saturates).
   std::uint16_t observations = 0;  ///< Observations in all (saturates at 65535).
 
