@@ -178,10 +178,13 @@ int main(int argc, char** argv) {
     });
     if (!costs) throw std::runtime_error("the robot stands on no traversable ground");
     exploration::CandidateSet candidates;
-    const Timing t_cand = time_it(std::max(1, repeat / 4), [] {}, [&] {
-      candidates = exploration::generate_candidates(grid, clusters, traversability, *costs,
-                                                    exploration::sensor_height(model));
-    });
+    const double sensor = exploration::sensor_height(model);
+    const Timing t_cand = time_it(
+        std::max(1, repeat / 4), [] {},
+        [&] {
+          candidates = exploration::generate_candidates(grid, layer, clusters, traversability,
+                                                        *costs, sensor);
+        });
     exploration::ViewpointSelector selector(model);
     exploration::Decision decision;
     const Timing t_decide = time_it(std::max(1, repeat / 10), [] {}, [&] {

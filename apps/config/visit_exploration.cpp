@@ -28,6 +28,7 @@ void visit(Visitor& v, exploration::CandidateParams& p) {
   v.value("min_unseen_area", p.min_unseen_area);
   v.value("unseen_azimuths", p.unseen_azimuths);
   v.value("unseen_range", p.unseen_range);
+  v.value("unseen_depth", p.unseen_depth);
   v.value("samples", p.samples);
   v.value("seed", p.seed);
 }

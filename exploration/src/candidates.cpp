@@ -1,5 +1,7 @@
 #include <strata/exploration/candidates.hpp>
+
 #include <strata/mapping/parallel_for.hpp>
+#include <strata/mapping/patch_math.hpp>
 #include <strata/mapping/raycast.hpp>
 
 #include <algorithm>
@@ -48,22 +50,56 @@ bool line_of_sight(const mapping::RaycastGrid& grid, const Eigen::Vector3d& sens
   return !r.hit || r.hit->cell == frontier.cell || r.hit->distance >= dist - 0.5 * grid.map().resolution();
 }
 
-// Distinct unknown cells seen by the downward fan from `sensor`, counted up to `needed`.
-std::size_t unseen_cells(const mapping::MlsMap& map, const Eigen::Vector3d& sensor, const CandidateParams& p,
+// A patch that is not explored and that a scan would still improve: its entropy is above the
+// threshold, or a cell around it is unknown (a scan can give it the neighbour it lacks). One
+// that lacks only neighbours in cells that hold other levels (beside a wall) no scan improves;
+// the stagnation rule makes it explored.
+bool improvable(const mapping::MlsMap& map, const ExplorationLayer& layer,
+                const mapping::PatchRef& ref) {
+  if (layer.state(ref) == PatchState::explored) return false;
+  if (mapping::patch_entropy(map.patches(ref.cell)[ref.index].variance) >=
+      layer.params().explored_entropy) {
+    return true;
+  }
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const bool around = dx != 0 || dy != 0;
+      if (around && map.patches({ref.cell.x + dx, ref.cell.y + dy}).empty()) return true;
+    }
+  }
+  return false;
+}
+
+// Distinct cells the downward fan from `sensor` over `ground` brings news of, counted up to
+// `needed`: the cell of each ray's hit when its patch is improvable, and the unknown cells
+// the ray crosses, in its order up to the first one it crosses deeper than unseen_depth below
+// the ground (that one included); its height over a cell is taken where it passes closest to
+// the cell's centre.
+std::size_t unseen_cells(const mapping::MlsMap& map, const ExplorationLayer& layer,
+                         const Eigen::Vector3d& sensor, double ground, const CandidateParams& p,
                          std::size_t needed, std::vector<CellIndex>& cells) {
   mapping::RaycastParams rp;
   rp.max_range = p.unseen_range;
+  const double floor_z = ground - p.unseen_depth;
   std::unordered_set<std::uint64_t> seen;
   seen.reserve(std::min<std::size_t>(2 * needed, 4096));
   for (const double el : p.unseen_elevations) {
+    const double horizontal = std::cos(el), slope = std::tan(el);
     for (int a = 0; a < p.unseen_azimuths; ++a) {
       const double az = 2.0 * M_PI * a / p.unseen_azimuths;
-      const Eigen::Vector3d d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
+      const Eigen::Vector2d dxy(std::cos(az), std::sin(az));
+      const Eigen::Vector3d d(horizontal * dxy.x(), horizontal * dxy.y(), std::sin(el));
       cells.clear();
-      mapping::raycast(map, sensor, d, rp, &cells);
+      const mapping::RaycastResult r = mapping::raycast(map, sensor, d, rp, &cells);
+      if (r.hit && improvable(map, layer, {r.hit->cell, r.hit->patch})) {
+        seen.insert(cell_key(r.hit->cell));
+        if (seen.size() >= needed) return seen.size();
+      }
       for (const CellIndex c : cells) {
         seen.insert(cell_key(c));
         if (seen.size() >= needed) return seen.size();
+        const double along = std::max(0.0, (map.cell_center(c) - sensor.head<2>()).dot(dxy));
+        if (sensor.z() + slope * along < floor_z) break;
       }
     }
   }
@@ -98,6 +134,8 @@ std::string validate(const CandidateParams& p) {
   if (!(p.unseen_range > 0.0) || !std::isfinite(p.unseen_range)) {
     return "unseen_range must be > 0 m, got " + std::to_string(p.unseen_range);
   }
+  if (!(p.unseen_depth >= 0.0))
+    return "unseen_depth must be >= 0 m, got " + std::to_string(p.unseen_depth);
   if (p.samples < 1) return "samples must be >= 1, got " + std::to_string(p.samples);
   return {};
 }
@@ -200,8 +238,8 @@ CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClu
   return out;
 }
 
-CandidateCheck confirm_candidate(const mapping::RaycastGrid& grid, Candidate& c,
-                                 const CandidateParams& p) {
+CandidateCheck confirm_candidate(const mapping::RaycastGrid& grid, const ExplorationLayer& layer,
+                                 Candidate& c, const CandidateParams& p) {
   bool visible = false;
   for (const auto& [frontier, cluster] : c.found_from) {
     if (line_of_sight(grid, c.sensor, frontier)) {
@@ -215,8 +253,9 @@ CandidateCheck confirm_candidate(const mapping::RaycastGrid& grid, Candidate& c,
   const double cell_area = grid.map().resolution() * grid.map().resolution();
   const auto needed = static_cast<std::size_t>(std::ceil(p.min_unseen_area / cell_area - 1e-9));
   std::vector<CellIndex> scratch;
+  const double ground = grid.map().patches(c.patch.cell)[c.patch.index].mean;
   const std::size_t unseen =
-      needed == 0 ? 0 : unseen_cells(grid.map(), c.sensor, p, needed, scratch);
+      needed == 0 ? 0 : unseen_cells(grid.map(), layer, c.sensor, ground, p, needed, scratch);
   c.unseen_area = static_cast<double>(unseen) * cell_area;
   return unseen < needed ? CandidateCheck::too_little_unseen : CandidateCheck::kept;
 }
@@ -226,7 +265,8 @@ void count_check(CandidateCheck check, CandidateStats& stats) {
   stats.too_little_unseen += check == CandidateCheck::too_little_unseen;
 }
 
-CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
+CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const ExplorationLayer& layer,
+                                 const FrontierClusters& clusters,
                                  const mapping::TraversabilityMap& traversability,
                                  const TravelCosts& costs, double sensor_height,
                                  const CandidateParams& p) {
@@ -235,7 +275,7 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Frontie
   std::vector<CandidateCheck> checks(out.candidates.size());
   mapping::parallel_for(
       out.candidates.size(),
-      [&](std::size_t i) { checks[i] = confirm_candidate(grid, out.candidates[i], p); }, 8);
+      [&](std::size_t i) { checks[i] = confirm_candidate(grid, layer, out.candidates[i], p); }, 8);
   std::vector<Candidate> kept;
   for (std::size_t i = 0; i < checks.size(); ++i) {
     count_check(checks[i], out.stats);

@@ -130,6 +130,7 @@ void ViewpointSelector::drop_excluded(CandidateSet& set) const {
 // of travel cost until one passes. Confirmation runs in parallel over batches of draws; the
 // admissibility test (a footprint test on the planner's map) runs in draw order.
 std::vector<std::size_t> ViewpointSelector::draw_sample(const mapping::RaycastGrid& grid,
+                                                        const ExplorationLayer& layer,
                                                         CandidateSet& set, bool nearest,
                                                         std::uint64_t seed) const {
   std::vector<Candidate>& cands = set.candidates;
@@ -156,7 +157,7 @@ std::vector<std::size_t> ViewpointSelector::draw_sample(const mapping::RaycastGr
       mapping::parallel_for(
           end - begin,
           [&](std::size_t k) {
-            checks[k] = confirm_candidate(grid, cands[order[begin + k]], params_.candidates);
+            checks[k] = confirm_candidate(grid, layer, cands[order[begin + k]], params_.candidates);
           },
           1);
     }
@@ -216,7 +217,7 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
   t0 = std::chrono::steady_clock::now();
   const bool nearest = params_.utility.strategy == Strategy::nearest_frontier;
   const std::uint64_t seed = params_.candidates.seed + 0x9E3779B97F4A7C15ull * decision;
-  const std::vector<std::size_t> picked = draw_sample(grid, out.candidates, nearest, seed);
+  const std::vector<std::size_t> picked = draw_sample(grid, layer, out.candidates, nearest, seed);
   out.seconds.confirm = seconds_since(t0);
   const std::vector<Candidate>& cands = out.candidates.candidates;
   if (picked.empty()) {

@@ -25,7 +25,8 @@ Generated generate(const test::ScannedWorld& w, const Eigen::Isometry3d& robot, 
   EXPECT_TRUE(g.costs.has_value());
   if (!g.costs) return g;
   const mapping::RaycastGrid grid(w.map);
-  g.set = generate_candidates(grid, g.clusters, w.traversability, *g.costs, sensor_height(test::pioneer()), p);
+  g.set = generate_candidates(grid, w.layer, g.clusters, w.traversability, *g.costs,
+                              sensor_height(test::pioneer()), p);
   return g;
 }
 
@@ -89,6 +90,70 @@ TEST(Candidates, AMapWithNothingLeftToSeeGivesNone) {
   const test::ScannedWorld& w = test::closed_room();
   const Generated g = generate(w, test::on_floor(1.5, 1.0));
   EXPECT_TRUE(g.set.candidates.empty()) << g.set.candidates.size() << " candidates";
+}
+
+TEST(Candidates, RaysThroughAGapInTheFloorDoNotCountTheUnknownBeneathIt) {
+  // The closed room, fully seen, with a 0.3 x 0.3 m gap cut in its floor 0.6 m east of a
+  // candidate: the fan's steepest rays (-40 degrees) reach the floor there.
+  mapping::MlsMap map = test::closed_room().map;
+  std::vector<mapping::CellEdit> gap;
+  for (int x = 5; x < 8; ++x) {
+    for (int y = -2; y < 1; ++y) gap.push_back({{x, y}, {}});
+  }
+  ExplorationLayer layer = test::closed_room().layer;
+  layer.update(map, mapping::apply_edits(map, gap));
+  const mapping::RaycastGrid grid(map);
+  Candidate c;
+  c.patch = {{0, 0}, 0};
+  ASSERT_EQ(map.patches(c.patch.cell).size(), 1);
+  const double ground = map.patches(c.patch.cell)[0].mean;
+  c.sensor = Eigen::Vector3d(0.05, 0.05, ground + sensor_height(test::pioneer()));
+  c.found_from = {{mapping::PatchRef{{4, 0}, 0}, 0}};  // the floor beside the gap, in sight
+  CandidateParams p;
+  EXPECT_EQ(confirm_candidate(grid, layer, c, p), CandidateCheck::too_little_unseen)
+      << c.unseen_area << " m^2";
+  // Rays that ran on beneath the floor would count the cells under it and, deeper than the
+  // walls' feet, the unknown outside the room.
+  p.unseen_depth = 1e9;
+  EXPECT_EQ(confirm_candidate(grid, layer, c, p), CandidateCheck::kept);
+  EXPECT_GE(c.unseen_area, 0.5 - 1e-9);
+  p.unseen_depth = -1.0;
+  EXPECT_FALSE(validate(p).empty());
+}
+
+TEST(Candidates, GroundSeenButNotYetExploredIsUnseenArea) {
+  // The closed room holds no unknown cell a fan could cross. Fully explored, a candidate in its
+  // middle sees nothing new; with the same room measured roughly (sigma 0.2 m, not explored),
+  // the patches its rays would hit are what a scan there would bring.
+  const test::ScannedWorld& w = test::closed_room();
+  const auto candidate_at_centre = [](const mapping::MlsMap& map) {
+    Candidate c;
+    c.patch = {{0, 0}, 0};
+    c.sensor = Eigen::Vector3d(0.05, 0.05,
+                               map.patches(c.patch.cell)[0].mean + sensor_height(test::pioneer()));
+    c.found_from = {{mapping::PatchRef{{4, 0}, 0}, 0}};
+    return c;
+  };
+  Candidate seen = candidate_at_centre(w.map);
+  EXPECT_EQ(confirm_candidate(mapping::RaycastGrid(w.map), w.layer, seen, {}),
+            CandidateCheck::too_little_unseen);
+
+  mapping::MlsMap rough = w.map;
+  std::vector<mapping::CellEdit> edits;
+  rough.for_each_cell([&](mapping::CellIndex cell, mapping::PatchRange patches) {
+    if (cell == mapping::CellIndex{0, 0}) return;
+    std::vector<mapping::Patch> ps(patches.begin(), patches.end());
+    for (mapping::Patch& p : ps) p.variance = 0.04f;
+    edits.push_back({cell, ps});
+  });
+  mapping::apply_edits(rough, edits);
+  FrontierParams no_stagnation;
+  no_stagnation.stagnation_observations = 0;
+  ExplorationLayer layer(no_stagnation);
+  layer.recompute(rough);
+  Candidate c = candidate_at_centre(rough);
+  EXPECT_EQ(confirm_candidate(mapping::RaycastGrid(rough), layer, c, {}), CandidateCheck::kept);
+  EXPECT_GE(c.unseen_area, 0.5 - 1e-9);
 }
 
 TEST(Candidates, UnseenAreaThresholdAndStrideThinThem) {

@@ -76,7 +76,7 @@ TEST(ViewpointSelector, NearestFrontierTakesTheCheapestOfAllCandidates) {
   double cheapest = INFINITY;
   std::size_t kept = 0;
   for (Candidate c : d.candidates.candidates) {
-    if (confirm_candidate(grid, c, quick().candidates) != CandidateCheck::kept) continue;
+    if (confirm_candidate(grid, w.layer, c, quick().candidates) != CandidateCheck::kept) continue;
     ++kept;
     cheapest = std::min(cheapest, c.travel_cost);
   }

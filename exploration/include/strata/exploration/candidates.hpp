@@ -2,6 +2,7 @@
 /// @file Candidate viewpoints from virtual beams cast from the frontier patches (DESIGN.md
 /// section 5, paper section 3.1).
 
+#include <strata/exploration/exploration_layer.hpp>
 #include <strata/exploration/frontier_clusters.hpp>
 #include <strata/exploration/travel_costs.hpp>
 #include <strata/mapping/neighbours.hpp>
@@ -38,14 +39,23 @@ struct CandidateParams {
   /// little loss.
   int frontier_stride = 2;
   /// Candidates from which less unseen area is visible are dropped [m^2] (0.5 m^2: 50 cells of
-  /// 0.1 m). Unseen area: the distinct unknown cells crossed by a fan of downward rays from the
-  /// candidate's sensor position (below: the ground the robot would see), times the cell area.
+  /// 0.1 m). Unseen area: the distinct cells a fan of downward rays from the candidate's sensor
+  /// position (below: the ground the robot would see) would bring news of, times the cell area:
+  /// the unknown cells the rays cross, and the cells of the patches they hit that are not
+  /// explored and that a scan would improve: above explored_entropy, or beside an unknown cell
+  /// (seen, but too roughly or with gaps around: what coverage still lacks).
   double min_unseen_area = 0.5;
   int unseen_azimuths = 90;  ///< Rays of that fan around the vertical...
   /// ...at each of these elevations [rad], negative: downwards.
   std::vector<double> unseen_elevations = {-3.0 * M_PI / 180, -6.0 * M_PI / 180, -12.0 * M_PI / 180,
                                            -24.0 * M_PI / 180, -40.0 * M_PI / 180};
   double unseen_range = 8.0;  ///< Length of those rays [m].
+  /// A ray of that fan stops counting at the first unknown cell it crosses deeper than this
+  /// below the candidate's ground [m]: there it would meet the ground it is looking for, had
+  /// the cell any. Without it a ray that slips through a gap in the floor runs on beneath the
+  /// floor, under the walls, counting unknown cells no scan could see (outside a closed
+  /// building, fully explored), and candidates beside every small gap see "unseen area".
+  double unseen_depth = 0.25;
   /// Candidates evaluated per decision, sampled uniformly without replacement (all when fewer).
   int samples = 50;
   std::uint64_t seed = 1;  ///< Of that sampling; the loop varies it per decision.
@@ -107,7 +117,8 @@ enum class CandidateCheck { kept, no_line_of_sight, too_little_unseen };
 /// `grid` must count unknown cells (the default) and reflect the map `traversability` and
 /// `costs` were computed on.
 /// @throws std::invalid_argument when validate(params) reports a problem.
-CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
+CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const ExplorationLayer& layer,
+                                 const FrontierClusters& clusters,
                                  const mapping::TraversabilityMap& traversability,
                                  const TravelCosts& costs, double sensor_height,
                                  const CandidateParams& params = {});
@@ -123,8 +134,8 @@ CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClu
 
 /// The second half: a frontier patch of c.found_from in free line of sight from c.sensor (set
 /// as c.frontier and c.cluster), then at least min_unseen_area of unseen area (c.unseen_area).
-CandidateCheck confirm_candidate(const mapping::RaycastGrid& grid, Candidate& c,
-                                 const CandidateParams& params);
+CandidateCheck confirm_candidate(const mapping::RaycastGrid& grid, const ExplorationLayer& layer,
+                                 Candidate& c, const CandidateParams& params);
 /// Adds a rejection to the stats' counts.
 void count_check(CandidateCheck check, CandidateStats& stats);
 

@@ -101,7 +101,8 @@ class ViewpointSelector {
   static const ExplorationParams& checked(const ExplorationParams& params);
   void keep_inside_region(const mapping::MlsMap& map, FrontierClusters& clusters) const;
   void drop_excluded(CandidateSet& set) const;
-  std::vector<std::size_t> draw_sample(const mapping::RaycastGrid& grid, CandidateSet& set,
+  std::vector<std::size_t> draw_sample(const mapping::RaycastGrid& grid,
+                                       const ExplorationLayer& layer, CandidateSet& set,
                                        bool nearest, std::uint64_t seed) const;
 
   robot::RobotModel model_;

@@ -172,6 +172,7 @@ exploration:
     min_unseen_area: 0.5
     unseen_azimuths: 90
     unseen_range: 8
+    unseen_depth: 0.25
     samples: 50
     seed: 1
   gain:
