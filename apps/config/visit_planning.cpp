@@ -29,6 +29,7 @@ void visit(Visitor& v, planning::PlannerParams& p) {
   v.value("roadmap_min_vertices", p.roadmap_min_vertices);
   v.value("roadmap_neighbours", p.roadmap_neighbours);
   v.value("simplify", p.simplify);
+  v.value("simplify_margin", p.simplify_margin);
   v.value("seed", p.seed);
   v.section("cost", p.cost);
   v.section("footprint", p.footprint);

@@ -59,6 +59,7 @@ planning::PlannerParams loop_planner_defaults() {
   // A wall's surface lies anywhere in the cell that holds it and the pose is some centimetres
   // off: paths keep this much more room where they can (Explorer falls back to none).
   p.footprint.clearance = 0.03;
+  p.simplify_margin = 0.05;
   return p;
 }
 

@@ -85,6 +85,9 @@ std::string validate(const PlannerParams& p) {
   if (!(p.footprint.clearance >= 0.0) || !std::isfinite(p.footprint.clearance)) {
     return "footprint.clearance must be >= 0 m, got " + std::to_string(p.footprint.clearance);
   }
+  if (!(p.simplify_margin >= 0.0) || !std::isfinite(p.simplify_margin)) {
+    return "simplify_margin must be >= 0 m, got " + std::to_string(p.simplify_margin);
+  }
   return mapping::validate(p.traversability);
 }
 
@@ -324,9 +327,14 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   if (status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     og::PathGeometric p(*std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath()));
     if (exact && m.params.simplify) {
+      // The checks read the surface's footprint: simplified with the margin, valid without it.
+      const double clearance = m.surface.footprint.clearance;
+      m.surface.footprint.clearance = clearance + m.params.simplify_margin;
       m.shorten(p);
+      if (m.params.simplify_margin > 0.0) m.keep_off(p);
       m.refine(p);
       m.shorten(p);
+      m.surface.footprint.clearance = clearance;
     }
     if (exact && !m.path_valid(p)) {
       message = "the planner returned a path that does not validate";

@@ -63,6 +63,10 @@ struct MlsPlanner::Impl {
   void shorten(og::PathGeometric& path) const;
   /// Moves waypoints between the ends where their segments get cheaper and stay valid.
   void refine(og::PathGeometric& path) const;
+  /// Moves each waypoint whose state or segments fail the checks (up to 0.3 m, to the cheapest
+  /// place where they pass), so that with the simplification margin set the roadmap's own
+  /// waypoints keep it too where there is room.
+  void keep_off(og::PathGeometric& path) const;
   /// Waypoints snapped to the patch tops the walk stands on, with the path's cost and length.
   void describe(const og::PathGeometric& path, PlanResult& r) const;
 };

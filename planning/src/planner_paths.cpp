@@ -92,6 +92,42 @@ void MlsPlanner::Impl::refine(og::PathGeometric& path) const {
   si->freeState(trial);
 }
 
+void MlsPlanner::Impl::keep_off(og::PathGeometric& path) const {
+  std::vector<ob::State*>& states = path.getStates();
+  if (states.size() < 3) return;
+  ob::State* trial = si->allocState();
+  constexpr int kDirections = 8;
+  for (std::size_t i = 1; i + 1 < states.size(); ++i) {
+    if (si->isValid(states[i]) && si->checkMotion(states[i - 1], states[i]) &&
+        si->checkMotion(states[i], states[i + 1])) {
+      continue;
+    }
+    double best = INFINITY;
+    ob::State* chosen = si->allocState();
+    for (const double step : {0.1, 0.2, 0.3}) {
+      for (int d = 0; d < kDirections; ++d) {
+        const SurfaceState w = read_state(states[i]);
+        const double a = 2.0 * M_PI * d / kDirections;
+        const double x = w.x + step * std::cos(a), y = w.y + step * std::sin(a);
+        const auto ref = patch_near(surface, x, y, w.z);
+        if (!ref) continue;
+        detail::write_state(trial, {x, y, w.yaw, map.patches(ref->cell)[ref->index].mean});
+        const double c = motion_cost(states[i - 1], trial) + motion_cost(trial, states[i + 1]);
+        if (c >= best || !si->isValid(trial) || !si->checkMotion(states[i - 1], trial) ||
+            !si->checkMotion(trial, states[i + 1])) {
+          continue;
+        }
+        best = c;
+        si->copyState(chosen, trial);
+      }
+      if (std::isfinite(best)) break;  // the nearest ring that has room
+    }
+    if (std::isfinite(best)) si->copyState(states[i], chosen);
+    si->freeState(chosen);
+  }
+  si->freeState(trial);
+}
+
 void MlsPlanner::Impl::describe(const og::PathGeometric& path, PlanResult& r) const {
   r.waypoints.clear();
   r.cost = 0.0;

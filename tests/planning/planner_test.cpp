@@ -186,6 +186,46 @@ TEST(Planner, TheClearanceIsKeptFreeBesideTheFootprint) {
   EXPECT_NE(validate(p).find("footprint.clearance"), std::string::npos);
 }
 
+// Nearest approach of a path's segments (sampled every centimetre) to the box [x0, x1] x [y0, y1].
+double nearest_approach(const std::vector<Eigen::Vector3d>& path, double x0, double x1, double y0,
+                        double y1) {
+  double best = INFINITY;
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    const Eigen::Vector2d a = path[i - 1].head<2>(), b = path[i].head<2>();
+    const int n = std::max(1, static_cast<int>((b - a).norm() / 0.01));
+    for (int k = 0; k <= n; ++k) {
+      const Eigen::Vector2d q = a + (b - a) * (static_cast<double>(k) / n);
+      const double dx = std::max({x0 - q.x(), 0.0, q.x() - x1}),
+                   dy = std::max({y0 - q.y(), 0.0, q.y() - y1});
+      best = std::min(best, std::hypot(dx, dy));
+    }
+  }
+  return best;
+}
+
+TEST(Planner, SimplifiedPathsKeepTheMarginOffTheJambs) {
+  // From north-west of a 1.2 m door to north-east of it: the cheapest way hugs the door's north
+  // jamb (the wall from y = 2.6 m). Simplified with a 10 cm margin, the path passes it farther
+  // off than simplified without; both are valid plans.
+  const Scene s = door_scene(12);
+  PlannerParams p = quick();
+  p.time_limit = 5.0;
+  MlsPlanner shaving(s.map, s.layer, p);
+  const PlanResult without = shaving.plan(at(10, 30), at(50, 30));
+  p.simplify_margin = 0.1;
+  MlsPlanner kept(s.map, s.layer, p);
+  const PlanResult with_margin = kept.plan(at(10, 30), at(50, 30));
+  ASSERT_EQ(without.status, PlanStatus::exact) << without.message;
+  ASSERT_EQ(with_margin.status, PlanStatus::exact) << with_margin.message;
+  EXPECT_TRUE(shaving.check_path(with_margin.waypoints).valid);
+  const double jamb_without = nearest_approach(without.waypoints, 3.0, 3.1, 2.6, 4.0);
+  const double jamb_with = nearest_approach(with_margin.waypoints, 3.0, 3.1, 2.6, 4.0);
+  EXPECT_GT(jamb_with, jamb_without + 0.05);
+  EXPECT_GE(with_margin.length, without.length);
+  p.simplify_margin = -0.1;
+  EXPECT_NE(validate(p).find("simplify_margin"), std::string::npos);
+}
+
 // Road at z = 0 everywhere; a bridge along x over y in [10, 20): a 10 degree ramp up from x = 14
 // (it reaches the deck's height just before x = 60), a deck at kDeck over x in [60, 90) with the
 // road passing beneath it, and a ramp down to x = 136.

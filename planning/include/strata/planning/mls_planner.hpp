@@ -47,6 +47,10 @@ struct PlannerParams {
   /// the bench and queries about twice as slow (each searches three times as many edges).
   unsigned roadmap_neighbours = 10;
   bool simplify = true;          ///< Drop waypoints where the straight motion is valid and no dearer.
+  /// Simplification (shortcuts, moved waypoints) keeps this much more clearance than the plan
+  /// needs [m]: without it the straight segments it makes shave every door jamb and corner at
+  /// exactly the clearance; where the margin does not fit, the planner's own waypoints stay.
+  double simplify_margin = 0.0;
   std::uint32_t seed = 1;        ///< For the planner's sampling, so runs repeat.
   CostParams cost;
   Footprint footprint;

@@ -135,6 +135,7 @@ planner:
   roadmap_min_vertices: 300
   roadmap_neighbours: 10
   simplify: true
+  simplify_margin: 0.05
   seed: 1
   cost:
     penalty_weight: 1
