@@ -1,5 +1,4 @@
 #include <strata/exploration/candidates.hpp>
-
 #include <strata/mapping/parallel_for.hpp>
 #include <strata/mapping/patch_math.hpp>
 #include <strata/mapping/raycast.hpp>
@@ -134,8 +133,9 @@ std::string validate(const CandidateParams& p) {
   if (!(p.unseen_range > 0.0) || !std::isfinite(p.unseen_range)) {
     return "unseen_range must be > 0 m, got " + std::to_string(p.unseen_range);
   }
-  if (!(p.unseen_depth >= 0.0))
+  if (!(p.unseen_depth >= 0.0)) {
     return "unseen_depth must be >= 0 m, got " + std::to_string(p.unseen_depth);
+  }
   if (p.samples < 1) return "samples must be >= 1, got " + std::to_string(p.samples);
   return {};
 }
