@@ -60,11 +60,8 @@ bool improvable(const mapping::MlsMap& map, const ExplorationLayer& layer,
       layer.params().explored_entropy) {
     return true;
   }
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      const bool around = dx != 0 || dy != 0;
-      if (around && map.patches({ref.cell.x + dx, ref.cell.y + dy}).empty()) return true;
-    }
+  for (const auto& [dx, dy] : mapping::kNeighbourOffsets) {
+    if (map.patches({ref.cell.x + dx, ref.cell.y + dy}).empty()) return true;
   }
   return false;
 }
