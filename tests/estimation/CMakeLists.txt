@@ -14,6 +14,7 @@ strata_add_test_suite(estimation
     derived_layers_test.cpp
     mapping_pipeline_test.cpp
     pipeline_limits_test.cpp
+    pipeline_localize_test.cpp
   DEPS strata::estimation strata::mapping strata::data strata::sim strata::robot
 )
 target_compile_definitions(estimation_tests PRIVATE STRATA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "graph_edges.hpp"
@@ -60,6 +61,10 @@ struct MappingPipeline::Impl {
   detail::Metascan metascan;  // RegistrationTarget::scans: the latest scans' points
   std::size_t loops_since_optimization = 0;
   double driven_since_registration = 0.0;  // [m] by odometry
+  // The latest localization taken since the last scan (localize()), and the odometry of MCL's
+  // latest prediction (the last scan's or the last localization's).
+  std::optional<Eigen::Isometry3d> T_map_odom_fix;
+  Eigen::Isometry3d mcl_odom = Eigen::Isometry3d::Identity();
 
   Impl(const std::string& dir, int metascan_scans) : store(dir), metascan(metascan_scans) {}
 };
@@ -85,6 +90,7 @@ std::vector<Eigen::Isometry3d> MappingPipeline::trajectory() const {
 
 Eigen::Isometry3d MappingPipeline::T_map_odom() const {
   if (graph_.nodes.empty()) return Eigen::Isometry3d::Identity();
+  if (impl_->T_map_odom_fix) return *impl_->T_map_odom_fix;
   return graph_.nodes.back().T_world_node * impl_->scans.back().T_odom_base.inverse();
 }
 
@@ -168,23 +174,13 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   Eigen::Isometry3d T = scan.T_odom_base;  // the first scan defines the map frame
   if (r.index > 0) {
     const Impl::ScanMeta& prev = m.scans.back();
-    const Eigen::Isometry3d T_pred =
-        graph_.nodes.back().T_world_node * prev.T_odom_base.inverse() * scan.T_odom_base;
+    const Eigen::Isometry3d T_pred = T_map_odom() * scan.T_odom_base;
     Eigen::Isometry3d init = T_pred;
     bool mcl_moved = false;  // MCL's guess differs from the odometry's
     t = Clock::now();
     if (mcl_) {
-      mcl_->predict(prev.T_odom_base, scan.T_odom_base);
-      // Only beams ending in mapped cells: the rest say nothing about the pose yet.
-      std::vector<Eigen::Vector3f> beams;
-      const Eigen::Isometry3f T_map_sensor = (T_pred * T_bs).cast<float>();
-      for (const Eigen::Vector3f& p : pre.points) {
-        const Eigen::Vector3f q = T_map_sensor * p;
-        if (mapping::in_range(map_, q.x(), q.y()) &&
-            !map_.patches(map_.cell_at(q.x(), q.y())).empty()) {
-          beams.push_back(p);
-        }
-      }
+      mcl_->predict(m.mcl_odom, scan.T_odom_base);
+      const std::vector<Eigen::Vector3f> beams = in_mapped_cells(pre.points, T_pred * T_bs);
       if (!beams.empty()) mcl_->update(beams, T_ground_sensor);
       const PoseEstimate e = mcl_->estimate();
       const Eigen::Isometry3d T_mcl = planar_update(e, T_pred);
@@ -293,6 +289,8 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
         detail::odometry_edge(r.index - 1, r.index, m.scans.back().T_odom_base, scan.T_odom_base, params_.odometry_noise));
   }
   m.scans.push_back({scan.T_odom_base, T_bs, scan.stamp, scan.name});
+  m.T_map_odom_fix.reset();
+  m.mcl_odom = scan.T_odom_base;
   m.inserted_at.push_back(T);
   if (to_scans) m.metascan.add(r.index, std::move(meta));
   r.seconds.graph = since(t);
@@ -325,6 +323,82 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   StageSeconds add = r.seconds;
   add.optimization = add.refinement = add.rebuild = 0;  // settle() counted them
   counts_.seconds += add;
+  return r;
+}
+
+std::vector<Eigen::Vector3f> MappingPipeline::in_mapped_cells(
+    const std::vector<Eigen::Vector3f>& points_sensor,
+    const Eigen::Isometry3d& T_map_sensor) const {
+  // Only beams ending in mapped cells: the rest say nothing about the pose yet.
+  std::vector<Eigen::Vector3f> beams;
+  const Eigen::Isometry3f T = T_map_sensor.cast<float>();
+  for (const Eigen::Vector3f& p : points_sensor) {
+    const Eigen::Vector3f q = T * p;
+    if (mapping::in_range(map_, q.x(), q.y()) && !map_.patches(map_.cell_at(q.x(), q.y())).empty())
+      beams.push_back(p);
+  }
+  return beams;
+}
+
+LocalizeReport MappingPipeline::localize(const ScanInput& scan) {
+  if (!scan.T_odom_base.matrix().allFinite() || !scan.T_base_sensor.matrix().allFinite()) {
+    throw std::invalid_argument("MappingPipeline::localize: scan '" + scan.name +
+                                "' has a non-finite pose");
+  }
+  const auto t0 = Clock::now();
+  LocalizeReport r;
+  r.T_map_base = T_map_odom() * scan.T_odom_base;
+  if (graph_.nodes.empty()) {
+    r.reason = "no scan was inserted yet";
+    return r;
+  }
+  if (!mcl_) {
+    r.reason = params_.use_mcl ? "MCL has no ground to stand on yet" : "MCL is off (use_mcl)";
+    return r;
+  }
+  Impl& m = *impl_;
+  catch_up();
+  ++counts_.localizations;
+  const Eigen::Isometry3d& T_bs = scan.T_base_sensor;
+  const Eigen::Isometry3d T_ground_sensor = Eigen::Translation3d(0, 0, params_.base_height) * T_bs;
+  const Eigen::Isometry3d T_prior = r.T_map_base;
+  mcl_->predict(m.mcl_odom, scan.T_odom_base);
+  m.mcl_odom = scan.T_odom_base;
+  const FilteredCloud pre = preprocess(scan.points_sensor, params_.preprocess);
+  const std::vector<Eigen::Vector3f> beams = in_mapped_cells(pre.points, T_prior * T_bs);
+  r.beams = beams.size();
+  if (beams.empty()) {
+    r.reason = "no beam ends in a mapped cell";
+  } else {
+    mcl_->update(beams, T_ground_sensor);
+    const PoseEstimate e = mcl_->estimate();
+    r.covariance = e.covariance;
+    const Eigen::Isometry3d T_mcl = planar_update(e, T_prior);
+    // Gated against odometry alone since the last scan, as add_scan gates MCL's guess: a chain
+    // of localizations cannot walk the estimate farther off than that.
+    const Impl::ScanMeta& last = m.scans.back();
+    const Eigen::Isometry3d T_odometry =
+        graph_.nodes.back().T_world_node * last.T_odom_base.inverse() * scan.T_odom_base;
+    const double driven = m.driven_since_registration +
+                          (last.T_odom_base.inverse() * scan.T_odom_base).translation().norm();
+    const auto [dt, dr] = difference(T_odometry, T_mcl);
+    const AcceptanceParams& a = params_.acceptance;
+    const double gate_t = a.max_translation + a.max_translation_per_metre * (driven + 2.0);
+    if (!e.converged) {
+      r.reason = "MCL has not converged";
+    } else if (dt > gate_t || dr > a.max_rotation + 0.1) {
+      r.reason =
+          "MCL's estimate is " + std::to_string(dt) + " m from odometry's, more than it can be off";
+    } else {
+      m.T_map_odom_fix = T_mcl * scan.T_odom_base.inverse();
+      r.applied = true;
+      r.T_map_base = T_mcl;
+      ++counts_.localizations_applied;
+    }
+  }
+  r.seconds = since(t0);
+  counts_.seconds.mcl += r.seconds;
+  counts_.seconds.total += r.seconds;
   return r;
 }
 
@@ -398,6 +472,8 @@ ScanReport MappingPipeline::settle(bool final_pass) {
     mcl_->init_gaussian(T.translation().x(), T.translation().y(), yaw_of(T),
                         T.translation().z() - params_.base_height, 0.03, 0.5 * M_PI / 180.0);
   }
+  m.T_map_odom_fix.reset();  // the filter starts again at the last scan's moved pose
+  m.mcl_odom = m.scans.back().T_odom_base;
   r.rebuilt = true;
   ++counts_.rebuilds;
   r.seconds.rebuild = since(t);

@@ -75,10 +75,24 @@ struct ScanReport {
   StageSeconds seconds;
 };
 
+/// The pipeline's account of one localization between 3D scans (MappingPipeline::localize).
+struct LocalizeReport {
+  /// MCL's estimate was taken: T_map_odom() follows it until the next 3D scan.
+  bool applied = false;
+  std::string reason;  ///< Why not, when not applied.
+  /// The pose MCL put the robot at where applied, otherwise odometry's prediction [map frame].
+  Eigen::Isometry3d T_map_base = Eigen::Isometry3d::Identity();
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  ///< MCL's, of (x, y, yaw).
+  std::size_t beams = 0;  ///< Beams that ended in mapped cells and weighed the particles.
+  double seconds = 0.0;
+};
+
 /// Totals over the scans so far.
 struct PipelineCounts {
   std::size_t scans = 0, points = 0, registered = 0, registration_failures = 0, loop_closures = 0,
               loop_candidates = 0, optimizations = 0, rebuilds = 0;
+  /// localize() calls, and those whose estimate was taken.
+  std::size_t localizations = 0, localizations_applied = 0;
   /// Joint refinement (MetascanParams::refinement_rounds): rounds run, registrations whose
   /// result was not taken.
   std::size_t refinement_rounds = 0, refinement_rejected = 0;
@@ -107,6 +121,15 @@ class MappingPipeline {
   /// std::runtime_error when the scratch folder cannot be written.
   ScanReport add_scan(const ScanInput& scan);
 
+  /// Localizes the robot between 3D scans from a scan that is not inserted (a single laser line
+  /// taken while driving): MCL predicts with odometry since its last step and weighs the scan's
+  /// beams against the map; where its estimate has converged and lies within what odometry can
+  /// be off, T_map_odom() follows it until the next add_scan (whose prediction then starts
+  /// there). Changes neither the map nor the pose graph. Needs MCL (params.use_mcl) and a first
+  /// scan; otherwise returns a report with applied = false and the reason.
+  /// @throws std::invalid_argument on a non-finite pose.
+  LocalizeReport localize(const ScanInput& scan);
+
   /// The end of a log: optimises once more (when edges were added since the last optimisation),
   /// runs the joint refinement when MetascanParams::refinement_rounds asks for it, and rebuilds
   /// the map when poses moved. Returns the report of that step (index = scans). The refined
@@ -129,7 +152,8 @@ class MappingPipeline {
   const PoseGraph& graph() const { return graph_; }
   /// The corrected T_map_base of every scan, in order.
   std::vector<Eigen::Isometry3d> trajectory() const;
-  /// Maps odometry into the map frame, from the latest scan: T_map_base = T_map_odom T_odom_base.
+  /// Maps odometry into the map frame, from the latest scan or the latest localization applied
+  /// since: T_map_base = T_map_odom T_odom_base.
   Eigen::Isometry3d T_map_odom() const;
   PipelineCounts counts() const { return counts_; }
   const MappingPipelineParams& params() const { return params_; }
@@ -149,6 +173,9 @@ class MappingPipeline {
   std::unique_ptr<Impl> impl_;
 
   void update_layers(const mapping::MapDelta& delta);
+  // The points whose end, from `T_map_sensor`, lies in a cell with patches.
+  std::vector<Eigen::Vector3f> in_mapped_cells(const std::vector<Eigen::Vector3f>& points_sensor,
+                                               const Eigen::Isometry3d& T_map_sensor) const;
   // Traversability and MCL's candidates may lag the map (see the class comment).
   bool lazy_layers() const;
   // Brings them to the map's revision: incrementally after one change, in full after several.

@@ -1,0 +1,120 @@
+// Localization between 3D scans (MappingPipeline::localize): one laser line, weighed by MCL
+// against the map of a first 3D scan, puts the robot back where the simulator has it although
+// its odometry is 0.16 m and 2 degrees off; the map and the pose graph stay as they were.
+
+#include <strata/estimation/mapping_pipeline.hpp>
+#include <strata/robot/scan_pattern.hpp>
+#include <strata/sim/lidar.hpp>
+#include <strata/sim/world.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace strata::estimation {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+struct Foyer {
+  sim::RayCaster world{sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/indoor.sdf")};
+  robot::RobotModel model =
+      robot::load_robot_model(std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf");
+
+  // The base standing on the floor (z = 0) of the world at (x, y, yaw).
+  Eigen::Isometry3d on_floor(double x, double y, double yaw) const {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+    T.translation() << x, y, -model.ground_z();
+    return T;
+  }
+  // A scan of `pattern` taken at the true pose, reported with the odometry pose `T_odom_base`.
+  ScanInput scan(const data::TiltScanPattern& pattern, const Eigen::Isometry3d& T_true,
+                 const Eigen::Isometry3d& T_odom_base, std::uint64_t seed) const {
+    sim::LidarParams lp;
+    lp.seed = seed;
+    const auto lines = robot::scan_lines(robot::scan_pattern_for(model.laser(), pattern), model);
+    ScanInput in;
+    in.points_sensor = sim::simulate_scan(world, model, lines, T_true, lp).points;
+    in.T_odom_base = T_odom_base;
+    in.T_base_sensor = model.T_base_sensor();
+    return in;
+  }
+  MappingPipelineParams params() const {
+    MappingPipelineParams p;
+    p.base_height = -model.ground_z();
+    p.insert.min_range = model.laser().min_range;
+    p.insert.max_range = model.laser().max_range;
+    return p;
+  }
+};
+
+data::TiltScanPattern full_scan() {
+  data::TiltScanPattern p;
+  p.tilt_step = 2.0 * kDeg;  // half the paper's lines: quicker, still a full 3D scan
+  return p;
+}
+
+data::TiltScanPattern laser_line() {
+  data::TiltScanPattern p;
+  p.pan_count = 1;
+  p.tilt_min = p.tilt_max = 0.0;
+  return p;
+}
+
+double yaw_of(const Eigen::Isometry3d& T) { return std::atan2(T.linear()(1, 0), T.linear()(0, 0)); }
+
+TEST(PipelineLocalize, ALaserLineCorrectsTheOdometryBetweenScans) {
+  const Foyer f;
+  // The map frame is the world's: the first scan's odometry is its true pose.
+  const Eigen::Isometry3d T0 = f.on_floor(0.0, 0.0, M_PI);
+  MappingPipeline pipeline(f.params());
+  pipeline.add_scan(f.scan(full_scan(), T0, T0, 1));
+  const std::uint64_t revision = pipeline.map().revision();
+
+  const Eigen::Isometry3d T_true = f.on_floor(-1.5, 1.0, 2.0);
+  const Eigen::Isometry3d T_odom = f.on_floor(-1.38, 0.9, 2.0 + 2.0 * kDeg);  // 0.156 m, 2 deg off
+  const LocalizeReport r = pipeline.localize(f.scan(laser_line(), T_true, T_odom, 2));
+  ASSERT_TRUE(r.applied) << r.reason;
+  EXPECT_GT(r.beams, 30u);  // of 181, after the voxel filter and in mapped cells
+  const Eigen::Isometry3d T_est = pipeline.T_map_odom() * T_odom;
+  EXPECT_LT((T_est.translation() - T_true.translation()).head<2>().norm(), 0.04);
+  EXPECT_LT(std::abs(yaw_of(T_est) - yaw_of(T_true)), 1.0 * kDeg);
+  EXPECT_TRUE(T_est.isApprox(r.T_map_base, 1e-9));
+  // Nothing was inserted and no node added.
+  EXPECT_EQ(pipeline.map().revision(), revision);
+  EXPECT_EQ(pipeline.graph().nodes.size(), 1u);
+  EXPECT_EQ(pipeline.counts().localizations_applied, 1u);
+
+  // The next 3D scan starts from there and goes in at the true pose.
+  const ScanReport s = pipeline.add_scan(f.scan(full_scan(), T_true, T_odom, 3));
+  EXPECT_EQ(s.verdict, ScanVerdict::registered) << s.reason;
+  EXPECT_LT((s.T_map_base.translation() - T_true.translation()).head<2>().norm(), 0.03);
+}
+
+TEST(PipelineLocalize, SaysWhyItCannotLocalize) {
+  const Foyer f;
+  const Eigen::Isometry3d T0 = f.on_floor(0.0, 0.0, M_PI);
+  MappingPipeline empty(f.params());
+  const LocalizeReport before = empty.localize(f.scan(laser_line(), T0, T0, 1));
+  EXPECT_FALSE(before.applied);
+  EXPECT_EQ(before.reason, "no scan was inserted yet");
+
+  MappingPipelineParams p = f.params();
+  p.use_mcl = false;
+  MappingPipeline without_mcl(p);
+  without_mcl.add_scan(f.scan(full_scan(), T0, T0, 1));
+  const Eigen::Isometry3d T_odom = f.on_floor(-1.0, 0.5, 2.0);
+  const LocalizeReport off = without_mcl.localize(f.scan(laser_line(), T_odom, T_odom, 2));
+  EXPECT_FALSE(off.applied);
+  EXPECT_EQ(off.reason, "MCL is off (use_mcl)");
+  // Odometry alone then, as before.
+  EXPECT_TRUE((without_mcl.T_map_odom() * T_odom).isApprox(T_odom, 1e-9));
+
+  ScanInput bad = f.scan(laser_line(), T0, T0, 3);
+  bad.T_odom_base.translation().x() = NAN;
+  EXPECT_THROW(empty.localize(bad), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace strata::estimation
