@@ -68,6 +68,7 @@ void visit(Visitor& v, exploration::ExplorationParams& p) {
 void visit(Visitor& v, exploration::LoopParams& p) {
   v.value("scan_interval", p.scan_interval);
   v.value("explored_scan_interval", p.explored_scan_interval);
+  v.value("localize_interval", p.localize_interval);
   v.value("max_scans", p.max_scans);
   v.value("max_decisions", p.max_decisions);
   v.value("useless_gain_ratio", p.useless_gain_ratio);

@@ -101,6 +101,8 @@ std::string result_summary_json(const exploration::ExplorationResult& r, std::si
       {"collisions", r.collisions},
       {"replans", r.replans},
       {"back_outs", r.back_outs},
+      {"localizations", r.localizations},
+      {"localizations_applied", r.localizations_applied},
       {"decision_seconds_mean", mean},
       {"decision_seconds_max", max},
       {"compute_seconds", r.compute_seconds},

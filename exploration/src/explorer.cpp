@@ -55,6 +55,24 @@ Explorer::Impl::Impl(robot::Robot& r, const ExplorerParams& p)
   const double tilt = std::abs(std::min(p.exploration.scan_pattern.tilt_min, -1e-3));
   const double blind = std::min(sensor_height(model) / std::tan(tilt), 3.0) + 2.0 * res;
   start_points = ground_disc(model, std::max(radius, blind), res);
+  line_pattern = p.exploration.scan_pattern;
+  line_pattern.pan_count = 1;
+  line_pattern.tilt_min = line_pattern.tilt_max = 0.0;
+}
+
+void Explorer::Impl::localize() {
+  const auto t0 = Clock::now();
+  const robot::RobotScan rs = robot.take_scan(line_pattern);
+  estimation::ScanInput in;
+  in.points_sensor.assign(rs.scan.points.begin(), rs.scan.points.end());
+  in.T_odom_base = rs.T_odom_base;
+  in.T_base_sensor = rs.T_base_sensor;
+  in.stamp = rs.scan.stamp;
+  in.name = "line" + std::to_string(result.localizations);
+  const estimation::LocalizeReport r = pipeline.localize(in);
+  ++result.localizations;
+  if (r.applied) ++result.localizations_applied;
+  result.compute_seconds += seconds_since(t0);
 }
 
 void Explorer::Impl::scan(bool at_viewpoint) {
@@ -206,9 +224,10 @@ bool Explorer::Impl::still_useful(const Goal& goal) {
 }
 
 bool Explorer::Impl::drive(Goal& goal) {
-  double since_scan = 0.0;
+  double since_scan = 0.0, since_localize = 0.0;
   std::size_t next = 1;  // waypoint driven to
   const double piece = 0.5;
+  const double localize_every = params.loop.localize_interval;
   while (next < goal.waypoints.size()) {
     if (stop_requested && stop_requested()) {
       interrupted = true;
@@ -221,6 +240,7 @@ bool Explorer::Impl::drive(Goal& goal) {
     double step = left;
     const double interval = params.loop.scan_interval;
     if (interval > 0.0) step = std::min(left, std::max(interval - since_scan, piece));
+    if (localize_every > 0.0) step = std::min(step, std::max(localize_every - since_localize, 0.1));
     Eigen::Vector3d to = target;
     if (step < left - 1e-6) to = here + (target - here) * (step / left);
     // Odometry frame goal: the pipeline's latest correction maps it.
@@ -228,6 +248,7 @@ bool Explorer::Impl::drive(Goal& goal) {
     const robot::FollowResult f = robot.follow_segment(to_odom.head<2>());
     result.distance += f.distance;
     since_scan += f.distance;
+    since_localize += f.distance;
     track_odometry();
     if (f.reason == robot::StopReason::fall) {
       ++result.falls;
@@ -246,7 +267,14 @@ bool Explorer::Impl::drive(Goal& goal) {
     }
     if (step >= left - 1e-6) ++next;
     if (next >= goal.waypoints.size()) break;
-    if (!scan_due(since_scan)) continue;
+    if (!scan_due(since_scan)) {
+      if (localize_every > 0.0 && since_localize >= localize_every - 1e-6) {
+        localize();
+        since_localize = 0.0;
+      }
+      continue;
+    }
+    since_localize = 0.0;
     if (result.scans >= params.loop.max_scans) {
       end("max scans");
       return false;

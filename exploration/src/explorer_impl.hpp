@@ -66,6 +66,9 @@ struct Explorer::Impl {
 
   // A 3D scan, localized and inserted through the pipeline; on_scan is told.
   void scan(bool at_viewpoint);
+  // One laser line, looking ahead, for MCL between 3D scans (LoopParams::localize_interval).
+  data::TiltScanPattern line_pattern;
+  void localize();
 
   std::function<void(const ScanEvent&)> on_scan;
   std::function<void(const DecisionEvent&)> on_decision;

@@ -9,6 +9,8 @@ namespace strata::exploration {
 std::string validate(const LoopParams& p) {
   if (!(p.scan_interval >= 0.0) || !std::isfinite(p.scan_interval))
     return "scan_interval must be finite and >= 0 (0: no scans on the way)";
+  if (!(p.localize_interval >= 0.0) || !std::isfinite(p.localize_interval))
+    return "localize_interval must be finite and >= 0 (0: odometry alone between scans)";
   if (!(p.explored_scan_interval >= 0.0) || !std::isfinite(p.explored_scan_interval))
     return "explored_scan_interval must be finite and >= 0 (0: no scans on the way)";
   if (p.max_scans < 1) return "max_scans must be >= 1, got " + std::to_string(p.max_scans);

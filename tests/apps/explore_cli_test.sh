@@ -51,7 +51,11 @@ cp "$work/out" "$work/config.yaml"
 check "config loads back" 0 "$STRATA" explore --config "$work/config.yaml" --print-config
 expect "config round trip" cmp -s "$work/out" "$work/config.yaml"
 
-check "explore two rooms" 0 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$work/run" --quiet --log
+# Without the laser-line localizations between scans: the log holds the 3D scans only, and
+# build-map replays it exactly only when nothing else moved the estimate.
+printf 'loop:\n  localize_interval: 0\n' >"$work/no_lines.yaml"
+check "explore two rooms" 0 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$work/run" --quiet --log \
+  --config "$work/no_lines.yaml"
 for f in map.mls map.ply map_height.png map_traversability.png map_exploration.png trajectory.tum \
          ground_truth.tum metrics.csv decisions.csv paths.json graph.g2o report.html summary.json; do
   expect "run wrote $f" test -s "$work/run/$f"

@@ -101,6 +101,9 @@ TEST(Explorer, ExploresTwoRoomsByItselfWithNoisyOdometryAndStaysLocalized) {
   EXPECT_EQ(r.decisions, decisions);
   EXPECT_GT(r.distance, 3.0);  // it went through the door into the east room
   EXPECT_LT(t.ape(explorer, truth), 0.1);
+  // Between its 3D scans it localized from laser lines, and MCL's estimates were taken.
+  EXPECT_GT(r.localizations_applied, 0);
+  EXPECT_LE(r.localizations_applied, r.localizations);
   // The east room is in the map: patches beyond the divider.
   bool east = false;
   explorer.pipeline().map().for_each_cell([&](mapping::CellIndex c, mapping::PatchRange) {

@@ -28,6 +28,11 @@ struct LoopParams {
   /// noise (1 deg/m) puts the robot 0.14 m off its path after 4 m and 0.9 m after 10 m, more
   /// than a door leaves.
   double explored_scan_interval = 2.0;
+  /// Between 3D scans the robot localizes every this many metres [m] from one laser line
+  /// (the scan pattern's first pan at tilt 0, looking ahead), weighed by MCL against the map
+  /// (MappingPipeline::localize): nothing is inserted, but odometry's drift no longer grows
+  /// unchecked from one 3D scan to the next. 0: odometry alone between 3D scans.
+  double localize_interval = 0.5;
   int max_scans = 200;      ///< The run ends after this many scans ("max scans").
   int max_decisions = 200;  ///< ...or this many decisions ("max decisions").
   /// A viewpoint is dropped on the way when a scan leaves it less than this share of the gain
@@ -119,6 +124,9 @@ struct ExplorationResult {
   double distance = 0.0;  ///< By odometry [m].
   int viewpoints = 0, scans = 0, decisions = 0, falls = 0, collisions = 0, replans = 0;
   int back_outs = 0;  ///< Times the robot backed out of a place no plan could start from.
+  /// Localizations from a laser line between 3D scans (LoopParams::localize_interval), and
+  /// those whose estimate was taken.
+  int localizations = 0, localizations_applied = 0;
   std::vector<double> decision_seconds;  ///< Compute per decision (choice and plan) [s].
   double compute_seconds = 0.0;  ///< Every computation of the loop (pipeline, decisions, plans).
   std::vector<Eigen::Vector3d> viewpoints_chosen;  ///< Map frame, in order.
