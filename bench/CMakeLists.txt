@@ -44,3 +44,6 @@ if(STRATA_BUILD_APPS)
     SOURCES pipeline_bench.cpp pipeline_bench_campus.cpp pipeline_bench_layers.cpp pipeline_bench.hpp
     DEPS strata_app_run strata::estimation strata::sim strata::robot strata::mapping strata::data)
 endif()
+# Issue 9's scan target against the laser's reach: the fewest scans any run could cover with.
+strata_add_bench(coverage_bound SOURCES coverage_bound.cpp
+  DEPS strata::exploration strata::sim strata::robot strata::mapping strata::data)
