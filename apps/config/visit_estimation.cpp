@@ -141,6 +141,7 @@ void visit(Visitor& v, estimation::MappingPipelineParams& p) {
   v.section("preprocess", p.preprocess);
   v.section("registration", p.registration);
   v.value("register_scans", p.register_scans);
+  v.value("tilt_from_odometry", p.tilt_from_odometry);
   using estimation::RegistrationTarget;
   v.enumeration("registration_target", p.registration_target,
                 {{RegistrationTarget::map, "map"}, {RegistrationTarget::scans, "scans"}});

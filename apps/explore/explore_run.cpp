@@ -48,6 +48,8 @@ config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotMo
   // and took 17 % of the coverage with it; odometry plus registration against the map keep the
   // APE near 6 cm there without them.
   c.pipeline.loops.enabled = false;
+  // The robot's odometry measures roll and pitch against gravity (robot::Robot::odometry).
+  c.pipeline.tilt_from_odometry = true;
   // The robot's own size and sensor; a --config file may still override them.
   exploration::ExplorerParams fitted;
   fitted.planner = c.planner;

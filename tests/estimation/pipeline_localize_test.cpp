@@ -1,6 +1,7 @@
 // Localization between 3D scans (MappingPipeline::localize): one laser line, weighed by MCL
 // against the map of a first 3D scan, puts the robot back where the simulator has it although
-// its odometry is 0.16 m and 2 degrees off; the map and the pose graph stay as they were.
+// its odometry is 0.16 m and 2 degrees off; the map and the pose graph stay as they were. And
+// tilt_from_odometry: a scan goes in with the roll and pitch odometry measured against gravity.
 
 #include <strata/estimation/mapping_pipeline.hpp>
 #include <strata/robot/scan_pattern.hpp>
@@ -114,6 +115,36 @@ TEST(PipelineLocalize, SaysWhyItCannotLocalize) {
   ScanInput bad = f.scan(laser_line(), T0, T0, 3);
   bad.T_odom_base.translation().x() = NAN;
   EXPECT_THROW(empty.localize(bad), std::invalid_argument);
+}
+
+// With the odometry's tilt measured against gravity, a scan goes in with exactly that roll and
+// pitch while registration still finds its position and heading; without it, registration's
+// own tilt (off by some hundredths of a degree from the noise) is what goes in.
+TEST(PipelineTilt, ScansGoInWithTheTiltOdometryMeasured) {
+  const Foyer f;
+  const Eigen::Isometry3d T0 = f.on_floor(0.0, 0.0, M_PI);
+  const Eigen::Isometry3d T_true = f.on_floor(-1.5, 1.0, 2.0);
+  const Eigen::Isometry3d T_odom = f.on_floor(-1.45, 0.97, 2.0 + 1.0 * kDeg);
+  const auto tilt = [](const Eigen::Isometry3d& T) {
+    return Eigen::Matrix3d(Eigen::AngleAxisd(-yaw_of(T), Eigen::Vector3d::UnitZ()) * T.linear());
+  };
+  for (const bool from_odometry : {true, false}) {
+    MappingPipelineParams p = f.params();
+    p.tilt_from_odometry = from_odometry;
+    MappingPipeline pipeline(p);
+    pipeline.add_scan(f.scan(full_scan(), T0, T0, 1));
+    const ScanReport r = pipeline.add_scan(f.scan(full_scan(), T_true, T_odom, 2));
+    ASSERT_EQ(r.verdict, ScanVerdict::registered) << r.reason;
+    EXPECT_LT((r.T_map_base.translation() - T_true.translation()).head<2>().norm(), 0.03);
+    EXPECT_LT(std::abs(yaw_of(r.T_map_base) - yaw_of(T_true)), 0.5 * kDeg);
+    const double tilt_error =
+        Eigen::AngleAxisd(tilt(r.T_map_base).transpose() * tilt(T_odom)).angle();
+    if (from_odometry)
+      EXPECT_LT(tilt_error, 1e-9);
+    else
+      EXPECT_GT(tilt_error, 1e-6)
+          << "registration found the level tilt exactly; the test shows nothing";
+  }
 }
 
 }  // namespace

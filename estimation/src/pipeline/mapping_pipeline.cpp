@@ -46,6 +46,13 @@ Eigen::Isometry3d planar_update(const PoseEstimate& e, const Eigen::Isometry3d& 
   return T;
 }
 
+// T's position and heading with the roll and pitch that `T_odom_base` measured against gravity.
+Eigen::Isometry3d with_tilt_of(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_odom_base) {
+  Eigen::Isometry3d out = T;
+  out.linear() = rot_z(yaw_of(T)) * (rot_z(-yaw_of(T_odom_base)) * T_odom_base.linear());
+  return out;
+}
+
 }  // namespace
 
 struct MappingPipeline::Impl {
@@ -258,6 +265,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
     }
   }
 
+  if (params_.tilt_from_odometry) T = with_tilt_of(T, scan.T_odom_base);
   t = Clock::now();
   data::Scan s;
   s.points = scan.points_sensor;

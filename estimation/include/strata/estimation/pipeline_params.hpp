@@ -112,6 +112,12 @@ struct MappingPipelineParams {
   PreprocessParams preprocess{0.0, 1e9, 0.15, false};
   RegistrationParams registration = pipeline_registration_defaults();
   bool register_scans = true;  ///< Off: every scan goes in at its MCL (or odometry) pose.
+  /// The odometry's roll and pitch are measured against gravity (an IMU; the simulator's and
+  /// the exploration loop's robots are): every scan goes in with them, and registration keeps
+  /// only its position and heading. Without it the map can tilt a little with each registered
+  /// scan and the next ones follow that floor (indoors the map sank 0.1 m over 15 m). Off for
+  /// logs whose odometry is planar or whose tilt is not measured.
+  bool tilt_from_odometry = false;
   RegistrationTarget registration_target = RegistrationTarget::map;
   MetascanParams metascan;  ///< Of RegistrationTarget::scans and the refinement in finish().
   /// MCL between odometry and registration. Needs a ground robot standing on the mapped
