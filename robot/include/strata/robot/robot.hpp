@@ -50,7 +50,9 @@ class Robot {
   virtual ~Robot() = default;
 
   virtual const RobotModel& model() const = 0;
-  /// Current odometry estimate T_odom_base.
+  /// Current odometry estimate T_odom_base: x, y and yaw integrated from the wheels; roll and
+  /// pitch measured against gravity (an IMU), which the exploration loop's pipeline relies on
+  /// (MappingPipelineParams::tilt_from_odometry).
   virtual Eigen::Isometry3d odometry() const = 0;
   /// Robot clock [s].
   virtual double time() const = 0;
