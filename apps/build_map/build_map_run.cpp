@@ -112,6 +112,23 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
 
   const InterruptRequest interrupt;
   Progress progress(r.source_scans, "build-map", "scans");
+  // A scan log's localization lines go to the pipeline where the run had them: those stamped
+  // before a scan, before that scan.
+  std::size_t next_line = 0;
+  const auto localize_before = [&](double stamp) {
+    for (; next_line < source->line_count(); ++next_line) {
+      data::SourceScan line;
+      try {
+        line = source->read_line(next_line);
+      } catch (const data::ParseError& e) {
+        if (o.progress)
+          progress.message(std::string("strata: warning: skipped a line: ") + e.what());
+        continue;
+      }
+      if (line.scan.stamp >= stamp) return;
+      pipeline.localize(pipeline_input(std::move(line)));
+    }
+  };
   for (std::size_t i = 0; i < r.source_scans; ++i) {
     if (InterruptRequest::requested()) break;
     auto t = Clock::now();
@@ -134,6 +151,7 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
     b.T_world_base_true = s.T_world_base_true;
     estimation::ScanReport rep;
     try {
+      localize_before(s.scan.stamp);
       rep = pipeline.add_scan(pipeline_input(std::move(s)));
     } catch (const std::invalid_argument& e) {  // points or poses no sensor gives: corrupt
       r.skipped.push_back({i, source->name(i), e.what()});

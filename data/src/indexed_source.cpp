@@ -14,8 +14,11 @@ namespace strata::data::detail {
 namespace fs = std::filesystem;
 
 IndexedSource::IndexedSource(SourceInfo info, std::vector<IndexedScan> scans,
-                             PointReader read_points)
-    : info_(std::move(info)), scans_(std::move(scans)), read_points_(std::move(read_points)) {
+                             PointReader read_points, std::vector<IndexedScan> lines)
+    : info_(std::move(info)),
+      scans_(std::move(scans)),
+      lines_(std::move(lines)),
+      read_points_(std::move(read_points)) {
   assert(!scans_.empty() && read_points_);
   info_.has_ground_truth = std::all_of(scans_.begin(), scans_.end(), [](const IndexedScan& s) {
     return s.T_world_base_true.has_value();
@@ -35,7 +38,20 @@ std::string IndexedSource::name(std::size_t i) const {
 }
 
 SourceScan IndexedSource::read(std::size_t i) const {
-  const IndexedScan& s = at(i, "ScanSource::read");
+  return read_entry(at(i, "ScanSource::read"), i);
+}
+
+SourceScan IndexedSource::read_line(std::size_t k) const {
+  if (k >= lines_.size()) {
+    throw std::out_of_range("ScanSource::read_line: line " + std::to_string(k) +
+                            " of a source with " + std::to_string(lines_.size()));
+  }
+  SourceScan out = read_entry(lines_[k], k);
+  out.name = "lines/" + out.name;
+  return out;
+}
+
+SourceScan IndexedSource::read_entry(const IndexedScan& s, std::size_t i) const {
   const std::string path = s.path.string();
   std::error_code ec;
   if (!fs::is_regular_file(s.path, ec)) {

@@ -29,18 +29,23 @@ using PointReader = std::function<std::vector<Eigen::Vector3f>(const std::string
 class IndexedSource final : public ScanSource {
  public:
   /// `scans` must not be empty; `info.has_ground_truth` is set from them.
-  IndexedSource(SourceInfo info, std::vector<IndexedScan> scans, PointReader read_points);
+  IndexedSource(SourceInfo info, std::vector<IndexedScan> scans, PointReader read_points,
+                std::vector<IndexedScan> lines = {});
 
   std::size_t size() const override { return scans_.size(); }
   const SourceInfo& info() const override { return info_; }
   std::string name(std::size_t i) const override;
   SourceScan read(std::size_t i) const override;
+  std::size_t line_count() const override { return lines_.size(); }
+  SourceScan read_line(std::size_t k) const override;
 
  private:
   const IndexedScan& at(std::size_t i, const char* function) const;
+  SourceScan read_entry(const IndexedScan& s, std::size_t i) const;
 
   SourceInfo info_;
   std::vector<IndexedScan> scans_;
+  std::vector<IndexedScan> lines_;
   PointReader read_points_;
 };
 

@@ -75,6 +75,11 @@ void add_scan(ScanLog& log, std::vector<Eigen::Vector3f> points, double stamp,
   log.scans.push_back(std::move(s));
 }
 
+void add_line(ScanLog& log, std::vector<Eigen::Vector3f> points, double stamp,
+              const Eigen::Isometry3d& T_odom_base) {
+  log.lines.push_back({std::move(points), stamp, T_odom_base});
+}
+
 void write_scan_log(const std::string& dir, const ScanLog& log) {
   const std::size_t n = log.scans.size();
   if (log.odometry.poses.size() != n) {
@@ -99,6 +104,23 @@ void write_scan_log(const std::string& dir, const ScanLog& log) {
   }
   for (std::size_t i = 0; i < n; ++i) {
     write_pcd((root / "scans" / scan_name(i)).string(), log.scans[i].points, PcdEncoding::binary);
+  }
+  // Localization lines: written last but for sensor.yaml; none leaves neither folder nor file.
+  if (fs::is_directory(root / "lines")) {
+    for (const auto& e : fs::directory_iterator(root / "lines")) {
+      if (e.path().extension() == ".pcd") fs::remove(e.path());
+    }
+  }
+  if (log.lines.empty()) {
+    fs::remove(root / "lines.tum");
+  } else {
+    fs::create_directories(root / "lines");
+    Trajectory poses;
+    for (std::size_t k = 0; k < log.lines.size(); ++k) {
+      write_pcd((root / "lines" / scan_name(k)).string(), log.lines[k].points, PcdEncoding::binary);
+      poses.poses.push_back(StampedPose::from(log.lines[k].stamp, log.lines[k].T_odom_base));
+    }
+    write_tum((root / "lines.tum").string(), poses);
   }
   write_tum((root / "odometry.tum").string(), log.odometry);
   if (log.ground_truth) {
@@ -135,6 +157,10 @@ namespace detail {
 
 std::string scan_log_scan_path(const std::string& dir, std::size_t i) {
   return (fs::path(dir) / "scans" / scan_name(i)).string();
+}
+
+std::string scan_log_line_path(const std::string& dir, std::size_t k) {
+  return (fs::path(dir) / "lines" / scan_name(k)).string();
 }
 
 ScanLogIndex read_scan_log_index(const std::string& dir) {
@@ -199,6 +225,8 @@ ScanLogIndex read_scan_log_index(const std::string& dir) {
                              "scan_count in sensor.yaml");
     }
   }
+  const std::string lines_path = (root / "lines.tum").string();
+  if (fs::exists(lines_path)) index.lines = read_tum(lines_path);
   return index;
 }
 
@@ -226,6 +254,14 @@ ScanLog read_scan_log(const std::string& dir) {
     s.stamp = index.odometry.poses[i].stamp;
     s.T_world_sensor = index.odometry.poses[i].T_world_body() * index.T_base_sensor(i);
     log.scans.push_back(std::move(s));
+  }
+  if (index.lines) {
+    for (std::size_t k = 0; k < index.lines->poses.size(); ++k) {
+      const std::string p = detail::scan_log_line_path(dir, k);
+      if (!fs::exists(p)) throw ParseError::in_file(p, "missing line (lines.tum lists it)");
+      log.lines.push_back(
+          {read_pcd(p).points, index.lines->poses[k].stamp, index.lines->poses[k].T_world_body()});
+    }
   }
   log.odometry = std::move(index.odometry);
   log.ground_truth = std::move(index.ground_truth);

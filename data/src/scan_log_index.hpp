@@ -14,6 +14,7 @@ struct ScanLogIndex {
   std::size_t scan_count = 0;  ///< sensor.yaml's scan_count; the trajectories have as many poses.
   Trajectory odometry;
   std::optional<Trajectory> ground_truth;
+  std::optional<Trajectory> lines;  ///< lines.tum, where the log has localization lines.
 
   const Eigen::Isometry3d& T_base_sensor(std::size_t i) const {
     return sensor.T_base_sensor.size() == 1 ? sensor.T_base_sensor.front()
@@ -27,5 +28,7 @@ ScanLogIndex read_scan_log_index(const std::string& dir);
 
 /// Path of scan `i`: `<dir>/scans/NNNNNN.pcd`.
 std::string scan_log_scan_path(const std::string& dir, std::size_t i);
+/// Path of localization line `k`: `<dir>/lines/NNNNNN.pcd`.
+std::string scan_log_line_path(const std::string& dir, std::size_t k);
 
 }  // namespace strata::data::detail

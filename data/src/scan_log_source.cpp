@@ -41,9 +41,20 @@ std::unique_ptr<ScanSource> open_scan_log(const std::string& dir) {
     s.T_base_sensor = index.T_base_sensor(i);
     if (index.ground_truth) s.T_world_base_true = index.ground_truth->poses[i].T_world_body();
   }
+  std::vector<detail::IndexedScan> lines;
+  if (index.lines) {
+    for (std::size_t k = 0; k < index.lines->poses.size(); ++k) {
+      detail::IndexedScan l;
+      l.path = detail::scan_log_line_path(dir, k);
+      l.stamp = index.lines->poses[k].stamp;
+      l.T_odom_base = index.lines->poses[k].T_world_body();
+      l.T_base_sensor = index.T_base_sensor(0);
+      lines.push_back(std::move(l));
+    }
+  }
   return std::make_unique<detail::IndexedSource>(
       std::move(info), std::move(scans),
-      [](const std::string& path) { return read_pcd(path).points; });
+      [](const std::string& path) { return read_pcd(path).points; }, std::move(lines));
 }
 
 }  // namespace strata::data

@@ -4,6 +4,11 @@
 
 namespace strata::data {
 
+SourceScan ScanSource::read_line(std::size_t k) const {
+  throw std::out_of_range("ScanSource::read_line: line " + std::to_string(k) +
+                          " of a source without lines");
+}
+
 const char* to_string(SourceFormat format) {
   switch (format) {
     case SourceFormat::scan_log:

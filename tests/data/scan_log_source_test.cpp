@@ -88,6 +88,33 @@ TEST_F(ScanLogSource, BaseHeightRoundTripsAndOldLogsOpenWithout) {
   EXPECT_FALSE(open_scan_log(dir_.string())->info().base_height);
 }
 
+// Localization lines (taken between scans, never inserted) round-trip through lines/ and
+// lines.tum; a log without them has neither, and a rewrite without them removes them.
+TEST_F(ScanLogSource, LocalizationLinesRoundTripAndGoAwayWhenRewrittenWithout) {
+  ScanLog log = small_log();
+  add_line(log, {{3, 0, 0.5f}, {0, 4, 0.5f}}, 0.9, pose(0.4, 0, 0, 0.05));
+  add_line(log, {{5, 1, 0.5f}}, 1.2, pose(0.8, 0, 0, 0.08));
+  write_scan_log(dir_.string(), log);
+  const ScanLog back = read_scan_log(dir_.string());
+  ASSERT_EQ(back.lines.size(), 2u);
+  EXPECT_EQ(back.lines[1].points, log.lines[1].points);
+  EXPECT_EQ(back.lines[1].stamp, 1.2);
+  EXPECT_TRUE(back.lines[1].T_odom_base.isApprox(log.lines[1].T_odom_base, 1e-15));
+  const auto source = open_scan_log(dir_.string());
+  ASSERT_EQ(source->line_count(), 2u);
+  const SourceScan l = source->read_line(0);
+  EXPECT_EQ(l.name, "lines/000000.pcd");
+  EXPECT_EQ(l.scan.points, log.lines[0].points);
+  EXPECT_EQ(l.scan.stamp, 0.9);
+  EXPECT_TRUE(l.T_base_sensor.isApprox(log.T_base_sensor(0), 0.0));
+  EXPECT_THROW(source->read_line(2), std::out_of_range);
+
+  write_scan_log(dir_.string(), small_log());
+  EXPECT_FALSE(fs::exists(dir_ / "lines.tum"));
+  EXPECT_TRUE(read_scan_log(dir_.string()).lines.empty());
+  EXPECT_EQ(open_scan_log(dir_.string())->line_count(), 0u);
+}
+
 TEST_F(ScanLogSource, OpeningReadsNoScanAndReadNamesTheBadFile) {
   write_file_atomically((dir_ / "scans" / "000001.pcd").string(), "not a pcd\n");
   const auto source = open_scan_log(dir_.string());  // a corrupt scan does not stop the opening

@@ -17,6 +17,9 @@
 ///     base_height: 0.11          # [m], optional (logs before it lack it)
 ///
 /// or `T_base_sensor_per_scan: [[12 numbers], ...]` when the sensor mount changes between scans.
+/// Optional `lines/NNNNNN.pcd` with `lines.tum`: the laser lines the robot localized from between
+/// its 3D scans (MappingPipeline::localize), never inserted, mounted by the first scan's
+/// T_base_sensor; a replay localizes from them where the run did.
 /// Every number is written with 17 significant digits, so a round trip is exact.
 
 #include <Eigen/Geometry>
@@ -41,6 +44,13 @@ struct ScanLogSensor {
   std::optional<double> base_height;
 };
 
+/// A laser line taken between 3D scans to localize from (not inserted into the map).
+struct LogLine {
+  std::vector<Eigen::Vector3f> points;  ///< Sensor frame [m].
+  double stamp = 0.0;                   ///< [s]
+  Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();
+};
+
 /// A scan log in memory. scans[i] goes with odometry.poses[i] (and ground_truth->poses[i]);
 /// scans[i].stamp equals the pose stamp and scans[i].T_world_sensor is
 /// odometry.poses[i].T_world_body() * T_base_sensor(i), which add_scan and read_scan_log keep.
@@ -49,6 +59,7 @@ struct ScanLog {
   Trajectory odometry;
   std::optional<Trajectory> ground_truth;
   ScanLogSensor sensor;
+  std::vector<LogLine> lines;  ///< In time order, between (and among) the scans.
 
   /// T_base_sensor of scan `i` (the fixed one when there is only one).
   const Eigen::Isometry3d& T_base_sensor(std::size_t i) const {
@@ -63,6 +74,10 @@ struct ScanLog {
 void add_scan(ScanLog& log, std::vector<Eigen::Vector3f> points_sensor, double stamp,
               const Eigen::Isometry3d& T_odom_base, const Eigen::Isometry3d& T_base_sensor,
               const std::optional<Eigen::Isometry3d>& T_world_base_true = std::nullopt);
+
+/// Appends a localization line taken at odometry pose T_odom_base.
+void add_line(ScanLog& log, std::vector<Eigen::Vector3f> points_sensor, double stamp,
+              const Eigen::Isometry3d& T_odom_base);
 
 /// Writes the log into folder `dir` (created when missing; existing scans/ files are replaced),
 /// every file atomically.

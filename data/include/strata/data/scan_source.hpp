@@ -74,6 +74,12 @@ class ScanSource {
   /// @throws ParseError whose one-line message names the file: a missing, unreadable or corrupt
   ///         scan (the caller may skip it and go on); std::out_of_range when i >= size().
   virtual SourceScan read(std::size_t i) const = 0;
+  /// Laser lines logged between the scans to localize from, not to insert (strata's scan log
+  /// where the run localized between its scans; every other format has none), in time order.
+  virtual std::size_t line_count() const { return 0; }
+  /// Reads line `k` (its points, stamp, odometry and mount; name "lines/NNNNNN.pcd").
+  /// @throws ParseError naming a missing or corrupt file; std::out_of_range when k >= line_count().
+  virtual SourceScan read_line(std::size_t k) const;
 };
 
 /// strata's scan log (scan_log.hpp): the poses are odometry.tum, ground truth ground_truth.tum
