@@ -170,6 +170,11 @@ ExploreRun run_explore(const ExploreOptions& options) {
     row.T_map_base_true = T_map_world * robot.true_pose_for_evaluation();
     run.scans.push_back(row);
   };
+  if (o.write_log) {
+    explorer.on_localize = [&](const exploration::LocalizeEvent& e) {
+      data::add_line(log, e.input->points_sensor, e.input->stamp, e.input->T_odom_base);
+    };
+  }
   explorer.on_decision = [&](const exploration::DecisionEvent& e) {
     DecisionRow row;
     row.decision = e.decision;

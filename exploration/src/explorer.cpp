@@ -73,6 +73,7 @@ void Explorer::Impl::localize() {
   ++result.localizations;
   if (r.applied) ++result.localizations_applied;
   result.compute_seconds += seconds_since(t0);
+  if (on_localize) on_localize({&r, &in});
 }
 
 void Explorer::Impl::scan(bool at_viewpoint) {
@@ -326,6 +327,7 @@ ExplorationResult Explorer::run() {
   Impl& m = *impl_;
   m.on_scan = on_scan;
   m.on_decision = on_decision;
+  m.on_localize = on_localize;
   m.stop_requested = stop_requested;
   m.result = {};
   m.track_odometry();

@@ -72,6 +72,7 @@ struct Explorer::Impl {
 
   std::function<void(const ScanEvent&)> on_scan;
   std::function<void(const DecisionEvent&)> on_decision;
+  std::function<void(const LocalizeEvent&)> on_localize;
   std::function<bool()> stop_requested;
 
   // One decision and a path to its viewpoint; false when nothing is left to explore.

@@ -51,11 +51,7 @@ cp "$work/out" "$work/config.yaml"
 check "config loads back" 0 "$STRATA" explore --config "$work/config.yaml" --print-config
 expect "config round trip" cmp -s "$work/out" "$work/config.yaml"
 
-# Without the laser-line localizations between scans: the log holds the 3D scans only, and
-# build-map replays it exactly only when nothing else moved the estimate.
-printf 'loop:\n  localize_interval: 0\n' >"$work/no_lines.yaml"
-check "explore two rooms" 0 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$work/run" --quiet --log \
-  --config "$work/no_lines.yaml"
+check "explore two rooms" 0 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --out "$work/run" --quiet --log
 for f in map.mls map.ply map_height.png map_traversability.png map_exploration.png trajectory.tum \
          ground_truth.tum metrics.csv decisions.csv paths.json graph.g2o report.html summary.json; do
   expect "run wrote $f" test -s "$work/run/$f"
@@ -72,6 +68,8 @@ check "map of the run loads" 0 "$STRATA" map info "$work/run/map.mls"
 
 # --log: the scans as the pipeline got them; build-map with the run's pipeline configuration
 # rebuilds the same trajectory from them.
+expect "log has the localization lines" test "$(ls "$work/run/log/lines" | wc -l)" -eq \
+  "$(sed -n 's/.*"localizations": \([0-9]*\).*/\1/p' "$work/run/summary.json")"
 expect "log has a scan per scan" test "$(ls "$work/run/log/scans" | wc -l)" -eq \
   "$(sed -n 's/.*"scans": \([0-9]*\).*/\1/p' "$work/run/summary.json")"
 "$STRATA" explore --world "$work/rooms.sdf" --start -1,0,0 --print-config |

@@ -105,6 +105,12 @@ struct ScanEvent {
   const estimation::ScanInput* input = nullptr;
 };
 
+/// One localization from a laser line between 3D scans (LoopParams::localize_interval).
+struct LocalizeEvent {
+  const estimation::LocalizeReport* report = nullptr;  ///< The pipeline's account.
+  const estimation::ScanInput* input = nullptr;        ///< The line as the pipeline got it.
+};
+
 /// One decision of the run.
 struct DecisionEvent {
   int decision = 0;  ///< Its number, from 0.
@@ -147,6 +153,7 @@ class Explorer {
 
   std::function<void(const ScanEvent&)> on_scan;          ///< After every scan.
   std::function<void(const DecisionEvent&)> on_decision;  ///< After every decision.
+  std::function<void(const LocalizeEvent&)> on_localize;  ///< After every localization.
   /// Asked between steps; true ends the run ("interrupted") after the current step.
   std::function<bool()> stop_requested;
 
