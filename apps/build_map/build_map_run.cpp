@@ -115,18 +115,21 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
   // A scan log's localization lines go to the pipeline where the run had them: those stamped
   // before a scan, before that scan.
   std::size_t next_line = 0;
+  const auto warn_line = [&](const std::exception& e) {
+    if (o.progress) progress.message(std::string("strata: warning: skipped a line: ") + e.what());
+  };
   const auto localize_before = [&](double stamp) {
     for (; next_line < source->line_count(); ++next_line) {
-      data::SourceScan line;
+      // A line that cannot be read or used is skipped with a warning; the scans go on.
       try {
-        line = source->read_line(next_line);
+        data::SourceScan line = source->read_line(next_line);
+        if (line.scan.stamp >= stamp) return;
+        pipeline.localize(pipeline_input(std::move(line)));
       } catch (const data::ParseError& e) {
-        if (o.progress)
-          progress.message(std::string("strata: warning: skipped a line: ") + e.what());
-        continue;
+        warn_line(e);
+      } catch (const std::invalid_argument& e) {  // a pose no robot gives
+        warn_line(e);
       }
-      if (line.scan.stamp >= stamp) return;
-      pipeline.localize(pipeline_input(std::move(line)));
     }
   };
   for (std::size_t i = 0; i < r.source_scans; ++i) {
