@@ -46,6 +46,15 @@ Eigen::Isometry3d planar_update(const PoseEstimate& e, const Eigen::Isometry3d& 
   return T;
 }
 
+// MCL's estimate, `dt` [m] and `dr` [rad] from odometry's, is taken only from a converged filter
+// and within what odometry can be off after `driven` metres since the last registration (plus
+// 2 m for the filter's own spread).
+bool mcl_plausible(const PoseEstimate& e, double dt, double dr, const AcceptanceParams& a,
+                   double driven) {
+  const double gate_t = a.max_translation + a.max_translation_per_metre * (driven + 2.0);
+  return e.converged && dt <= gate_t && dr <= a.max_rotation + 0.1;
+}
+
 // T's position and heading with the roll and pitch that `T_odom_base` measured against gravity.
 Eigen::Isometry3d with_tilt_of(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_odom_base) {
   Eigen::Isometry3d out = T;
@@ -192,9 +201,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
       const PoseEstimate e = mcl_->estimate();
       const Eigen::Isometry3d T_mcl = planar_update(e, T_pred);
       const auto [dt, dr] = difference(T_pred, T_mcl);
-      const double gate_t = params_.acceptance.max_translation +
-                            params_.acceptance.max_translation_per_metre * (m.driven_since_registration + 2.0);
-      if (e.converged && dt <= gate_t && dr <= params_.acceptance.max_rotation + 0.1) {
+      if (mcl_plausible(e, dt, dr, params_.acceptance, m.driven_since_registration)) {
         init = T_mcl;
         mcl_moved = dt > kSameGuessTranslation || dr > kSameGuessRotation;
       }
@@ -390,11 +397,9 @@ LocalizeReport MappingPipeline::localize(const ScanInput& scan) {
     const double driven = m.driven_since_registration +
                           (last.T_odom_base.inverse() * scan.T_odom_base).translation().norm();
     const auto [dt, dr] = difference(T_odometry, T_mcl);
-    const AcceptanceParams& a = params_.acceptance;
-    const double gate_t = a.max_translation + a.max_translation_per_metre * (driven + 2.0);
     if (!e.converged) {
       r.reason = "MCL has not converged";
-    } else if (dt > gate_t || dr > a.max_rotation + 0.1) {
+    } else if (!mcl_plausible(e, dt, dr, params_.acceptance, driven)) {
       r.reason =
           "MCL's estimate is " + std::to_string(dt) + " m from odometry's, more than it can be off";
     } else {
