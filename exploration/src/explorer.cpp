@@ -30,6 +30,21 @@ std::vector<Eigen::Vector3f> ground_disc(const robot::RobotModel& model, double 
   return out;
 }
 
+// What the pipeline gets of a robot's scan: its points (and `extra` ones, sensor frame),
+// odometry, mount and stamp.
+estimation::ScanInput scan_input(const robot::RobotScan& rs, std::string name,
+                                 const std::vector<Eigen::Vector3f>& extra = {}) {
+  estimation::ScanInput in;
+  in.points_sensor.reserve(rs.scan.points.size() + extra.size());
+  in.points_sensor.assign(rs.scan.points.begin(), rs.scan.points.end());
+  in.points_sensor.insert(in.points_sensor.end(), extra.begin(), extra.end());
+  in.T_odom_base = rs.T_odom_base;
+  in.T_base_sensor = rs.T_base_sensor;
+  in.stamp = rs.scan.stamp;
+  in.name = std::move(name);
+  return in;
+}
+
 }  // namespace
 
 using detail::Clock;
@@ -62,13 +77,8 @@ Explorer::Impl::Impl(robot::Robot& r, const ExplorerParams& p)
 
 void Explorer::Impl::localize() {
   const auto t0 = Clock::now();
-  const robot::RobotScan rs = robot.take_scan(line_pattern);
-  estimation::ScanInput in;
-  in.points_sensor.assign(rs.scan.points.begin(), rs.scan.points.end());
-  in.T_odom_base = rs.T_odom_base;
-  in.T_base_sensor = rs.T_base_sensor;
-  in.stamp = rs.scan.stamp;
-  in.name = "line" + std::to_string(result.localizations);
+  const estimation::ScanInput in =
+      scan_input(robot.take_scan(line_pattern), "line" + std::to_string(result.localizations));
   const estimation::LocalizeReport r = pipeline.localize(in);
   ++result.localizations;
   if (r.applied) ++result.localizations_applied;
@@ -78,16 +88,9 @@ void Explorer::Impl::localize() {
 
 void Explorer::Impl::scan(bool at_viewpoint) {
   const auto t0 = Clock::now();
-  const robot::RobotScan rs = robot.take_scan(params.exploration.scan_pattern);
-  estimation::ScanInput in;
   const std::vector<Eigen::Vector3f>& ground = result.scans == 0 ? start_points : stand_points;
-  in.points_sensor.reserve(rs.scan.points.size() + ground.size());
-  in.points_sensor.assign(rs.scan.points.begin(), rs.scan.points.end());
-  in.points_sensor.insert(in.points_sensor.end(), ground.begin(), ground.end());
-  in.T_odom_base = rs.T_odom_base;
-  in.T_base_sensor = rs.T_base_sensor;
-  in.stamp = rs.scan.stamp;
-  in.name = "scan" + std::to_string(result.scans);
+  const estimation::ScanInput in = scan_input(robot.take_scan(params.exploration.scan_pattern),
+                                              "scan" + std::to_string(result.scans), ground);
   const estimation::ScanReport report = pipeline.add_scan(in);
   if (!planner) {  // the first scan: the map now has ground to plan on
     planning::PlannerParams pp = params.planner;
