@@ -44,21 +44,19 @@ std::uint64_t key(const mapping::CellIndex& c) {
          static_cast<std::uint32_t>(c.y);
 }
 
-// Which of the reference patches (in CoverageReference's order) `hits` covers.
+// Which of the reference patches (CoverageReference::points) `hits` covers.
 std::vector<bool> covered_by(const exploration::CoverageReference& reference,
-                             const mapping::MlsMap& grid, const HitCells& hits) {
+                             const mapping::MlsMap& grid, const HitCells& hits, double tolerance) {
   std::vector<bool> out;
-  reference.coverage(
-      [&](const Eigen::Vector3d& p, double tolerance) {
-        const auto it = hits.find(key(grid.cell_at(p.x(), p.y())));
-        bool hit = false;
-        if (it != hits.end()) {
-          for (float z : it->second) hit = hit || std::abs(z - p.z()) <= tolerance;
-        }
-        out.push_back(hit);
-        return hit;
-      },
-      Eigen::Isometry3d::Identity());
+  out.reserve(reference.size());
+  for (const Eigen::Vector3d& p : reference.points()) {
+    const auto it = hits.find(key(grid.cell_at(p.x(), p.y())));
+    bool hit = false;
+    if (it != hits.end()) {
+      for (float z : it->second) hit = hit || std::abs(z - p.z()) <= tolerance;
+    }
+    out.push_back(hit);
+  }
   return out;
 }
 
@@ -93,17 +91,15 @@ int main(int argc, char** argv) {
     if (!level) throw std::invalid_argument("--start stands on no ground within 0.5 m of z = 0");
     const exploration::CoverageReference reference(truth, {sx, sy, at_start[*level].mean});
     const std::size_t n = reference.size();
+    const double tolerance = exploration::CoverageParams{}.height_tolerance;
 
     // Scan sites: reference patches on a grid of `spacing`, the robot standing on their floor.
     std::vector<Eigen::Vector3d> sites;
     const int stride = std::max(1, static_cast<int>(std::lround(spacing / truth.resolution())));
-    reference.coverage(
-        [&](const Eigen::Vector3d& p, double) {
-          const mapping::CellIndex c = truth.cell_at(p.x(), p.y());
-          if (c.x % stride == 0 && c.y % stride == 0) sites.push_back(p);
-          return false;
-        },
-        Eigen::Isometry3d::Identity());
+    for (const Eigen::Vector3d& p : reference.points()) {
+      const mapping::CellIndex c = truth.cell_at(p.x(), p.y());
+      if (c.x % stride == 0 && c.y % stride == 0) sites.push_back(p);
+    }
 
     std::vector<std::vector<bool>> sets;
     std::size_t best_single = 0;
@@ -123,7 +119,7 @@ int main(int argc, char** argv) {
         const Eigen::Vector3d w = T_world_sensor * q.cast<double>();
         hits[key(truth.cell_at(w.x(), w.y()))].push_back(static_cast<float>(w.z()));
       }
-      sets.push_back(covered_by(reference, truth, hits));
+      sets.push_back(covered_by(reference, truth, hits, tolerance));
       best_single = std::max<std::size_t>(
           best_single,
           static_cast<std::size_t>(std::count(sets.back().begin(), sets.back().end(), true)));

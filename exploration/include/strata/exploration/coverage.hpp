@@ -43,6 +43,9 @@ class CoverageReference {
 
   /// Reference patches (the denominator of coverage).
   std::size_t size() const { return points_.size(); }
+  /// The reference patches' tops at their cell centres, world frame, in the order coverage()
+  /// asks about them.
+  const std::vector<Eigen::Vector3d>& points() const { return points_; }
   const mapping::MlsMap& truth() const { return truth_; }
 
   /// Share of the reference patches that `built` holds as explored (by `layer`): a patch in
