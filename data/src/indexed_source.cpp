@@ -25,28 +25,25 @@ IndexedSource::IndexedSource(SourceInfo info, std::vector<IndexedScan> scans,
   });
 }
 
-const IndexedScan& IndexedSource::at(std::size_t i, const char* function) const {
-  if (i >= scans_.size()) {
-    throw std::out_of_range(std::string(function) + ": scan " + std::to_string(i) +
-                            " of a source with " + std::to_string(scans_.size()));
+const IndexedScan& IndexedSource::at(const std::vector<IndexedScan>& entries, std::size_t i,
+                                     const char* function, const char* noun) {
+  if (i >= entries.size()) {
+    throw std::out_of_range(std::string(function) + ": " + noun + " " + std::to_string(i) +
+                            " of a source with " + std::to_string(entries.size()));
   }
-  return scans_[i];
+  return entries[i];
 }
 
 std::string IndexedSource::name(std::size_t i) const {
-  return at(i, "ScanSource::name").path.filename().string();
+  return at(scans_, i, "ScanSource::name", "scan").path.filename().string();
 }
 
 SourceScan IndexedSource::read(std::size_t i) const {
-  return read_entry(at(i, "ScanSource::read"), i);
+  return read_entry(at(scans_, i, "ScanSource::read", "scan"), i);
 }
 
 SourceScan IndexedSource::read_line(std::size_t k) const {
-  if (k >= lines_.size()) {
-    throw std::out_of_range("ScanSource::read_line: line " + std::to_string(k) +
-                            " of a source with " + std::to_string(lines_.size()));
-  }
-  SourceScan out = read_entry(lines_[k], k);
+  SourceScan out = read_entry(at(lines_, k, "ScanSource::read_line", "line"), k);
   out.name = "lines/" + out.name;
   return out;
 }

@@ -40,7 +40,9 @@ class IndexedSource final : public ScanSource {
   SourceScan read_line(std::size_t k) const override;
 
  private:
-  const IndexedScan& at(std::size_t i, const char* function) const;
+  // entries[i], or std::out_of_range naming `function` and the `noun` ("scan", "line").
+  static const IndexedScan& at(const std::vector<IndexedScan>& entries, std::size_t i,
+                               const char* function, const char* noun);
   SourceScan read_entry(const IndexedScan& s, std::size_t i) const;
 
   SourceInfo info_;

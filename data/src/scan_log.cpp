@@ -48,6 +48,13 @@ Eigen::Isometry3d from_row_major(const YAML::Node& n, const std::string& file) {
   return T;
 }
 
+// The PCD files of an earlier log in `dir`, so that a shorter log leaves none behind.
+void remove_pcd_files(const fs::path& dir) {
+  for (const auto& e : fs::directory_iterator(dir)) {
+    if (e.path().extension() == ".pcd") fs::remove(e.path());
+  }
+}
+
 }  // namespace
 
 void add_scan(ScanLog& log, std::vector<Eigen::Vector3f> points, double stamp,
@@ -99,18 +106,12 @@ void write_scan_log(const std::string& dir, const ScanLog& log) {
   }
   const fs::path root(dir);
   fs::create_directories(root / "scans");
-  for (const auto& e : fs::directory_iterator(root / "scans")) {
-    if (e.path().extension() == ".pcd") fs::remove(e.path());
-  }
+  remove_pcd_files(root / "scans");
   for (std::size_t i = 0; i < n; ++i) {
     write_pcd((root / "scans" / scan_name(i)).string(), log.scans[i].points, PcdEncoding::binary);
   }
   // Localization lines: written last but for sensor.yaml; none leaves neither folder nor file.
-  if (fs::is_directory(root / "lines")) {
-    for (const auto& e : fs::directory_iterator(root / "lines")) {
-      if (e.path().extension() == ".pcd") fs::remove(e.path());
-    }
-  }
+  if (fs::is_directory(root / "lines")) remove_pcd_files(root / "lines");
   if (log.lines.empty()) {
     fs::remove(root / "lines.tum");
   } else {
