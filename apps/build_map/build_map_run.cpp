@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <strata/data/parse_error.hpp>
 
@@ -114,16 +115,20 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
   Progress progress(r.source_scans, "build-map", "scans");
   // A scan log's localization lines go to the pipeline where the run had them: those stamped
   // before a scan, before that scan.
+  // The first line after the last scan waits here for its scan, read once.
   std::size_t next_line = 0;
+  std::optional<data::SourceScan> waiting;
   const auto warn_line = [&](const std::exception& e) {
     if (o.progress) progress.message(std::string("strata: warning: skipped a line: ") + e.what());
   };
   const auto localize_before = [&](double stamp) {
-    for (; next_line < source->line_count(); ++next_line) {
+    while (waiting || next_line < source->line_count()) {
       // A line that cannot be read or used is skipped with a warning; the scans go on.
       try {
-        data::SourceScan line = source->read_line(next_line);
-        if (line.scan.stamp >= stamp) return;
+        if (!waiting) waiting = source->read_line(next_line++);
+        if (waiting->scan.stamp >= stamp) return;
+        data::SourceScan line = std::move(*waiting);
+        waiting.reset();
         pipeline.localize(pipeline_input(std::move(line)));
       } catch (const data::ParseError& e) {
         warn_line(e);
