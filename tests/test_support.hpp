@@ -3,11 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <vector>
 
 namespace strata::test {
 
@@ -28,14 +32,37 @@ inline std::string missing_data_message(const std::string& name) {
          " (set STRATA_DATA_DIR to run this test)";
 }
 
-/// A fresh, empty temporary folder for one test.
+namespace detail {
+// The folders temp_dir() made in this process, removed when it ends, unless a test failed
+// (they are then left for a look; STRATA_KEEP_TEST_DIRS=1 keeps them always). Constructed on
+// the first temp_dir() call, after googletest's UnitTest, so destroyed before it.
+struct TempDirs {
+  std::vector<std::filesystem::path> dirs;
+  ~TempDirs() {
+    const char* keep = std::getenv("STRATA_KEEP_TEST_DIRS");
+    if ((keep && *keep && std::string(keep) != "0") || ::testing::UnitTest::GetInstance()->Failed()) return;
+    for (const std::filesystem::path& p : dirs) {
+      std::error_code ec;
+      std::filesystem::remove_all(p, ec);
+    }
+  }
+};
+inline TempDirs& temp_dirs() {
+  static TempDirs dirs;
+  return dirs;
+}
+}  // namespace detail
+
+/// A fresh, empty temporary folder for one test. The process id is in its name, so that two
+/// test runs on one machine (two clones, or ctest -j) never share one.
 inline std::filesystem::path temp_dir(const std::string& name) {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::filesystem::path p = std::filesystem::temp_directory_path() /
                                   ("strata_test_" + name + "_" + info->test_suite_name() + "_" +
-                                   info->name());
+                                   info->name() + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
+  detail::temp_dirs().dirs.push_back(p);
   return p;
 }
 
