@@ -100,6 +100,7 @@ std::string result_summary_json(const exploration::ExplorationResult& r, std::si
       {"falls", r.falls},
       {"collisions", r.collisions},
       {"replans", r.replans},
+      {"stalled_goals", r.stalled_goals},
       {"back_outs", r.back_outs},
       {"localizations", r.localizations},
       {"localizations_applied", r.localizations_applied},

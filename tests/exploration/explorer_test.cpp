@@ -180,6 +180,59 @@ TEST(Explorer, ARobotOfAnotherShapeExploresToTheEnd) {
   EXPECT_GE(t.coverage(explorer), 0.9);
 }
 
+/// A simulated robot whose drive gives out after `working` segments: it then reports every
+/// segment driven to its end but stays where it is, so that each scan on the way is taken at
+/// the same place, as a replanned route that leads back where the robot was makes it.
+class StallingRobot final : public robot::Robot {
+ public:
+  StallingRobot(sim::SimulatedRobot& robot, int working) : robot_(robot), working_(working) {}
+  const robot::RobotModel& model() const override { return robot_.model(); }
+  Eigen::Isometry3d odometry() const override { return robot_.odometry(); }
+  double time() const override { return robot_.time(); }
+  robot::RobotScan take_scan(const data::TiltScanPattern& pattern) override {
+    return robot_.take_scan(pattern);
+  }
+  robot::FollowResult follow_segment(const Eigen::Vector2d& goal_odom,
+                                     robot::Direction direction) override {
+    if (working_-- > 0) return robot_.follow_segment(goal_odom, direction);
+    robot::FollowResult f;
+    f.distance = (goal_odom - robot_.odometry().translation().head<2>()).norm();
+    f.progress = 1.0;
+    f.T_odom_base = robot_.odometry();
+    return f;
+  }
+
+ private:
+  sim::SimulatedRobot& robot_;
+  int working_;
+};
+
+TEST(Explorer, GivesUpAViewpointTheWayToWhichDoesNotGetShorter) {
+  Trial t(world_path("explore_stall", two_rooms_models()),
+          robot::load_robot_model(strata::test::pioneer_urdf()), -1.0, 0.0, 0.0);
+  StallingRobot robot(t.robot, 2);
+  ExplorerParams p = t.params();
+  p.loop.max_scans = 12;
+  Explorer explorer(robot, p);
+  std::vector<Eigen::Vector3d> chosen;
+  explorer.on_decision = [&](const DecisionEvent& e) {
+    if (e.plan.status == planning::PlanStatus::exact) chosen.push_back(e.viewpoint);
+  };
+  const ExplorationResult r = explorer.run();
+  // Every viewpoint is given up two scans after the way to it stopped getting shorter, and the
+  // next one chosen is another (a given-up viewpoint keeps candidates within
+  // loop.failed_radius out); without the rule the robot scans in place to max_scans.
+  EXPECT_EQ(r.terminated_reason, "max scans");
+  EXPECT_GE(r.stalled_goals, 3);
+  EXPECT_GE(r.decisions, r.stalled_goals);
+  ASSERT_GE(chosen.size(), 2u);
+  for (std::size_t i = 1; i < chosen.size(); ++i) {
+    EXPECT_GT((chosen[i] - chosen[i - 1]).head<2>().norm(), p.loop.failed_radius - 1e-6);
+  }
+  // At most kMaxStalls + 1 scans per viewpoint on the way: two that made no progress.
+  EXPECT_LE(r.scans, 1 + 3 * r.decisions);
+}
+
 TEST(Explorer, RejectsInvalidParameters) {
   Trial t(world_path("explore_params", two_rooms_models()),
           robot::load_robot_model(strata::test::pioneer_urdf()), -1.0, 0.0, 0.0);

@@ -130,6 +130,9 @@ struct ExplorationResult {
   double distance = 0.0;  ///< By odometry [m].
   int viewpoints = 0, scans = 0, decisions = 0, falls = 0, collisions = 0, replans = 0;
   int back_outs = 0;  ///< Times the robot backed out of a place no plan could start from.
+  /// Viewpoints given up on the way because the path left to them did not get shorter over two
+  /// scans (a replanned route leading back where the robot had been).
+  int stalled_goals = 0;
   /// Localizations from a laser line between 3D scans (LoopParams::localize_interval), and
   /// those whose estimate was taken.
   int localizations = 0, localizations_applied = 0;
