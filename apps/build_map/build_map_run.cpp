@@ -167,6 +167,8 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
         progress.message("strata: warning: skipped scan " + std::to_string(i) + ": " + e.what());
       continue;
     }
+    if (o.progress && !rep.warning.empty())
+      progress.message("strata: warning: scan " + std::to_string(i) + ": " + rep.warning);
     b.verdict = rep.verdict;
     b.reason = rep.reason;
     r.scans.push_back(std::move(b));

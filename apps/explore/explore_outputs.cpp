@@ -101,6 +101,7 @@ std::string result_summary_json(const exploration::ExplorationResult& r, std::si
       {"collisions", r.collisions},
       {"replans", r.replans},
       {"stalled_goals", r.stalled_goals},
+      {"tilt_disagreements", r.tilt_disagreements},
       {"back_outs", r.back_outs},
       {"localizations", r.localizations},
       {"localizations_applied", r.localizations_applied},

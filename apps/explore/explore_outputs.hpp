@@ -19,9 +19,9 @@ void write_explore_outputs(ExploreRun& run, const exploration::Explorer& explore
 std::string explore_summary_json(const ExploreRun& run);
 
 /// The keys every exploration summary has (terminated_reason, distance_m, viewpoints, scans,
-/// decisions, patches, falls, collisions, replans, stalled_goals, back_outs,
-/// decision_seconds_mean / _max, compute_seconds, strategy, alpha, peak_memory_bytes), with
-/// what `more` adds, as JSON text.
+/// decisions, patches, falls, collisions, replans, stalled_goals, tilt_disagreements,
+/// back_outs, decision_seconds_mean / _max, compute_seconds, strategy, alpha,
+/// peak_memory_bytes), with what `more` adds, as JSON text.
 std::string result_summary_json(const exploration::ExplorationResult& result, std::size_t patches,
                                 const config::StackConfig& config,
                                 const std::function<void(nlohmann::json&)>& more = {});

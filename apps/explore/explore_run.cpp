@@ -169,6 +169,10 @@ ExploreRun run_explore(const ExploreOptions& options) {
     row.T_map_base = e.report->T_map_base;
     row.T_map_base_true = T_map_world * robot.true_pose_for_evaluation();
     run.scans.push_back(row);
+    // Even with --quiet: it says the run's setup is likely wrong.
+    if (!e.report->warning.empty()) {
+      std::fprintf(stderr, "strata: warning: scan %d: %s\n", e.scan, e.report->warning.c_str());
+    }
   };
   if (o.write_log) {
     explorer.on_localize = [&](const exploration::LocalizeEvent& e) {

@@ -184,6 +184,7 @@ int run_node(int argc, char** argv) {
     pub.publish_map(explorer);
     ROS_INFO("scan %d: distance %.1f m, viewpoints %d, patches %zu", e.scan + 1, e.distance,
              e.viewpoints, explorer.pipeline().map().patch_count());
+    if (!e.report->warning.empty()) ROS_WARN("scan %d: %s", e.scan + 1, e.report->warning.c_str());
     requests.serve(explorer);
   };
   explorer.on_decision = [&](const exploration::DecisionEvent& e) {

@@ -381,6 +381,7 @@ ExplorationResult Explorer::run() {
     }
     m.scan(true);
   }
+  m.result.tilt_disagreements = static_cast<int>(m.pipeline.counts().tilt_disagreements);
   return m.result;
 }
 

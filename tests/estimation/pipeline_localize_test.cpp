@@ -147,5 +147,57 @@ TEST(PipelineTilt, ScansGoInWithTheTiltOdometryMeasured) {
   }
 }
 
+// A base pitched by 4 degrees whose odometry says level (planar odometry): registration finds
+// the pitch, the scan still goes in level as tilt_from_odometry says, and the first such scan
+// carries a warning naming the switch (the next ones register against the map that scan
+// tilted, and find less). With the pitch measured nothing is reported.
+TEST(PipelineTilt, PlanarOdometryOnATiltedBaseIsReported) {
+  const Foyer f;
+  const auto pitched = [](Eigen::Isometry3d T, double pitch) {
+    T.linear() = T.linear() * Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()).toRotationMatrix();
+    return T;
+  };
+  for (const bool measured : {false, true}) {
+    MappingPipelineParams p = f.params();
+    p.tilt_from_odometry = true;
+    MappingPipeline pipeline(p);
+    const Eigen::Isometry3d T0 = f.on_floor(0.0, 0.0, M_PI);
+    pipeline.add_scan(f.scan(full_scan(), T0, T0, 1));
+    std::vector<std::string> warnings;
+    for (int k = 1; k <= 4; ++k) {
+      const Eigen::Isometry3d level = f.on_floor(-0.3 * k, 0.1 * k, M_PI - 0.05 * k);
+      const Eigen::Isometry3d T_true = pitched(level, 4.0 * kDeg);
+      const ScanReport r = pipeline.add_scan(f.scan(full_scan(), T_true, measured ? T_true : level,
+                                                    static_cast<std::uint64_t>(k + 1)));
+      ASSERT_EQ(r.verdict, ScanVerdict::registered) << r.reason;
+      if (measured) {
+        EXPECT_LT(r.tilt_disagreement, 1.5 * kDeg);  // registration's own error; the warning needs 2
+      } else if (k == 1) {
+        EXPECT_NEAR(r.tilt_disagreement, 4.0 * kDeg, 1.0 * kDeg);
+        EXPECT_FALSE(r.warning.empty());
+      }
+      if (!r.warning.empty()) warnings.push_back(r.warning);
+    }
+    const PipelineCounts c = pipeline.counts();
+    EXPECT_EQ(c.tilt_checks, 4u);
+    if (measured) {
+      EXPECT_TRUE(warnings.empty());
+      EXPECT_EQ(c.tilt_disagreements, 0u);
+    } else {
+      ASSERT_EQ(warnings.size(), 1u) << "one warning, on the first scan";
+      EXPECT_NE(warnings[0].find("pipeline.tilt_from_odometry: false"), std::string::npos)
+          << warnings[0];
+      EXPECT_GE(c.tilt_disagreements, 1u);
+    }
+  }
+  // Without tilt_from_odometry nothing is compared.
+  MappingPipeline off(f.params());
+  const Eigen::Isometry3d T0 = f.on_floor(0.0, 0.0, M_PI);
+  off.add_scan(f.scan(full_scan(), T0, T0, 1));
+  const Eigen::Isometry3d T1 = f.on_floor(-0.3, 0.1, M_PI);
+  EXPECT_TRUE(std::isnan(off.add_scan(f.scan(full_scan(), T1, T1, 2)).tilt_disagreement));
+  EXPECT_EQ(off.counts().tilt_checks, 0u);
+}
+
 }  // namespace
 }  // namespace strata::estimation

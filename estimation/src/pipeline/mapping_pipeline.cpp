@@ -55,6 +55,19 @@ bool mcl_plausible(const PoseEstimate& e, double dt, double dr, const Acceptance
   return e.converged && dt <= gate_t && dr <= a.max_rotation + 0.1;
 }
 
+// Registration's tilt and the odometry's disagree by more than this [rad]: the odometry's roll
+// and pitch are likely not measured (planar odometry says 0 on every slope). Registration's own
+// tilt is off by some tenths of a degree. Only the first disagreement is telling: the scan then
+// goes in with the odometry's tilt, and registration of the next ones against that part of the
+// map finds less of it (4, then 1.4 degrees in PipelineTilt.PlanarOdometryOnATiltedBaseIsReported).
+constexpr double kTiltDisagreement = 2.0 * M_PI / 180.0;
+
+// Angle [rad] between the roll and pitch of two poses (their headings taken out).
+double tilt_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const Eigen::Matrix3d ta = rot_z(-yaw_of(a)) * a.linear(), tb = rot_z(-yaw_of(b)) * b.linear();
+  return Eigen::AngleAxisd(ta.transpose() * tb).angle();
+}
+
 // T's position and heading with the roll and pitch that `T_odom_base` measured against gravity.
 Eigen::Isometry3d with_tilt_of(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_odom_base) {
   Eigen::Isometry3d out = T;
@@ -81,6 +94,7 @@ struct MappingPipeline::Impl {
   // latest prediction (the last scan's or the last localization's).
   std::optional<Eigen::Isometry3d> T_map_odom_fix;
   Eigen::Isometry3d mcl_odom = Eigen::Isometry3d::Identity();
+  bool tilt_warned = false;  // a scan's report said its tilt disagreed with the odometry's
 
   Impl(const std::string& dir, int metascan_scans) : store(dir), metascan(metascan_scans) {}
 };
@@ -150,6 +164,23 @@ void MappingPipeline::update_layers(const mapping::MapDelta& delta) {
   pending_.push_back(delta);
   if (!lazy_layers()) catch_up();
   for (mapping::MapLayer* layer : attached_) layer->update(map_, delta);
+}
+
+// Registration found the scan's roll and pitch on its own before the odometry's replace them:
+// a lasting disagreement says the odometry does not measure them.
+void MappingPipeline::check_odometry_tilt(const Eigen::Isometry3d& T_registered,
+                                          const Eigen::Isometry3d& T_odom_base, ScanReport& r) {
+  Impl& m = *impl_;
+  r.tilt_disagreement = tilt_difference(T_registered, T_odom_base);
+  ++counts_.tilt_checks;
+  if (!(r.tilt_disagreement > kTiltDisagreement)) return;
+  ++counts_.tilt_disagreements;
+  if (m.tilt_warned) return;
+  m.tilt_warned = true;
+  r.warning = "registration puts this scan " +
+              std::to_string(r.tilt_disagreement * 180.0 / M_PI).substr(0, 4) +
+              " deg off the odometry's roll and pitch, which it goes in with; if the odometry is "
+              "planar, set pipeline.tilt_from_odometry: false";
 }
 
 ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
@@ -272,7 +303,10 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
     }
   }
 
-  if (params_.tilt_from_odometry) T = with_tilt_of(T, scan.T_odom_base);
+  if (params_.tilt_from_odometry) {
+    if (r.verdict == ScanVerdict::registered) check_odometry_tilt(T, scan.T_odom_base, r);
+    T = with_tilt_of(T, scan.T_odom_base);
+  }
   t = Clock::now();
   data::Scan s;
   s.points = scan.points_sensor;

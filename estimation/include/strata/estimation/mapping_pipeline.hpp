@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
 #include <cstddef>
 #include <memory>
 #include <strata/estimation/mcl.hpp>
@@ -73,6 +74,12 @@ struct ScanReport {
   /// The whole change of the map this scan made (full when the map was rebuilt).
   mapping::MapDelta delta;
   StageSeconds seconds;
+  /// With tilt_from_odometry, of a registered scan: the angle between the roll and pitch
+  /// registration found and the odometry's, which the scan went in with [rad]; NaN otherwise.
+  double tilt_disagreement = NAN;
+  /// One line for the user, empty mostly: set on the first registered scan whose
+  /// tilt_disagreement exceeds 2 degrees (the odometry's roll and pitch are likely not measured).
+  std::string warning;
 };
 
 /// The pipeline's account of one localization between 3D scans (MappingPipeline::localize).
@@ -96,6 +103,9 @@ struct PipelineCounts {
   /// Joint refinement (MetascanParams::refinement_rounds): rounds run, registrations whose
   /// result was not taken.
   std::size_t refinement_rounds = 0, refinement_rejected = 0;
+  /// With tilt_from_odometry: registered scans whose tilt was compared with the odometry's
+  /// (ScanReport::tilt_disagreement), and those more than 2 degrees apart.
+  std::size_t tilt_checks = 0, tilt_disagreements = 0;
   StageSeconds seconds;
 };
 
@@ -173,6 +183,8 @@ class MappingPipeline {
   std::unique_ptr<Impl> impl_;
 
   void update_layers(const mapping::MapDelta& delta);
+  void check_odometry_tilt(const Eigen::Isometry3d& T_registered, const Eigen::Isometry3d& T_odom_base,
+                           ScanReport& r);
   // The points whose end, from `T_map_sensor`, lies in a cell with patches.
   std::vector<Eigen::Vector3f> in_mapped_cells(const std::vector<Eigen::Vector3f>& points_sensor,
                                                const Eigen::Isometry3d& T_map_sensor) const;
