@@ -117,6 +117,40 @@ TEST(PipelineLocalize, SaysWhyItCannotLocalize) {
   EXPECT_THROW(empty.localize(bad), std::invalid_argument);
 }
 
+// After a localization the prediction is close: a registration that would move the next scan
+// farther from it than acceptance.max_translation_after_localization (0.1 m, plus 0.1 m per
+// metre driven since) is not taken. Here the robot slid 0.25 m after the localization without
+// the odometry noticing; without the localization, or with the gate at 0, the same
+// registration is taken.
+TEST(PipelineLocalize, ARegistrationFarFromAFreshLocalizationIsNotTaken) {
+  const Foyer f;
+  const Eigen::Isometry3d T0 = f.on_floor(0.0, 0.0, M_PI);
+  const Eigen::Isometry3d T1 = f.on_floor(-1.0, 0.5, M_PI);
+  const Eigen::Isometry3d T2 = f.on_floor(-1.25, 0.5, M_PI);
+  for (const int variant : {0, 1, 2}) {  // 0: localized; 1: localized, gate off; 2: not localized
+    SCOPED_TRACE(variant);
+    MappingPipelineParams p = f.params();
+    if (variant == 1) p.acceptance.max_translation_after_localization = 0.0;
+    MappingPipeline pipeline(p);
+    pipeline.add_scan(f.scan(full_scan(), T0, T0, 1));
+    if (variant != 2) {
+      const LocalizeReport l = pipeline.localize(f.scan(laser_line(), T1, T1, 2));
+      ASSERT_TRUE(l.applied) << l.reason;
+    }
+    const ScanReport r = pipeline.add_scan(f.scan(full_scan(), T2, T1, 3));
+    if (variant == 0) {
+      EXPECT_EQ(r.verdict, ScanVerdict::rejected);
+      EXPECT_NE(r.reason.find("than the localization"), std::string::npos) << r.reason;
+    } else {
+      ASSERT_EQ(r.verdict, ScanVerdict::registered) << r.reason;
+      EXPECT_LT((r.T_map_base.translation() - T2.translation()).head<2>().norm(), 0.03);
+    }
+  }
+  MappingPipelineParams bad = f.params();
+  bad.acceptance.max_translation_after_localization = -0.1;
+  EXPECT_NE(validate(bad).find("max_translation_after_localization"), std::string::npos);
+}
+
 // With the odometry's tilt measured against gravity, a scan goes in with exactly that roll and
 // pitch while registration still finds its position and heading; without it, registration's
 // own tilt (off by some hundredths of a degree from the noise) is what goes in.

@@ -93,6 +93,7 @@ struct MappingPipeline::Impl {
   // The latest localization taken since the last scan (localize()), and the odometry of MCL's
   // latest prediction (the last scan's or the last localization's).
   std::optional<Eigen::Isometry3d> T_map_odom_fix;
+  Eigen::Isometry3d fix_odom = Eigen::Isometry3d::Identity();  // the odometry at that fix
   Eigen::Isometry3d mcl_odom = Eigen::Isometry3d::Identity();
   bool tilt_warned = false;  // a scan's report said its tilt disagreed with the odometry's
 
@@ -277,6 +278,13 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
       } else if (dt > max_t || dr > max_r) {
         r.reason = "correction of " + std::to_string(dt) + " m, " + std::to_string(dr * 180.0 / M_PI) +
                    " deg is larger than odometry can be off";
+      } else if (m.T_map_odom_fix && a.max_translation_after_localization > 0.0) {
+        const double since_fix = (m.fix_odom.inverse() * scan.T_odom_base).translation().norm();
+        const double max_fix = a.max_translation_after_localization + a.max_translation_per_metre * since_fix;
+        if (dt > max_fix) {
+          r.reason = "correction of " + std::to_string(dt) + " m is larger than the localization " +
+                     std::to_string(since_fix).substr(0, 4) + " m before can be off";
+        }
       }
       if (r.reason.empty()) {
         T = T_reg;
@@ -438,6 +446,7 @@ LocalizeReport MappingPipeline::localize(const ScanInput& scan) {
           "MCL's estimate is " + std::to_string(dt) + " m from odometry's, more than it can be off";
     } else {
       m.T_map_odom_fix = T_mcl * scan.T_odom_base.inverse();
+      m.fix_odom = scan.T_odom_base;
       r.applied = true;
       r.T_map_base = T_mcl;
       ++counts_.localizations_applied;

@@ -67,6 +67,9 @@ std::string validate(const MappingPipelineParams& p) {
       !non_negative(a.max_rotation_per_metre)) {
     return "acceptance.max_translation and max_rotation must be > 0, their growth per metre >= 0";
   }
+  if (!non_negative(a.max_translation_after_localization)) {
+    return "acceptance.max_translation_after_localization must be >= 0 m (0: off)";
+  }
   const LoopClosureParams& l = p.loops;
   if (!positive(l.search_radius)) return "loops.search_radius must be > 0 m";
   if (l.min_separation < 1) return "loops.min_separation must be >= 1";

@@ -27,6 +27,11 @@ struct AcceptanceParams {
   double max_translation_per_metre = 0.1;  ///< this per metre driven since the last accepted one;
   double max_rotation = 5.0 * M_PI / 180.0;  ///< [rad], plus
   double max_rotation_per_metre = 2.0 * M_PI / 180.0;  ///< [rad/m].
+  /// After a localization since the last scan (MappingPipeline::localize) the prediction is
+  /// that close: registration may correct it by this much [m], plus max_translation_per_metre
+  /// per metre driven since (0: the gate above alone). A registration of little overlap can
+  /// slide along a corridor; indoor.sdf showed 0.15 m, which then stayed in the map.
+  double max_translation_after_localization = 0.1;
 };
 
 /// Loop closures: scans near in space, far apart in the sequence, registered scan to scan.
