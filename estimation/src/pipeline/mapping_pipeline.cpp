@@ -168,7 +168,7 @@ void MappingPipeline::update_layers(const mapping::MapDelta& delta) {
 }
 
 // Registration found the scan's roll and pitch on its own before the odometry's replace them:
-// a lasting disagreement says the odometry does not measure them.
+// where they disagree by more than registration errs, the odometry does not measure them.
 void MappingPipeline::check_odometry_tilt(const Eigen::Isometry3d& T_registered,
                                           const Eigen::Isometry3d& T_odom_base, ScanReport& r) {
   Impl& m = *impl_;
