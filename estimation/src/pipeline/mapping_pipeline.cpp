@@ -57,10 +57,11 @@ bool mcl_plausible(const PoseEstimate& e, double dt, double dr, const Acceptance
 
 // Registration's tilt and the odometry's disagree by more than this [rad]: the odometry's roll
 // and pitch are likely not measured (planar odometry says 0 on every slope). Registration's own
-// tilt is off by some tenths of a degree. Only the first disagreement is telling: the scan then
-// goes in with the odometry's tilt, and registration of the next ones against that part of the
-// map finds less of it (4, then 1.4 degrees in PipelineTilt.PlanarOdometryOnATiltedBaseIsReported).
-constexpr double kTiltDisagreement = 2.0 * M_PI / 180.0;
+// tilt is off by some tenths of a degree, at most 2.1 degrees in 2,200 scans of seeds 1-24 on
+// indoor.sdf with the simulator's exact tilt. Only the first disagreement is telling: the scan
+// then goes in with the odometry's tilt, and registration of the next ones against that part of
+// the map finds less of it (PipelineTilt.PlanarOdometryOnATiltedBaseIsReported).
+constexpr double kTiltDisagreement = 3.0 * M_PI / 180.0;
 
 // Angle [rad] between the roll and pitch of two poses (their headings taken out).
 double tilt_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {

@@ -78,7 +78,7 @@ struct ScanReport {
   /// registration found and the odometry's, which the scan went in with [rad]; NaN otherwise.
   double tilt_disagreement = NAN;
   /// One line for the user, empty mostly: set on the first registered scan whose
-  /// tilt_disagreement exceeds 2 degrees (the odometry's roll and pitch are likely not measured).
+  /// tilt_disagreement exceeds 3 degrees (the odometry's roll and pitch are likely not measured).
   std::string warning;
 };
 
@@ -104,7 +104,7 @@ struct PipelineCounts {
   /// result was not taken.
   std::size_t refinement_rounds = 0, refinement_rejected = 0;
   /// With tilt_from_odometry: registered scans whose tilt was compared with the odometry's
-  /// (ScanReport::tilt_disagreement), and those more than 2 degrees apart.
+  /// (ScanReport::tilt_disagreement), and those more than 3 degrees apart.
   std::size_t tilt_checks = 0, tilt_disagreements = 0;
   StageSeconds seconds;
 };

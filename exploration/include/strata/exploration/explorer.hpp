@@ -133,7 +133,7 @@ struct ExplorationResult {
   /// Viewpoints given up on the way because the path left to them did not get shorter over two
   /// scans (a replanned route leading back where the robot had been).
   int stalled_goals = 0;
-  /// Scans whose tilt registration found more than 2 degrees off the odometry's
+  /// Scans whose tilt registration found more than 3 degrees off the odometry's
   /// (estimation::ScanReport::tilt_disagreement): odometry that does not measure roll and pitch.
   int tilt_disagreements = 0;
   /// Localizations from a laser line between 3D scans (LoopParams::localize_interval), and
