@@ -1,12 +1,13 @@
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <random>
 #include <stdexcept>
+#include <thread>
 #include <strata/exploration/scan_rays.hpp>
 #include <strata/exploration/travel_costs.hpp>
 #include <strata/exploration/viewpoint_selector.hpp>
-#include <strata/mapping/parallel_for.hpp>
 #include <strata/robot/scan_pattern.hpp>
 
 namespace strata::exploration {
@@ -144,22 +145,35 @@ std::vector<std::size_t> ViewpointSelector::draw_sample(const mapping::RaycastGr
   const std::size_t want = nearest ? 1 : static_cast<std::size_t>(params_.candidates.samples);
   std::mt19937_64 rng(seed);
   std::vector<std::size_t> picked;
-  const std::size_t batch = 16;
-  std::vector<CandidateCheck> checks(batch);
-  for (std::size_t begin = 0; begin < order.size() && picked.size() < want; begin += batch) {
-    const std::size_t end = std::min(order.size(), begin + batch);
+  // Batches double (up to 256) while they yield nothing: late in a run nearly every candidate
+  // sees too little, and thousands of batches of 16 spent their time starting threads and
+  // waiting for the slower half. The draw order, and so the sample, is the same.
+  std::size_t batch = 16;
+  std::vector<CandidateCheck> checks;
+  for (std::size_t begin = 0, end = 0; begin < order.size() && picked.size() < want; begin = end) {
+    end = std::min(order.size(), begin + batch);
+    checks.resize(end - begin);
+    const std::size_t picked_before = picked.size();
     if (!nearest) {  // partial Fisher-Yates over this batch's places
       for (std::size_t i = begin; i < end; ++i) {
         std::swap(order[i], order[i + static_cast<std::size_t>(rng() % (order.size() - i))]);
       }
     }
     if (!set.confirmed) {
-      mapping::parallel_for(
-          end - begin,
-          [&](std::size_t k) {
-            checks[k] = confirm_candidate(grid, layer, cands[order[begin + k]], params_.candidates);
-          },
-          1);
+      // Handed out one by one as threads become free: candidates differ in cost (no line of
+      // sight ends a check early; too little unseen area takes all of its rays).
+      std::atomic<std::size_t> next{0};
+      const auto work = [&] {
+        for (std::size_t k = next++; k < end - begin; k = next++) {
+          checks[k] = confirm_candidate(grid, layer, cands[order[begin + k]], params_.candidates);
+        }
+      };
+      const unsigned threads = std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()),
+                                                  static_cast<unsigned>(end - begin));
+      std::vector<std::thread> pool;
+      for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
+      work();
+      for (std::thread& t : pool) t.join();
     }
     for (std::size_t i = begin; i < end && picked.size() < want; ++i) {
       const CandidateCheck check = set.confirmed ? CandidateCheck::kept : checks[i - begin];
@@ -171,6 +185,7 @@ std::vector<std::size_t> ViewpointSelector::draw_sample(const mapping::RaycastGr
       }
       picked.push_back(order[i]);
     }
+    if (picked.size() == picked_before) batch = std::min<std::size_t>(256, 2 * batch);
   }
   std::sort(picked.begin(), picked.end());
   return picked;
