@@ -141,10 +141,16 @@ robot::FollowResult RosRobot::follow_segment(const Eigen::Vector2d& goal_odom,
 
   auto finish = [&](robot::StopReason reason, std::string detail) {
     d.command(0.0, 0.0);
-    d.rested = ::ros::Time::now();
     r.reason = reason;
     r.detail = std::move(detail);
     r.T_odom_base = d.odometry_now();
+    // A segment the robot did not move on (its goal where it stands, or a command the base never
+    // acted on) leaves the last cloud current: a base sweeps after it has moved, so a scan that
+    // waited for a newer cloud would wait for one that never comes (seen in the cloud-mode
+    // system test, once in several CI runs).
+    const Eigen::Isometry3d moved = T0.inverse() * r.T_odom_base;
+    if (moved.translation().norm() > 1e-4 || Eigen::AngleAxisd(moved.linear()).angle() > 1e-4)
+      d.rested = ::ros::Time::now();
     const double done = (r.T_odom_base.translation().head<2>() - start).dot(along);
     r.progress = length > 1e-9 ? std::clamp(done / length, 0.0, 1.0) : 1.0;
     return r;

@@ -19,6 +19,7 @@
 #include <strata/robot/robot_model.hpp>
 #include <strata/ros/conversions.hpp>
 #include <strata/ros/ros_robot.hpp>
+#include <strata/ros/scan_messages.hpp>
 #include <thread>
 
 #include "robot/robot_fixtures.hpp"
@@ -272,6 +273,48 @@ TEST(RosRobot, AMalformedCloudIsARobotErrorNamingItsTopic) {
   } catch (const std::exception& e) {
     ADD_FAILURE() << "not a runtime_error (the node writes its outputs on those): " << e.what();
   }
+}
+
+// In cloud mode a scan is the first cloud stamped after the robot came to rest. A segment it
+// did not move on (its goal where it stands) leaves the last cloud current instead of making the
+// scan wait for one the base never sweeps (a base sweeps after it has moved); after a move the
+// scan waits for the next cloud.
+TEST(RosRobot, ACloudScanAfterASegmentWithoutMotionTakesTheLastCloud) {
+  const robot::RobotModel model = pioneer();
+  FakeBase base("/stillcloud", model);
+  RosRobotParams p = params_for("/stillcloud");
+  p.scan_mode = ScanMode::cloud;
+  p.topics.cloud = "/stillcloud/cloud";
+  ::ros::NodeHandle nh;
+  const ::ros::Publisher clouds = nh.advertise<sensor_msgs::PointCloud2>(p.topics.cloud, 1, true);
+  const auto publish = [&] {
+    sensor_msgs::PointCloud2 c = make_cloud({{"x"}, {"y"}, {"z"}}, {2.0f, 0.0f, 0.0f});
+    c.header.stamp = ::ros::Time::now();
+    c.header.frame_id = model.base_link();
+    clouds.publish(c);
+    return c.header.stamp.toSec();
+  };
+  const double first = publish();
+  RosRobot robot(nh, model, p);
+  EXPECT_NEAR(robot.take_scan(data::TiltScanPattern{}).scan.stamp, first, 1e-6);
+
+  const Eigen::Vector2d here = robot.odometry().translation().head<2>();
+  const robot::Direction ahead = robot::Direction::forward;
+  EXPECT_EQ(robot.follow_segment(here, ahead).reason, robot::StopReason::reached);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_NEAR(robot.take_scan(data::TiltScanPattern{}).scan.stamp, first, 1e-6);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0)
+      << "the scan waited for a cloud";
+
+  EXPECT_EQ(robot.follow_segment(here + Eigen::Vector2d(0.2, 0.0), ahead).reason,
+            robot::StopReason::reached);
+  std::thread later([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    publish();
+  });
+  const double stamp = robot.take_scan(data::TiltScanPattern{}).scan.stamp;
+  later.join();
+  EXPECT_GT(stamp, first + 0.1) << "after a move the scan is the next cloud";
 }
 
 TEST(RosRobot, TheModelComesFromRobotDescriptionOrAClearError) {
