@@ -252,14 +252,31 @@ TEST(RosRobot, OdometryByTfEndsASegmentOnAnInterruptOrWhenTfStops) {
   tf_thread.join();
 }
 
-TEST(RosRobot, AMalformedCloudIsARobotErrorNamingItsTopic) {
-  const robot::RobotModel model = pioneer();
-  FakeBase base("/badcloud", model);
-  RosRobotParams p = params_for("/badcloud");
-  p.scan_mode = ScanMode::cloud;
-  p.topics.cloud = "/badcloud/cloud";
+/// A fake base whose laser comes as assembled clouds, which the test publishes (latched) on
+/// `<ns>/cloud`.
+struct CloudBase {
+  robot::RobotModel model = pioneer();
+  std::string ns;
+  FakeBase base{ns, model};
+  RosRobotParams params = cloud_params(ns);
   ::ros::NodeHandle nh;
-  const ::ros::Publisher clouds = nh.advertise<sensor_msgs::PointCloud2>(p.topics.cloud, 1, true);
+  ::ros::Publisher clouds = nh.advertise<sensor_msgs::PointCloud2>(params.topics.cloud, 1, true);
+
+  explicit CloudBase(std::string name) : ns(std::move(name)) {}
+  static RosRobotParams cloud_params(const std::string& ns) {
+    RosRobotParams p = params_for(ns);
+    p.scan_mode = ScanMode::cloud;
+    p.topics.cloud = ns + "/cloud";
+    return p;
+  }
+};
+
+TEST(RosRobot, AMalformedCloudIsARobotErrorNamingItsTopic) {
+  CloudBase rig("/badcloud");
+  const robot::RobotModel& model = rig.model;
+  ::ros::NodeHandle& nh = rig.nh;
+  const RosRobotParams& p = rig.params;
+  const ::ros::Publisher& clouds = rig.clouds;
   sensor_msgs::PointCloud2 cloud;  // no x, y, z fields
   cloud.header.stamp = ::ros::Time::now();
   cloud.header.frame_id = model.base_link();
@@ -280,13 +297,11 @@ TEST(RosRobot, AMalformedCloudIsARobotErrorNamingItsTopic) {
 // scan wait for one the base never sweeps (a base sweeps after it has moved); after a move the
 // scan waits for the next cloud.
 TEST(RosRobot, ACloudScanAfterASegmentWithoutMotionTakesTheLastCloud) {
-  const robot::RobotModel model = pioneer();
-  FakeBase base("/stillcloud", model);
-  RosRobotParams p = params_for("/stillcloud");
-  p.scan_mode = ScanMode::cloud;
-  p.topics.cloud = "/stillcloud/cloud";
-  ::ros::NodeHandle nh;
-  const ::ros::Publisher clouds = nh.advertise<sensor_msgs::PointCloud2>(p.topics.cloud, 1, true);
+  CloudBase rig("/stillcloud");
+  const robot::RobotModel& model = rig.model;
+  ::ros::NodeHandle& nh = rig.nh;
+  const RosRobotParams& p = rig.params;
+  const ::ros::Publisher& clouds = rig.clouds;
   const auto publish = [&] {
     sensor_msgs::PointCloud2 c = make_cloud({{"x"}, {"y"}, {"z"}}, {2.0f, 0.0f, 0.0f});
     c.header.stamp = ::ros::Time::now();
