@@ -263,6 +263,13 @@ struct CloudBase {
   ::ros::Publisher clouds = nh.advertise<sensor_msgs::PointCloud2>(params.topics.cloud, 1, true);
 
   explicit CloudBase(std::string name) : ns(std::move(name)) {}
+  /// Publishes `cloud` stamped now, in the base frame; returns the stamp [s].
+  double publish(sensor_msgs::PointCloud2 cloud) {
+    cloud.header.stamp = ::ros::Time::now();
+    cloud.header.frame_id = model.base_link();
+    clouds.publish(cloud);
+    return cloud.header.stamp.toSec();
+  }
   static RosRobotParams cloud_params(const std::string& ns) {
     RosRobotParams p = params_for(ns);
     p.scan_mode = ScanMode::cloud;
@@ -273,15 +280,8 @@ struct CloudBase {
 
 TEST(RosRobot, AMalformedCloudIsARobotErrorNamingItsTopic) {
   CloudBase rig("/badcloud");
-  const robot::RobotModel& model = rig.model;
-  ::ros::NodeHandle& nh = rig.nh;
-  const RosRobotParams& p = rig.params;
-  const ::ros::Publisher& clouds = rig.clouds;
-  sensor_msgs::PointCloud2 cloud;  // no x, y, z fields
-  cloud.header.stamp = ::ros::Time::now();
-  cloud.header.frame_id = model.base_link();
-  clouds.publish(cloud);
-  RosRobot robot(nh, model, p);
+  rig.publish(sensor_msgs::PointCloud2{});  // no x, y, z fields
+  RosRobot robot(rig.nh, rig.model, rig.params);
   try {
     robot.take_scan(data::TiltScanPattern{});
     ADD_FAILURE() << "a cloud without points was accepted";
@@ -298,19 +298,11 @@ TEST(RosRobot, AMalformedCloudIsARobotErrorNamingItsTopic) {
 // scan waits for the next cloud.
 TEST(RosRobot, ACloudScanAfterASegmentWithoutMotionTakesTheLastCloud) {
   CloudBase rig("/stillcloud");
-  const robot::RobotModel& model = rig.model;
-  ::ros::NodeHandle& nh = rig.nh;
-  const RosRobotParams& p = rig.params;
-  const ::ros::Publisher& clouds = rig.clouds;
   const auto publish = [&] {
-    sensor_msgs::PointCloud2 c = make_cloud({{"x"}, {"y"}, {"z"}}, {2.0f, 0.0f, 0.0f});
-    c.header.stamp = ::ros::Time::now();
-    c.header.frame_id = model.base_link();
-    clouds.publish(c);
-    return c.header.stamp.toSec();
+    return rig.publish(make_cloud({{"x"}, {"y"}, {"z"}}, {2.0f, 0.0f, 0.0f}));  // 2 m ahead
   };
   const double first = publish();
-  RosRobot robot(nh, model, p);
+  RosRobot robot(rig.nh, rig.model, rig.params);
   EXPECT_NEAR(robot.take_scan(data::TiltScanPattern{}).scan.stamp, first, 1e-6);
 
   const Eigen::Vector2d here = robot.odometry().translation().head<2>();
