@@ -33,6 +33,7 @@ strata_add_module(estimation
     src/pipeline/graph_edges.cpp
     src/pipeline/loop_closure.cpp
     src/pipeline/metascan.cpp
+    src/pipeline/odometry_tilt.cpp
     src/pipeline/pipeline_params.cpp
     src/pipeline/mapping_pipeline.cpp
   PUBLIC_DEPS strata::mapping strata::data Eigen3::Eigen

@@ -15,6 +15,7 @@
 #include "graph_edges.hpp"
 #include "loop_closure.hpp"
 #include "metascan.hpp"
+#include "odometry_tilt.hpp"
 #include "scan_store.hpp"
 
 namespace strata::estimation {
@@ -29,21 +30,10 @@ constexpr double kSameGuessRotation = 0.005;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-Eigen::Matrix3d rot_z(double yaw) { return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix(); }
-
 // Translation and rotation angle of the difference of two poses.
 std::pair<double, double> difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   const Eigen::Isometry3d d = a.inverse() * b;
   return {d.translation().norm(), Eigen::AngleAxisd(d.linear()).angle()};
-}
-
-// The MCL estimate's planar pose with the prediction's height, roll and pitch: those come from
-// measurement (IMU, wheels) and are better than the terrain under a particle.
-Eigen::Isometry3d planar_update(const PoseEstimate& e, const Eigen::Isometry3d& T_pred) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = rot_z(e.yaw) * (rot_z(-yaw_of(T_pred)) * T_pred.linear());
-  T.translation() = Eigen::Vector3d(e.x, e.y, T_pred.translation().z());
-  return T;
 }
 
 // MCL's estimate, `dt` [m] and `dr` [rad] from odometry's, is taken only from a converged filter
@@ -53,27 +43,6 @@ bool mcl_plausible(const PoseEstimate& e, double dt, double dr, const Acceptance
                    double driven) {
   const double gate_t = a.max_translation + a.max_translation_per_metre * (driven + 2.0);
   return e.converged && dt <= gate_t && dr <= a.max_rotation + 0.1;
-}
-
-// Registration's tilt and the odometry's disagree by more than this [rad]: the odometry's roll
-// and pitch are likely not measured (planar odometry says 0 on every slope). Registration's own
-// tilt is off by some tenths of a degree, at most 2.1 degrees in 2,200 scans of seeds 1-24 on
-// indoor.sdf with the simulator's exact tilt. Only the first disagreement is telling: the scan
-// then goes in with the odometry's tilt, and registration of the next ones against that part of
-// the map finds less of it (PipelineTilt.PlanarOdometryOnATiltedBaseIsReported).
-constexpr double kTiltDisagreement = 3.0 * M_PI / 180.0;
-
-// Angle [rad] between the roll and pitch of two poses (their headings taken out).
-double tilt_difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  const Eigen::Matrix3d ta = rot_z(-yaw_of(a)) * a.linear(), tb = rot_z(-yaw_of(b)) * b.linear();
-  return Eigen::AngleAxisd(ta.transpose() * tb).angle();
-}
-
-// T's position and heading with the roll and pitch that `T_odom_base` measured against gravity.
-Eigen::Isometry3d with_tilt_of(const Eigen::Isometry3d& T, const Eigen::Isometry3d& T_odom_base) {
-  Eigen::Isometry3d out = T;
-  out.linear() = rot_z(yaw_of(T)) * (rot_z(-yaw_of(T_odom_base)) * T_odom_base.linear());
-  return out;
 }
 
 }  // namespace
@@ -96,7 +65,7 @@ struct MappingPipeline::Impl {
   std::optional<Eigen::Isometry3d> T_map_odom_fix;
   Eigen::Isometry3d fix_odom = Eigen::Isometry3d::Identity();  // the odometry at that fix
   Eigen::Isometry3d mcl_odom = Eigen::Isometry3d::Identity();
-  bool tilt_warned = false;  // a scan's report said its tilt disagreed with the odometry's
+  detail::OdometryTiltCheck tilt_check;
 
   Impl(const std::string& dir, int metascan_scans) : store(dir), metascan(metascan_scans) {}
 };
@@ -168,23 +137,6 @@ void MappingPipeline::update_layers(const mapping::MapDelta& delta) {
   for (mapping::MapLayer* layer : attached_) layer->update(map_, delta);
 }
 
-// Registration found the scan's roll and pitch on its own before the odometry's replace them:
-// where they disagree by more than registration errs, the odometry does not measure them.
-void MappingPipeline::check_odometry_tilt(const Eigen::Isometry3d& T_registered,
-                                          const Eigen::Isometry3d& T_odom_base, ScanReport& r) {
-  Impl& m = *impl_;
-  r.tilt_disagreement = tilt_difference(T_registered, T_odom_base);
-  ++counts_.tilt_checks;
-  if (!(r.tilt_disagreement > kTiltDisagreement)) return;
-  ++counts_.tilt_disagreements;
-  if (m.tilt_warned) return;
-  m.tilt_warned = true;
-  r.warning = "registration puts this scan " +
-              std::to_string(r.tilt_disagreement * 180.0 / M_PI).substr(0, 4) +
-              " deg off the odometry's roll and pitch, which it goes in with; if the odometry is "
-              "planar, set pipeline.tilt_from_odometry: false";
-}
-
 ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   if (!scan.T_odom_base.matrix().allFinite() || !scan.T_base_sensor.matrix().allFinite()) {
     throw std::invalid_argument("MappingPipeline::add_scan: scan '" + scan.name + "' has a non-finite pose");
@@ -232,7 +184,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
       const std::vector<Eigen::Vector3f> beams = in_mapped_cells(pre.points, T_pred * T_bs);
       if (!beams.empty()) mcl_->update(beams, T_ground_sensor);
       const PoseEstimate e = mcl_->estimate();
-      const Eigen::Isometry3d T_mcl = planar_update(e, T_pred);
+      const Eigen::Isometry3d T_mcl = detail::planar_update(e, T_pred);
       const auto [dt, dr] = difference(T_pred, T_mcl);
       if (mcl_plausible(e, dt, dr, params_.acceptance, m.driven_since_registration)) {
         init = T_mcl;
@@ -267,7 +219,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
       const Eigen::Isometry3d T_reg = reg.T_target_source * T_bs.inverse();
       const auto [dt, dr] = difference(T_pred, T_reg);
       const AcceptanceParams& a = params_.acceptance;
-      const double driven = m.driven_since_registration + (prev.T_odom_base.inverse() * scan.T_odom_base).translation().norm();
+      const double driven = m.driven_since_registration + difference(prev.T_odom_base, scan.T_odom_base).first;
       const double max_t = a.max_translation + a.max_translation_per_metre * driven;
       const double max_r = a.max_rotation + a.max_rotation_per_metre * driven;
       if (!reg.ok()) {
@@ -280,7 +232,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
         r.reason = "correction of " + std::to_string(dt) + " m, " + std::to_string(dr * 180.0 / M_PI) +
                    " deg is larger than odometry can be off";
       } else if (m.T_map_odom_fix && a.max_translation_after_localization > 0.0) {
-        const double since_fix = (m.fix_odom.inverse() * scan.T_odom_base).translation().norm();
+        const double since_fix = difference(m.fix_odom, scan.T_odom_base).first;
         const double max_fix = a.max_translation_after_localization + a.max_translation_per_metre * since_fix;
         if (dt > max_fix) {
           r.reason = "correction of " + std::to_string(dt) + " m is larger than the localization " +
@@ -313,8 +265,8 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   }
 
   if (params_.tilt_from_odometry) {
-    if (r.verdict == ScanVerdict::registered) check_odometry_tilt(T, scan.T_odom_base, r);
-    T = with_tilt_of(T, scan.T_odom_base);
+    if (r.verdict == ScanVerdict::registered) m.tilt_check.check(T, scan.T_odom_base, r, counts_);
+    T = detail::with_tilt_of(T, scan.T_odom_base);
   }
   t = Clock::now();
   data::Scan s;
@@ -431,14 +383,13 @@ LocalizeReport MappingPipeline::localize(const ScanInput& scan) {
     mcl_->update(beams, T_ground_sensor);
     const PoseEstimate e = mcl_->estimate();
     r.covariance = e.covariance;
-    const Eigen::Isometry3d T_mcl = planar_update(e, T_prior);
+    const Eigen::Isometry3d T_mcl = detail::planar_update(e, T_prior);
     // Gated against odometry alone since the last scan, as add_scan gates MCL's guess: a chain
     // of localizations cannot walk the estimate farther off than that.
     const Impl::ScanMeta& last = m.scans.back();
     const Eigen::Isometry3d T_odometry =
         graph_.nodes.back().T_world_node * last.T_odom_base.inverse() * scan.T_odom_base;
-    const double driven = m.driven_since_registration +
-                          (last.T_odom_base.inverse() * scan.T_odom_base).translation().norm();
+    const double driven = m.driven_since_registration + difference(last.T_odom_base, scan.T_odom_base).first;
     const auto [dt, dr] = difference(T_odometry, T_mcl);
     if (!e.converged) {
       r.reason = "MCL has not converged";

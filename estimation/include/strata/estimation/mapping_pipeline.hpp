@@ -183,8 +183,6 @@ class MappingPipeline {
   std::unique_ptr<Impl> impl_;
 
   void update_layers(const mapping::MapDelta& delta);
-  void check_odometry_tilt(const Eigen::Isometry3d& T_registered, const Eigen::Isometry3d& T_odom_base,
-                           ScanReport& r);
   // The points whose end, from `T_map_sensor`, lies in a cell with patches.
   std::vector<Eigen::Vector3f> in_mapped_cells(const std::vector<Eigen::Vector3f>& points_sensor,
                                                const Eigen::Isometry3d& T_map_sensor) const;
