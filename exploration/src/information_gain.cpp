@@ -1,10 +1,9 @@
 #include <strata/exploration/information_gain.hpp>
+#include <strata/mapping/parallel_for.hpp>
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 namespace strata::exploration {
@@ -70,20 +69,7 @@ GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid, const Eigen
       out.var_m = static_cast<float>(noise.variance(r.hit->distance));
     }
   };
-  constexpr std::size_t kChunk = 512;
-  const std::size_t n = rays_.size();
-  std::atomic<std::size_t> next{0};
-  const auto worker = [&] {
-    for (std::size_t begin = next.fetch_add(kChunk); begin < n; begin = next.fetch_add(kChunk)) {
-      const std::size_t end = std::min(n, begin + kChunk);
-      for (std::size_t i = begin; i < end; ++i) cast_ray(i);
-    }
-  };
-  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (unsigned t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for (std::thread& t : pool) t.join();
+  mapping::parallel_for_dynamic(rays_.size(), cast_ray, 512);
 
   // Sum of the per-ray gains. Sequential Kalman updates of a patch's scratch variance,
   //   1 / var_k = 1 / var_{k-1} + 1 / var_m,k,

@@ -1,13 +1,12 @@
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <random>
 #include <stdexcept>
-#include <thread>
 #include <strata/exploration/scan_rays.hpp>
 #include <strata/exploration/travel_costs.hpp>
 #include <strata/exploration/viewpoint_selector.hpp>
+#include <strata/mapping/parallel_for.hpp>
 #include <strata/robot/scan_pattern.hpp>
 
 namespace strata::exploration {
@@ -162,18 +161,9 @@ std::vector<std::size_t> ViewpointSelector::draw_sample(const mapping::RaycastGr
     if (!set.confirmed) {
       // Handed out one by one as threads become free: candidates differ in cost (no line of
       // sight ends a check early; too little unseen area takes all of its rays).
-      std::atomic<std::size_t> next{0};
-      const auto work = [&] {
-        for (std::size_t k = next++; k < end - begin; k = next++) {
-          checks[k] = confirm_candidate(grid, layer, cands[order[begin + k]], params_.candidates);
-        }
-      };
-      const unsigned threads = std::min<unsigned>(std::max(1u, std::thread::hardware_concurrency()),
-                                                  static_cast<unsigned>(end - begin));
-      std::vector<std::thread> pool;
-      for (unsigned t = 1; t < threads; ++t) pool.emplace_back(work);
-      work();
-      for (std::thread& t : pool) t.join();
+      mapping::parallel_for_dynamic(end - begin, [&](std::size_t k) {
+        checks[k] = confirm_candidate(grid, layer, cands[order[begin + k]], params_.candidates);
+      });
     }
     for (std::size_t i = begin; i < end && picked.size() < want; ++i) {
       const CandidateCheck check = set.confirmed ? CandidateCheck::kept : checks[i - begin];
