@@ -11,6 +11,8 @@ add_library(strata_app_config STATIC
   config/visit_sim.cpp
   config/visit_exploration.cpp
   config/stack_config.cpp
+  config/tie.hpp
+  config/tie.cpp
 )
 target_include_directories(strata_app_config PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(strata_app_config PUBLIC strata::estimation strata::mapping strata::planning

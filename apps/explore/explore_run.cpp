@@ -8,11 +8,15 @@
 #include <stdexcept>
 #include <strata/data/scan_log.hpp>
 #include <strata/estimation/trajectory_error.hpp>
+#include <strata/mapping/traversability.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/sim/ground_truth.hpp>
 #include <strata/sim/simulated_robot.hpp>
 #include <strata/sim/world.hpp>
 
+#include "config/tie.hpp"
+#include "config/visit_mapping.hpp"
+#include "config/visit_planning.hpp"
 #include "explore/explore_outputs.hpp"
 #include "run/interrupt.hpp"
 #include "run/output_folder.hpp"
@@ -62,7 +66,11 @@ config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotMo
   c.sim.robot.lidar.seed = o.seed;
   c.exploration.candidates.seed = o.seed;
   c.planner.seed = static_cast<std::uint32_t>(o.seed);
-  if (!o.config.empty()) config::load_config(o.config, c);
+  if (!o.config.empty()) {
+    const config::StackConfig before = c;
+    config::load_config(o.config, c);
+    tie_explore_config(before, c, o.config);
+  }
   if (o.strategy) {
     const auto s = exploration::parse_strategy(*o.strategy);
     if (!s)
@@ -76,9 +84,34 @@ config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotMo
     c.sim.robot.odometry = {0.0, 0.0, 0.0};
     c.sim.robot.lidar.noise = false;
   }
-  c.pipeline.traversability = c.planner.traversability;
-  c.exploration.travel.cost = c.planner.cost;
   return c;
+}
+
+void tie_explore_config(const config::StackConfig& before, config::StackConfig& c,
+                        const std::string& source) {
+  config::tie(c.planner.traversability, before.planner.traversability, c.pipeline.traversability,
+              before.pipeline.traversability, "planner.traversability", "pipeline.traversability",
+              source);
+  config::tie(c.planner.cost, before.planner.cost, c.exploration.travel.cost,
+              before.exploration.travel.cost, "planner.cost", "exploration.travel.cost", source);
+  // The robot's size is one quantity in both: a footprint the source changed resizes the
+  // traversability it did not.
+  const planning::Footprint& f = c.planner.footprint;
+  const planning::Footprint& f0 = before.planner.footprint;
+  const mapping::TraversabilityParams& t0 = before.planner.traversability;
+  for (mapping::TraversabilityParams* t : {&c.planner.traversability, &c.pipeline.traversability}) {
+    if (f.width != f0.width && t->robot_radius == t0.robot_radius) t->robot_radius = 0.5 * f.width;
+    if (f.robot_height != f0.robot_height && t->robot_height == t0.robot_height) {
+      t->robot_height = f.robot_height;
+    }
+  }
+  if (const std::string problem = mapping::validate(c.pipeline.traversability); !problem.empty()) {
+    throw config::ConfigError(source + ": planner.footprint gives traversability " + problem);
+  }
+  // As params_for(): MCL refreshes its candidate patches as far as a change moves traversability.
+  c.pipeline.mcl.update_margin_cells =
+      std::max(c.pipeline.mcl.update_margin_cells,
+               mapping::change_reach(c.pipeline.traversability, c.pipeline.map.resolution));
 }
 
 const std::vector<std::string>& explore_outputs() {

@@ -2,6 +2,7 @@
 strata_add_test_suite(apps
   SOURCES
     config_test.cpp
+    explore_config_test.cpp
     build_map_3dtk_test.cpp
     build_map_log_test.cpp
     progress_test.cpp
