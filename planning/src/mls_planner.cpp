@@ -39,6 +39,22 @@ void check_yaw(std::optional<double> yaw, const char* context) {
     throw std::invalid_argument(std::string(context) + ": start_yaw is not finite");
 }
 
+// Sets `ref` to `value` for a scope and restores it when the scope ends, an exception included:
+// a planner left with the simplification margin in its footprint, or with a query's ends still
+// active, would judge every later query wrongly.
+template <class T>
+class ScopedValue {
+ public:
+  ScopedValue(T& ref, T value) : ref_(ref), saved_(ref) { ref_ = value; }
+  ~ScopedValue() { ref_ = saved_; }
+  ScopedValue(const ScopedValue&) = delete;
+  ScopedValue& operator=(const ScopedValue&) = delete;
+
+ private:
+  T& ref_;
+  T saved_;
+};
+
 }  // namespace
 
 std::optional<PlannerType> parse_planner_type(const std::string& name) {
@@ -295,7 +311,7 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   ob::ScopedState<> s(m.space), g(m.space);
   write_state(s.get(), s_state);
   write_state(g.get(), g_state);
-  m.ends = {true, s_state, g_state, start_yaw.has_value()};
+  const ScopedValue<detail::QueryEnds> ends(m.ends, {true, s_state, g_state, start_yaw.has_value()});
   auto pdef = m.problem();
   pdef->setStartAndGoalStates(s, g, 1e-6);
   // The roadmap planners end with their first solution (the cheapest roadmap path that
@@ -328,13 +344,12 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
     og::PathGeometric p(*std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath()));
     if (exact && m.params.simplify) {
       // The checks read the surface's footprint: simplified with the margin, valid without it.
-      const double clearance = m.surface.footprint.clearance;
-      m.surface.footprint.clearance = clearance + m.params.simplify_margin;
+      const ScopedValue<double> margin(m.surface.footprint.clearance,
+                                       m.surface.footprint.clearance + m.params.simplify_margin);
       m.shorten(p);
       if (m.params.simplify_margin > 0.0) m.keep_off(p);
       m.refine(p);
       m.shorten(p);
-      m.surface.footprint.clearance = clearance;
     }
     if (exact && !m.path_valid(p)) {
       message = "the planner returned a path that does not validate";
