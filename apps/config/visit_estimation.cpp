@@ -66,6 +66,9 @@ void visit(Visitor& v, estimation::MclParams& p) {
   v.value("sigma_hit_global", p.sigma_hit_global);
   v.value("outlier_probability", p.outlier_probability);
   v.value("independent_beams", p.independent_beams);
+  v.value("global_min_ess", p.global_min_ess);
+  v.value("roughen_xy", p.roughen_xy);
+  v.value("roughen_yaw", p.roughen_yaw);
   v.value("horizontal_thickness", p.horizontal_thickness);
   v.value("resample_ess_ratio", p.resample_ess_ratio);
   v.value("alpha_slow", p.alpha_slow);

@@ -63,6 +63,26 @@ class MclRoom : public ::testing::Test {
     odom_ = odom_ * planar(d, 0.0, t);
   }
 
+  // Moves and predicts.
+  void drive(double forward, double turn, MonteCarloLocalization& mcl) {
+    move(forward, turn);
+    mcl.predict(odom_prev_, odom_);
+  }
+
+  // Global localization from the truth as it stands, the robot driving 0.2 m and turning 5
+  // degrees between scans: the scan (1..10) at which the estimate converged within 0.1 m and 2
+  // degrees of the truth; 0 when it did not.
+  int scans_to_localize(MonteCarloLocalization& mcl) {
+    mcl.init_global();
+    for (int k = 1; k <= 10; ++k) {
+      if (k > 1) drive(0.2, 5.0 * kDeg, mcl);
+      mcl.update(scan_at(truth_), mount());
+      const PoseEstimate e = mcl.estimate();
+      if (e.converged && error_xy(e) < 0.1 && error_yaw(e) < 2.0 * kDeg) return k;
+    }
+    return 0;
+  }
+
   void expect_near_truth(const PoseEstimate& e, double xy, double yaw, const std::string& when) {
     const Eigen::Vector3d t = truth_.translation();
     EXPECT_LT(std::hypot(e.x - t.x(), e.y - t.y()), xy) << when;
@@ -112,30 +132,32 @@ TEST_F(MclRoom, TracksALoopWithDriftingOdometry) {
   EXPECT_NEAR(e.T_world_base.translation().z(), 0.0, 0.02);  // standing on the floor
 }
 
-TEST_F(MclRoom, ConvergesGloballyWithinTenScans) {
+// The room looks alike under a half turn (walls, and a table there where a gallery is here):
+// one scan of the sparse pattern tells the two apart by little. Over six seeds of the filter,
+// most must find the truth within ten scans (before the global update was tempered and its
+// cloud roughened, one of the six did: the particle that fell nearest a fitting pose, the
+// mirrored one as often as not, took the whole cloud at the first scan, and copies of a pose
+// some decimetres off stayed there).
+TEST_F(MclRoom, ConvergesGloballyWithinTenScansForMostSeeds) {
   const mapping::TraversabilityMap layer = mapping::compute_traversability(*map_);
-  truth_ = planar(3.5, -1.0, 30.0 * kDeg);
-  MonteCarloLocalization mcl(*map_, &layer);
-  mcl.init_global();
-  int converged_at = -1;
-  for (int k = 1; k <= 10 && converged_at < 0; ++k) {
-    if (k > 1) {
-      move(0.2, 5.0 * kDeg);
-      mcl.predict(odom_prev_, odom_);
+  int localized = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    truth_ = planar(3.5, -1.0, 30.0 * kDeg);
+    MclParams p;
+    p.seed = seed;
+    MonteCarloLocalization mcl(*map_, &layer, p);
+    const int at = scans_to_localize(mcl);
+    if (at == 0) continue;
+    ++localized;
+    // It stays localized while tracking with the tracking particle count.
+    for (int k = 0; k < 5; ++k) {
+      drive(0.2, -5.0 * kDeg, mcl);
+      mcl.update(scan_at(truth_), mount());
     }
-    mcl.update(scan_at(truth_), mount());
-    const PoseEstimate e = mcl.estimate();
-    if (e.converged && error_xy(e) < 0.1 && error_yaw(e) < 2.0 * kDeg) converged_at = k;
+    expect_near_truth(mcl.estimate(), 0.1, 2.0 * kDeg, "after tracking, seed " + std::to_string(seed));
+    EXPECT_EQ(mcl.particles().size(), 1000u) << "seed " << seed;
   }
-  EXPECT_GT(converged_at, 0) << "not localized after 10 scans";
-  // It stays localized while tracking with the tracking particle count.
-  for (int k = 0; k < 5; ++k) {
-    move(0.2, -5.0 * kDeg);
-    mcl.predict(odom_prev_, odom_);
-    mcl.update(scan_at(truth_), mount());
-  }
-  expect_near_truth(mcl.estimate(), 0.1, 2.0 * kDeg, "after tracking");
-  EXPECT_EQ(mcl.particles().size(), 1000u);
+  EXPECT_GE(localized, 4) << "of 6 seeds";
 }
 
 TEST_F(MclRoom, RecoversFromKidnapping) {

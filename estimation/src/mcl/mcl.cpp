@@ -54,6 +54,11 @@ std::string validate(const MclParams& p) {
     return "outlier_probability must be in (0, 1)";
   }
   if (!(p.independent_beams > 0.0)) return "independent_beams must be > 0";
+  if (!(p.global_min_ess >= 0.0 && p.global_min_ess <= 1.0)) return "global_min_ess must be in [0, 1]";
+  if (!(p.roughen_xy >= 0.0) || !std::isfinite(p.roughen_xy) || !(p.roughen_yaw >= 0.0) ||
+      !std::isfinite(p.roughen_yaw)) {
+    return "roughen_xy and roughen_yaw must be finite and >= 0";
+  }
   if (!(p.resample_ess_ratio > 0.0 && p.resample_ess_ratio <= 1.0)) return "resample_ess_ratio must be in (0, 1]";
   if (!(p.alpha_slow > 0.0 && p.alpha_slow < p.alpha_fast && p.alpha_fast <= 1.0)) {
     return "need 0 < alpha_slow < alpha_fast <= 1";
@@ -257,9 +262,11 @@ void MonteCarloLocalization::update(const std::vector<Eigen::Vector3f>& points_s
   const double nb = static_cast<double>(beams.size());
   const double scale = std::min(1.0, params_.independent_beams / nb);
   const double best = *std::max_element(ll.begin(), ll.end());
+  const bool global = n > static_cast<std::size_t>(params_.num_particles);
+  const double beta = global ? tempered_scale(ll, best, scale) : scale;
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    particles_[i].weight *= std::exp(scale * (ll[i] - best));
+    particles_[i].weight *= std::exp(beta * (ll[i] - best));
     total += particles_[i].weight;
   }
   if (!(total > 0.0)) {
@@ -291,12 +298,47 @@ void MonteCarloLocalization::update(const std::vector<Eigen::Vector3f>& points_s
     pending_local_ = std::min(0.5, 1.0 - ratio);
   }
   const double ess = 1.0 / sq;
-  if (ess < params_.resample_ess_ratio * static_cast<double>(n)) resample(n);
+  if (ess < params_.resample_ess_ratio * static_cast<double>(n)) {
+    resample(n);
+    if (global) roughen();
+  }
   // A converged global cloud needs only the tracking count; halving keeps a second basin alive
   // for a few more scans.
   const auto tracking = static_cast<std::size_t>(params_.num_particles);
   if (particles_.size() > tracking && estimate().converged) {
     resample(std::max(tracking, particles_.size() / 2));
+  }
+}
+
+double MonteCarloLocalization::tempered_scale(const std::vector<double>& ll, double best, double scale) const {
+  const double target = params_.global_min_ess * static_cast<double>(ll.size());
+  // Effective particles (sum w)^2 / sum w^2 after weighting by exp(beta (ll - best)); it falls
+  // as beta grows, so bisection finds the largest beta that keeps `target` of them.
+  const auto ess_at = [&](double beta) {
+    double s1 = 0.0, s2 = 0.0;
+    for (std::size_t i = 0; i < ll.size(); ++i) {
+      const double w = particles_[i].weight * std::exp(beta * (ll[i] - best));
+      s1 += w;
+      s2 += w * w;
+    }
+    return s2 > 0.0 ? s1 * s1 / s2 : 0.0;
+  };
+  if (target <= 0.0 || ess_at(scale) >= target) return scale;
+  double lo = 0.0, hi = scale;
+  for (int k = 0; k < 30; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (ess_at(mid) >= target ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+void MonteCarloLocalization::roughen() {
+  if (params_.roughen_xy <= 0.0 && params_.roughen_yaw <= 0.0) return;
+  std::normal_distribution<double> n(0.0, 1.0);
+  for (Particle& p : particles_) {
+    p.x += params_.roughen_xy * n(rng_);
+    p.y += params_.roughen_xy * n(rng_);
+    p.yaw = wrap(p.yaw + params_.roughen_yaw * n(rng_));
   }
 }
 

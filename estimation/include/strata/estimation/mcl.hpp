@@ -57,6 +57,18 @@ struct MclParams {
   /// The same while the cloud is larger than num_particles (global search): a wider likelihood
   /// lets the cloud drift into the right basin instead of settling in a nearby wrong one.
   double sigma_hit_global = 0.15;
+  /// While the cloud is global, an update takes only as much of a scan's evidence as leaves
+  /// this share of the particles effective (adaptive tempering; the rest of the evidence comes
+  /// with the next scans). 20,000 uniform particles lie some decimetres and degrees apart, so
+  /// the one that happens to fall next to a pose fitting the scan (in a room alike under a
+  /// half turn, as often the wrong one as the right one) otherwise takes the whole cloud at the
+  /// first update. 0: off.
+  double global_min_ess = 0.1;
+  /// Jitter of a global cloud's particles when it is resampled [m, rad] (roughening): the copies
+  /// of a basin's best particles spread over the basin and find its best pose, where bare copies
+  /// stay where the uniform draw put them (a few decimetres off) for as long as the robot
+  /// moves too little to spread them. 0: off.
+  double roughen_xy = 0.05, roughen_yaw = 0.03;
   double outlier_probability = 0.1; ///< Floor of the per-beam likelihood (unmodelled objects).
   /// Beams count as this many independent ones (laser beams are correlated); the log-likelihood
   /// is scaled by independent_beams / beams used.
@@ -142,6 +154,10 @@ class MonteCarloLocalization final : public mapping::MapLayer {
                         const Eigen::Isometry3d& T_base_sensor, double sigma) const;
   Particle random_particle();
   void resample(std::size_t count);
+  // The share of a scan's scaled log-likelihood (`scale`, at most) a global update applies
+  // (MclParams::global_min_ess); `best` = max of `ll`.
+  double tempered_scale(const std::vector<double>& ll, double best, double scale) const;
+  void roughen();  // MclParams::roughen_xy / roughen_yaw
   void inject_pending();
   void refresh_cell(mapping::CellIndex c);
   const std::vector<Eigen::Vector3f>& flat_candidates();
