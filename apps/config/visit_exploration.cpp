@@ -72,6 +72,8 @@ void visit(Visitor& v, exploration::LoopParams& p) {
   v.value("max_scans", p.max_scans);
   v.value("max_decisions", p.max_decisions);
   v.value("useless_gain_ratio", p.useless_gain_ratio);
+  v.value("max_stalls", p.max_stalls);
+  v.value("min_progress", p.min_progress);
   v.value("blocked_radius", p.blocked_radius);
   v.value("failed_radius", p.failed_radius);
   v.value("max_failures_per_decision", p.max_failures_per_decision);

@@ -232,13 +232,9 @@ bool Explorer::Impl::drive(Goal& goal) {
   std::size_t next = 1;  // waypoint driven to
   const double piece = 0.5;
   const double localize_every = params.loop.localize_interval;
-  // The way left must get shorter from scan to scan. A replanned route that leads back to where
-  // the robot scanned before (a time-bounded OMPL query's detour to a place where it can turn,
-  // short enough to pass as no detour) comes back after every scan: seen as 132 scans at one
-  // place on indoor.sdf with 4 m between scans. After kMaxStalls scans without progress the
-  // viewpoint counts as failed and the loop chooses anew.
-  constexpr int kMaxStalls = 2;
-  constexpr double kMinProgress = 0.5;  // [m]
+  // The way left must get shorter from scan to scan (LoopParams::max_stalls): a replanned
+  // route back to where the robot scanned before (a time-bounded OMPL query's detour to a place
+  // where it can turn, short enough to pass as no detour) would come back after every scan.
   double best_left = polyline_length(goal.waypoints);
   int stalls = 0;
   while (next < goal.waypoints.size()) {
@@ -312,10 +308,10 @@ bool Explorer::Impl::drive(Goal& goal) {
         goal.waypoints = r.plan.waypoints;
         next = 1;
         const double way_left = polyline_length(goal.waypoints);
-        if (way_left < best_left - kMinProgress) {
+        if (way_left < best_left - params.loop.min_progress) {
           best_left = way_left;
           stalls = 0;
-        } else if (++stalls >= kMaxStalls) {
+        } else if (params.loop.max_stalls > 0 && ++stalls >= params.loop.max_stalls) {
           ++result.stalled_goals;
           failed.push_back(goal.viewpoint);
           keep = false;

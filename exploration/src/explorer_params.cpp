@@ -18,6 +18,9 @@ std::string validate(const LoopParams& p) {
     return "max_decisions must be >= 0, got " + std::to_string(p.max_decisions);
   if (!(p.useless_gain_ratio >= 0.0 && p.useless_gain_ratio <= 1.0))
     return "useless_gain_ratio must be in [0, 1]";
+  if (p.max_stalls < 0) return "max_stalls must be >= 0 (0: off)";
+  if (!(p.min_progress >= 0.0) || !std::isfinite(p.min_progress))
+    return "min_progress must be finite and >= 0";
   if (!(p.blocked_radius >= 0.0) || !std::isfinite(p.blocked_radius))
     return "blocked_radius must be finite and >= 0";
   if (!(p.failed_radius >= 0.0) || !std::isfinite(p.failed_radius))

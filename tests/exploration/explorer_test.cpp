@@ -229,8 +229,16 @@ TEST(Explorer, GivesUpAViewpointTheWayToWhichDoesNotGetShorter) {
   for (std::size_t i = 1; i < chosen.size(); ++i) {
     EXPECT_GT((chosen[i] - chosen[i - 1]).head<2>().norm(), p.loop.failed_radius - 1e-6);
   }
-  // At most kMaxStalls + 1 scans per viewpoint on the way: two that made no progress.
-  EXPECT_LE(r.scans, 1 + 3 * r.decisions);
+  // At most loop.max_stalls + 1 scans per viewpoint on the way: two that made no progress.
+  EXPECT_LE(r.scans, 1 + (p.loop.max_stalls + 1) * r.decisions);
+
+  // With the rule off (max_stalls 0) the robot scans in place on the way to the first one.
+  p.loop.max_stalls = 0;
+  StallingRobot stuck(t.robot, 2);
+  const ExplorationResult off = Explorer(stuck, p).run();
+  EXPECT_EQ(off.terminated_reason, "max scans");
+  EXPECT_EQ(off.stalled_goals, 0);
+  EXPECT_LE(off.decisions, 2);
 }
 
 TEST(Explorer, RejectsInvalidParameters) {

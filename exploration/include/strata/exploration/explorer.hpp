@@ -38,6 +38,12 @@ struct LoopParams {
   /// A viewpoint is dropped on the way when a scan leaves it less than this share of the gain
   /// it had when chosen ("useless"); the loop then chooses anew.
   double useless_gain_ratio = 0.2;
+  /// The way left to a viewpoint must get shorter by `min_progress` [m] from scan to scan; after
+  /// `max_stalls` scans on the way without it the viewpoint counts as failed and the loop
+  /// chooses anew (a replanned route leading back where the robot scanned before comes back
+  /// after every scan: 132 scans at one place on indoor.sdf with 4 m between scans). 0: off.
+  int max_stalls = 2;
+  double min_progress = 0.5;
   /// Candidates closer than this to a place the robot scanned from are left out of later
   /// decisions [m]: a second scan there would see what the first saw.
   double blocked_radius = 0.3;
