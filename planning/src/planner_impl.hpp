@@ -67,6 +67,12 @@ struct MlsPlanner::Impl {
   /// place where they pass), so that with the simplification margin set the roadmap's own
   /// waypoints keep it too where there is room.
   void keep_off(og::PathGeometric& path) const;
+  /// Waypoint i of `states` moved `step` [m] along direction d of kMoveDirections, onto the
+  /// patch nearest its level: the cost of its two segments when that is below `bound` and the
+  /// moved waypoint and both segments pass the checks (`trial` then holds it), else nullopt.
+  static constexpr int kMoveDirections = 8;
+  std::optional<double> moved_waypoint(const std::vector<ob::State*>& states, std::size_t i,
+                                       double step, int d, double bound, ob::State* trial) const;
   /// Waypoints snapped to the patch tops the walk stands on, with the path's cost and length.
   void describe(const og::PathGeometric& path, PlanResult& r) const;
 };

@@ -4,6 +4,7 @@
 #include <strata/planning/mls_planner.hpp>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -55,11 +56,28 @@ void MlsPlanner::Impl::shorten(og::PathGeometric& path) const {
   path = shorter;
 }
 
+std::optional<double> MlsPlanner::Impl::moved_waypoint(const std::vector<ob::State*>& states,
+                                                       std::size_t i, double step, int d,
+                                                       double bound, ob::State* trial) const {
+  const SurfaceState w = read_state(states[i]);
+  const double a = 2.0 * M_PI * d / kMoveDirections;
+  const double x = w.x + step * std::cos(a), y = w.y + step * std::sin(a);
+  const auto ref = patch_near(surface, x, y, w.z);
+  if (!ref) return std::nullopt;
+  detail::write_state(trial, {x, y, w.yaw, map.patches(ref->cell)[ref->index].mean});
+  const double c = motion_cost(states[i - 1], trial) + motion_cost(trial, states[i + 1]);
+  // The cost first: it rules out most moves cheaply.
+  if (c >= bound || !si->isValid(trial) || !si->checkMotion(states[i - 1], trial) ||
+      !si->checkMotion(trial, states[i + 1])) {
+    return std::nullopt;
+  }
+  return c;
+}
+
 void MlsPlanner::Impl::refine(og::PathGeometric& path) const {
   std::vector<ob::State*>& states = path.getStates();
   if (states.size() < 3) return;
   ob::State* trial = si->allocState();
-  constexpr int kDirections = 8;
   // Moves each waypoint between the ends where that makes its two segments cheaper and both stay
   // valid, in shrinking steps: the roadmap's vertices lie where they were sampled, not where the
   // cheapest path bends.
@@ -68,20 +86,10 @@ void MlsPlanner::Impl::refine(og::PathGeometric& path) const {
       bool moved = false;
       for (std::size_t i = 1; i + 1 < states.size(); ++i) {
         double best = motion_cost(states[i - 1], states[i]) + motion_cost(states[i], states[i + 1]);
-        for (int d = 0; d < kDirections; ++d) {
-          const SurfaceState w = read_state(states[i]);
-          const double a = 2.0 * M_PI * d / kDirections;
-          detail::write_state(trial, {w.x + step * std::cos(a), w.y + step * std::sin(a), w.yaw, w.z});
-          const auto ref = patch_near(surface, read_state(trial).x, read_state(trial).y, w.z);
-          if (!ref) continue;
-          detail::write_state(trial, {w.x + step * std::cos(a), w.y + step * std::sin(a), w.yaw,
-                                      map.patches(ref->cell)[ref->index].mean});
-          const double c = motion_cost(states[i - 1], trial) + motion_cost(trial, states[i + 1]);
-          if (c >= best - 1e-9 || !si->isValid(trial) || !si->checkMotion(states[i - 1], trial) ||
-              !si->checkMotion(trial, states[i + 1])) {
-            continue;
-          }
-          best = c;
+        for (int d = 0; d < kMoveDirections; ++d) {
+          const auto c = moved_waypoint(states, i, step, d, best - 1e-9, trial);
+          if (!c) continue;
+          best = *c;
           si->copyState(states[i], trial);
           moved = true;
         }
@@ -96,35 +104,25 @@ void MlsPlanner::Impl::keep_off(og::PathGeometric& path) const {
   std::vector<ob::State*>& states = path.getStates();
   if (states.size() < 3) return;
   ob::State* trial = si->allocState();
-  constexpr int kDirections = 8;
+  ob::State* chosen = si->allocState();
   for (std::size_t i = 1; i + 1 < states.size(); ++i) {
     if (si->isValid(states[i]) && si->checkMotion(states[i - 1], states[i]) &&
         si->checkMotion(states[i], states[i + 1])) {
       continue;
     }
     double best = INFINITY;
-    ob::State* chosen = si->allocState();
     for (const double step : {0.1, 0.2, 0.3}) {
-      for (int d = 0; d < kDirections; ++d) {
-        const SurfaceState w = read_state(states[i]);
-        const double a = 2.0 * M_PI * d / kDirections;
-        const double x = w.x + step * std::cos(a), y = w.y + step * std::sin(a);
-        const auto ref = patch_near(surface, x, y, w.z);
-        if (!ref) continue;
-        detail::write_state(trial, {x, y, w.yaw, map.patches(ref->cell)[ref->index].mean});
-        const double c = motion_cost(states[i - 1], trial) + motion_cost(trial, states[i + 1]);
-        if (c >= best || !si->isValid(trial) || !si->checkMotion(states[i - 1], trial) ||
-            !si->checkMotion(trial, states[i + 1])) {
-          continue;
-        }
-        best = c;
+      for (int d = 0; d < kMoveDirections; ++d) {
+        const auto c = moved_waypoint(states, i, step, d, best, trial);
+        if (!c) continue;
+        best = *c;
         si->copyState(chosen, trial);
       }
       if (std::isfinite(best)) break;  // the nearest ring that has room
     }
     if (std::isfinite(best)) si->copyState(states[i], chosen);
-    si->freeState(chosen);
   }
+  si->freeState(chosen);
   si->freeState(trial);
 }
 
