@@ -127,10 +127,12 @@ bool Explorer::Impl::back_out() {
       const Eigen::Vector3d p = from - s * dir;
       if (!planner->can_stand(T_map_odom * p + down, yaw, true)) continue;
       route.push_back(p);
+      double since_localize = 0.0;
       for (std::size_t k = 1; k < route.size(); ++k) {
         const robot::FollowResult f =
             robot.follow_segment(route[k].head<2>(), robot::Direction::backward);
         result.distance += f.distance;
+        since_localize += f.distance;
         track_odometry();
         if (f.reason == robot::StopReason::fall) {
           ++result.falls;
@@ -143,6 +145,12 @@ bool Explorer::Impl::back_out() {
           return false;
         }
         if (f.reason != robot::StopReason::reached) return false;  // too steep: stays there
+        // As on the way to a viewpoint (the route is in the odometry frame, which this leaves).
+        const double every = params.loop.localize_interval;
+        if (every > 0.0 && since_localize >= every - 1e-6) {
+          localize();
+          since_localize = 0.0;
+        }
       }
       ++result.back_outs;
       return true;
