@@ -235,8 +235,7 @@ bool Explorer::Impl::drive(Goal& goal) {
   // The way left must get shorter from scan to scan (LoopParams::max_stalls): a replanned
   // route back to where the robot scanned before (a time-bounded OMPL query's detour to a place
   // where it can turn, short enough to pass as no detour) would come back after every scan.
-  double best_left = polyline_length(goal.waypoints);
-  int stalls = 0;
+  Progress progress{polyline_length(goal.waypoints), 0};
   while (next < goal.waypoints.size()) {
     if (stop_requested && stop_requested()) {
       interrupted = true;
@@ -291,35 +290,34 @@ bool Explorer::Impl::drive(Goal& goal) {
     scan(false);
     since_scan = 0.0;
     const auto t0 = Clock::now();
-    // The path from here on, re-validated against the map the scan changed.
-    std::vector<Eigen::Vector3d> rest{ground_point(T_map_base())};
-    rest.insert(rest.end(), goal.waypoints.begin() + static_cast<std::ptrdiff_t>(next),
-                goal.waypoints.end());
-    bool keep = still_useful(goal);
-    if (keep) {
-      const planning::Revalidation r = goal.planner->revalidate(rest, yaw_of(T_map_base()));
-      if (r.replanned) ++result.replans;
-      keep = r.plan.status == planning::PlanStatus::exact;
-      // A replanned detour: deciding anew plans along the Dijkstra's path instead.
-      if (keep && r.replanned &&
-          r.plan.length > kDetourFactor * polyline_length(rest) + kDetourSlack)
-        keep = false;
-      if (keep) {
-        goal.waypoints = r.plan.waypoints;
-        next = 1;
-        const double way_left = polyline_length(goal.waypoints);
-        if (way_left < best_left - params.loop.min_progress) {
-          best_left = way_left;
-          stalls = 0;
-        } else if (params.loop.max_stalls > 0 && ++stalls >= params.loop.max_stalls) {
-          ++result.stalled_goals;
-          failed.push_back(goal.viewpoint);
-          keep = false;
-        }
-      }
-    }
+    const bool keep = keep_after_scan(goal, next, progress);
     result.compute_seconds += seconds_since(t0);
     if (!keep) return false;  // choose anew
+  }
+  return true;
+}
+
+bool Explorer::Impl::keep_after_scan(Goal& goal, std::size_t& next, Progress& progress) {
+  if (!still_useful(goal)) return false;
+  // The path from here on, re-validated against the map the scan changed.
+  std::vector<Eigen::Vector3d> rest{ground_point(T_map_base())};
+  rest.insert(rest.end(), goal.waypoints.begin() + static_cast<std::ptrdiff_t>(next),
+              goal.waypoints.end());
+  const planning::Revalidation r = goal.planner->revalidate(rest, yaw_of(T_map_base()));
+  if (r.replanned) ++result.replans;
+  if (r.plan.status != planning::PlanStatus::exact) return false;
+  // A replanned detour: deciding anew plans along the Dijkstra's path instead.
+  if (r.replanned && r.plan.length > kDetourFactor * polyline_length(rest) + kDetourSlack) return false;
+  goal.waypoints = r.plan.waypoints;
+  next = 1;
+  const double way_left = polyline_length(goal.waypoints);
+  if (way_left < progress.best_left - params.loop.min_progress) {
+    progress.best_left = way_left;
+    progress.stalls = 0;
+  } else if (params.loop.max_stalls > 0 && ++progress.stalls >= params.loop.max_stalls) {
+    ++result.stalled_goals;
+    failed.push_back(goal.viewpoint);
+    return false;
   }
   return true;
 }

@@ -94,6 +94,16 @@ struct Explorer::Impl {
                                bool unchecked_turn);
   // Drives to the goal, scanning on the way; true when it got there.
   bool drive(Goal& goal);
+  // The way left to a goal, shortest so far, and the scans since it last got shorter.
+  struct Progress {
+    double best_left = 0.0;
+    int stalls = 0;
+  };
+  // After a scan on the way to `goal` (waypoint `next` ahead): whether to go on. Re-validates
+  // (and may replan) the rest of the path against the changed map, setting goal.waypoints and
+  // next; false when the goal became useless or unreachable, its replan a detour, or the way
+  // left stopped getting shorter (LoopParams::max_stalls).
+  bool keep_after_scan(Goal& goal, std::size_t& next, Progress& progress);
   bool back_out();
   bool scan_due(double since_scan) const;
   bool still_useful(const Goal& goal);
