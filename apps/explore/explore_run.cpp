@@ -105,9 +105,6 @@ void tie_explore_config(const config::StackConfig& before, config::StackConfig& 
       t->robot_height = f.robot_height;
     }
   }
-  if (const std::string problem = mapping::validate(c.pipeline.traversability); !problem.empty()) {
-    throw config::ConfigError(source + ": planner.footprint gives traversability " + problem);
-  }
   // As params_for(): MCL refreshes its candidate patches as far as a change moves traversability.
   c.pipeline.mcl.update_margin_cells =
       std::max(c.pipeline.mcl.update_margin_cells,
