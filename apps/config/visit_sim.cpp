@@ -18,6 +18,7 @@ void visit(Visitor& v, sim::OdometryNoise& p) {
   v.value("translation", p.translation);
   v.value("yaw_per_metre", p.yaw_per_metre);
   v.value("yaw_per_turn", p.yaw_per_turn);
+  v.value("persistent", p.persistent);
 }
 
 void visit(Visitor& v, sim::LidarParams& p) {

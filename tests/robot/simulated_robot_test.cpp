@@ -209,6 +209,36 @@ TEST(SimulatedRobot, OdometryDriftMatchesTheConfiguredNoise) {
   EXPECT_LT((T_true.translation() - exact.odometry().translation()).norm(), 1e-6);
 }
 
+// Heading error of the true pose against odometry's, after driving to x = 4 m in `pieces`
+// straight segments with noise of 1 degree per metre and nothing else.
+double heading_error_after_pieces(const RayCaster& rc, int pieces, bool persistent) {
+  SimRobotParams p;
+  p.odometry = {0.0, 1.0 * M_PI / 180.0, 0.0, persistent};
+  p.seed = 5;
+  p.step = 0.05;
+  SimulatedRobot r(rc, pioneer(), 0, 0, 0, p);
+  for (int i = 1; i <= pieces; ++i) {
+    EXPECT_EQ(r.follow_segment({4.0 * i / pieces, 0.0}).reason, robot::StopReason::reached);
+  }
+  const Eigen::Isometry3d T_true =
+      r.T_world_odom_for_evaluation().inverse() * r.true_pose_for_evaluation();
+  const Eigen::Matrix3d R = r.odometry().linear().transpose() * T_true.linear();
+  return std::atan2(R(1, 0), R(0, 0));
+}
+
+TEST(SimulatedRobot, PersistentDriftIsNotResetByStopping) {
+  const auto dir = test::temp_dir("simrobot");
+  const RayCaster rc(load_world(
+      test::write_world(dir, "flat.sdf", test::aabb_model("ground", -10, -10, -0.2, 10, 10, 0))));
+  // A miscalibrated robot drifts the same whether it stops every metre or not...
+  const double once = heading_error_after_pieces(rc, 1, true);
+  EXPECT_GT(std::abs(once), 1e-4);
+  EXPECT_NEAR(heading_error_after_pieces(rc, 4, true), once, 1e-9);
+  // ...while per-motion drift draws anew at every start: four pieces do not repeat one's error
+  // (heading error std-dev 2 degrees over 4 m once, 1 degree as four independent metres).
+  EXPECT_GT(std::abs(heading_error_after_pieces(rc, 4, false) - once), 1e-4);
+}
+
 TEST(SimulatedRobot, ARobotOfAnotherShapeDrivesAndScans) {
   const auto dir = test::temp_dir("simrobot");
   const RayCaster rc(load_world(ramp_world(dir, 10.0 * M_PI / 180.0)));

@@ -237,6 +237,7 @@ std::optional<SimulatedRobot::Stop> SimulatedRobot::drive_step(double ds, double
 }
 
 SimulatedRobot::Drift SimulatedRobot::draw_drift() {
+  if (params_.odometry.persistent && persistent_drift_) return *persistent_drift_;
   // Always three draws in this order, so that a seed gives the same drift to a segment and to a
   // velocity-controlled motion.
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -244,6 +245,7 @@ SimulatedRobot::Drift SimulatedRobot::draw_drift() {
   d.e_dist = params_.odometry.translation * normal(rng_);
   d.e_yaw_rate = params_.odometry.yaw_per_metre * normal(rng_);
   d.e_turn = params_.odometry.yaw_per_turn * normal(rng_);
+  if (params_.odometry.persistent) persistent_drift_ = d;
   return d;
 }
 

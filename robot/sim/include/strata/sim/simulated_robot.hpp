@@ -22,6 +22,11 @@ struct OdometryNoise {
   double translation = 0.02;                  ///< Relative distance error (std dev) [m/m].
   double yaw_per_metre = 1.0 * M_PI / 180.0;  ///< Heading drift (std dev) [rad/m].
   double yaw_per_turn = 0.0;                  ///< Relative error of in-place turns [rad/rad].
+  /// false: each motion (a segment, or a velocity-controlled motion from standstill) draws its
+  /// own errors, as wheel slip would; a robot that stops often then averages its drift out.
+  /// true: the errors are drawn once and every motion of the run carries them, as a wrong
+  /// wheel radius or wheel base would: heading drift that stopping does not reset.
+  bool persistent = false;
 };
 
 struct SimRobotParams {
@@ -117,6 +122,8 @@ class SimulatedRobot final : public robot::Robot {
   std::uint64_t scans_ = 0;
   // Velocity control: the drift of the current motion; none while standing still.
   std::optional<Drift> motion_;
+  // OdometryNoise::persistent: the run's one drift, once drawn.
+  std::optional<Drift> persistent_drift_;
 };
 
 }  // namespace strata::sim
