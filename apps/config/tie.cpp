@@ -17,11 +17,14 @@ std::vector<std::string> lines_of(const std::string& text) {
 std::string key_of(const std::string& line) {
   const auto begin = line.find_first_not_of(' ');
   const auto colon = line.find(':');
-  return begin == std::string::npos || colon == std::string::npos ? line : line.substr(begin, colon - begin);
+  return begin == std::string::npos || colon == std::string::npos
+             ? line
+             : line.substr(begin, colon - begin);
 }
 std::string value_of(const std::string& line) {
   const auto colon = line.find(':');
-  return colon == std::string::npos || colon + 2 > line.size() ? std::string() : line.substr(colon + 2);
+  return colon == std::string::npos || colon + 2 > line.size() ? std::string()
+                                                               : line.substr(colon + 2);
 }
 
 }  // namespace
@@ -39,8 +42,8 @@ std::string tied_yaml(const std::string& a, const std::string& a_before, const s
     const bool a_changed = la[i] != la0[i], b_changed = lb[i] != lb0[i];
     if (a_changed && b_changed && la[i] != lb[i]) {
       const std::string key = key_of(la[i]);
-      throw ConfigError(source + ": " + a_key + "." + key + " = " + value_of(la[i]) + " and " + b_key +
-                        "." + key + " = " + value_of(lb[i]) +
+      throw ConfigError(source + ": " + a_key + "." + key + " = " + value_of(la[i]) + " and " +
+                        b_key + "." + key + " = " + value_of(lb[i]) +
                         " differ, but they are one value here; set one of them");
     }
     merged += (b_changed ? lb[i] : la[i]) + "\n";

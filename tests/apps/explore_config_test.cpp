@@ -71,13 +71,15 @@ TEST(ExploreConfig, EitherSectionSetsTheOneTraversabilityAndCost) {
   EXPECT_EQ(c.planner.cost.penalty_weight, 2.5);
   // The same value in both is no conflict.
   const config::StackConfig same = config_with(
-      "pipeline:\n  traversability: {max_step: 0.12}\nplanner:\n  traversability: {max_step: 0.12}\n");
+      "pipeline:\n  traversability: {max_step: 0.12}\nplanner:\n  traversability: {max_step: "
+      "0.12}\n");
   EXPECT_EQ(same.pipeline.traversability.max_step, 0.12);
   EXPECT_EQ(same.planner.traversability.max_step, 0.12);
 }
 
 TEST(ExploreConfig, AWiderFootprintWidensTheTraversabilityItDidNotSet) {
-  const config::StackConfig c = config_with("planner:\n  footprint: {width: 0.7, robot_height: 0.8}\n");
+  const config::StackConfig c =
+      config_with("planner:\n  footprint: {width: 0.7, robot_height: 0.8}\n");
   expect_one_traversability(c);
   EXPECT_DOUBLE_EQ(c.pipeline.traversability.robot_radius, 0.35);
   EXPECT_DOUBLE_EQ(c.planner.traversability.robot_height, 0.8);
@@ -85,21 +87,22 @@ TEST(ExploreConfig, AWiderFootprintWidensTheTraversabilityItDidNotSet) {
   EXPECT_GE(c.pipeline.mcl.update_margin_cells,
             mapping::change_reach(c.pipeline.traversability, c.pipeline.map.resolution));
   // A radius the file sets itself stays (a margin beyond half the width, say).
-  const config::StackConfig own = config_with(
-      "planner:\n  footprint: {width: 0.7}\n  traversability: {robot_radius: 0.4}\n");
+  const config::StackConfig own =
+      config_with("planner:\n  footprint: {width: 0.7}\n  traversability: {robot_radius: 0.4}\n");
   expect_one_traversability(own);
   EXPECT_EQ(own.pipeline.traversability.robot_radius, 0.4);
 }
 
 TEST(ExploreConfig, TwoValuesForOneAreAnErrorNamingBothKeys) {
   const std::string e = error_with(
-      "pipeline:\n  traversability: {max_step: 0.15}\nplanner:\n  traversability: {max_step: 0.2}\n");
+      "pipeline:\n  traversability: {max_step: 0.15}\nplanner:\n  traversability: {max_step: "
+      "0.2}\n");
   test::expect_one_line_with(e, "cfg.yaml");
   test::expect_one_line_with(e, "planner.traversability.max_step = 0.2");
   test::expect_one_line_with(e, "pipeline.traversability.max_step = 0.15");
-  test::expect_one_line_with(
-      error_with("planner:\n  cost: {max_step: 0.2}\nexploration:\n  travel:\n    cost: {max_step: 0.3}\n"),
-      "exploration.travel.cost.max_step = 0.3");
+  test::expect_one_line_with(error_with("planner:\n  cost: {max_step: 0.2}\nexploration:\n  "
+                                        "travel:\n    cost: {max_step: 0.3}\n"),
+                             "exploration.travel.cost.max_step = 0.3");
 }
 
 }  // namespace
