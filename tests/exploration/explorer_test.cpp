@@ -115,6 +115,32 @@ TEST(Explorer, ExploresTwoRoomsByItselfWithNoisyOdometryAndStaysLocalized) {
   EXPECT_TRUE(east);
 }
 
+// A miscalibrated base: 2 % of distance and 2 degrees of heading per metre, the same on every
+// motion (sim.robot.odometry.persistent), so that stopping every half metre to localize does not
+// average it out. The estimate stays within 0.1 m where odometry alone ends far off.
+TEST(Explorer, StaysLocalizedWhenOdometryDriftsTheSameWayAllRun) {
+  sim::SimRobotParams rp;
+  rp.odometry = {0.02, 2.0 * M_PI / 180.0, 0.0, true};
+  rp.seed = 3;
+  Trial t(world_path("explore_persistent", two_rooms_models()),
+          robot::load_robot_model(strata::test::pioneer_urdf()), -1.0, 0.0, 0.0, rp);
+  Explorer explorer(t.robot, t.params());
+  std::vector<Eigen::Isometry3d> truth, odometry;
+  explorer.on_scan = [&](const ScanEvent&) {
+    truth.push_back(t.robot.true_pose_for_evaluation());
+    odometry.push_back(t.robot.T_world_odom_for_evaluation() * t.robot.odometry());
+  };
+  const ExplorationResult r = explorer.run();
+  EXPECT_EQ(r.terminated_reason, "no candidates") << r.detail;
+  EXPECT_EQ(r.falls, 0);
+  EXPECT_EQ(r.collisions, 0);
+  EXPECT_GE(t.coverage(explorer), 0.95);
+  EXPECT_LT(t.ape(explorer, truth), 0.1);
+  ASSERT_FALSE(truth.empty());
+  const double odometry_off = (odometry.back().translation() - truth.back().translation()).norm();
+  EXPECT_GT(odometry_off, 0.2) << "the drift this test is about did not show";
+}
+
 TEST(Explorer, GoesWithoutTheClearanceWhereTheClearanceLeavesNoWay) {
   // The footprint with its clearance (0.49 + 2 x 0.4 m) does not fit through the 1.2 m door;
   // the bare one does, and the east room gets explored through it.
