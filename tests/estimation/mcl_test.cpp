@@ -134,10 +134,10 @@ TEST_F(MclRoom, TracksALoopWithDriftingOdometry) {
 
 // The room looks alike under a half turn (walls, and a table there where a gallery is here):
 // one scan of the sparse pattern tells the two apart by little. Over six seeds of the filter,
-// most must find the truth within ten scans (before the global update was tempered and its
-// cloud roughened, one of the six did: the particle that fell nearest a fitting pose, the
-// mirrored one as often as not, took the whole cloud at the first scan, and copies of a pose
-// some decimetres off stayed there).
+// most must find the truth within ten scans (5 do; before the global update was tempered and
+// its cloud roughened, 2 did: the particle that fell nearest a fitting pose, often the mirrored
+// one, took the whole cloud at the first scan, and copies of a pose some decimetres off stayed
+// there).
 TEST_F(MclRoom, ConvergesGloballyWithinTenScansForMostSeeds) {
   const mapping::TraversabilityMap layer = mapping::compute_traversability(*map_);
   int localized = 0;
