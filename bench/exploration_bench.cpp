@@ -3,7 +3,10 @@
 // 2 cores; the paper: about 25 ms), candidate generation and one whole decision, and the
 // explored / frontier layer's update from a scan's delta against its full recomputation.
 // Prints a table and writes JSON.
-// Usage: exploration_bench [--world FILE] [--robot FILE] [--repeat N] [--json FILE]
+// Usage: exploration_bench [--world FILE] [--robot FILE] [--repeat N] [--json FILE] [--map FILE.mls]
+// --map: the viewpoints' gain on that map instead (the map.mls of a `strata explore` run of
+// indoor.sdf from the origin: the final indoor map); candidates, the decision and the layer
+// need the scans' history and are left out then.
 
 #include <cmath>
 #include <cstdio>
@@ -19,6 +22,7 @@
 #include <strata/exploration/travel_costs.hpp>
 #include <strata/exploration/viewpoint_selector.hpp>
 #include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/map_file.hpp>
 #include <strata/mapping/raycast.hpp>
 #include <strata/mapping/raycast_grid.hpp>
 #include <strata/mapping/traversability.hpp>
@@ -74,13 +78,14 @@ int main(int argc, char** argv) {
       {{"--world", std::string(STRATA_SOURCE_DIR) + "/data/worlds/indoor.sdf"},
        {"--robot", std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"},
        {"--repeat", "20"},
-       {"--json", "exploration_bench.json"}});
+       {"--json", "exploration_bench.json"},
+       {"--map", ""}});
   if (!flags.ok()) {
     std::cerr << flags.usage("exploration_bench") << "\n";
     return 2;
   }
   const std::string world_path = flags.text("--world"), robot_path = flags.text("--robot");
-  const std::string json_path = flags.text("--json");
+  const std::string json_path = flags.text("--json"), map_path = flags.text("--map");
   const int repeat = std::max(1, flags.integer("--repeat"));
   try {
     const sim::RayCaster caster(sim::load_world(world_path));
@@ -95,7 +100,7 @@ int main(int argc, char** argv) {
     const std::size_t sites = sizeof kScanSites / sizeof kScanSites[0];
     exploration::ExplorationLayer layer_before;
     mapping::MapDelta last_delta;
-    for (std::size_t i = 0; i < sites; ++i) {
+    for (std::size_t i = 0; i < sites && map_path.empty(); ++i) {
       sim::LidarParams lp;
       lp.seed = i + 1;
       const data::Scan scan =
@@ -107,15 +112,23 @@ int main(int argc, char** argv) {
       mapping::update_traversability(traversability, map, st.delta);
     }
 
+    if (!map_path.empty()) map = mapping::load_map(map_path);
+
     nlohmann::json report;
     report["world"] = world_path;
     report["robot"] = robot_path;
-    report["scans"] = sites;
+    if (map_path.empty()) {
+      report["scans"] = sites;
+    } else {
+      report["map"] = map_path;
+    }
     report["patches"] = map.patch_count();
     report["cores"] = cores;
     report["repeat"] = repeat;
-    std::printf("strata exploration benchmark: %s, map of %zu scans, %zu patches; %u cores; best of %d\n\n",
-                world_path.c_str(), sites, map.patch_count(), cores, repeat);
+    const std::string what =
+        map_path.empty() ? "map of " + std::to_string(sites) + " scans" : "map " + map_path;
+    std::printf("strata exploration benchmark: %s, %s, %zu patches; %u cores; best of %d\n\n",
+                world_path.c_str(), what.c_str(), map.patch_count(), cores, repeat);
 
     // 1. Information gain of one viewpoint, full pattern, on all cores; mapping::raycast on one
     //    core over the same rays for comparison.
@@ -166,6 +179,12 @@ int main(int argc, char** argv) {
     report["viewpoint_meets_target"] = worst_best <= 0.005;
     std::printf("\none viewpoint, %zu rays: worst best-of-%d %.2f ms (target <= 5 ms: %s); grid built in %.2f ms\n\n",
                 rays.size(), repeat, worst_best * 1e3, worst_best <= 0.005 ? "met" : "NOT met", t_grid.best_s * 1e3);
+
+    if (!map_path.empty()) {
+      data::write_file_atomically(json_path, report.dump(2) + "\n");
+      std::printf("wrote %s\n", json_path.c_str());
+      return 0;
+    }
 
     // 2. Candidates and one whole decision, the robot at the last scan site.
     const Eigen::Isometry3d robot_pose = on_floor(model, kScanSites[sites - 1][0], kScanSites[sites - 1][1]);
