@@ -64,8 +64,8 @@ GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid, const Eigen
         out.unknown = 0;
         return;
       }
-      out.patch = static_cast<std::int32_t>(grid.patch_id(r.hit->cell, r.hit->patch));
-      out.variance = grid.patches(r.hit->cell)[r.hit->patch].variance;
+      out.patch = static_cast<std::int32_t>(r.hit_patch_id);
+      out.variance = r.hit_patch->variance;
       out.var_m = static_cast<float>(noise.variance(r.hit->distance));
     }
   };

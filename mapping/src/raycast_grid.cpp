@@ -390,6 +390,9 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
           }
           if (best_i >= 0) {
             result.hit = RayHit{{ix, iy}, best_i, std::clamp(best, t0, t1)};
+            result.hit_patch = &patches[best_i];
+            result.hit_patch_id = static_cast<std::int64_t>(tile->id_base) +
+                                  tile->first[static_cast<std::size_t>(local)] + best_i;
             result.unknown_cells = unknown;
             result.cells_visited = visited;
             return result;

@@ -58,6 +58,13 @@ TEST(RaycastGrid, GivesExactlyWhatRaycastGives) {
       const RaycastResult want = raycast(map, o, d, p);
       const RaycastResult got = grid.cast(o, d);
       expect_same(got, want, i);
+      if (got.hit) {  // the patch hit, and its dense number, as the grid's lookups give them
+        ASSERT_EQ(got.hit_patch, &map.patches(got.hit->cell)[got.hit->patch]) << i;
+        ASSERT_EQ(got.hit_patch_id, grid.patch_id(got.hit->cell, got.hit->patch)) << i;
+      } else {
+        ASSERT_EQ(got.hit_patch, nullptr) << i;
+        ASSERT_EQ(got.hit_patch_id, -1) << i;
+      }
       hits += want.hit.has_value();
       skipped_above += !want.hit && o.z() > 3.0;
       if (::testing::Test::HasFailure()) return;

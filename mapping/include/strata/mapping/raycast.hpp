@@ -38,6 +38,11 @@ struct RaycastResult {
   std::optional<RayHit> hit;        ///< First patch the ray meets within max_range.
   std::uint32_t unknown_cells = 0;  ///< Cells holding no patch that the ray crossed before it.
   std::uint32_t cells_visited = 0;  ///< Cells the walk stepped through (work done).
+  /// RaycastGrid::cast only, with a hit: the patch hit (valid while the map is unchanged) and its
+  /// dense number RaycastGrid::patch_id(hit->cell, hit->patch); the walk knows both at the hit,
+  /// where looking them up again costs a tenth of a gain evaluation. raycast(): null and -1.
+  const Patch* hit_patch = nullptr;
+  std::int64_t hit_patch_id = -1;
 };
 
 /// Casts a ray from `origin` [m] along `direction` (any length > 0) through the map.
