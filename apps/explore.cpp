@@ -39,7 +39,11 @@ void run(ExploreFlags& f, bool strategy_given, bool alpha_given, bool max_scans_
   if (max_scans_given) o.max_scans = f.max_scans;
   if (f.print_config) {
     resolve_defaults(o);
-    std::cout << config::print_config(explore_config(o, robot::load_robot_model(o.robot)));
+    std::cout << config::print_config(explore_config(o, robot::load_robot_model(o.robot)))
+              << "# explore keeps one traversability and one travel cost: pipeline.traversability\n"
+                 "# and planner.traversability, exploration.travel.cost and planner.cost are one\n"
+                 "# value each (set either); planner.footprint's width and robot_height size the\n"
+                 "# traversability's robot_radius and robot_height unless those are set too.\n";
     return;
   }
   const ExploreRun r = run_explore(o);
