@@ -105,10 +105,7 @@ void tie_explore_config(const config::StackConfig& before, config::StackConfig& 
       t->robot_height = f.robot_height;
     }
   }
-  // As params_for(): MCL refreshes its candidate patches as far as a change moves traversability.
-  c.pipeline.mcl.update_margin_cells =
-      std::max(c.pipeline.mcl.update_margin_cells,
-               mapping::change_reach(c.pipeline.traversability, c.pipeline.map.resolution));
+  exploration::widen_mcl_margin(c.pipeline);
 }
 
 const std::vector<std::string>& explore_outputs() {

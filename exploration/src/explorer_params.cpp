@@ -76,11 +76,14 @@ ExplorerParams params_for(const robot::RobotModel& model, const ExplorerParams& 
     t->robot_height = p.planner.footprint.robot_height;
   }
   p.pipeline.base_height = -model.ground_z();
-  // MCL refreshes its candidate patches as far as a change moves traversability.
-  p.pipeline.mcl.update_margin_cells =
-      std::max(p.pipeline.mcl.update_margin_cells,
-               mapping::change_reach(p.pipeline.traversability, p.pipeline.map.resolution));
+  widen_mcl_margin(p.pipeline);
   return p;
+}
+
+void widen_mcl_margin(estimation::MappingPipelineParams& pipeline) {
+  pipeline.mcl.update_margin_cells =
+      std::max(pipeline.mcl.update_margin_cells,
+               mapping::change_reach(pipeline.traversability, pipeline.map.resolution));
 }
 
 ExplorerParams params_for(const robot::RobotModel& model) {

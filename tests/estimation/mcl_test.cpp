@@ -115,13 +115,11 @@ TEST_F(MclRoom, TracksALoopWithDriftingOdometry) {
   int step = 0;
   for (double leg : legs) {
     for (int k = 0; k < static_cast<int>(leg / 0.25); ++k) {
-      move(0.25, 0.0);
-      mcl.predict(odom_prev_, odom_);
+      drive(0.25, 0.0, mcl);
       mcl.update(scan_at(truth_), mount());
       expect_near_truth(mcl.estimate(), 0.1, 2.0 * kDeg, "step " + std::to_string(++step));
     }
-    move(0.0, M_PI / 2);  // turn on the spot at the corner
-    mcl.predict(odom_prev_, odom_);
+    drive(0.0, M_PI / 2, mcl);  // turn on the spot at the corner
     mcl.update(scan_at(truth_), mount());
     expect_near_truth(mcl.estimate(), 0.1, 2.0 * kDeg, "corner after step " + std::to_string(step));
   }
@@ -166,16 +164,14 @@ TEST_F(MclRoom, RecoversFromKidnapping) {
   MonteCarloLocalization mcl(*map_, &layer);
   mcl.init_gaussian(-1.0, -1.5, 0.0, 0.0, 0.05, 2.0 * kDeg);
   for (int k = 0; k < 5; ++k) {
-    move(0.2, 0.0);
-    mcl.predict(odom_prev_, odom_);
+    drive(0.2, 0.0, mcl);
     mcl.update(scan_at(truth_), mount());
   }
   expect_near_truth(mcl.estimate(), 0.1, 2.0 * kDeg, "before the kidnapping");
   truth_ = planar(3.5, 1.0, 150.0 * kDeg);  // carried away; the odometry knows nothing
   bool detected = false;
   for (int k = 0; k < 15; ++k) {
-    move(0.15, 3.0 * kDeg);
-    mcl.predict(odom_prev_, odom_);
+    drive(0.15, 3.0 * kDeg, mcl);
     mcl.update(scan_at(truth_), mount());
     detected |= mcl.recovering();
   }

@@ -97,6 +97,10 @@ planning::Footprint footprint_of(const robot::RobotModel& model,
 ExplorerParams params_for(const robot::RobotModel& model, const ExplorerParams& base);
 /// The defaults fitted to a robot.
 ExplorerParams params_for(const robot::RobotModel& model);
+/// MCL's update margin (MclParams::update_margin_cells) widened to at least as far as a map
+/// change moves the pipeline's traversability: MCL then refreshes its candidate patches there.
+/// params_for() calls it; so must whoever changes the traversability after it.
+void widen_mcl_margin(estimation::MappingPipelineParams& pipeline);
 
 /// One scan of the run, as reported to the caller.
 struct ScanEvent {
