@@ -1,5 +1,9 @@
 // strata map build: insert scans at their poses into a new MLS map and save it.
 
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/scan_source.hpp>
 #include <strata/data/threedtk_reader.hpp>
@@ -8,11 +12,6 @@
 #include <strata/mapping/map_export.hpp>
 #include <strata/mapping/map_file.hpp>
 #include <strata/mapping/map_stats.hpp>
-
-#include <chrono>
-#include <cstdio>
-#include <memory>
-#include <stdexcept>
 #include <string>
 
 #include "commands.hpp"
@@ -50,8 +49,8 @@ void run_build(const BuildOptions& o) {
     const auto directions = data::tilt_scan_directions(pattern);
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = Eigen::Vector3d(0.0, 0.0, 0.6);
-    synthetic.push_back(data::simulate_scan(data::demo_room_scene(), pose, directions,
-                                            pattern.max_range, 0.01, 7));
+    synthetic.push_back(
+        data::simulate_scan(data::demo_room_scene(), pose, directions, pattern.max_range, 0.01, 7));
     ip.min_range = 0.1;
     ip.max_range = pattern.max_range;
   } else {
@@ -90,9 +89,11 @@ void run_build(const BuildOptions& o) {
   if (!o.png.empty()) mapping::export_height_png(map, o.png);
 
   std::printf("scans: %zu\n", count);
-  std::printf("points inserted: %zu (dropped: %zu non-finite, %zu out of range [%g, %g) m, %zu in full cells)\n",
-              total.inserted, total.dropped_nonfinite, total.dropped_range, ip.min_range,
-              ip.max_range, total.dropped_cell_full);
+  std::printf(
+      "points inserted: %zu (dropped: %zu non-finite, %zu out of range [%g, %g) m, %zu in full "
+      "cells)\n",
+      total.inserted, total.dropped_nonfinite, total.dropped_range, ip.min_range, ip.max_range,
+      total.dropped_cell_full);
   std::printf("patches: %zu\n", map.patch_count());
   std::printf("time: read %.3f s, insert %.4f s (%.1f M points/s)\n", read_s, insert_s,
               insert_s > 0 ? total.inserted / insert_s * 1e-6 : 0.0);
@@ -109,17 +110,21 @@ void add_map_build(CLI::App& map) {
   auto* syn = cmd->add_flag("--synthetic", o->synthetic,
                             "Scan an analytic room with the tilting-laser pattern instead");
   src->excludes(syn);
-  cmd->add_option("--poses", o->poses, "3DTK poses: 'initial' (.pose) or 'frames' (last line of .frames)")
+  cmd->add_option("--poses", o->poses,
+                  "3DTK poses: 'initial' (.pose) or 'frames' (last line of .frames)")
       ->capture_default_str();
-  cmd->add_option("--frames-dir", o->frames_dir, "Folder of the .frames files (default: the scan folder)")
+  cmd->add_option("--frames-dir", o->frames_dir,
+                  "Folder of the .frames files (default: the scan folder)")
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", o->out, "Output map (.mls)")->required();
   cmd->add_option("--ply", o->ply, "Also export a PLY mesh");
   cmd->add_option("--png", o->png, "Also export a top-down height PNG");
   cmd->add_option("--resolution", o->resolution, "Cell size [m]")->capture_default_str();
-  cmd->add_option("--tile-size", o->tile_size, "Cells per tile side (power of two)")->capture_default_str();
+  cmd->add_option("--tile-size", o->tile_size, "Cells per tile side (power of two)")
+      ->capture_default_str();
   cmd->add_option("--min-range", o->min_range, "Drop closer points [m] (3DTK default 0.48)");
-  cmd->add_option("--max-range", o->max_range, "Drop points this far or farther [m] (3DTK default 32.76)");
+  cmd->add_option("--max-range", o->max_range,
+                  "Drop points this far or farther [m] (3DTK default 32.76)");
   cmd->callback([o, src, syn] {
     if (src->count() == 0 && syn->count() == 0) {
       throw std::invalid_argument("map build: give --3dtk DIR or --synthetic");

@@ -1,11 +1,10 @@
 // strata map export: PLY mesh and PNG raster of a saved map.
 
-#include <strata/mapping/map_export.hpp>
-#include <strata/mapping/map_file.hpp>
-
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
+#include <strata/mapping/map_export.hpp>
+#include <strata/mapping/map_file.hpp>
 #include <string>
 
 #include "commands.hpp"

@@ -13,8 +13,9 @@ void visit(Visitor& v, estimation::PreprocessParams& p) {
 
 void visit(Visitor& v, estimation::CoarseParams& p) {
   using estimation::CoarseMethod;
-  v.enumeration("method", p.method,
-                {{CoarseMethod::none, "none"}, {CoarseMethod::icp, "icp"}, {CoarseMethod::gicp, "gicp"}});
+  v.enumeration(
+      "method", p.method,
+      {{CoarseMethod::none, "none"}, {CoarseMethod::icp, "icp"}, {CoarseMethod::gicp, "gicp"}});
   v.value("voxel_size", p.voxel_size);
   v.value("max_correspondence_distance", p.max_correspondence_distance);
   v.value("max_iterations", p.max_iterations);
@@ -26,7 +27,8 @@ void visit(Visitor& v, estimation::RefineParams& p) {
   using estimation::ResidualLoss;
   using estimation::ScanMetric;
   v.enumeration("metric", p.metric,
-                {{ScanMetric::point_to_plane, "point_to_plane"}, {ScanMetric::point_to_point, "point_to_point"}});
+                {{ScanMetric::point_to_plane, "point_to_plane"},
+                 {ScanMetric::point_to_point, "point_to_point"}});
   v.value("max_correspondence_distance", p.max_correspondence_distance);
   v.value("max_iterations", p.max_iterations);
   v.value("solver_iterations", p.solver_iterations);
@@ -86,10 +88,12 @@ void visit(Visitor& v, estimation::MclParams& p) {
 void visit(Visitor& v, estimation::PoseGraphSolveParams& p) {
   using estimation::CostModel;
   using estimation::RobustLoss;
-  v.enumeration("cost", p.cost, {{CostModel::mahalanobis, "mahalanobis"}, {CostModel::chordal, "chordal"}});
+  v.enumeration("cost", p.cost,
+                {{CostModel::mahalanobis, "mahalanobis"}, {CostModel::chordal, "chordal"}});
   v.value("chordal_initialization", p.chordal_initialization);
-  v.enumeration("loop_closure_loss", p.loop_closure_loss,
-                {{RobustLoss::none, "none"}, {RobustLoss::huber, "huber"}, {RobustLoss::cauchy, "cauchy"}});
+  v.enumeration(
+      "loop_closure_loss", p.loop_closure_loss,
+      {{RobustLoss::none, "none"}, {RobustLoss::huber, "huber"}, {RobustLoss::cauchy, "cauchy"}});
   v.value("loss_scale", p.loss_scale);
   v.value("max_iterations", p.max_iterations);
   v.value("function_tolerance", p.function_tolerance);

@@ -23,8 +23,8 @@ namespace detail {
 template <class T, class = void>
 struct has_validate : std::false_type {};
 template <class T>
-struct has_validate<T, std::void_t<decltype(validate(std::declval<const T&>()))>>
-    : std::true_type {};
+struct has_validate<T, std::void_t<decltype(validate(std::declval<const T&>()))>> : std::true_type {
+};
 }  // namespace detail
 
 class Visitor {

@@ -84,9 +84,9 @@ class YamlLoader final : public Visitor {
  private:
   struct Frame {
     YAML::Node node;
-    std::string path;             // "pipeline.loops"; empty at the top
+    std::string path;                // "pipeline.loops"; empty at the top
     std::vector<std::string> known;  // keys the struct has, in order
-    bool present = false;         // the file has this section
+    bool present = false;            // the file has this section
   };
 
   std::string path(const char* key) const {
@@ -142,11 +142,15 @@ class YamlLoader final : public Visitor {
     for (const auto& [full, l] : lines_) {
       if (full.compare(0, prefix.size(), prefix) != 0) continue;
       const std::string rel = full.substr(prefix.size());
-      for (std::size_t at = problem.find(rel); at != std::string::npos; at = problem.find(rel, at + 1)) {
-        const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
+      for (std::size_t at = problem.find(rel); at != std::string::npos;
+           at = problem.find(rel, at + 1)) {
+        const auto word = [](char c) {
+          return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.';
+        };
         const bool starts = at == 0 || !word(problem[at - 1]);
-        const bool ends = at + rel.size() == problem.size() || !word(problem[at + rel.size()]) ||
-                          (problem[at + rel.size()] == '.' && at + rel.size() + 1 == problem.size());
+        const bool ends =
+            at + rel.size() == problem.size() || !word(problem[at + rel.size()]) ||
+            (problem[at + rel.size()] == '.' && at + rel.size() + 1 == problem.size());
         if (starts && ends && rel.size() > best) {
           best = rel.size();
           line = l;

@@ -27,7 +27,8 @@ std::string shortest(T v) {
   }
   // Whole numbers up to 1e15 without an exponent: 40, not 4e+01.
   const double a = std::abs(static_cast<double>(v));
-  if (a >= 1.0 && a < 1e15) digits = std::max(digits, static_cast<int>(std::floor(std::log10(a))) + 1);
+  if (a >= 1.0 && a < 1e15)
+    digits = std::max(digits, static_cast<int>(std::floor(std::log10(a))) + 1);
   std::snprintf(buf, sizeof buf, "%.*g", digits, static_cast<double>(v));
   return buf;
 }

@@ -117,19 +117,18 @@ std::string result_summary_json(const exploration::ExplorationResult& r, std::si
 }
 
 std::string explore_summary_json(const ExploreRun& run) {
-  return result_summary_json(
-      run.result, run.scans.empty() ? 0 : run.scans.back().patches, run.config,
-      [&](nlohmann::json& j) {
-        j["coverage"] = run.coverage;
-        j["reference_patches"] = run.reference_patches;
-        j["map_rmse_m"] = run.map_error.rmse;
-        j["map_error_matched_patches"] = run.map_error.matched;
-        j["wall_seconds"] = run.wall_seconds;
-        j["localization_ape_m"] = run.localization_ape;
-        j["world"] = run.options.world;
-        j["robot"] = run.options.robot;
-        j["seed"] = run.options.seed;
-      });
+  return result_summary_json(run.result, run.scans.empty() ? 0 : run.scans.back().patches,
+                             run.config, [&](nlohmann::json& j) {
+                               j["coverage"] = run.coverage;
+                               j["reference_patches"] = run.reference_patches;
+                               j["map_rmse_m"] = run.map_error.rmse;
+                               j["map_error_matched_patches"] = run.map_error.matched;
+                               j["wall_seconds"] = run.wall_seconds;
+                               j["localization_ape_m"] = run.localization_ape;
+                               j["world"] = run.options.world;
+                               j["robot"] = run.options.robot;
+                               j["seed"] = run.options.seed;
+                             });
 }
 void write_explore_outputs(ExploreRun& run, const exploration::Explorer& explorer) {
   const std::filesystem::path out(run.options.out);

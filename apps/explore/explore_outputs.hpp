@@ -1,9 +1,9 @@
 #pragma once
 /// @file The outputs of `strata explore`, each written atomically, summary.json last.
 
-#include <strata/exploration/explorer.hpp>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <strata/exploration/explorer.hpp>
 #include <string>
 
 #include "explore/explore_run.hpp"
