@@ -195,5 +195,18 @@ TEST(TerrainPose, FollowsARampsHeightAndPitch) {
   EXPECT_FALSE(pose_on_terrain(ramp, 50.0, 1.0, 0.0, 0.0));
 }
 
+TEST(TerrainPose, FollowsARampOfVerticalPatches) {
+  // A plank seen from above and below: each cell one patch spanning its top and underside,
+  // 0.2 m, so vertical. Its tops are the ground the robot stands on.
+  const mapping::MlsMap plank = mapping::test::terrain(0, 40, 0, 20, [](int x, int) {
+    const float top = mapping::test::ramp_height(x, -50, 14.0);
+    return std::vector<mapping::Patch>{mapping::test::wall_patch(top - 0.2f, top)};
+  });
+  const auto T = pose_on_terrain(plank, 2.05, 1.05, 0.0, 1.7);
+  ASSERT_TRUE(T);
+  EXPECT_NEAR(T->translation().z(), mapping::test::ramp_height(20, -50, 14.0), 1e-5);
+  EXPECT_NEAR(std::asin(T->linear()(2, 0)), 14.0 * kDeg, 1e-4);
+}
+
 }  // namespace
 }  // namespace strata::estimation

@@ -4,6 +4,13 @@
 #include <cmath>
 
 namespace strata::estimation {
+namespace {
+
+// A vertical neighbour's top this close to the patch's counts as ground [m]: the robot's step
+// (TraversabilityParams::max_step's default); a 14-degree ramp rises 0.035 m per diagonal cell.
+constexpr float kLevelNeighbour = 0.1f;
+
+}  // namespace
 
 std::optional<mapping::PatchRef> level_at(const mapping::MlsMap& map, double x, double y, double z) {
   const mapping::CellIndex c = map.cell_at(x, y);
@@ -31,9 +38,13 @@ std::optional<Eigen::Isometry3d> pose_on_terrain(const mapping::MlsMap& map, dou
   int used = 1;
   for (const auto& off : mapping::kNeighbourOffsets) {
     const mapping::CellIndex c{ref->cell.x + off[0], ref->cell.y + off[1]};
+    // A wall's or a crate's top is no ground; a vertical patch level with the patch is: a
+    // ramp's plank seen from above and below is a row of vertical patches, and skipping them
+    // left a robot on it level in MCL's eyes, its laser lines pitched 14 degrees off and the
+    // estimate dragged half a metre along the bridge.
     if (const auto i = mapping::neighbour_in(map, p, c)) {
       const mapping::Patch& q = map.patches(c)[*i];
-      if (q.is_vertical()) continue;  // a wall's top is no ground
+      if (q.is_vertical() && std::abs(q.mean - p.mean) > kLevelNeighbour) continue;
       add(off[0] * r, off[1] * r, static_cast<double>(q.mean) - p.mean);
       ++used;
     }
