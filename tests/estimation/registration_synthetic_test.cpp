@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "estimation/registration_helpers.hpp"
+#include "mapping/terrain.hpp"
 
 namespace strata::estimation {
 namespace {
@@ -112,6 +113,41 @@ TEST_F(RoomScans, ScanToMapRecoversAKnownOffset) {
   const test::PoseError e = pose_error(*T_world_b_, r.T_target_source);
   std::printf("  scan to map: %.4f m %.4f deg, inliers %.3f\n", e.translation_m, e.rotation_deg,
               r.inlier_ratio);
+}
+
+// A deck seen from above and below is one vertical patch per cell, [1.3, 1.5] m, beside two
+// walls on the floor along x = 0 and y = 0. A scan of the deck's top and the walls' faces (no
+// floor), registered from 0.1 m too high and a few centimetres and a degree off: the deck's top
+// holds the height (a vertical patch is judged by its top, as traversability judges it), the
+// walls the rest. Measured against the walls alone, nothing would hold the height.
+TEST(RegistrationOnSlabs, TheTopOfAVerticalPatchHoldsTheHeight) {
+  const mapping::MlsMap map = mapping::test::terrain(0, 70, 0, 70, [](int x, int y) {
+    using mapping::test::wall_patch;
+    if (x == 0 || y == 0) return std::vector<mapping::Patch>{wall_patch(0.0f, 3.0f)};
+    if (x < 10 || y < 10) return std::vector<mapping::Patch>{mapping::test::surface_patch(0.0f)};
+    return std::vector<mapping::Patch>{wall_patch(1.3f, 1.5f)};
+  });
+  const Eigen::Vector3f sensor(3.5f, 3.5f, 2.0f);  // the source frame's origin, in the map
+  std::vector<Eigen::Vector3f> scan;
+  for (int i = 12; i < 68; ++i) {
+    for (int j = 12; j < 68; j += 2) {
+      scan.push_back(Eigen::Vector3f(0.1f * i + 0.03f, 0.1f * j + 0.07f, 1.5f) - sensor);
+    }
+  }
+  for (int i = 3; i < 68; i += 2) {
+    for (float z = 0.3f; z < 2.9f; z += 0.1f) {
+      scan.push_back(Eigen::Vector3f(0.05f, 0.1f * i + 0.05f, z) - sensor);  // the wall at x = 0...
+      scan.push_back(Eigen::Vector3f(0.1f * i + 0.05f, 0.05f, z) - sensor);  // ...and at y = 0
+    }
+  }
+  const Eigen::Isometry3d truth(Eigen::Translation3d(sensor.cast<double>()));
+  const RegistrationResult r =
+      register_scan_to_map(scan, map, truth * make_pose(0.04, -0.03, 0.1, 0, 0, 1 * kDeg));
+  ASSERT_TRUE(r.ok()) << to_string(r.failure) << ": " << r.reason;
+  const test::PoseError e = pose_error(truth, r.T_target_source);
+  EXPECT_NEAR(r.T_target_source.translation().z(), sensor.z(), 0.01);
+  EXPECT_LT(e.translation_m, 0.03);
+  EXPECT_LT(e.rotation_deg, 0.5);
 }
 
 TEST(RegistrationVerdict, SinglePlaneIsDegenerate) {

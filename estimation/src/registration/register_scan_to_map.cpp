@@ -28,13 +28,23 @@ detail::Correspondence closest_surface(const Eigen::Vector3d& p, const Eigen::Ve
   best.n.setZero();
   best.distance = max_distance;
   const mapping::CellIndex cell = map.cell_at(p.x(), p.y());
-  for (const mapping::Patch& patch : map.patches(cell)) {
-    if (patch.is_vertical()) continue;
-    const double r = std::abs(p.z() - patch.mean);
+  const auto surface = [&](double top) {
+    const double r = std::abs(p.z() - top);
     if (r < best.distance) {
       best.distance = r;
-      best.q = Eigen::Vector3d(p.x(), p.y(), patch.mean);
+      best.q = Eigen::Vector3d(p.x(), p.y(), top);
       best.n = Eigen::Vector3d::UnitZ();
+    }
+  };
+  for (const mapping::Patch& patch : map.patches(cell)) {
+    if (!patch.is_vertical()) surface(patch.mean);
+  }
+  // A deck or a ramp's plank, seen from above and below, is one vertical patch per cell: with
+  // only horizontal patches its points went unmatched or matched to the road 1 m below, and
+  // the estimate slid along the bridge. A point at or above a slab top lies on it.
+  if (const std::vector<float>* tops = surfaces.slab_tops(cell)) {
+    for (const float top : *tops) {
+      if (p.z() >= top - kWallSpanMargin) surface(top);
     }
   }
   for (int dy = -radius; dy <= radius; ++dy) {

@@ -80,6 +80,19 @@ bool fit_wall(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::P
   return true;
 }
 
+// A vertical patch top with a patch top within RegistrationMapLayer::kSlabLevel in every
+// neighbouring cell.
+bool is_slab_top(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p) {
+  for (const auto& o : mapping::kNeighbourOffsets) {
+    bool level = false;
+    for (const mapping::Patch& q : map.patches({c.x + o[0], c.y + o[1]})) {
+      level |= std::abs(q.mean - p.mean) <= RegistrationMapLayer::kSlabLevel;
+    }
+    if (!level) return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 RegistrationMapLayer::RegistrationMapLayer(int wall_search_cells) : radius_(wall_search_cells) {
@@ -95,19 +108,28 @@ RegistrationMapLayer::RegistrationMapLayer(const mapping::MlsMap& map, int wall_
 
 void RegistrationMapLayer::refit(const mapping::MlsMap& map, mapping::CellIndex cell) {
   std::vector<WallLine> lines;
+  std::vector<float> tops;
   for (const mapping::Patch& p : map.patches(cell)) {
+    if (!p.is_vertical()) continue;
     WallLine w;
-    if (p.is_vertical() && fit_wall(map, cell, p, radius_, w)) lines.push_back(w);
+    if (fit_wall(map, cell, p, radius_, w)) lines.push_back(w);
+    if (is_slab_top(map, cell, p)) tops.push_back(p.mean);
   }
   if (lines.empty()) {
     walls_.erase(cell_key(cell));
   } else {
     walls_[cell_key(cell)] = std::move(lines);
   }
+  if (tops.empty()) {
+    slab_tops_.erase(cell_key(cell));
+  } else {
+    slab_tops_[cell_key(cell)] = std::move(tops);
+  }
 }
 
 void RegistrationMapLayer::recompute(const mapping::MlsMap& map) {
   walls_.clear();
+  slab_tops_.clear();
   map.for_each_cell([&](mapping::CellIndex c, mapping::PatchRange patches) {
     for (const mapping::Patch& p : patches) {
       if (p.is_vertical()) {
@@ -135,6 +157,11 @@ const std::vector<WallLine>* RegistrationMapLayer::walls(mapping::CellIndex cell
   return it == walls_.end() ? nullptr : &it->second;
 }
 
+const std::vector<float>* RegistrationMapLayer::slab_tops(mapping::CellIndex cell) const {
+  const auto it = slab_tops_.find(cell_key(cell));
+  return it == slab_tops_.end() ? nullptr : &it->second;
+}
+
 std::size_t RegistrationMapLayer::wall_count() const {
   std::size_t n = 0;
   for (const auto& [key, lines] : walls_) n += lines.size();
@@ -142,7 +169,7 @@ std::size_t RegistrationMapLayer::wall_count() const {
 }
 
 bool RegistrationMapLayer::operator==(const RegistrationMapLayer& o) const {
-  return radius_ == o.radius_ && walls_ == o.walls_;
+  return radius_ == o.radius_ && walls_ == o.walls_ && slab_tops_ == o.slab_tops_;
 }
 
 std::vector<Eigen::Vector3f> surface_samples(const mapping::MlsMap& map, const Eigen::Vector2d& centre,

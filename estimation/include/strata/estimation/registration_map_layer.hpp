@@ -31,6 +31,12 @@ struct WallLine {
 /// vertical patches not facing the other way within `wall_search_cells` cells, lying on a line
 /// with it (a corner or a pillar gives no line and no wall residual). Walls are
 /// known to the map's resolution only; a layer's walls change when the ground beside them does.
+///
+/// And the slab tops: a vertical patch whose top is level (within kSlabLevel) with a patch top
+/// in each of its 8 neighbouring cells is a surface at its top, as traversability judges it
+/// (DESIGN.md section 3): a deck or a ramp's plank, seen from above and below, is one vertical
+/// patch per cell. A wall's top is not (the ground beside it lies far below), and a wall's
+/// mapped top is only the highest point seen of it.
 class RegistrationMapLayer final : public mapping::MapLayer {
  public:
   /// An empty layer (revision 0); the first update computes it.
@@ -47,6 +53,11 @@ class RegistrationMapLayer final : public mapping::MapLayer {
   /// The wall lines of the vertical patches of a cell, lowest first; nullptr when it has none.
   const std::vector<WallLine>* walls(mapping::CellIndex cell) const;
   std::size_t wall_count() const;
+  /// The slab tops of a cell [m], lowest first; nullptr when it has none.
+  const std::vector<float>* slab_tops(mapping::CellIndex cell) const;
+  /// Largest height difference of a slab top and its neighbours' tops [m]: the robot's step
+  /// (TraversabilityParams::max_step's default); a 14-degree ramp rises 0.035 m per diagonal cell.
+  static constexpr float kSlabLevel = 0.1f;
   /// Same walls in every cell (revisions may differ).
   bool operator==(const RegistrationMapLayer& other) const;
 
@@ -57,6 +68,7 @@ class RegistrationMapLayer final : public mapping::MapLayer {
   int radius_;
   std::uint64_t revision_ = 0;
   std::unordered_map<std::uint64_t, std::vector<WallLine>> walls_;
+  std::unordered_map<std::uint64_t, std::vector<float>> slab_tops_;
 };
 
 /// Points on the map's surfaces in the cells whose centres lie within `radius` [m] of `centre`
