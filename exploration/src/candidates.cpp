@@ -38,10 +38,13 @@ Eigen::Vector3d top_of(const mapping::RaycastGrid& grid, const PatchRef& ref) {
   return {c.x(), c.y(), grid.patches(ref.cell)[ref.index].mean};
 }
 
-// A free line from the sensor position to the frontier patch's top: nothing is hit before it,
-// or what is hit is the frontier's own cell.
-bool line_of_sight(const mapping::RaycastGrid& grid, const Eigen::Vector3d& sensor, const PatchRef& frontier) {
-  const Eigen::Vector3d target = top_of(grid, frontier) + Eigen::Vector3d(0, 0, 0.02);
+// A free line from the sensor position to the frontier patch's cell centre at its view height
+// (frontier_view_height): nothing is hit before it, or what is hit is the frontier's own cell.
+bool line_of_sight(const mapping::RaycastGrid& grid, const ExplorationLayer& layer,
+                   const Eigen::Vector3d& sensor, const PatchRef& frontier) {
+  const Eigen::Vector2d xy = grid.map().cell_center(frontier.cell);
+  const Eigen::Vector3d target(xy.x(), xy.y(),
+                               frontier_view_height(grid.map(), layer, frontier) + 0.02);
   const Eigen::Vector3d v = target - sensor;
   const double dist = v.norm();
   if (!(dist > 1e-9)) return true;
@@ -168,10 +171,16 @@ CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClu
     }
   }
   std::vector<std::pair<PatchRef, std::size_t>> sources;  // (frontier patch, cluster)
+  std::vector<float> source_heights;                      // their view heights
   for (std::size_t k = 0; k < clusters.clusters.size(); ++k) {
-    const std::vector<PatchRef>& patches = clusters.clusters[k].patches;
-    for (std::size_t s = 0; s < patches.size(); s += static_cast<std::size_t>(p.frontier_stride)) {
-      sources.push_back({patches[s], k});
+    const FrontierCluster& cluster = clusters.clusters[k];
+    for (std::size_t s = 0; s < cluster.patches.size();
+         s += static_cast<std::size_t>(p.frontier_stride)) {
+      sources.push_back({cluster.patches[s], k});
+      source_heights.push_back(
+          s < cluster.view_heights.size()
+              ? cluster.view_heights[s]
+              : grid.patches(cluster.patches[s].cell)[cluster.patches[s].index].mean);
     }
   }
   out.stats.sources = sources.size();
@@ -181,8 +190,9 @@ CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClu
   const double z_low = heights ? heights->first + sensor_height - tol : 0.0;
   const double z_high = heights ? heights->second + sensor_height + tol : 0.0;
   mapping::parallel_for(sources.size(), [&](std::size_t i) {
-    // Just above the frontier's top, so that the beam does not hit the patch it leaves.
-    const Eigen::Vector3d from = top_of(grid, sources[i].first) + Eigen::Vector3d(0, 0, 0.02);
+    // Just above the frontier's view height, so that the beam does not hit the patch it leaves.
+    const Eigen::Vector2d xy = map.cell_center(sources[i].first.cell);
+    const Eigen::Vector3d from(xy.x(), xy.y(), static_cast<double>(source_heights[i]) + 0.02);
     for (const Eigen::Vector3d& d : dirs) {
       // No unknown cells to count: the walk ends at the first hit or where none is possible.
       const mapping::RaycastResult r = grid.cast(from, d, p.max_beam_distance, 0.0);
@@ -245,7 +255,7 @@ CandidateCheck confirm_candidate(const mapping::RaycastGrid& grid, const Explora
                                  Candidate& c, const CandidateParams& p) {
   bool visible = false;
   for (const auto& [frontier, cluster] : c.found_from) {
-    if (line_of_sight(grid, c.sensor, frontier)) {
+    if (line_of_sight(grid, layer, c.sensor, frontier)) {
       c.frontier = frontier;
       c.cluster = cluster;
       visible = true;

@@ -15,6 +15,18 @@ std::uint64_t cell_key(mapping::CellIndex c) {
 
 }  // namespace
 
+double frontier_view_height(const mapping::MlsMap& map, const ExplorationLayer& layer,
+                            const mapping::PatchRef& ref) {
+  const double top = map.patches(ref.cell)[ref.index].mean;
+  double view = top;
+  for (const auto& nb : mapping::neighbours8(map, ref)) {
+    if (!nb || layer.state(*nb) != PatchState::explored) continue;
+    const double z = map.patches(nb->cell)[nb->index].mean;
+    if (z > top + kViewRaise) view = std::max(view, z);
+  }
+  return view;
+}
+
 std::size_t FrontierClusters::patches() const {
   std::size_t n = 0;
   for (const auto& c : clusters) n += c.patches.size();
@@ -71,6 +83,7 @@ FrontierClusters cluster_frontiers(const mapping::MlsMap& map, const Exploration
     }
     FrontierCluster& c = all[static_cast<std::size_t>(cluster_of_root[r])];
     c.patches.push_back(frontier[i]);
+    c.view_heights.push_back(static_cast<float>(frontier_view_height(map, layer, frontier[i])));
     const Eigen::Vector2d xy = map.cell_center(frontier[i].cell);
     c.centroid += Eigen::Vector3d(xy.x(), xy.y(), map.patches(frontier[i].cell)[frontier[i].index].mean);
   }

@@ -7,6 +7,7 @@
 #include <set>
 
 #include "exploration/exploration_fixtures.hpp"
+#include "mapping/terrain.hpp"
 
 namespace strata::exploration {
 namespace {
@@ -174,6 +175,42 @@ TEST(Candidates, UnseenAreaThresholdAndStrideThinThem) {
   CandidateParams bad;
   bad.beam_elevations.clear();
   EXPECT_THROW(generate(w, test::on_floor(0.5, 0.2), bad), std::invalid_argument);
+}
+
+// The end of a ramp as the road sees it (campus.sdf's bridge): a plank rising at 14 degrees
+// along x, one vertical patch per cell (its top and underside), ends at an abutment's face whose
+// top is the plank's underside, 0.2 m below the plank's end; the deck beyond is unknown. The
+// face is the frontier. Beams from its own top would run into the plank a cell away; from its
+// view height (the plank's end) they find viewpoints up the ramp, with the face in sight.
+TEST(Candidates, AFrontierBelowTheGroundBesideItIsSeenFromThatGround) {
+  constexpr int kFace = 80;
+  const float slope = std::tan(static_cast<float>(14.0 * M_PI / 180.0));
+  const auto plank = [&](int x) { return 0.1f * static_cast<float>(x - 30) * slope; };
+  const mapping::MlsMap map = mapping::test::terrain(0, kFace + 1, 0, 40, [&](int x, int) {
+    using mapping::test::wall_patch;
+    if (x < 30) return std::vector<mapping::Patch>{mapping::test::surface_patch(0.0f)};
+    if (x < kFace) return std::vector<mapping::Patch>{wall_patch(plank(x) - 0.2f, plank(x))};
+    return std::vector<mapping::Patch>{wall_patch(0.0f, plank(kFace - 1) - 0.2f)};
+  });
+  ExplorationLayer layer;
+  layer.recompute(map);
+  const mapping::PatchRef face{{kFace, 20}, 0};
+  ASSERT_EQ(layer.state(face), PatchState::frontier);
+  EXPECT_NEAR(frontier_view_height(map, layer, face), plank(kFace - 1), 1e-6);
+  EXPECT_NEAR(frontier_view_height(map, layer, {{29, 20}, 0}), 0.0, 1e-6);  // no higher ground
+  const mapping::TraversabilityMap traversability = mapping::compute_traversability(map);
+  const FrontierClusters clusters = cluster_frontiers(map, layer);
+  const std::optional<TravelCosts> costs =
+      compute_travel_costs(map, traversability, {1.05, 2.05, 0.0});
+  ASSERT_TRUE(costs);
+  const mapping::RaycastGrid grid(map);
+  const CandidateSet set = generate_candidates(grid, layer, clusters, traversability, *costs,
+                                               sensor_height(test::pioneer()));
+  std::size_t up_the_ramp = 0;
+  for (const Candidate& c : set.candidates) {
+    if (c.frontier.cell.x == kFace && c.patch.cell.x >= 50) ++up_the_ramp;
+  }
+  EXPECT_GT(up_the_ramp, 0u);
 }
 
 TEST(Candidates, SamplingIsUniformWithoutReplacementAndSeeded) {

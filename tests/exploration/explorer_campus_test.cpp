@@ -89,8 +89,9 @@ double mapped_share(const SiteRun& run, const mapping::MlsMap& truth, double x0,
 TEST(ExplorerCampus, MapsTheRoadUnderTheBridge) {
   // The bridge runs along y at x = -15 (deck 1.5 m high over y in [8, 16]); the road passes
   // under it along x between the abutments, y in [10, 14]. The deck is not asserted: from the
-  // road its top cannot be seen, and its cells, holding the road, count as seen at every
-  // height, so no frontier leads up the ramp (README, "Known limitations").
+  // road its top cannot be seen, and the frontier at the ramp's end (the abutment's face) can
+  // stagnate before the robot drives up, so some runs (this one among them) never do (README,
+  // "Known limitations").
   const SiteRun run = explore_site({-19.0, 2.0, -11.0, 21.0, -12.0, 3.0}, 200);
   EXPECT_EQ(run.result.terminated_reason, "no candidates") << run.result.detail;
   EXPECT_EQ(run.result.falls, 0) << run.result.detail;

@@ -16,6 +16,8 @@ namespace strata::exploration {
 struct FrontierCluster {
   /// Ordered as ExplorationLayer::frontier_patches orders them.
   std::vector<mapping::PatchRef> patches;
+  /// frontier_view_height of each of `patches` [m].
+  std::vector<float> view_heights;
   /// Mean of the patches' cell centres at their tops, map frame [m].
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
 };
@@ -29,6 +31,17 @@ struct FrontierClusters {
 
   std::size_t patches() const;  ///< Patches in the kept clusters.
 };
+
+/// The height a viewpoint looks at frontier patch `ref` at [m]: its top, or the top of its
+/// highest explored neighbour where that lies more than kViewRaise above. The frontier at the end
+/// of a ramp seen from the road is the abutment's face under the ramp's plank, its top the
+/// plank's underside; what lies beyond it (the deck) is on the level of the ramp's top, and
+/// beams from the face's top, or a line of sight to it, run into the ramp a cell before it.
+double frontier_view_height(const mapping::MlsMap& map, const ExplorationLayer& layer,
+                            const mapping::PatchRef& ref);
+/// Rises of an explored neighbour over a frontier that frontier_view_height ignores [m]: well
+/// above a floor's noise, so that on flat ground the view height is the frontier's own top.
+constexpr double kViewRaise = 0.05;
 
 /// Connected components of the frontier patches of `layer` under the neighbour relation of
 /// `map` (mapping::neighbours8, taken both ways), keeping those of at least
