@@ -17,7 +17,9 @@ std::uint64_t cell_key(mapping::CellIndex c) {
 
 double frontier_view_height(const mapping::MlsMap& map, const ExplorationLayer& layer,
                             const mapping::PatchRef& ref) {
-  const double top = map.patches(ref.cell)[ref.index].mean;
+  const mapping::Patch& patch = map.patches(ref.cell)[ref.index];
+  const double top = patch.mean;
+  if (!patch.is_vertical()) return top;  // a surface: looked at where it is
   double view = top;
   for (const auto& nb : mapping::neighbours8(map, ref)) {
     if (!nb || layer.state(*nb) != PatchState::explored) continue;

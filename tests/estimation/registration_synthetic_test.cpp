@@ -150,6 +150,23 @@ TEST(RegistrationOnSlabs, TheTopOfAVerticalPatchHoldsTheHeight) {
   EXPECT_LT(e.rotation_deg, 0.5);
 }
 
+// Inside a wall three cells thick every neighbour's top is level with a cell's own, but a wall
+// is no slab: its mapped top is only the highest point seen of it.
+TEST(RegistrationOnSlabs, AThickWallIsNoSlab) {
+  const mapping::MlsMap map = mapping::test::terrain(0, 20, 0, 20, [](int x, int) {
+    if (x >= 8 && x < 11) return std::vector<mapping::Patch>{mapping::test::wall_patch(0.0f, 2.5f)};
+    if (x >= 14) return std::vector<mapping::Patch>{mapping::test::wall_patch(1.3f, 1.5f)};
+    return std::vector<mapping::Patch>{mapping::test::surface_patch(0.0f)};
+  });
+  const RegistrationMapLayer layer(map);
+  EXPECT_EQ(layer.slab_tops({9, 10}), nullptr);
+  EXPECT_EQ(layer.slab_tops({3, 10}), nullptr);  // a horizontal patch is measured as it is
+  const std::vector<float>* deck = layer.slab_tops({16, 10});
+  ASSERT_NE(deck, nullptr);
+  ASSERT_EQ(deck->size(), 1u);
+  EXPECT_FLOAT_EQ((*deck)[0], 1.5f);
+}
+
 TEST(RegistrationVerdict, SinglePlaneIsDegenerate) {
   std::vector<Eigen::Vector3f> plane, moved;
   for (int i = 0; i < 40; ++i) {

@@ -197,7 +197,7 @@ TEST(Candidates, AFrontierBelowTheGroundBesideItIsSeenFromThatGround) {
   const mapping::PatchRef face{{kFace, 20}, 0};
   ASSERT_EQ(layer.state(face), PatchState::frontier);
   EXPECT_NEAR(frontier_view_height(map, layer, face), plank(kFace - 1), 1e-6);
-  EXPECT_NEAR(frontier_view_height(map, layer, {{29, 20}, 0}), 0.0, 1e-6);  // no higher ground
+  EXPECT_NEAR(frontier_view_height(map, layer, {{29, 20}, 0}), 0.0, 1e-6);  // a floor patch
   const mapping::TraversabilityMap traversability = mapping::compute_traversability(map);
   const FrontierClusters clusters = cluster_frontiers(map, layer);
   const std::optional<TravelCosts> costs =

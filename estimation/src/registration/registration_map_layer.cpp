@@ -80,9 +80,10 @@ bool fit_wall(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::P
   return true;
 }
 
-// A vertical patch top with a patch top within RegistrationMapLayer::kSlabLevel in every
-// neighbouring cell.
+// A vertical patch at most RegistrationMapLayer::kSlabMaxDepth deep with a patch top within
+// kSlabLevel of its own in every neighbouring cell.
 bool is_slab_top(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p) {
+  if (p.depth > RegistrationMapLayer::kSlabMaxDepth) return false;
   for (const auto& o : mapping::kNeighbourOffsets) {
     bool level = false;
     for (const mapping::Patch& q : map.patches({c.x + o[0], c.y + o[1]})) {

@@ -32,11 +32,13 @@ struct FrontierClusters {
   std::size_t patches() const;  ///< Patches in the kept clusters.
 };
 
-/// The height a viewpoint looks at frontier patch `ref` at [m]: its top, or the top of its
-/// highest explored neighbour where that lies more than kViewRaise above. The frontier at the end
-/// of a ramp seen from the road is the abutment's face under the ramp's plank, its top the
-/// plank's underside; what lies beyond it (the deck) is on the level of the ramp's top, and
-/// beams from the face's top, or a line of sight to it, run into the ramp a cell before it.
+/// The height a viewpoint looks at frontier patch `ref` at [m]: its top, or for a vertical patch
+/// (a face) the top of its highest explored neighbour where that lies more than kViewRaise above.
+/// The frontier at the end of a ramp seen from the road is the abutment's face under the ramp's
+/// plank, its top the plank's underside (where the face was hidden, not a surface); what lies
+/// beyond it (the deck) is on the level of the ramp's top, and beams from the face's top, or a
+/// line of sight to it, run into the ramp a cell before it. A horizontal frontier (the floor
+/// beside a crate) is looked at where it is.
 double frontier_view_height(const mapping::MlsMap& map, const ExplorationLayer& layer,
                             const mapping::PatchRef& ref);
 /// Rises of an explored neighbour over a frontier that frontier_view_height ignores [m]: well
