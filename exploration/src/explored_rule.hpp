@@ -3,6 +3,8 @@
 // the incremental and the full path of ExplorationLayer so that both give the same answer.
 
 #include <strata/exploration/exploration_layer.hpp>
+#include <strata/exploration/frontier_clusters.hpp>
+#include <strata/mapping/neighbours.hpp>
 #include <strata/mapping/patch_index.hpp>
 #include <strata/mapping/patch_math.hpp>
 
@@ -17,11 +19,33 @@ inline int indexed_neighbours(const mapping::PatchIndex& index, std::size_t i) {
   return n;
 }
 
-/// Explored: 8 neighbours and entropy (paper eq. 2) below the threshold, or stagnated.
+/// Surfaces and slabs are at most this deep [m]; a deck or a ramp's plank seen from above and
+/// below is 0.2 m, a wall metres.
+constexpr float kThinPatch = 0.5f;
+/// A face whose top is hidden: a vertical patch with a thin neighbour (a surface or a slab) whose
+/// top lies more than kViewRaise above its own, as the abutment's face at a ramp's end, seen from
+/// the road under the plank, whose top is the plank's underside. Scans from below never improve
+/// it; one from the ground above does, so it does not stagnate (and its frontier is looked at
+/// from that ground, frontier_view_height). A wall's top beside a higher part of the same wall
+/// is no such face: its neighbours are deep.
+inline bool hidden_top(const mapping::MlsMap& map, const mapping::PatchRef& ref) {
+  const mapping::Patch& p = map.patches(ref.cell)[ref.index];
+  if (!p.is_vertical()) return false;
+  for (const auto& nb : mapping::neighbours8(map, ref)) {
+    if (!nb) continue;
+    const mapping::Patch& q = map.patches(nb->cell)[nb->index];
+    if (q.depth <= kThinPatch && q.mean > p.mean + static_cast<float>(kViewRaise)) return true;
+  }
+  return false;
+}
+
+/// Explored: 8 neighbours and entropy (paper eq. 2) below the threshold, or stagnated (unless its
+/// top is hidden, hidden_top).
 inline bool is_explored(const mapping::Patch& p, int neighbours, const PatchHistory& h,
-                        const FrontierParams& params) {
+                        const FrontierParams& params, bool top_hidden) {
   if (neighbours == 8 && mapping::patch_entropy(p.variance) < params.explored_entropy) return true;
-  return params.stagnation_observations > 0 && h.stagnation >= params.stagnation_observations;
+  return !top_hidden && params.stagnation_observations > 0 &&
+         h.stagnation >= params.stagnation_observations;
 }
 
 /// One observation of patch `p`, which now has `neighbours` neighbours; `first` when the patch

@@ -139,6 +139,31 @@ TEST(ExplorationLayer, StagnationMakesAPatchExploredAfterThreeObservationsWithou
   EXPECT_EQ(state_at(never, 5, 0), PatchState::frontier);
 }
 
+TEST(ExplorationLayer, AFaceWhoseTopIsHiddenDoesNotStagnate) {
+  // Ground at 1.2 m over x 0..4 (a ramp's end), then in x = 5 the face of the abutment under
+  // it, seen from below: its top, 1.05 m, is where the plank hid it. Re-measured from below it
+  // never improves, but a scan from the ground above would: it stays a frontier. A face level
+  // with that ground stagnates as any patch does.
+  for (const float face_top : {1.05f, 1.2f}) {
+    MlsMap map = terrain(0, 6, 0, 5, [&](int x, int) {
+      return std::vector<Patch>{x < 5 ? surface_patch(1.2f) : wall_patch(0.0f, face_top)};
+    });
+    ExplorationLayer layer = layer_for(map);
+    ASSERT_EQ(state_at(layer, 5, 2), PatchState::frontier) << face_top;
+    for (int k = 0; k < 4; ++k) {
+      Patch p = wall_patch(0.0f, face_top);
+      p.variance = 9e-5f - 1e-5f * static_cast<float>(k);
+      layer.update(map, mapping::apply_edits(map, {{{5, 2}, {p}}}));
+    }
+    EXPECT_GE(layer.history({{5, 2}, 0})->stagnation, 3) << face_top;
+    EXPECT_EQ(state_at(layer, 5, 2), face_top < 1.1f ? PatchState::frontier : PatchState::explored)
+        << face_top;
+    ExplorationLayer full = layer;  // the full path, with the same histories, agrees
+    full.recompute(map);
+    EXPECT_EQ(full, layer) << face_top;
+  }
+}
+
 TEST(ExplorationLayer, ANeighbourCountThatComesAndGoesImprovesOnlyOnce) {
   // Edge patch (2, 0) has 5 neighbours; cell (2, -1) below it is measured, cleared, measured...
   // (a wall's top seen a little higher, then lower). Only the first 6 beats the best so far, so
