@@ -146,7 +146,8 @@ std::string validate(const CandidateParams& p) {
   return {};
 }
 
-CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
+CandidateSet find_candidates(const mapping::RaycastGrid& grid, const ExplorationLayer& layer,
+                             const FrontierClusters& clusters,
                              const mapping::TraversabilityMap& traversability,
                              const TravelCosts& costs, double sensor_height,
                              const CandidateParams& p) {
@@ -171,16 +172,10 @@ CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClu
     }
   }
   std::vector<std::pair<PatchRef, std::size_t>> sources;  // (frontier patch, cluster)
-  std::vector<float> source_heights;                      // their view heights
   for (std::size_t k = 0; k < clusters.clusters.size(); ++k) {
-    const FrontierCluster& cluster = clusters.clusters[k];
-    for (std::size_t s = 0; s < cluster.patches.size();
-         s += static_cast<std::size_t>(p.frontier_stride)) {
-      sources.push_back({cluster.patches[s], k});
-      source_heights.push_back(
-          s < cluster.view_heights.size()
-              ? cluster.view_heights[s]
-              : grid.patches(cluster.patches[s].cell)[cluster.patches[s].index].mean);
+    const std::vector<PatchRef>& patches = clusters.clusters[k].patches;
+    for (std::size_t s = 0; s < patches.size(); s += static_cast<std::size_t>(p.frontier_stride)) {
+      sources.push_back({patches[s], k});
     }
   }
   out.stats.sources = sources.size();
@@ -192,7 +187,8 @@ CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClu
   mapping::parallel_for(sources.size(), [&](std::size_t i) {
     // Just above the frontier's view height, so that the beam does not hit the patch it leaves.
     const Eigen::Vector2d xy = map.cell_center(sources[i].first.cell);
-    const Eigen::Vector3d from(xy.x(), xy.y(), static_cast<double>(source_heights[i]) + 0.02);
+    const Eigen::Vector3d from(xy.x(), xy.y(),
+                               frontier_view_height(map, layer, sources[i].first) + 0.02);
     for (const Eigen::Vector3d& d : dirs) {
       // No unknown cells to count: the walk ends at the first hit or where none is possible.
       const mapping::RaycastResult r = grid.cast(from, d, p.max_beam_distance, 0.0);
@@ -283,7 +279,7 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Explora
                                  const mapping::TraversabilityMap& traversability,
                                  const TravelCosts& costs, double sensor_height,
                                  const CandidateParams& p) {
-  CandidateSet out = find_candidates(grid, clusters, traversability, costs, sensor_height, p);
+  CandidateSet out = find_candidates(grid, layer, clusters, traversability, costs, sensor_height, p);
   // Line of sight from each candidate's own sensor position, then its unseen area, in parallel.
   std::vector<CandidateCheck> checks(out.candidates.size());
   mapping::parallel_for(

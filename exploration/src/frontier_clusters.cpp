@@ -85,7 +85,6 @@ FrontierClusters cluster_frontiers(const mapping::MlsMap& map, const Exploration
     }
     FrontierCluster& c = all[static_cast<std::size_t>(cluster_of_root[r])];
     c.patches.push_back(frontier[i]);
-    c.view_heights.push_back(static_cast<float>(frontier_view_height(map, layer, frontier[i])));
     const Eigen::Vector2d xy = map.cell_center(frontier[i].cell);
     c.centroid += Eigen::Vector3d(xy.x(), xy.y(), map.patches(frontier[i].cell)[frontier[i].index].mean);
   }

@@ -208,7 +208,7 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
 
   t0 = std::chrono::steady_clock::now();
   const mapping::RaycastGrid grid(map);
-  out.candidates = find_candidates(grid, out.frontiers, traversability, *costs, sensor_height_,
+  out.candidates = find_candidates(grid, layer, out.frontiers, traversability, *costs, sensor_height_,
                                    params_.candidates);
   drop_excluded(out.candidates);
   out.seconds.candidates = seconds_since(t0);

@@ -106,7 +106,7 @@ enum class CandidateCheck { kept, no_line_of_sight, too_little_unseen };
 /// The candidate viewpoints of the frontier `clusters` on `grid`'s map.
 ///
 /// From every frontier patch (every frontier_stride-th of each cluster) virtual beams leave the
-/// patch's top at beam_azimuths x beam_elevations and are cast through the map up to
+/// patch's view height (frontier_view_height) at beam_azimuths x beam_elevations and are cast through the map up to
 /// max_beam_distance or their first hit; along the free part (sampled every cell side), a patch
 /// in the cell below whose top plus `sensor_height` [m] matches the beam's height (within
 /// sensor_height_tolerance) and that is traversable and reachable (finite travel cost) is a
@@ -127,7 +127,8 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Explora
 /// position and travel cost, none yet checked for line of sight and unseen area. A caller that
 /// evaluates only a sample confirms only what it draws (confirm_candidate): a uniform draw that
 /// skips the rejected ones is a uniform draw from the kept ones.
-CandidateSet find_candidates(const mapping::RaycastGrid& grid, const FrontierClusters& clusters,
+CandidateSet find_candidates(const mapping::RaycastGrid& grid, const ExplorationLayer& layer,
+                             const FrontierClusters& clusters,
                              const mapping::TraversabilityMap& traversability,
                              const TravelCosts& costs, double sensor_height,
                              const CandidateParams& params = {});

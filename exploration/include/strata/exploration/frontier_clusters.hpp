@@ -16,8 +16,6 @@ namespace strata::exploration {
 struct FrontierCluster {
   /// Ordered as ExplorationLayer::frontier_patches orders them.
   std::vector<mapping::PatchRef> patches;
-  /// frontier_view_height of each of `patches` [m].
-  std::vector<float> view_heights;
   /// Mean of the patches' cell centres at their tops, map frame [m].
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
 };
