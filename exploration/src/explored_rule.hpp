@@ -19,9 +19,6 @@ inline int indexed_neighbours(const mapping::PatchIndex& index, std::size_t i) {
   return n;
 }
 
-/// Surfaces and slabs are at most this deep [m]; a deck or a ramp's plank seen from above and
-/// below is 0.2 m, a wall metres.
-constexpr float kThinPatch = 0.5f;
 /// A face whose top is hidden: a vertical patch with a thin neighbour (a surface or a slab) whose
 /// top lies more than kViewRaise above its own, as the abutment's face at a ramp's end, seen from
 /// the road under the plank, whose top is the plank's underside. Scans from below never improve
@@ -34,7 +31,9 @@ inline bool hidden_top(const mapping::MlsMap& map, const mapping::PatchRef& ref)
   for (const auto& nb : mapping::neighbours8(map, ref)) {
     if (!nb) continue;
     const mapping::Patch& q = map.patches(nb->cell)[nb->index];
-    if (q.depth <= kThinPatch && q.mean > p.mean + static_cast<float>(kViewRaise)) return true;
+    if (q.depth <= mapping::kThinPatchDepth && q.mean > p.mean + static_cast<float>(kViewRaise)) {
+      return true;
+    }
   }
   return false;
 }

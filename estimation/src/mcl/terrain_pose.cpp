@@ -4,13 +4,6 @@
 #include <cmath>
 
 namespace strata::estimation {
-namespace {
-
-// A vertical neighbour's top this close to the patch's counts as ground [m]: the robot's step
-// (TraversabilityParams::max_step's default); a 14-degree ramp rises 0.035 m per diagonal cell.
-constexpr float kLevelNeighbour = 0.1f;
-
-}  // namespace
 
 std::optional<mapping::PatchRef> level_at(const mapping::MlsMap& map, double x, double y, double z) {
   const mapping::CellIndex c = map.cell_at(x, y);
@@ -44,7 +37,7 @@ std::optional<Eigen::Isometry3d> pose_on_terrain(const mapping::MlsMap& map, dou
     // estimate dragged half a metre along the bridge.
     if (const auto i = mapping::neighbour_in(map, p, c)) {
       const mapping::Patch& q = map.patches(c)[*i];
-      if (q.is_vertical() && std::abs(q.mean - p.mean) > kLevelNeighbour) continue;
+      if (q.is_vertical() && std::abs(q.mean - p.mean) > mapping::kLevelTops) continue;
       add(off[0] * r, off[1] * r, static_cast<double>(q.mean) - p.mean);
       ++used;
     }

@@ -80,16 +80,15 @@ bool fit_wall(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::P
   return true;
 }
 
-// A vertical patch at most RegistrationMapLayer::kSlabMaxDepth deep with a patch top within
-// kSlabLevel of its own in every neighbouring cell.
-bool is_slab_top(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p) {
-  if (p.depth > RegistrationMapLayer::kSlabMaxDepth) return false;
-  for (const auto& o : mapping::kNeighbourOffsets) {
-    bool level = false;
-    for (const mapping::Patch& q : map.patches({c.x + o[0], c.y + o[1]})) {
-      level |= std::abs(q.mean - p.mean) <= RegistrationMapLayer::kSlabLevel;
+// A thin vertical patch whose 8 neighbours all lie level with it. (The neighbour is the patch
+// whose top is closest, so a cell with any top that near has a level neighbour.)
+bool is_slab_top(const mapping::MlsMap& map, const mapping::PatchRef& ref) {
+  const mapping::Patch& p = map.patches(ref.cell)[ref.index];
+  if (p.depth > mapping::kThinPatchDepth) return false;
+  for (const auto& nb : mapping::neighbours8(map, ref)) {
+    if (!nb || std::abs(map.patches(nb->cell)[nb->index].mean - p.mean) > mapping::kLevelTops) {
+      return false;
     }
-    if (!level) return false;
   }
   return true;
 }
@@ -110,11 +109,13 @@ RegistrationMapLayer::RegistrationMapLayer(const mapping::MlsMap& map, int wall_
 void RegistrationMapLayer::refit(const mapping::MlsMap& map, mapping::CellIndex cell) {
   std::vector<WallLine> lines;
   std::vector<float> tops;
-  for (const mapping::Patch& p : map.patches(cell)) {
+  const mapping::PatchRange patches = map.patches(cell);
+  for (int i = 0; i < patches.size(); ++i) {
+    const mapping::Patch& p = patches[i];
     if (!p.is_vertical()) continue;
     WallLine w;
     if (fit_wall(map, cell, p, radius_, w)) lines.push_back(w);
-    if (is_slab_top(map, cell, p)) tops.push_back(p.mean);
+    if (is_slab_top(map, {cell, i})) tops.push_back(p.mean);
   }
   if (lines.empty()) {
     walls_.erase(cell_key(cell));

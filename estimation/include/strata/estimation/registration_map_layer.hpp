@@ -32,8 +32,8 @@ struct WallLine {
 /// with it (a corner or a pillar gives no line and no wall residual). Walls are
 /// known to the map's resolution only; a layer's walls change when the ground beside them does.
 ///
-/// And the slab tops: a vertical patch at most kSlabMaxDepth deep whose top is level (within
-/// kSlabLevel) with a patch top in each of its 8 neighbouring cells is a surface at its top, as
+/// And the slab tops: a vertical patch at most mapping::kThinPatchDepth deep whose 8 neighbours
+/// all have their tops level with its own (within mapping::kLevelTops) is a surface at its top, as
 /// traversability judges it (DESIGN.md section 3): a deck or a ramp's plank, seen from above and
 /// below, is one vertical patch per cell. A wall's top is not: its mapped top is only the highest
 /// point seen of it, and inside a wall three cells thick every neighbour is level with it.
@@ -55,11 +55,6 @@ class RegistrationMapLayer final : public mapping::MapLayer {
   std::size_t wall_count() const;
   /// The slab tops of a cell [m], lowest first; nullptr when it has none.
   const std::vector<float>* slab_tops(mapping::CellIndex cell) const;
-  /// Largest height difference of a slab top and its neighbours' tops [m]: the robot's step
-  /// (TraversabilityParams::max_step's default); a 14-degree ramp rises 0.035 m per diagonal cell.
-  static constexpr float kSlabLevel = 0.1f;
-  /// Deepest slab [m]: a deck or a plank is 0.2 m, indoor.sdf's walls 2.5 m.
-  static constexpr float kSlabMaxDepth = 0.5f;
   /// Same walls in every cell (revisions may differ).
   bool operator==(const RegistrationMapLayer& other) const;
 

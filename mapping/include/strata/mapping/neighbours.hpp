@@ -35,4 +35,11 @@ std::array<std::optional<PatchRef>, 8> neighbours8(const MlsMap& map, PatchRef r
 /// How many of the 8 neighbours exist.
 int neighbour_count(const MlsMap& map, PatchRef ref);
 
+/// Neighbouring tops this close are level [m]: the robot's step (TraversabilityParams::max_step's
+/// default); a 14-degree ramp rises 0.035 m per diagonal cell.
+inline constexpr float kLevelTops = 0.1f;
+/// A patch at most this deep is a surface or a slab [m]: a deck or a ramp's plank seen from above
+/// and below is one vertical patch 0.2 m deep, a wall is metres deep.
+inline constexpr float kThinPatchDepth = 0.5f;
+
 }  // namespace strata::mapping
