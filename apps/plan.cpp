@@ -1,21 +1,19 @@
 // strata plan: a path between two positions of a saved map, with the exact Dijkstra optimum
 // (computed separately, after the query, which runs no exact search) printed beside it.
 
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
 #include <strata/data/atomic_file.hpp>
 #include <strata/mapping/map_export.hpp>
 #include <strata/mapping/map_file.hpp>
 #include <strata/mapping/map_range.hpp>
 #include <strata/mapping/traversability.hpp>
 #include <strata/planning/locate.hpp>
-#include <strata/planning/travel_costs.hpp>
 #include <strata/planning/mls_planner.hpp>
-
-#include <nlohmann/json.hpp>
-
-#include <cstdio>
-#include <filesystem>
-#include <memory>
-#include <stdexcept>
+#include <strata/planning/travel_costs.hpp>
 #include <string>
 
 #include "commands.hpp"
@@ -55,7 +53,8 @@ Eigen::Vector3d resolve(const mapping::MlsMap& map, const mapping::Traversabilit
 void run_plan(const PlanOptions& o) {
   const auto type = planning::parse_planner_type(o.planner);
   if (!type) {
-    throw std::invalid_argument("--planner must be prmstar, lazyprmstar or rrtstar, got '" + o.planner + "'");
+    throw std::invalid_argument("--planner must be prmstar, lazyprmstar or rrtstar, got '" +
+                                o.planner + "'");
   }
   const mapping::MlsMap map = mapping::load_map(o.map);
   // .mls files carry no traversability: it is always computed for the map as loaded.
@@ -74,16 +73,18 @@ void run_plan(const PlanOptions& o) {
   if (sref && gref) dijkstra = planning::travel_costs(planner.graph(), *sref).cost(*gref);
 
   std::filesystem::create_directories(o.out);
-  nlohmann::json j = {{"status", planning::to_string(r.status)},
-                      {"message", r.message},
-                      {"planner", planning::to_string(*type)},
-                      {"cost", std::isfinite(r.cost) ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
-                      {"length", r.length},
-                      {"dijkstra_cost", std::isfinite(dijkstra) ? nlohmann::json(dijkstra) : nlohmann::json(nullptr)},
-                      {"seconds", r.seconds},
-                      {"from", {start.x(), start.y(), start.z()}},
-                      {"to", {goal.x(), goal.y(), goal.z()}},
-                      {"waypoints", nlohmann::json::array()}};
+  nlohmann::json j = {
+      {"status", planning::to_string(r.status)},
+      {"message", r.message},
+      {"planner", planning::to_string(*type)},
+      {"cost", std::isfinite(r.cost) ? nlohmann::json(r.cost) : nlohmann::json(nullptr)},
+      {"length", r.length},
+      {"dijkstra_cost",
+       std::isfinite(dijkstra) ? nlohmann::json(dijkstra) : nlohmann::json(nullptr)},
+      {"seconds", r.seconds},
+      {"from", {start.x(), start.y(), start.z()}},
+      {"to", {goal.x(), goal.y(), goal.z()}},
+      {"waypoints", nlohmann::json::array()}};
   for (const auto& w : r.waypoints) j["waypoints"].push_back({w.x(), w.y(), w.z()});
   const std::string json_path = (std::filesystem::path(o.out) / "path.json").string();
   data::write_file_atomically(json_path, j.dump(2) + "\n");
@@ -93,7 +94,8 @@ void run_plan(const PlanOptions& o) {
   for (std::size_t i = 0; i + 1 < r.waypoints.size(); ++i) {
     const Eigen::Vector3d& a = r.waypoints[i];
     const Eigen::Vector3d& b = r.waypoints[i + 1];
-    const int n = std::max(1, static_cast<int>(std::ceil((b - a).head<2>().norm() / (0.5 * map.resolution()))));
+    const int n = std::max(
+        1, static_cast<int>(std::ceil((b - a).head<2>().norm() / (0.5 * map.resolution()))));
     for (int k = 0; k <= n; ++k) {
       const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(k) / n);
       cells.push_back(map.cell_at(p.x(), p.y()));
@@ -126,12 +128,14 @@ void run_plan(const PlanOptions& o) {
 
 void add_plan(CLI::App& app) {
   auto o = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "plan", "Plan a path on a map with OMPL; prints the exact Dijkstra optimum beside it (exit 3 unless exact)");
+  CLI::App* cmd = app.add_subcommand("plan",
+                                     "Plan a path on a map with OMPL; prints the exact Dijkstra "
+                                     "optimum beside it (exit 3 unless exact)");
   cmd->add_option("--map", o->map, "Map file (.mls)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--from", o->from, "Start x,y[,z] [m]; z picks the level")->required();
   cmd->add_option("--to", o->to, "Goal x,y[,z] [m]")->required();
-  cmd->add_option("--planner", o->planner, "prmstar, lazyprmstar or rrtstar")->capture_default_str();
+  cmd->add_option("--planner", o->planner, "prmstar, lazyprmstar or rrtstar")
+      ->capture_default_str();
   cmd->add_option("--time", o->time, "Planning time limit [s]")->capture_default_str();
   cmd->add_option("--out", o->out, "Output folder for path.json and path.png")->required();
   cmd->callback([o] { run_plan(*o); });

@@ -1,8 +1,8 @@
 // strata report: judge a pose graph (optionally optimised) and write report.json + report.html.
 
 #include <cstdio>
-#include <memory>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <strata/data/trajectory.hpp>

@@ -3,14 +3,12 @@
 // against PCL's GICP. Each part prints its table; one JSON holds all three.
 // Usage: estimation_bench [--data DIR] [--repeat N] [--json FILE]
 
-#include <strata/data/atomic_file.hpp>
-
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <strata/data/atomic_file.hpp>
 #include <string>
 #include <vector>
 
@@ -45,7 +43,8 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  const std::filesystem::path tmp = std::filesystem::temp_directory_path() / "strata_estimation_bench";
+  const std::filesystem::path tmp =
+      std::filesystem::temp_directory_path() / "strata_estimation_bench";
   std::filesystem::create_directories(tmp);
   auto with_data = [&](std::vector<std::string> args) {
     if (!data_dir.empty()) {
@@ -57,14 +56,18 @@ int main(int argc, char** argv) {
   const std::string pg = (tmp / "pose_graph.json").string(), mcl = (tmp / "mcl.json").string(),
                     reg = (tmp / "registration.json").string();
   std::printf("== pose graphs\n");
-  const int a = call(run_pose_graph_bench, with_data({"pose_graph_bench", "--repeat", repeat, "--json", pg}));
+  const int a =
+      call(run_pose_graph_bench, with_data({"pose_graph_bench", "--repeat", repeat, "--json", pg}));
   std::printf("\n== Monte Carlo localization\n");
   const int b = call(run_mcl_bench, {"mcl_bench", "--repeat", "20", "--json", mcl});
   std::printf("\n== registration\n");
-  const int c = call(run_registration_bench, with_data({"registration_bench", "--repeat", repeat, "--json", reg}));
+  const int c = call(run_registration_bench,
+                     with_data({"registration_bench", "--repeat", repeat, "--json", reg}));
   nlohmann::json all;
-  for (const auto& [name, file, rc] : {std::tuple{"pose_graph", pg, a}, {"mcl", mcl, b}, {"registration", reg, c}}) {
-    if (rc == 0 && std::filesystem::exists(file)) all[name] = nlohmann::json::parse(strata::data::read_file(file));
+  for (const auto& [name, file, rc] :
+       {std::tuple{"pose_graph", pg, a}, {"mcl", mcl, b}, {"registration", reg, c}}) {
+    if (rc == 0 && std::filesystem::exists(file))
+      all[name] = nlohmann::json::parse(strata::data::read_file(file));
   }
   strata::data::write_file_atomically(json_path, all.dump(2) + "\n");
   std::printf("\nwrote %s\n", json_path.c_str());

@@ -3,7 +3,8 @@
 // 2 cores; the paper: about 25 ms), candidate generation and one whole decision, and the
 // explored / frontier layer's update from a scan's delta against its full recomputation.
 // Prints a table and writes JSON.
-// Usage: exploration_bench [--world FILE] [--robot FILE] [--repeat N] [--json FILE] [--map FILE.mls]
+// Usage: exploration_bench [--world FILE] [--robot FILE] [--repeat N] [--json FILE] [--map
+// FILE.mls]
 // --map: the viewpoints' gain on that map instead (the map.mls of a `strata explore` run of
 // indoor.sdf from the origin: the final indoor map); candidates, the decision and the layer
 // need the scans' history and are left out then.
@@ -66,7 +67,9 @@ Eigen::Isometry3d on_floor(const robot::RobotModel& model, double x, double y) {
 mapping::PatchRef floor_patch(const mapping::MlsMap& map, double x, double y) {
   const mapping::CellIndex c = map.cell_at(x, y);
   const auto level = mapping::closest_level(map.patches(c), 0.0f, 0.5f);
-  if (!level) throw std::runtime_error("no floor patch at (" + std::to_string(x) + ", " + std::to_string(y) + ")");
+  if (!level)
+    throw std::runtime_error("no floor patch at (" + std::to_string(x) + ", " + std::to_string(y) +
+                             ")");
   return {c, *level};
 }
 
@@ -103,8 +106,8 @@ int main(int argc, char** argv) {
     for (std::size_t i = 0; i < sites && map_path.empty(); ++i) {
       sim::LidarParams lp;
       lp.seed = i + 1;
-      const data::Scan scan =
-          sim::simulate_scan(caster, model, lines, on_floor(model, kScanSites[i][0], kScanSites[i][1]), lp);
+      const data::Scan scan = sim::simulate_scan(
+          caster, model, lines, on_floor(model, kScanSites[i][0], kScanSites[i][1]), lp);
       if (i + 1 == sites) layer_before = layer;
       const mapping::InsertStats st = mapping::insert_scan(map, scan);
       if (i + 1 == sites) last_delta = st.delta;
@@ -135,29 +138,34 @@ int main(int argc, char** argv) {
     exploration::GainEvaluator gain(exploration::scan_rays(model));
     const exploration::ScanRays& rays = gain.rays();
     mapping::RaycastGrid grid(map);
-    const Timing t_grid = time_it(repeat, [] {}, [&] { grid = mapping::RaycastGrid(map); });
+    const Timing t_grid = time_it(
+        repeat, [] {}, [&] { grid = mapping::RaycastGrid(map); });
     report["raycast_grid_build_s"] = t_grid.best_s;
-    std::printf("%-18s %10s %8s %10s %9s %9s %9s %12s\n", "viewpoint", "gain", "hits", "unknown", "best",
-                "median", "cpu", "raycast, 1c");
-    std::printf("%-18s %10s %8s %10s %9s %9s %9s %12s\n", "", "[nat]", "", "[cells]", "[ms]", "[ms]", "[ms]", "[ms]");
+    std::printf("%-18s %10s %8s %10s %9s %9s %9s %12s\n", "viewpoint", "gain", "hits", "unknown",
+                "best", "median", "cpu", "raycast, 1c");
+    std::printf("%-18s %10s %8s %10s %9s %9s %9s %12s\n", "", "[nat]", "", "[cells]", "[ms]",
+                "[ms]", "[ms]", "[ms]");
     double worst_best = 0.0;
     for (const Site& s : kViewpoints) {
       const auto T = exploration::standing_pose(map, floor_patch(map, s.x, s.y), s.yaw, model);
       exploration::GainResult g;
       const std::clock_t c0 = std::clock();
-      const Timing t = time_it(repeat, [] {}, [&] { g = gain.evaluate(grid, *T); });
+      const Timing t = time_it(
+          repeat, [] {}, [&] { g = gain.evaluate(grid, *T); });
       // Processor time of both threads per evaluation: what the evaluation costs, whatever else
       // runs on the machine (wall time on a shared machine depends on it).
       const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC / repeat;
       std::size_t ref_hits = 0;
-      const Timing t_ref = time_it(std::max(1, repeat / 5), [] {}, [&] {
-        ref_hits = 0;
-        for (std::size_t i = 0; i < rays.size(); ++i) {
-          ref_hits += mapping::raycast(map, *T * rays.origin[i].cast<double>(),
-                                       T->linear() * rays.direction[i].cast<double>())
-                          .hit.has_value();
-        }
-      });
+      const Timing t_ref = time_it(
+          std::max(1, repeat / 5), [] {},
+          [&] {
+            ref_hits = 0;
+            for (std::size_t i = 0; i < rays.size(); ++i) {
+              ref_hits += mapping::raycast(map, *T * rays.origin[i].cast<double>(),
+                                           T->linear() * rays.direction[i].cast<double>())
+                              .hit.has_value();
+            }
+          });
       worst_best = std::max(worst_best, t.best_s);
       report["viewpoints"].push_back({{"name", s.name},
                                       {"gain_nat", g.gain},
@@ -170,15 +178,18 @@ int main(int argc, char** argv) {
                                       {"rays_per_s", static_cast<double>(rays.size()) / t.best_s},
                                       {"cpu_s", cpu},
                                       {"raycast_one_core_s", t_ref.best_s}});
-      std::printf("%-18s %10.1f %8zu %10zu %9.2f %9.2f %9.2f %12.2f\n", s.name, g.gain, g.hits, g.unknown_cells,
-                  t.best_s * 1e3, t.median_s * 1e3, cpu * 1e3, t_ref.best_s * 1e3);
+      std::printf("%-18s %10.1f %8zu %10zu %9.2f %9.2f %9.2f %12.2f\n", s.name, g.gain, g.hits,
+                  g.unknown_cells, t.best_s * 1e3, t.median_s * 1e3, cpu * 1e3, t_ref.best_s * 1e3);
     }
     report["rays"] = rays.size();
     report["viewpoint_worst_best_s"] = worst_best;
     report["viewpoint_target_s"] = 0.005;
     report["viewpoint_meets_target"] = worst_best <= 0.005;
-    std::printf("\none viewpoint, %zu rays: worst best-of-%d %.2f ms (target <= 5 ms: %s); grid built in %.2f ms\n\n",
-                rays.size(), repeat, worst_best * 1e3, worst_best <= 0.005 ? "met" : "NOT met", t_grid.best_s * 1e3);
+    std::printf(
+        "\none viewpoint, %zu rays: worst best-of-%d %.2f ms (target <= 5 ms: %s); grid built in "
+        "%.2f ms\n\n",
+        rays.size(), repeat, worst_best * 1e3, worst_best <= 0.005 ? "met" : "NOT met",
+        t_grid.best_s * 1e3);
 
     if (!map_path.empty()) {
       data::write_file_atomically(json_path, report.dump(2) + "\n");
@@ -187,14 +198,16 @@ int main(int argc, char** argv) {
     }
 
     // 2. Candidates and one whole decision, the robot at the last scan site.
-    const Eigen::Isometry3d robot_pose = on_floor(model, kScanSites[sites - 1][0], kScanSites[sites - 1][1]);
+    const Eigen::Isometry3d robot_pose =
+        on_floor(model, kScanSites[sites - 1][0], kScanSites[sites - 1][1]);
     const Eigen::Vector3d ground = robot_pose * Eigen::Vector3d(0, 0, model.ground_z());
     exploration::FrontierClusters clusters;
-    const Timing t_clusters = time_it(repeat, [] {}, [&] { clusters = exploration::cluster_frontiers(map, layer); });
+    const Timing t_clusters = time_it(
+        repeat, [] {}, [&] { clusters = exploration::cluster_frontiers(map, layer); });
     std::optional<exploration::TravelCosts> costs;
-    const Timing t_costs = time_it(std::max(1, repeat / 4), [] {}, [&] {
-      costs = exploration::compute_travel_costs(map, traversability, ground);
-    });
+    const Timing t_costs = time_it(
+        std::max(1, repeat / 4), [] {},
+        [&] { costs = exploration::compute_travel_costs(map, traversability, ground); });
     if (!costs) throw std::runtime_error("the robot stands on no traversable ground");
     exploration::CandidateSet candidates;
     const double sensor = exploration::sensor_height(model);
@@ -206,9 +219,9 @@ int main(int argc, char** argv) {
         });
     exploration::ViewpointSelector selector(model);
     exploration::Decision decision;
-    const Timing t_decide = time_it(std::max(1, repeat / 10), [] {}, [&] {
-      decision = selector.decide(map, layer, traversability, robot_pose);
-    });
+    const Timing t_decide = time_it(
+        std::max(1, repeat / 10), [] {},
+        [&] { decision = selector.decide(map, layer, traversability, robot_pose); });
     report["frontier_patches"] = layer.count(exploration::PatchState::frontier);
     report["clusters"] = clusters.clusters.size();
     report["clusters_s"] = t_clusters.best_s;
@@ -224,10 +237,11 @@ int main(int argc, char** argv) {
                           {"candidates_s", decision.seconds.candidates},
                           {"travel_s", decision.seconds.travel}};
     std::printf("frontier: %zu patches in %zu clusters (%.2f ms); travel costs %.1f ms\n",
-                layer.count(exploration::PatchState::frontier), clusters.clusters.size(), t_clusters.best_s * 1e3,
-                t_costs.best_s * 1e3);
-    std::printf("candidates: %zu from %zu frontier patches, %zu beams, in %.1f ms\n", candidates.candidates.size(),
-                candidates.stats.sources, candidates.stats.beams, t_cand.best_s * 1e3);
+                layer.count(exploration::PatchState::frontier), clusters.clusters.size(),
+                t_clusters.best_s * 1e3, t_costs.best_s * 1e3);
+    std::printf("candidates: %zu from %zu frontier patches, %zu beams, in %.1f ms\n",
+                candidates.candidates.size(), candidates.stats.sources, candidates.stats.beams,
+                t_cand.best_s * 1e3);
     std::printf(
         "one decision (%zu candidates evaluated): %.1f ms, of which gain %.1f ms, confirming the "
         "sample %.1f ms\n\n",
@@ -236,15 +250,19 @@ int main(int argc, char** argv) {
 
     // 3. The layer after the last scan: from its delta, and recomputed in full.
     exploration::ExplorationLayer updated;
-    const Timing t_update = time_it(repeat, [&] { updated = layer_before; }, [&] { updated.update(map, last_delta); });
+    const Timing t_update = time_it(
+        repeat, [&] { updated = layer_before; }, [&] { updated.update(map, last_delta); });
     exploration::ExplorationLayer full;
-    const Timing t_full = time_it(repeat, [&] { full = layer_before; }, [&] { full.recompute(map); });
+    const Timing t_full = time_it(
+        repeat, [&] { full = layer_before; }, [&] { full.recompute(map); });
     report["layer_update"] = {{"delta_cells", last_delta.size()},
                               {"update_s", t_update.best_s},
                               {"recompute_s", t_full.best_s},
                               {"equal", updated == layer}};
-    std::printf("layer: update from a scan's delta (%zu cells) %.2f ms, full recomputation %.2f ms (%zu patches)\n",
-                last_delta.size(), t_update.best_s * 1e3, t_full.best_s * 1e3, layer.size());
+    std::printf(
+        "layer: update from a scan's delta (%zu cells) %.2f ms, full recomputation %.2f ms (%zu "
+        "patches)\n",
+        last_delta.size(), t_update.best_s * 1e3, t_full.best_s * 1e3, layer.size());
 
     data::write_file_atomically(json_path, report.dump(2) + "\n");
     std::printf("\nwrote %s\n", json_path.c_str());

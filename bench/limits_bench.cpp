@@ -5,16 +5,6 @@
 // inputs the issue names are shown to fit, with their cost.
 // Usage: limits_bench [--points N] [--patches N] [--out FILE.mls] [--json FILE]
 
-#include <strata/data/atomic_file.hpp>
-#include <strata/mapping/insert_scan.hpp>
-#include <strata/mapping/map_file.hpp>
-#include <strata/mapping/map_stats.hpp>
-#include <strata/mapping/traversability.hpp>
-#include <strata/planning/locate.hpp>
-#include <strata/planning/mls_planner.hpp>
-
-#include <nlohmann/json.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -22,8 +12,16 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <random>
+#include <strata/data/atomic_file.hpp>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/map_file.hpp>
+#include <strata/mapping/map_stats.hpp>
+#include <strata/mapping/traversability.hpp>
+#include <strata/planning/locate.hpp>
+#include <strata/planning/mls_planner.hpp>
 #include <string>
 
 #include "bench_flags.hpp"

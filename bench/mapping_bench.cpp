@@ -3,6 +3,14 @@
 // times and is compared by its median. Prints a table and writes JSON.
 // Usage: mapping_bench [--data DIR] [--repeat N] [--tile-size N] [--json FILE]
 
+#include <octomap/octomap.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/atomic_file.hpp>
 #include <strata/data/threedtk_reader.hpp>
@@ -10,16 +18,6 @@
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/map_stats.hpp>
 #include <strata/mapping/raycast.hpp>
-
-#include <octomap/octomap.h>
-
-#include <nlohmann/json.hpp>
-
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <filesystem>
-#include <iostream>
 #include <string>
 #include <vector>
 
@@ -93,13 +91,15 @@ nlohmann::json bench_insertion(const PointSet& set, int repeat) {
   std::vector<octomap::Pointcloud> clouds;
   for (const auto& s : set.scans) clouds.push_back(world_cloud(s));
   mapping::MlsMap mls;
-  const Timing ours = time_it(repeat, [&] { mls = mapping::MlsMap{}; }, [&] { mls = build_mls(set); });
+  const Timing ours = time_it(
+      repeat, [&] { mls = mapping::MlsMap{}; }, [&] { mls = build_mls(set); });
   std::unique_ptr<octomap::OcTree> tree;
   const Timing oct_full = time_it(
       repeat, [&] { tree = std::make_unique<octomap::OcTree>(kResolution); },
       [&] {
         for (std::size_t i = 0; i < clouds.size(); ++i) {
-          tree->insertPointCloud(clouds[i], origin_of(set.scans[i]));  // points are range-filtered already
+          tree->insertPointCloud(clouds[i],
+                                 origin_of(set.scans[i]));  // points are range-filtered already
         }
       });
   const Timing oct_end = time_it(
@@ -125,8 +125,10 @@ nlohmann::json bench_insertion(const PointSet& set, int repeat) {
 
 int main(int argc, char** argv) {
   const bench::Flags flags(argc, argv,
-                           {{"--data", strata::bench::default_data_dir()}, {"--repeat", "7"},
-                            {"--tile-size", std::to_string(mapping::MlsParams{}.tile_size)}, {"--json", "mapping_bench.json"}});
+                           {{"--data", strata::bench::default_data_dir()},
+                            {"--repeat", "7"},
+                            {"--tile-size", std::to_string(mapping::MlsParams{}.tile_size)},
+                            {"--json", "mapping_bench.json"}});
   if (!flags.ok()) {
     std::cerr << flags.usage("mapping_bench") << "\n";
     return 2;
@@ -142,8 +144,8 @@ int main(int argc, char** argv) {
   {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = Eigen::Vector3d(0.0, 0.0, 0.6);
-    synthetic.scans.push_back(data::simulate_scan(data::demo_room_scene(), pose, directions,
-                                                  pattern.max_range, 0.01, 7));
+    synthetic.scans.push_back(
+        data::simulate_scan(data::demo_room_scene(), pose, directions, pattern.max_range, 0.01, 7));
     synthetic.points = synthetic.scans[0].points.size();
   }
   const std::string tdtk = data_dir + "/3dtk_dat_three_scans";
@@ -184,39 +186,47 @@ int main(int argc, char** argv) {
   mapping::RaycastParams with_unknown{pattern.max_range, 0.05, true};
   std::size_t ours_hits = 0, cells = 0, unknown = 0, cells_u = 0;
   std::vector<double> ours_range(world_dirs.size(), -1.0);
-  const Timing t_hit = time_it(repeat, [&] { ours_hits = cells = 0; }, [&] {
-    for (std::size_t i = 0; i < world_dirs.size(); ++i) {
-      const auto r = mapping::raycast(mls, o, world_dirs[i], hit_only);
-      cells += r.cells_visited;
-      if (r.hit) {
-        ++ours_hits;
-        ours_range[i] = r.hit->distance;
-      }
-    }
-  });
-  const Timing t_unknown = time_it(repeat, [&] { unknown = cells_u = 0; }, [&] {
-    for (const auto& d : world_dirs) {
-      const auto r = mapping::raycast(mls, o, d, with_unknown);
-      unknown += r.unknown_cells;
-      cells_u += r.cells_visited;
-    }
-  });
+  const Timing t_hit = time_it(
+      repeat, [&] { ours_hits = cells = 0; },
+      [&] {
+        for (std::size_t i = 0; i < world_dirs.size(); ++i) {
+          const auto r = mapping::raycast(mls, o, world_dirs[i], hit_only);
+          cells += r.cells_visited;
+          if (r.hit) {
+            ++ours_hits;
+            ours_range[i] = r.hit->distance;
+          }
+        }
+      });
+  const Timing t_unknown = time_it(
+      repeat, [&] { unknown = cells_u = 0; },
+      [&] {
+        for (const auto& d : world_dirs) {
+          const auto r = mapping::raycast(mls, o, d, with_unknown);
+          unknown += r.unknown_cells;
+          cells_u += r.cells_visited;
+        }
+      });
   std::size_t oct_hits = 0, both = 0, agree = 0;
-  const Timing t_oct = time_it(repeat, [&] { oct_hits = both = agree = 0; }, [&] {
-    for (std::size_t i = 0; i < world_dirs.size(); ++i) {
-      const auto& d = world_dirs[i];
-      octomap::point3d end;
-      const bool hit = tree.castRay(oo, octomap::point3d(static_cast<float>(d.x()), static_cast<float>(d.y()),
-                                                         static_cast<float>(d.z())),
-                                    end, true, pattern.max_range);
-      if (!hit) continue;
-      ++oct_hits;
-      if (ours_range[i] >= 0) {
-        ++both;
-        agree += std::abs((end - oo).norm() - ours_range[i]) < 0.3;
-      }
-    }
-  });
+  const Timing t_oct = time_it(
+      repeat, [&] { oct_hits = both = agree = 0; },
+      [&] {
+        for (std::size_t i = 0; i < world_dirs.size(); ++i) {
+          const auto& d = world_dirs[i];
+          octomap::point3d end;
+          const bool hit =
+              tree.castRay(oo,
+                           octomap::point3d(static_cast<float>(d.x()), static_cast<float>(d.y()),
+                                            static_cast<float>(d.z())),
+                           end, true, pattern.max_range);
+          if (!hit) continue;
+          ++oct_hits;
+          if (ours_range[i] >= 0) {
+            ++both;
+            agree += std::abs((end - oo).norm() - ours_range[i]) < 0.3;
+          }
+        }
+      });
   const double rays = static_cast<double>(world_dirs.size());
   report["raycast"] = {
       {"map", cast_set.name},
@@ -237,14 +247,15 @@ int main(int argc, char** argv) {
       {"cpu_ratio_with_unknown", t_oct.cpu_median_s / t_unknown.cpu_median_s}};
 
   const auto stats = mapping::compute_stats(mls);
-  report["memory"] = {{"map", cast_set.name},
-                      {"strata_patches", stats.patches},
-                      {"strata_bytes", stats.memory_bytes},
-                      {"strata_bytes_per_patch_record", sizeof(mapping::Patch)},
-                      {"strata_bytes_per_patch_in_map", static_cast<double>(stats.memory_bytes) / stats.patches},
-                      {"octomap_nodes", tree.size()},
-                      {"octomap_bytes", tree.memoryUsage()},
-                      {"ratio_bytes", static_cast<double>(tree.memoryUsage()) / stats.memory_bytes}};
+  report["memory"] = {
+      {"map", cast_set.name},
+      {"strata_patches", stats.patches},
+      {"strata_bytes", stats.memory_bytes},
+      {"strata_bytes_per_patch_record", sizeof(mapping::Patch)},
+      {"strata_bytes_per_patch_in_map", static_cast<double>(stats.memory_bytes) / stats.patches},
+      {"octomap_nodes", tree.size()},
+      {"octomap_bytes", tree.memoryUsage()},
+      {"ratio_bytes", static_cast<double>(tree.memoryUsage()) / stats.memory_bytes}};
 
   // Neither side starts threads here: strata's insertion and ray casting are serial, and
   // Debian's OctoMap is built without OpenMP; "cores busy" (CPU / wall time) shows what ran.
@@ -266,7 +277,8 @@ int main(int argc, char** argv) {
                 rate(r["strata"]), rate(r["octomap_insertPointCloud"]),
                 rate(r["octomap_updateNode"]));
     std::printf("%-48s %14s %13.1fx %13.1fx\n", "  ratio strata / OctoMap", "",
-                r["ratio_vs_insertPointCloud"].get<double>(), r["ratio_vs_updateNode"].get<double>());
+                r["ratio_vs_insertPointCloud"].get<double>(),
+                r["ratio_vs_updateNode"].get<double>());
     std::printf("%-48s %14s %13.1fx %13.1fx\n", "  ratio by median CPU time", "",
                 r["cpu_ratio_vs_insertPointCloud"].get<double>(),
                 r["cpu_ratio_vs_updateNode"].get<double>());
@@ -291,11 +303,12 @@ int main(int argc, char** argv) {
   std::printf("  hits: strata %zu, OctoMap %zu, both %zu (of which within 0.3 m: %zu)\n", ours_hits,
               oct_hits, both, agree);
   const auto& m = report["memory"];
-  std::printf("\nmemory: strata %.2f MiB for %zu patches (%.1f B/patch in the map, %zu B/patch record); "
-              "OctoMap %.2f MiB for %zu nodes (%.1fx strata)\n",
-              stats.memory_bytes / 1048576.0, stats.patches,
-              m["strata_bytes_per_patch_in_map"].get<double>(), sizeof(mapping::Patch),
-              tree.memoryUsage() / 1048576.0, tree.size(), m["ratio_bytes"].get<double>());
+  std::printf(
+      "\nmemory: strata %.2f MiB for %zu patches (%.1f B/patch in the map, %zu B/patch record); "
+      "OctoMap %.2f MiB for %zu nodes (%.1fx strata)\n",
+      stats.memory_bytes / 1048576.0, stats.patches,
+      m["strata_bytes_per_patch_in_map"].get<double>(), sizeof(mapping::Patch),
+      tree.memoryUsage() / 1048576.0, tree.size(), m["ratio_bytes"].get<double>());
   data::write_file_atomically(json_path, report.dump(2) + "\n");
   std::printf("\nwrote %s\n", json_path.c_str());
   return 0;

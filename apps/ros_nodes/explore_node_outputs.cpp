@@ -1,7 +1,5 @@
 #include "ros_nodes/explore_node_outputs.hpp"
 
-#include "explore/explore_outputs.hpp"
-
 #include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -10,6 +8,8 @@
 #include <strata/data/trajectory.hpp>
 #include <strata/mapping/map_export.hpp>
 #include <strata/mapping/map_file.hpp>
+
+#include "explore/explore_outputs.hpp"
 
 namespace strata::apps {
 

@@ -38,9 +38,12 @@ bool InterruptRequest::requested() { return g_signal != 0; }
 int InterruptRequest::signal_number() { return g_signal; }
 const char* InterruptRequest::signal_name() {
   switch (g_signal) {
-    case SIGINT: return "SIGINT";
-    case SIGTERM: return "SIGTERM";
-    default: return g_signal ? "a signal" : "no signal";
+    case SIGINT:
+      return "SIGINT";
+    case SIGTERM:
+      return "SIGTERM";
+    default:
+      return g_signal ? "a signal" : "no signal";
   }
 }
 
