@@ -179,6 +179,24 @@ TEST_F(MclRoom, RecoversFromKidnapping) {
   expect_near_truth(mcl.estimate(), 0.1, 2.0 * kDeg, "after recovery");
 }
 
+// Where the ground bends (a ramp's foot or crest, a bump the map is too coarse for) the robot
+// stands pitched over terrain the map shows level. Its measured tilt (an IMU's roll and pitch)
+// stands the particles' sensors right; the level terrain would pitch every laser line 8 degrees
+// off and the filter would turn and slide the estimate to make them fit.
+TEST_F(MclRoom, TracksARobotPitchedOverLevelTerrainWithItsMeasuredTilt) {
+  const Eigen::Matrix3d pitched = Eigen::AngleAxisd(-8.0 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  truth_ = planar(-1.0, -1.5, 0.0);
+  MonteCarloLocalization mcl(*map_, nullptr);
+  mcl.init_gaussian(-1.0, -1.5, 0.0, 0.0, 0.05, 2.0 * kDeg);
+  for (int step = 1; step <= 16; ++step) {
+    drive(0.25, step % 4 == 0 ? 10.0 * kDeg : 0.0, mcl);
+    Eigen::Isometry3d tilted = truth_;
+    tilted.linear() = truth_.linear() * pitched;
+    mcl.update(scan_at(tilted), mount(), pitched);
+    expect_near_truth(mcl.estimate(), 0.05, 1.0 * kDeg, "step " + std::to_string(step));
+  }
+}
+
 TEST(TerrainPose, FollowsARampsHeightAndPitch) {
   const mapping::MlsMap ramp = mapping::test::terrain(0, 40, 0, 20, [](int x, int) {
     return std::vector<mapping::Patch>{mapping::test::surface_patch(mapping::test::ramp_height(x, -50, 10.0))};

@@ -222,10 +222,12 @@ void MonteCarloLocalization::predict(const Eigen::Isometry3d& before, const Eige
 }
 
 double MonteCarloLocalization::log_likelihood(const Particle& p, const std::vector<Eigen::Vector3f>& beams,
-                                              const Eigen::Isometry3d& T_base_sensor, double sigma) const {
+                                              const Eigen::Isometry3d& T_base_sensor, double sigma,
+                                              const std::optional<Eigen::Matrix3d>& tilt) const {
   const double floor = std::log(params_.outlier_probability);
-  const auto T_world_base = pose_on_terrain(map_, p.x, p.y, p.yaw, p.z);
+  auto T_world_base = pose_on_terrain(map_, p.x, p.y, p.yaw, p.z);
   if (!T_world_base) return beams.size() * floor - 50.0;  // off the map: worse than any fit
+  if (tilt) T_world_base->linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()) * *tilt;
   const Eigen::Isometry3f T = (*T_world_base * T_base_sensor).cast<float>();
   detail::TileCursor cursor(map_);
   const float thickness = static_cast<float>(params_.horizontal_thickness);
@@ -238,7 +240,8 @@ double MonteCarloLocalization::log_likelihood(const Particle& p, const std::vect
 }
 
 void MonteCarloLocalization::update(const std::vector<Eigen::Vector3f>& points_sensor,
-                                    const Eigen::Isometry3d& T_base_sensor) {
+                                    const Eigen::Isometry3d& T_base_sensor,
+                                    const std::optional<Eigen::Matrix3d>& measured_tilt) {
   if (particles_.empty()) throw std::logic_error("MonteCarloLocalization::update: initialise first");
   std::vector<Eigen::Vector3f> beams;
   for (const auto& p : points_sensor) {
@@ -256,7 +259,7 @@ void MonteCarloLocalization::update(const std::vector<Eigen::Vector3f>& points_s
   const double sigma = n > static_cast<std::size_t>(params_.num_particles) ? params_.sigma_hit_global : params_.sigma_hit;
   std::vector<double> ll(n);
   mapping::parallel_for(
-      n, [&](std::size_t i) { ll[i] = log_likelihood(particles_[i], beams, T_base_sensor, sigma); }, 64);
+      n, [&](std::size_t i) { ll[i] = log_likelihood(particles_[i], beams, T_base_sensor, sigma, measured_tilt); }, 64);
 
   // Correlated beams: scale the log-likelihood as if only independent_beams were independent.
   const double nb = static_cast<double>(beams.size());

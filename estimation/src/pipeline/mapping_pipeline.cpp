@@ -45,6 +45,12 @@ bool mcl_plausible(const PoseEstimate& e, double dt, double dr, const Acceptance
   return e.converged && dt <= gate_t && dr <= a.max_rotation + 0.1;
 }
 
+// The roll and pitch MCL stands its particles with: the odometry's where it measures them.
+std::optional<Eigen::Matrix3d> measured_tilt(bool tilt_from_odometry, const ScanInput& scan) {
+  if (!tilt_from_odometry) return std::nullopt;
+  return detail::tilt_of(scan.T_odom_base);
+}
+
 }  // namespace
 
 struct MappingPipeline::Impl {
@@ -182,7 +188,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
     if (mcl_) {
       mcl_->predict(m.mcl_odom, scan.T_odom_base);
       const std::vector<Eigen::Vector3f> beams = in_mapped_cells(pre.points, T_pred * T_bs);
-      if (!beams.empty()) mcl_->update(beams, T_ground_sensor);
+      if (!beams.empty()) mcl_->update(beams, T_ground_sensor, measured_tilt(params_.tilt_from_odometry, scan));
       const PoseEstimate e = mcl_->estimate();
       const Eigen::Isometry3d T_mcl = detail::planar_update(e, T_pred);
       const auto [dt, dr] = difference(T_pred, T_mcl);
@@ -380,7 +386,7 @@ LocalizeReport MappingPipeline::localize(const ScanInput& scan) {
   if (beams.empty()) {
     r.reason = "no beam ends in a mapped cell";
   } else {
-    mcl_->update(beams, T_ground_sensor);
+    mcl_->update(beams, T_ground_sensor, measured_tilt(params_.tilt_from_odometry, scan));
     const PoseEstimate e = mcl_->estimate();
     r.covariance = e.covariance;
     const Eigen::Isometry3d T_mcl = detail::planar_update(e, T_prior);

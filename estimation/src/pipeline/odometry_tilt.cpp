@@ -18,15 +18,14 @@ Eigen::Matrix3d rot_z(double yaw) {
   return Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 }
 
-// The rotation of `T` with its heading taken out: its roll and pitch.
-Eigen::Matrix3d tilt_of(const Eigen::Isometry3d& T) { return rot_z(-yaw_of(T)) * T.linear(); }
-
 // The rotation `heading` [rad] about the vertical followed by the roll and pitch of `T_tilt`.
 Eigen::Matrix3d with_heading(double heading, const Eigen::Isometry3d& T_tilt) {
   return rot_z(heading) * tilt_of(T_tilt);
 }
 
 }  // namespace
+
+Eigen::Matrix3d tilt_of(const Eigen::Isometry3d& T) { return rot_z(-yaw_of(T)) * T.linear(); }
 
 Eigen::Isometry3d planar_update(const PoseEstimate& e, const Eigen::Isometry3d& T_pred) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

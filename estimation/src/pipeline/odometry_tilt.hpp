@@ -8,6 +8,9 @@
 
 namespace strata::estimation::detail {
 
+/// The rotation of `T` with its heading taken out: its roll and pitch.
+Eigen::Matrix3d tilt_of(const Eigen::Isometry3d& T);
+
 /// The MCL estimate's planar pose with the prediction's height, roll and pitch: those come from
 /// measurement (IMU, wheels) and are better than the terrain under a particle.
 Eigen::Isometry3d planar_update(const PoseEstimate& e, const Eigen::Isometry3d& T_pred);

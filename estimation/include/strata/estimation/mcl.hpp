@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <optional>
 #include <random>
 #include <string>
 #include <unordered_map>
@@ -140,7 +141,13 @@ class MonteCarloLocalization final : public mapping::MapLayer {
 
   /// Weighs the particles by a scan (points in the sensor frame; T_base_sensor the mounting),
   /// then resamples when needed, injecting random particles when the likelihood dropped.
-  void update(const std::vector<Eigen::Vector3f>& points_sensor, const Eigen::Isometry3d& T_base_sensor);
+  /// `measured_tilt`, where the robot measures its roll and pitch against gravity (an IMU; the
+  /// base's rotation with its heading taken out), stands every particle's sensor with that tilt
+  /// instead of the slope of the terrain under it: the 3 x 3 plane under a particle misjudges
+  /// the pitch where the ground bends, at a ramp's foot or crest, by up to the ramp's slope,
+  /// and the filter then turns the heading to make the pitched laser line fit.
+  void update(const std::vector<Eigen::Vector3f>& points_sensor, const Eigen::Isometry3d& T_base_sensor,
+              const std::optional<Eigen::Matrix3d>& measured_tilt = std::nullopt);
 
   PoseEstimate estimate() const;
   const std::vector<Particle>& particles() const { return particles_; }
@@ -151,7 +158,8 @@ class MonteCarloLocalization final : public mapping::MapLayer {
 
  private:
   double log_likelihood(const Particle& p, const std::vector<Eigen::Vector3f>& beams,
-                        const Eigen::Isometry3d& T_base_sensor, double sigma) const;
+                        const Eigen::Isometry3d& T_base_sensor, double sigma,
+                        const std::optional<Eigen::Matrix3d>& tilt) const;
   Particle random_particle();
   void resample(std::size_t count);
   // The share of a scan's scaled log-likelihood (`scale`, at most) a global update applies
