@@ -1,4 +1,5 @@
 #include <strata/mapping/cell_update.hpp>
+#include <strata/mapping/neighbours.hpp>
 #include <strata/mapping/patch_math.hpp>
 
 #include <algorithm>
@@ -79,7 +80,8 @@ Patch merge_patches(const Patch& lower, const Patch& upper, const MlsParams& par
   return m;
 }
 
-bool insert_height(std::vector<Patch>& patches, float z, float var_m, const MlsParams& params) {
+bool insert_height(std::vector<Patch>& patches, float z, float var_m, const MlsParams& params,
+                   bool from_above) {
   const float gap = static_cast<float>(params.gap);
   int best = -1;
   float best_distance = std::numeric_limits<float>::infinity();
@@ -96,6 +98,7 @@ bool insert_height(std::vector<Patch>& patches, float z, float var_m, const MlsP
     p.mean = z;
     p.variance = var_m;
     p.count = 1;
+    p.set_top_seen_from_below(!from_above);
     const auto at = std::upper_bound(patches.begin(), patches.end(), z,
                                      [](float v, const Patch& q) { return v < q.mean; });
     patches.insert(at, p);
@@ -103,12 +106,18 @@ bool insert_height(std::vector<Patch>& patches, float z, float var_m, const MlsP
   }
   auto i = static_cast<std::size_t>(best);
   Patch& p = patches[i];
+  const float top_before = p.mean;
   if (p.is_vertical()) {
     update_vertical(p, z, var_m);
   } else {
     update_horizontal(p, z, var_m, params);
   }
   p.add_count(1);
+  if (from_above && z >= p.mean - kLevelTops) {
+    p.set_top_seen_from_below(false);
+  } else if (!from_above && z > top_before + kLevelTops) {
+    p.set_top_seen_from_below(true);
+  }
   // The widened patch may now reach its neighbours; merge until spans are gap apart again.
   while (i + 1 < patches.size() && within_gap(patches[i], patches[i + 1], gap)) {
     patches[i] = merge_patches(patches[i], patches[i + 1], params);

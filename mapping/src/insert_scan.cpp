@@ -200,7 +200,7 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
     cell.assign(existing.begin(), existing.end());
     if (params.record_delta) old = cell;
     for (std::size_t i = begin; i < end; ++i) {
-      if (insert_height(cell, points[i].z, points[i].var, mp)) {
+      if (insert_height(cell, points[i].z, points[i].var, mp, points[i].z < t.z())) {
         ++stats.inserted;
       } else {
         ++stats.dropped_cell_full;

@@ -57,6 +57,36 @@ TEST(CellUpdate, OutlierWithinThresholdKeepsAHorizontalPatchAndStillLowersVarian
   EXPECT_LT(cell[0].mean, 0.01f);  // moved, but far less than a plain update would
 }
 
+TEST(CellUpdate, ATopSeenOnlyFromBelowIsMarkedUntilASensorAboveSeesIt) {
+  // A deck's underside at 1.2 m over the road, seen from a sensor on the road (below both the
+  // underside and the deck's top), then its top at 1.4 m seen from the ramp above it.
+  const MlsParams params;
+  std::vector<Patch> cell;
+  insert_height(cell, 0.0f, 1e-4f, params, /*from_above=*/true);
+  insert_height(cell, 1.2f, 1e-4f, params, /*from_above=*/false);
+  ASSERT_EQ(cell.size(), 2u);
+  EXPECT_FALSE(cell[0].top_seen_from_below());
+  EXPECT_TRUE(cell[1].top_seen_from_below());
+  insert_height(cell, 1.2f, 1e-4f, params, /*from_above=*/false);  // more of the same
+  EXPECT_TRUE(cell[1].top_seen_from_below());
+  insert_height(cell, 1.4f, 1e-4f, params, /*from_above=*/true);  // the top, from above
+  ASSERT_EQ(cell.size(), 2u);
+  EXPECT_TRUE(cell[1].is_vertical());  // top and underside: one slab 0.2 m deep
+  EXPECT_FALSE(cell[1].top_seen_from_below());
+  insert_height(cell, 1.2f, 1e-4f, params, /*from_above=*/false);  // the underside again
+  EXPECT_FALSE(cell[1].top_seen_from_below());
+  // Something on the deck seen from below raises the top: what is on top is unknown again.
+  insert_height(cell, 1.6f, 1e-4f, params, /*from_above=*/false);
+  EXPECT_TRUE(cell[1].top_seen_from_below());
+  // A merge keeps the upper patch's mark: the road's top seen from above says nothing of it.
+  std::vector<Patch> low;
+  insert_height(low, 0.0f, 1e-4f, params, true);
+  insert_height(low, 0.5f, 1e-4f, params, false);
+  insert_height(low, 0.25f, 1e-4f, params, true);  // within the gap of both: they join
+  ASSERT_EQ(low.size(), 1u);
+  EXPECT_TRUE(low[0].top_seen_from_below());
+}
+
 TEST(CellUpdate, PatchesBetweenTwoLevelsMergeIntoOneVertical) {
   const MlsParams params;
   std::vector<Patch> cell;

@@ -42,6 +42,22 @@ TEST(InsertScan, AbsurdCoordinatesAreRejectedAndTheMapIsUnchanged) {
   EXPECT_EQ(map, before);
 }
 
+TEST(InsertScan, ASurfaceAboveTheSensorIsMarkedAsSeenFromBelow) {
+  // From a sensor 0.5 m up: the road below it and a deck's underside 1.2 m up over the same
+  // cells; from a sensor 2 m up the deck's top at 1.4 m.
+  MlsMap map;
+  auto below = test::flat(0.0f, 1.0f, 0.0f, 1.0f, 0.0f, 0.1f);
+  const auto underside = test::flat(0.0f, 1.0f, 0.0f, 1.0f, 1.2f, 0.1f);
+  below.insert(below.end(), underside.begin(), underside.end());
+  insert_scan(map, test::scan_from_world(below, {3.0, 0.5, 0.5}));
+  const PatchRange cell = map.patches(map.cell_at(0.55, 0.55));
+  ASSERT_EQ(cell.size(), 2);
+  EXPECT_FALSE(cell[0].top_seen_from_below());
+  EXPECT_TRUE(cell[1].top_seen_from_below());
+  insert_scan(map, test::scan_from_world(test::flat(0.0f, 1.0f, 0.0f, 1.0f, 1.4f, 0.1f), {3.0, 0.5, 2.0}));
+  EXPECT_FALSE(map.patches(map.cell_at(0.55, 0.55))[1].top_seen_from_below());
+}
+
 TEST(InsertScan, EmptyScanIsANoOp) {
   MlsMap map;
   const InsertStats s = insert_scan(map, data::Scan{});

@@ -25,12 +25,16 @@ inline constexpr int kMaxPatchesPerCell = 255;
 /// - Vertical patch: z above the top raises it, below the bottom deepens it, inside near the top
 ///   (3-sigma gate) refines the top by Kalman update keeping the bottom.
 /// - Patches whose spans come within `gap` of each other then merge.
+/// - `from_above`: the sensor stood higher than z. A new patch from below, or a point from below
+///   that raises a patch's top by more than kLevelTops, marks the top seen from below
+///   (Patch::top_seen_from_below); a point from above within kLevelTops of the top clears it.
 ///
 /// @return false when the cell already holds kMaxPatchesPerCell patches and z fitted none.
-bool insert_height(std::vector<Patch>& patches, float z, float var_m, const MlsParams& params);
+bool insert_height(std::vector<Patch>& patches, float z, float var_m, const MlsParams& params,
+                   bool from_above = true);
 
-/// Merges `lower` and `upper` (upper has the higher top): the top and its Gaussian come from
-/// `upper`, the bottom is the lower of both bottoms, counts add.
+/// Merges `lower` and `upper` (upper has the higher top): the top, its Gaussian and whether it
+/// was seen from below come from `upper`, the bottom is the lower of both bottoms, counts add.
 Patch merge_patches(const Patch& lower, const Patch& upper, const MlsParams& params);
 
 }  // namespace strata::mapping

@@ -42,4 +42,14 @@ inline constexpr float kLevelTops = 0.1f;
 /// and below is one vertical patch 0.2 m deep, a wall is metres deep.
 inline constexpr float kThinPatchDepth = 0.5f;
 
+/// A surface over another level of its cell (a deck over the road, a ramp's plank, a table)
+/// whose top was seen only from below (Patch::top_seen_from_below): what the map holds is its
+/// underside, or a slope's face seen from below its height, and what lies on top is unknown.
+/// The lowest patch of a cell and deep patches (walls) are never such a surface.
+inline bool top_unknown(const MlsMap& map, PatchRef ref) {
+  if (ref.index == 0) return false;
+  const Patch& p = map.patches(ref.cell)[ref.index];
+  return p.top_seen_from_below() && p.depth <= kThinPatchDepth;
+}
+
 }  // namespace strata::mapping

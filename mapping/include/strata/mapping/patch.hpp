@@ -15,25 +15,23 @@ struct Patch {
   float depth = 0.0f;     ///< Vertical extent below the top [m], >= 0.
   std::int16_t last_entropy_mnat = 0;  ///< Entropy at the last exploration check [1e-3 nat].
   std::uint8_t count = 0;              ///< Measurements, saturating at 255.
-  std::uint8_t state = 0;  ///< bit 0: vertical; bits 1-3: stagnation; bits 4-7: last neighbours.
+  std::uint8_t state = 0;  ///< bit 0: vertical; bit 1: top seen only from below; bits 2-7: 0.
 
   static constexpr std::uint8_t kVerticalBit = 1;
+  static constexpr std::uint8_t kTopSeenFromBelowBit = 2;
 
   float bottom() const { return mean - depth; }
   bool is_vertical() const { return (state & kVerticalBit) != 0; }
   void set_vertical(bool v) {
     state = static_cast<std::uint8_t>(v ? (state | kVerticalBit) : (state & ~kVerticalBit));
   }
-  /// Observations in a row that improved neither entropy nor neighbour count (0..7).
-  int stagnation() const { return (state >> 1) & 0x7; }
-  void set_stagnation(int n) {
-    const int c = n < 0 ? 0 : (n > 7 ? 7 : n);
-    state = static_cast<std::uint8_t>((state & 0xF1) | (c << 1));
-  }
-  /// Neighbour count at the last exploration check (0..8).
-  int last_neighbours() const { return state >> 4; }
-  void set_last_neighbours(int n) {
-    state = static_cast<std::uint8_t>((state & 0x0F) | ((n & 0xF) << 4));
+  /// No point at the top came from a sensor above it (since the top last rose): a flat surface
+  /// seen only from below is its underside (a deck over the road, a table), a slope so seen may
+  /// be either side, and what lies on top is unknown. Insertion keeps it (insert_height); a
+  /// patch made otherwise (tests, ground truth, maps saved before the flag) has it clear.
+  bool top_seen_from_below() const { return (state & kTopSeenFromBelowBit) != 0; }
+  void set_top_seen_from_below(bool b) {
+    state = static_cast<std::uint8_t>(b ? (state | kTopSeenFromBelowBit) : (state & ~kTopSeenFromBelowBit));
   }
   void add_count(int n) {
     const int c = count + n;
