@@ -55,9 +55,11 @@ bool line_of_sight(const mapping::RaycastGrid& grid, const ExplorationLayer& lay
 // A patch that is not explored and that a scan would still improve: its entropy is above the
 // threshold, or a cell around it is unknown (a scan can give it the neighbour it lacks). One
 // that lacks only neighbours in cells that hold other levels (beside a wall) no scan improves;
-// the stagnation rule makes it explored.
+// the stagnation rule makes it explored. A surface whose top is unknown (mapping::top_unknown),
+// explored or not, only a sensor above it improves.
 bool improvable(const mapping::MlsMap& map, const ExplorationLayer& layer,
-                const mapping::PatchRef& ref) {
+                const mapping::PatchRef& ref, double sensor_z) {
+  if (mapping::top_unknown(map, ref)) return sensor_z > map.patches(ref.cell)[ref.index].mean;
   if (layer.state(ref) == PatchState::explored) return false;
   if (mapping::patch_entropy(map.patches(ref.cell)[ref.index].variance) >=
       layer.params().explored_entropy) {
@@ -96,7 +98,7 @@ std::size_t unseen_cells(const mapping::RaycastGrid& grid, const ExplorationLaye
       cells.clear();
       const mapping::RaycastResult r =
           quick.unknown_cells == 0 ? quick : mapping::raycast(map, sensor, d, rp, &cells);
-      if (r.hit && improvable(map, layer, {r.hit->cell, r.hit->patch})) {
+      if (r.hit && improvable(map, layer, {r.hit->cell, r.hit->patch}, sensor.z())) {
         seen.insert(cell_key(r.hit->cell));
         if (seen.size() >= needed) return seen.size();
       }

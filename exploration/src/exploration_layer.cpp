@@ -255,7 +255,8 @@ void ExplorationLayer::classify_region(const mapping::MlsMap& map, const std::ve
       TileState* t = slot({cell, j}, k);
       if (!t) throw std::logic_error("ExplorationLayer::update: a patch near the delta is missing");
       const bool explored = detail::is_explored(patches[j], mapping::neighbour_count(map, {cell, j}),
-                                                t->history[k], params_, detail::hidden_top(map, {cell, j}));
+                                                t->history[k], params_, detail::hidden_top(map, {cell, j}),
+                                                detail::unknown_top_beside_known_ground(map, {cell, j}));
       t->state[k] = explored ? PatchState::explored : PatchState::unexplored;
     }
   }
@@ -344,7 +345,7 @@ void ExplorationLayer::recompute(const mapping::MlsMap& map) {
     const PatchRef ref = index.refs[i];
     const Patch& p = map.patches(ref.cell)[ref.index];
     if (detail::is_explored(p, detail::indexed_neighbours(index, i), history[i], params_,
-                            detail::hidden_top(map, ref))) {
+                            detail::hidden_top(map, ref), detail::unknown_top_beside_known_ground(map, ref))) {
       state[i] = PatchState::explored;
     }
   });

@@ -38,10 +38,34 @@ inline bool hidden_top(const mapping::MlsMap& map, const mapping::PatchRef& ref)
   return false;
 }
 
+/// A surface whose top is unknown (mapping::top_unknown) beside a thin patch whose top is known:
+/// the part of a ramp or a deck not yet seen from above where it continues the part that was,
+/// as the upper part of a ramp seen from its foot. However well its underside is measured it is
+/// not explored, so it is a frontier, and the robot goes up to look. A ceiling or a table seen
+/// from below borders no such patch (a wall's top is deep, the floor far below) and is judged
+/// as any patch; so is an edge (fewer than 8 neighbours): the cell beside a plank holds its side
+/// face, whose top no look from above finds better than the plank's cells do.
+inline bool unknown_top_beside_known_ground(const mapping::MlsMap& map, const mapping::PatchRef& ref) {
+  if (!mapping::top_unknown(map, ref)) return false;
+  const auto neighbours = mapping::neighbours8(map, ref);
+  for (const auto& nb : neighbours) {
+    if (!nb) return false;
+  }
+  for (const auto& nb : neighbours) {
+    if (nb && map.patches(nb->cell)[nb->index].depth <= mapping::kThinPatchDepth &&
+        !mapping::top_unknown(map, *nb)) {
+      return true;
+    }
+  }
+  return false;
+}
+
 /// Explored: 8 neighbours and entropy (paper eq. 2) below the threshold, or stagnated (unless its
-/// top is hidden, hidden_top).
+/// top is hidden, hidden_top); never a surface whose unknown top continues known ground
+/// (unknown_top_beside_known_ground).
 inline bool is_explored(const mapping::Patch& p, int neighbours, const PatchHistory& h,
-                        const FrontierParams& params, bool top_hidden) {
+                        const FrontierParams& params, bool top_hidden, bool unknown_top) {
+  if (unknown_top) return false;
   if (neighbours == 8 && mapping::patch_entropy(p.variance) < params.explored_entropy) return true;
   return !top_hidden && params.stagnation_observations > 0 &&
          h.stagnation >= params.stagnation_observations;

@@ -1,4 +1,5 @@
 #include <strata/exploration/information_gain.hpp>
+#include <strata/mapping/neighbours.hpp>
 #include <strata/mapping/parallel_for.hpp>
 
 #include <algorithm>
@@ -7,6 +8,12 @@
 #include <vector>
 
 namespace strata::exploration {
+namespace {
+
+// Prior variance of a top seen only from below [m^2]: (mapping::kThinPatchDepth)^2.
+constexpr float kUnknownTopVariance = mapping::kThinPatchDepth * mapping::kThinPatchDepth;
+
+}  // namespace
 
 std::string validate(const GainParams& p) {
   if (!(p.unknown_cell_gain >= 0.0) || !std::isfinite(p.unknown_cell_gain)) {
@@ -66,6 +73,13 @@ GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid, const Eigen
       }
       out.patch = static_cast<std::int32_t>(r.hit_patch_id);
       out.variance = r.hit_patch->variance;
+      // A surface whose top is unknown, hit from above: the ray measures a top the map does not
+      // hold, known only to lie somewhere within a slab's depth above the underside, so its
+      // prior is that, not the underside's variance.
+      if (r.hit_patch->top_seen_from_below() && o.z() > r.hit_patch->mean &&
+          mapping::top_unknown(grid.map(), {r.hit->cell, r.hit->patch})) {
+        out.variance = kUnknownTopVariance;
+      }
       out.var_m = static_cast<float>(noise.variance(r.hit->distance));
     }
   };

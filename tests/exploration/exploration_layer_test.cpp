@@ -164,6 +164,59 @@ TEST(ExplorationLayer, AFaceWhoseTopIsHiddenDoesNotStagnate) {
   }
 }
 
+TEST(ExplorationLayer, ASurfaceWhoseTopWasSeenOnlyFromBelowIsNotExplored) {
+  // A deck 1.2 m over the road: over x < 8 seen from above, over x >= 8 only its underside,
+  // from the road, however well measured. Where the two meet the unknown top is a frontier, to
+  // be looked at from above; further on the underside is judged as any patch (explored, being
+  // well measured) until the frontier reaches it.
+  const auto deck = [](bool seen_from_below) {
+    Patch p = surface_patch(1.2f);
+    p.set_top_seen_from_below(seen_from_below);
+    return p;
+  };
+  MlsMap map = terrain(0, 14, 0, 7, [&](int x, int) {
+    return std::vector<Patch>{surface_patch(0.0f), deck(x >= 8)};
+  });
+  ExplorationLayer layer = layer_for(map);
+  EXPECT_EQ(state_at(layer, 6, 3, 1), PatchState::explored);
+  EXPECT_EQ(state_at(layer, 8, 3, 1), PatchState::frontier);
+  EXPECT_EQ(state_at(layer, 9, 3, 1), PatchState::explored);
+  EXPECT_EQ(state_at(layer, 10, 3, 0), PatchState::explored);
+  ExplorationLayer full_before = layer;
+  full_before.recompute(map);
+  EXPECT_EQ(full_before, layer);
+  // A scan from above sees the tops: explored, through the incremental path as through the full.
+  std::vector<mapping::CellEdit> edits;
+  for (int x = 8; x < 14; ++x) {
+    for (int y = 0; y < 7; ++y) edits.push_back({{x, y}, {surface_patch(0.0f), deck(false)}});
+  }
+  layer.update(map, mapping::apply_edits(map, edits));
+  EXPECT_EQ(state_at(layer, 8, 3, 1), PatchState::explored);
+  EXPECT_EQ(state_at(layer, 10, 3, 1), PatchState::explored);
+  ExplorationLayer full = layer;
+  full.recompute(map);
+  EXPECT_EQ(full, layer);
+
+  // A table top seen from below borders no known ground at its height: its patches are judged
+  // as if its top had been seen (the edges a frontier for want of neighbours, as any surface's).
+  const auto room = [&](bool seen_from_below) {
+    return terrain(0, 12, 0, 12, [=](int x, int y) {
+      std::vector<Patch> cell{surface_patch(0.0f)};
+      if (x >= 4 && x < 8 && y >= 4 && y < 8) cell.push_back(deck(seen_from_below));
+      return cell;
+    });
+  };
+  const ExplorationLayer seen_from_below = layer_for(room(true)), seen = layer_for(room(false));
+  int frontiers = 0;
+  for (int x = 4; x < 8; ++x) {
+    for (int y = 4; y < 8; ++y) {
+      EXPECT_EQ(state_at(seen_from_below, x, y, 1), state_at(seen, x, y, 1)) << x << ", " << y;
+      frontiers += state_at(seen_from_below, x, y, 1) == PatchState::frontier;
+    }
+  }
+  EXPECT_EQ(frontiers, 12);  // the table's rim
+}
+
 TEST(ExplorationLayer, ANeighbourCountThatComesAndGoesImprovesOnlyOnce) {
   // Edge patch (2, 0) has 5 neighbours; cell (2, -1) below it is measured, cleared, measured...
   // (a wall's top seen a little higher, then lower). Only the first 6 beats the best so far, so

@@ -211,6 +211,33 @@ TEST(InformationGain, AClosedKnownRoomGivesOnlyPatchGain) {
   EXPECT_GT(gv, gs);
 }
 
+TEST(InformationGain, ASurfaceWhoseTopIsUnknownGainsFromAboveOnly) {
+  // A deck 1.2 m over the road (x >= 2 m), level with the ground west of it. Where only its
+  // underside is known (seen from the road), a scan from the ground beside it sees its top for
+  // the first time: its patches gain as from a prior 0.5 m wide, several times what
+  // re-measuring a known top gains. A scan from the road under it gains the same either way.
+  const auto site = [](bool top_unknown) {
+    return terrain(0, 60, 0, 60, [=](int x, int) {
+      if (x < 20) return std::vector<Patch>{surface_patch(1.2f)};
+      Patch deck = surface_patch(1.2f);
+      deck.set_top_seen_from_below(top_unknown);
+      return std::vector<Patch>{surface_patch(0.0f), deck};
+    });
+  };
+  const MlsMap unknown_top = site(true), known_top = site(false);
+  const mapping::RaycastGrid grid_unknown(unknown_top), grid_known(known_top);
+  GainEvaluator eval(scan_rays(test::pioneer()));
+  const auto above = standing_pose(known_top, {{15, 30}, 0}, 0.0, test::pioneer());
+  const auto below = standing_pose(known_top, {{40, 30}, 0}, 0.0, test::pioneer());
+  ASSERT_TRUE(above && below);
+  const GainResult au = eval.evaluate(grid_unknown, *above), ak = eval.evaluate(grid_known, *above);
+  EXPECT_EQ(au.unknown_cells, ak.unknown_cells);
+  EXPECT_GT(au.patch_gain, 2.0 * ak.patch_gain) << au.patch_gain << " vs " << ak.patch_gain;
+  const GainResult bu = eval.evaluate(grid_unknown, *below), bk = eval.evaluate(grid_known, *below);
+  EXPECT_EQ(bu.unknown_cells, bk.unknown_cells);
+  EXPECT_DOUBLE_EQ(bu.gain, bk.gain);
+}
+
 TEST(InformationGain, RejectsBadInput) {
   GainParams p;
   p.unknown_cell_gain = -1.0;

@@ -49,7 +49,9 @@ struct GainResult {
 /// Each ray that hits a patch (at a range within the laser's [min_range, max_range]) adds a
 /// simulated measurement with the range-dependent variance sigma_m^2 to a scratch copy of that
 /// patch's variance (Kalman update) and contributes H(p) - H(p | m) (paper eq. 3) computed on
-/// that scratch copy, so that the k-th ray on a patch gains what a k-th measurement would; each
+/// that scratch copy, so that the k-th ray on a patch gains what a k-th measurement would (a
+/// surface whose top is unknown, mapping::top_unknown, hit from above starts from a variance of
+/// kThinPatchDepth^2: the ray measures its top, not the underside the map holds); each
 /// unknown cell a ray crosses (within unknown_band of the ground) adds unknown_cell_gain; rays
 /// that hit nothing and cross no unknown cell give 0. I(v) is the sum over all rays.
 ///
