@@ -56,16 +56,25 @@ float base_value(const MlsMap& map, const PatchIndex& index, std::size_t i,
   for (std::size_t k = 0; k < 8; ++k) {
     const std::int32_t n = index.neighbours[i][k];
     if (n == kNoNeighbour) return 0.0f;  // fewer than 8 neighbours: keeps robots off abysm edges
-    float top;
+    PatchRef nr;
     if (n == kNeighbourNotIndexed) {
-      const CellIndex c{ref.cell.x + kNeighbourOffsets[k][0], ref.cell.y + kNeighbourOffsets[k][1]};
-      top = map.patches(c)[*neighbour_in(map, patch, c)].mean;
+      nr.cell = {ref.cell.x + kNeighbourOffsets[k][0], ref.cell.y + kNeighbourOffsets[k][1]};
+      nr.index = *neighbour_in(map, patch, nr.cell);
     } else {
-      const PatchRef nr = index.refs[static_cast<std::size_t>(n)];
-      top = map.patches(nr.cell)[nr.index].mean;
+      nr = index.refs[static_cast<std::size_t>(n)];
     }
+    const PatchRange ncell = map.patches(nr.cell);
+    const float top = ncell[nr.index].mean;
     dz[k] = static_cast<double>(top) - static_cast<double>(patch.mean);
     if (dz[k] * dz[k] > p.max_step * p.max_step) return 0.0f;  // step: positive or negative
+    // Nor where the robot would not fit under the next surface up beside it: a wall zeroes the
+    // patch beside it through the rules above, and obstacle growing (K) counts on that first
+    // ring; a low ceiling (a ramp's underside sloping down to the road) gets it here. Without it
+    // a robot passed a ramp's underside 0.2 m closer than its radius and hit it.
+    if (nr.index + 1 < ncell.size() &&
+        ncell[nr.index + 1].bottom() - top < static_cast<float>(p.robot_height)) {
+      return 0.0f;
+    }
   }
   if (patch.is_vertical()) {
     // Its top is a surface only where that surface goes on level around it: a landing between a

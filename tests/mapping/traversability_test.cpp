@@ -99,6 +99,30 @@ TEST(Traversability, VerticalPatchesAndLowCeilingsAreNotTraversable) {
   EXPECT_GT(base_at(t, 7, 5, 0), 0.0f);        // under the table there is room
 }
 
+TEST(Traversability, ALowCeilingKeepsTheRobotARadiusAwayAsAWallDoes) {
+  // A ramp's underside over the road in x = 15..19 (0.5 m of free space, less than the robot's
+  // 0.6 m), and a wall from x = 35 on: the robot's centre keeps as far from both, the cells
+  // whose centres lie closer than its radius (0.245 m) being zero.
+  const MlsMap map = terrain(0, 50, 0, 10, [](int x, int) {
+    if (x >= 35) return std::vector<Patch>{test::wall_patch(0.0f, 2.0f)};
+    if (x >= 15 && x < 20) return std::vector<Patch>{surface_patch(0.0f), surface_patch(0.5f)};
+    return std::vector<Patch>{surface_patch(0.0f)};
+  });
+  const TraversabilityMap t = compute_traversability(map);
+  for (int y = 3; y < 7; ++y) {
+    EXPECT_FLOAT_EQ(t_at(t, 15, y), 0.0f);
+    EXPECT_FLOAT_EQ(t_at(t, 14, y), 0.0f);  // 0.1 m from the underside's edge
+    EXPECT_FLOAT_EQ(t_at(t, 13, y), 0.0f);  // 0.2 m: the body would reach under it
+    EXPECT_GT(t_at(t, 12, y), 0.5f);        // 0.3 m
+    EXPECT_FLOAT_EQ(t_at(t, 20, y), 0.0f);  // and on its other side
+    EXPECT_FLOAT_EQ(t_at(t, 21, y), 0.0f);
+    EXPECT_GT(t_at(t, 22, y), 0.5f);
+    EXPECT_FLOAT_EQ(t_at(t, 34, y), 0.0f);  // the same distances from the wall
+    EXPECT_FLOAT_EQ(t_at(t, 33, y), 0.0f);
+    EXPECT_GT(t_at(t, 32, y), 0.5f);
+  }
+}
+
 // DESIGN.md 3: a patch is judged by its top, vertical or not. Walls, poles and step faces fail
 // because their neighbours lie far below the top on at least one side.
 TEST(Traversability, WallsPolesAndStepFacesStayNonTraversable) {
