@@ -47,21 +47,10 @@ void resolve_defaults(ExploreOptions& o) {
 
 config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotModel& model) {
   config::StackConfig c;
-  c.planner = exploration::loop_planner_defaults();
-  // Loop closures off (README "Exploring"): on indoor.sdf one accepted closure tilted the map
-  // and took 17 % of the coverage with it; odometry plus registration against the map keep the
-  // APE near 6 cm there without them.
-  c.pipeline.loops.enabled = false;
-  // The robot's odometry measures roll and pitch against gravity (robot::Robot::odometry).
-  c.pipeline.tilt_from_odometry = true;
   // The robot's own size and sensor; a --config file may still override them.
-  exploration::ExplorerParams fitted;
-  fitted.planner = c.planner;
-  fitted.pipeline = c.pipeline;
-  fitted = exploration::params_for(model, fitted);
+  const exploration::ExplorerParams fitted = exploration::explore_defaults(model);
   c.planner = fitted.planner;
   c.pipeline = fitted.pipeline;
-  c.pipeline.insert.max_range = model.laser().max_range;
   c.sim.robot.seed = o.seed;
   c.sim.robot.lidar.seed = o.seed;
   c.exploration.candidates.seed = o.seed;

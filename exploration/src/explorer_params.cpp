@@ -91,4 +91,15 @@ ExplorerParams params_for(const robot::RobotModel& model) {
   return params_for(model, defaults);
 }
 
+ExplorerParams explore_defaults(const robot::RobotModel& model) {
+  ExplorerParams base;
+  // On indoor.sdf one accepted loop closure tilted the map and took 17 % of the coverage with
+  // it; odometry plus registration against the map keep the APE near 6 cm there without them.
+  base.pipeline.loops.enabled = false;
+  base.pipeline.tilt_from_odometry = true;
+  ExplorerParams p = params_for(model, base);
+  p.pipeline.insert.max_range = model.laser().max_range;
+  return p;
+}
+
 }  // namespace strata::exploration

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <string>
 #include <strata/exploration/explorer.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/sim/ground_truth.hpp>
@@ -33,10 +35,19 @@ const sim::RayCaster& campus() {
   return world;
 }
 
-SiteRun explore_site(const Site& s, int max_scans) {
+// With `explore_seed`, as `strata explore --seed N` runs (explore_defaults, that seed for the
+// simulator, the candidates and the planner); without, the library's defaults.
+SiteRun explore_site(const Site& s, int max_scans, std::optional<std::uint64_t> explore_seed = {}) {
   const robot::RobotModel model = robot::load_robot_model(strata::test::pioneer_urdf());
-  sim::SimulatedRobot robot(campus(), model, s.start_x, s.start_y, 0.0);
+  sim::SimRobotParams sp;
   ExplorerParams p = params_for(model);
+  if (explore_seed) {
+    p = explore_defaults(model);
+    sp.seed = sp.lidar.seed = *explore_seed;
+    p.exploration.candidates.seed = *explore_seed;
+    p.planner.seed = static_cast<std::uint32_t>(*explore_seed);
+  }
+  sim::SimulatedRobot robot(campus(), model, s.start_x, s.start_y, 0.0, sp);
   p.exploration.candidates.samples = 20;  // CI's coarser configuration
   p.loop.max_scans = max_scans;
   // The odometry frame starts at the robot's pose, heading east: the site shifted by the start.
@@ -86,20 +97,43 @@ double mapped_share(const SiteRun& run, const mapping::MlsMap& truth, double x0,
   return cells == 0 ? 0.0 : static_cast<double>(mapped) / cells;
 }
 
-TEST(ExplorerCampus, MapsTheRoadUnderTheBridge) {
-  // The bridge runs along y at x = -15 (deck 1.5 m high over y in [8, 16]); the road passes
-  // under it along x between the abutments, y in [10, 14]. The deck is not asserted: from the
-  // road its top cannot be seen, and the frontier at the ramp's end (the abutment's face) can
-  // stagnate before the robot drives up, so some runs (this one among them) never do (README,
-  // "Known limitations").
-  const SiteRun run = explore_site({-19.0, 2.0, -11.0, 21.0, -12.0, 3.0}, 200);
-  EXPECT_EQ(run.result.terminated_reason, "no candidates") << run.result.detail;
-  EXPECT_EQ(run.result.falls, 0) << run.result.detail;
-  EXPECT_EQ(run.result.collisions, 0) << run.result.detail;
+// Share of the cells of the world box [x0, x1] x [y0, y1] where the built map holds a patch top
+// within 0.1 m of `z` (world).
+double top_share(const SiteRun& run, double res, double x0, double y0, double x1, double y1, double z) {
+  int cells = 0, mapped = 0;
+  for (double x = x0 + 0.5 * res; x < x1; x += res) {
+    for (double y = y0 + 0.5 * res; y < y1; y += res) {
+      ++cells;
+      const Eigen::Vector3d m = run.T_world_map.inverse() * Eigen::Vector3d(x, y, z);
+      for (const mapping::Patch& q : run.map.patches(run.map.cell_at(m.x(), m.y()))) {
+        if (std::abs(q.mean - m.z()) <= 0.1f) {
+          ++mapped;
+          break;
+        }
+      }
+    }
+  }
+  return static_cast<double>(mapped) / cells;
+}
+
+TEST(ExplorerCampus, MapsTheRoadUnderTheBridgeAndTheDeck) {
+  // The bridge runs along y at x = -15 (deck 1.5 m high over y in [8, 16], ramps down to the
+  // ground at y = 2 and y = 22); the road passes under it along x between the abutments, y in
+  // [10, 14]. From the road only the deck's and the ramps' undersides are seen; the part of a
+  // ramp seen from its foot is where the frontier leads up (mapping::top_unknown). Three seeds
+  // of explore's configuration; each must map both levels.
   const mapping::MlsMap truth = sim::ground_truth_map(campus());
   const double road = lowest_top(truth, -15.0, 12.0);
-  EXPECT_LT(road, 0.3);
-  EXPECT_GE(mapped_share(run, truth, -16.0, 10.5, -14.0, 13.5, road), 0.8) << "road under the deck";
+  ASSERT_LT(road, 0.3);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const SiteRun run = explore_site({-19.0, 2.0, -11.0, 21.0, -12.0, 3.0}, 250, seed);
+    const std::string why = "seed " + std::to_string(seed) + ": " + run.result.detail;
+    EXPECT_EQ(run.result.terminated_reason, "no candidates") << why;
+    EXPECT_EQ(run.result.falls, 0) << why;
+    EXPECT_EQ(run.result.collisions, 0) << why;
+    EXPECT_GE(mapped_share(run, truth, -16.0, 10.5, -14.0, 13.5, road), 0.8) << "road under the deck, " << why;
+    EXPECT_GE(top_share(run, truth.resolution(), -16.0, 8.5, -14.0, 15.5, 1.5), 0.9) << "deck, " << why;
+  }
 }
 
 TEST(ExplorerCampus, NeverDrivesIntoTheAbysm) {

@@ -97,6 +97,10 @@ planning::Footprint footprint_of(const robot::RobotModel& model,
 ExplorerParams params_for(const robot::RobotModel& model, const ExplorerParams& base);
 /// The defaults fitted to a robot.
 ExplorerParams params_for(const robot::RobotModel& model);
+/// What `strata explore` runs a robot with: params_for() with loop closures off (README
+/// "Exploring"), the roll and pitch from odometry (robot::Robot::odometry measures them against
+/// gravity) and insertion out to the laser's range.
+ExplorerParams explore_defaults(const robot::RobotModel& model);
 /// MCL's update margin (MclParams::update_margin_cells) widened to at least as far as a map
 /// change moves the pipeline's traversability: MCL then refreshes its candidate patches there.
 /// params_for() calls it; so must whoever changes the traversability after it.
