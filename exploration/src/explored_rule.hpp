@@ -52,7 +52,7 @@ inline bool unknown_top_beside_known_ground(const mapping::MlsMap& map, const ma
     if (!nb) return false;
   }
   for (const auto& nb : neighbours) {
-    if (nb && map.patches(nb->cell)[nb->index].depth <= mapping::kThinPatchDepth &&
+    if (map.patches(nb->cell)[nb->index].depth <= mapping::kThinPatchDepth &&
         !mapping::top_unknown(map, *nb)) {
       return true;
     }

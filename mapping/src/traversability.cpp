@@ -37,6 +37,11 @@ bool stands_level(const MlsMap& map, const PatchIndex& index, std::int32_t n, co
   return true;
 }
 
+// Less than the robot's height of free space between patch i of `cell` and the next one up.
+bool lacks_headroom(const PatchRange& cell, int i, double robot_height) {
+  return i + 1 < cell.size() && cell[i + 1].bottom() - cell[i].mean < static_cast<float>(robot_height);
+}
+
 // t_s * t_r * t_o of one patch (DESIGN.md section 3, steps 1-5).
 float base_value(const MlsMap& map, const PatchIndex& index, std::size_t i,
                  const TraversabilityParams& p) {
@@ -47,10 +52,7 @@ float base_value(const MlsMap& map, const PatchIndex& index, std::size_t i,
   // with all 8 neighbours (a deck or landing resting on a wall or abutment) the rules below pass
   // it; a wall, pole or step face fails them, its neighbours on either side lying far below.
   // Clearance: the robot must fit under the next surface up in the cell (a table, a bridge deck).
-  if (ref.index + 1 < cell.size() &&
-      cell[ref.index + 1].bottom() - patch.mean < static_cast<float>(p.robot_height)) {
-    return 0.0f;
-  }
+  if (lacks_headroom(cell, ref.index, p.robot_height)) return 0.0f;
   const double r = map.resolution();
   double dz[8];
   for (std::size_t k = 0; k < 8; ++k) {
@@ -71,10 +73,7 @@ float base_value(const MlsMap& map, const PatchIndex& index, std::size_t i,
     // patch beside it through the rules above, and obstacle growing (K) counts on that first
     // ring; a low ceiling (a ramp's underside sloping down to the road) gets it here. Without it
     // a robot passed a ramp's underside 0.2 m closer than its radius and hit it.
-    if (nr.index + 1 < ncell.size() &&
-        ncell[nr.index + 1].bottom() - top < static_cast<float>(p.robot_height)) {
-      return 0.0f;
-    }
+    if (lacks_headroom(ncell, nr.index, p.robot_height)) return 0.0f;
   }
   if (patch.is_vertical()) {
     // Its top is a surface only where that surface goes on level around it: a landing between a
