@@ -1,12 +1,11 @@
-#include <strata/exploration/candidates.hpp>
-#include <strata/mapping/parallel_for.hpp>
-#include <strata/mapping/patch_math.hpp>
-#include <strata/mapping/raycast.hpp>
-
 #include <algorithm>
 #include <map>
 #include <random>
 #include <stdexcept>
+#include <strata/exploration/candidates.hpp>
+#include <strata/mapping/parallel_for.hpp>
+#include <strata/mapping/patch_math.hpp>
+#include <strata/mapping/raycast.hpp>
 #include <unordered_set>
 
 namespace strata::exploration {
@@ -49,7 +48,8 @@ bool line_of_sight(const mapping::RaycastGrid& grid, const ExplorationLayer& lay
   const double dist = v.norm();
   if (!(dist > 1e-9)) return true;
   const mapping::RaycastResult r = grid.cast(sensor, v, dist);
-  return !r.hit || r.hit->cell == frontier.cell || r.hit->distance >= dist - 0.5 * grid.map().resolution();
+  return !r.hit || r.hit->cell == frontier.cell ||
+         r.hit->distance >= dist - 0.5 * grid.map().resolution();
 }
 
 // A patch that is not explored and that a scan would still improve: its entropy is above the
@@ -116,10 +116,12 @@ std::size_t unseen_cells(const mapping::RaycastGrid& grid, const ExplorationLaye
 }  // namespace
 
 std::string validate(const CandidateParams& p) {
-  if (p.beam_azimuths < 1) return "beam_azimuths must be >= 1, got " + std::to_string(p.beam_azimuths);
+  if (p.beam_azimuths < 1)
+    return "beam_azimuths must be >= 1, got " + std::to_string(p.beam_azimuths);
   if (p.beam_elevations.empty()) return "beam_elevations must not be empty";
   for (const double e : p.beam_elevations) {
-    if (!(std::abs(e) < M_PI / 2)) return "beam_elevations must lie in (-pi/2, pi/2) rad, got " + std::to_string(e);
+    if (!(std::abs(e) < M_PI / 2))
+      return "beam_elevations must lie in (-pi/2, pi/2) rad, got " + std::to_string(e);
   }
   if (!(p.min_beam_distance >= 0.0) || !(p.max_beam_distance > p.min_beam_distance) ||
       !std::isfinite(p.max_beam_distance)) {
@@ -127,16 +129,20 @@ std::string validate(const CandidateParams& p) {
            std::to_string(p.min_beam_distance) + " and " + std::to_string(p.max_beam_distance);
   }
   if (!(p.sensor_height_tolerance > 0.0) || !std::isfinite(p.sensor_height_tolerance)) {
-    return "sensor_height_tolerance must be > 0 m, got " + std::to_string(p.sensor_height_tolerance);
+    return "sensor_height_tolerance must be > 0 m, got " +
+           std::to_string(p.sensor_height_tolerance);
   }
-  if (p.frontier_stride < 1) return "frontier_stride must be >= 1, got " + std::to_string(p.frontier_stride);
+  if (p.frontier_stride < 1)
+    return "frontier_stride must be >= 1, got " + std::to_string(p.frontier_stride);
   if (!(p.min_unseen_area >= 0.0) || !std::isfinite(p.min_unseen_area)) {
     return "min_unseen_area must be >= 0 m^2, got " + std::to_string(p.min_unseen_area);
   }
-  if (p.unseen_azimuths < 1) return "unseen_azimuths must be >= 1, got " + std::to_string(p.unseen_azimuths);
+  if (p.unseen_azimuths < 1)
+    return "unseen_azimuths must be >= 1, got " + std::to_string(p.unseen_azimuths);
   if (p.unseen_elevations.empty()) return "unseen_elevations must not be empty";
   for (const double e : p.unseen_elevations) {
-    if (!(std::abs(e) <= M_PI / 2)) return "unseen_elevations must lie in [-pi/2, pi/2] rad, got " + std::to_string(e);
+    if (!(std::abs(e) <= M_PI / 2))
+      return "unseen_elevations must lie in [-pi/2, pi/2] rad, got " + std::to_string(e);
   }
   if (!(p.unseen_range > 0.0) || !std::isfinite(p.unseen_range)) {
     return "unseen_range must be > 0 m, got " + std::to_string(p.unseen_range);
@@ -186,48 +192,52 @@ CandidateSet find_candidates(const mapping::RaycastGrid& grid, const Exploration
   const auto heights = map.height_bounds();
   const double z_low = heights ? heights->first + sensor_height - tol : 0.0;
   const double z_high = heights ? heights->second + sensor_height + tol : 0.0;
-  mapping::parallel_for(sources.size(), [&](std::size_t i) {
-    // Just above the frontier's view height, so that the beam does not hit the patch it leaves.
-    const Eigen::Vector2d xy = map.cell_center(sources[i].first.cell);
-    const Eigen::Vector3d from(xy.x(), xy.y(),
-                               frontier_view_height(map, layer, sources[i].first) + 0.02);
-    for (const Eigen::Vector3d& d : dirs) {
-      // No unknown cells to count: the walk ends at the first hit or where none is possible.
-      const mapping::RaycastResult r = grid.cast(from, d, p.max_beam_distance, 0.0);
-      // Where the sensor height above some patch top of the map can match the beam's height.
-      double t_begin = p.min_beam_distance, t_end = r.hit ? r.hit->distance : p.max_beam_distance;
-      if (std::abs(d.z()) > 1e-9) {
-        const double ta = (z_low - from.z()) / d.z(), tb = (z_high - from.z()) / d.z();
-        t_begin = std::max(t_begin, std::min(ta, tb));
-        t_end = std::min(t_end, std::max(ta, tb));
-      }
-      CellIndex last{std::numeric_limits<std::int32_t>::min(), 0};
-      for (double t = t_begin; t < t_end; t += res) {
-        const Eigen::Vector3d x = from + t * d;
-        const CellIndex c = map.cell_at(x.x(), x.y());
-        if (c == last) continue;
-        last = c;
-        // mapping::closest_level, inline: the patch whose top is closest to the ground the
-        // sensor would stand on here, within the tolerance (ties: the higher).
-        const mapping::PatchRange patches = grid.patches(c);
-        const float ground = static_cast<float>(x.z() - sensor_height);
-        int level = -1;
-        float best = tol;
-        for (int j = 0; j < patches.size(); ++j) {
-          const float dz = std::abs(patches[j].mean - ground);
-          if (dz <= best) {
-            best = dz;
-            level = j;
+  mapping::parallel_for(
+      sources.size(),
+      [&](std::size_t i) {
+        // Just above the frontier's view height, so that the beam does not hit the patch it leaves.
+        const Eigen::Vector2d xy = map.cell_center(sources[i].first.cell);
+        const Eigen::Vector3d from(xy.x(), xy.y(),
+                                   frontier_view_height(map, layer, sources[i].first) + 0.02);
+        for (const Eigen::Vector3d& d : dirs) {
+          // No unknown cells to count: the walk ends at the first hit or where none is possible.
+          const mapping::RaycastResult r = grid.cast(from, d, p.max_beam_distance, 0.0);
+          // Where the sensor height above some patch top of the map can match the beam's height.
+          double t_begin = p.min_beam_distance,
+                 t_end = r.hit ? r.hit->distance : p.max_beam_distance;
+          if (std::abs(d.z()) > 1e-9) {
+            const double ta = (z_low - from.z()) / d.z(), tb = (z_high - from.z()) / d.z();
+            t_begin = std::max(t_begin, std::min(ta, tb));
+            t_end = std::min(t_end, std::max(ta, tb));
+          }
+          CellIndex last{std::numeric_limits<std::int32_t>::min(), 0};
+          for (double t = t_begin; t < t_end; t += res) {
+            const Eigen::Vector3d x = from + t * d;
+            const CellIndex c = map.cell_at(x.x(), x.y());
+            if (c == last) continue;
+            last = c;
+            // mapping::closest_level, inline: the patch whose top is closest to the ground the
+            // sensor would stand on here, within the tolerance (ties: the higher).
+            const mapping::PatchRange patches = grid.patches(c);
+            const float ground = static_cast<float>(x.z() - sensor_height);
+            int level = -1;
+            float best = tol;
+            for (int j = 0; j < patches.size(); ++j) {
+              const float dz = std::abs(patches[j].mean - ground);
+              if (dz <= best) {
+                best = dz;
+                level = j;
+              }
+            }
+            if (level < 0) continue;
+            const PatchRef ref{c, level};
+            const auto t_ref = traversability.value(ref);
+            if (!t_ref || *t_ref <= 0.0f || !costs.reachable(ref)) continue;
+            hits[i].push_back(ref);
           }
         }
-        if (level < 0) continue;
-        const PatchRef ref{c, level};
-        const auto t_ref = traversability.value(ref);
-        if (!t_ref || *t_ref <= 0.0f || !costs.reachable(ref)) continue;
-        hits[i].push_back(ref);
-      }
-    }
-  }, 8);
+      },
+      8);
   std::map<PatchRef, Candidate, RefLess> found(RefLess{map.tile_log2()});
   for (std::size_t i = 0; i < sources.size(); ++i) {
     for (const PatchRef& ref : hits[i]) {
@@ -281,7 +291,8 @@ CandidateSet generate_candidates(const mapping::RaycastGrid& grid, const Explora
                                  const mapping::TraversabilityMap& traversability,
                                  const TravelCosts& costs, double sensor_height,
                                  const CandidateParams& p) {
-  CandidateSet out = find_candidates(grid, layer, clusters, traversability, costs, sensor_height, p);
+  CandidateSet out =
+      find_candidates(grid, layer, clusters, traversability, costs, sensor_height, p);
   // Line of sight from each candidate's own sensor position, then its unseen area, in parallel.
   std::vector<CandidateCheck> checks(out.candidates.size());
   mapping::parallel_for(

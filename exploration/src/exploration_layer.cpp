@@ -1,11 +1,10 @@
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
 #include <strata/exploration/exploration_layer.hpp>
 #include <strata/mapping/parallel_for.hpp>
 #include <strata/mapping/patch_index.hpp>
 #include <strata/mapping/patch_math.hpp>
-
-#include <algorithm>
-#include <cmath>
-#include <stdexcept>
 
 #include "explored_rule.hpp"
 
@@ -43,9 +42,12 @@ int top_source(const mapping::MapDelta& d, std::size_t i, int j, int& sources) {
 
 const char* to_string(PatchState state) {
   switch (state) {
-    case PatchState::explored: return "explored";
-    case PatchState::frontier: return "frontier";
-    case PatchState::unexplored: break;
+    case PatchState::explored:
+      return "explored";
+    case PatchState::frontier:
+      return "frontier";
+    case PatchState::unexplored:
+      break;
   }
   return "unexplored";
 }
@@ -72,12 +74,15 @@ ExplorationLayer::ExplorationLayer(const FrontierParams& params) : params_(param
   if (!problem.empty()) throw std::invalid_argument("ExplorationLayer: " + problem);
 }
 
-const ExplorationLayer::TileState* ExplorationLayer::slot(const PatchRef& ref, std::uint32_t& k) const {
+const ExplorationLayer::TileState* ExplorationLayer::slot(const PatchRef& ref,
+                                                          std::uint32_t& k) const {
   if (tile_log2_ < 0 || ref.index < 0) return nullptr;
-  const auto it = tiles_.find(mapping::tile_key({ref.cell.x >> tile_log2_, ref.cell.y >> tile_log2_}));
+  const auto it =
+      tiles_.find(mapping::tile_key({ref.cell.x >> tile_log2_, ref.cell.y >> tile_log2_}));
   if (it == tiles_.end()) return nullptr;
   const std::int32_t mask = (1 << tile_log2_) - 1;
-  const auto local = static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2_) | (ref.cell.x & mask));
+  const auto local =
+      static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2_) | (ref.cell.x & mask));
   k = it->second.first[local] + static_cast<std::uint32_t>(ref.index);
   return k < it->second.first[local + 1] ? &it->second : nullptr;
 }
@@ -106,7 +111,8 @@ std::size_t ExplorationLayer::size() const {
 
 std::size_t ExplorationLayer::count(PatchState s) const {
   std::size_t n = 0;
-  for (const auto& [key, t] : tiles_) n += static_cast<std::size_t>(std::count(t.state.begin(), t.state.end(), s));
+  for (const auto& [key, t] : tiles_)
+    n += static_cast<std::size_t>(std::count(t.state.begin(), t.state.end(), s));
   return n;
 }
 
@@ -139,14 +145,16 @@ bool ExplorationLayer::operator==(const ExplorationLayer& o) const {
     const auto it = o.tiles_.find(key);
     if (it == o.tiles_.end()) return false;
     const TileState& u = it->second;
-    if (t.first != u.first || t.seen != u.seen || t.history != u.history || t.state != u.state) return false;
+    if (t.first != u.first || t.seen != u.seen || t.history != u.history || t.state != u.state)
+      return false;
   }
   return true;
 }
 
 void ExplorationLayer::update(const mapping::MlsMap& map, const mapping::MapDelta& delta) {
   if (tiles_.empty()) tile_log2_ = map.tile_log2();
-  if (!delta.follows(revision_) || delta.revision != map.revision() || tile_log2_ != map.tile_log2()) {
+  if (!delta.follows(revision_) || delta.revision != map.revision() ||
+      tile_log2_ != map.tile_log2()) {
     recompute(map);
     return;
   }
@@ -170,7 +178,8 @@ void ExplorationLayer::apply_delta(const mapping::MlsMap& map, const mapping::Ma
     const mapping::Tile* tile = map.find_tile(ti);
     const auto old_it = tiles_.find(key);
     const TileState* old = old_it == tiles_.end() ? nullptr : &old_it->second;
-    for (const auto& [local, i] : list) touched_at[static_cast<std::size_t>(local)] = static_cast<std::int64_t>(i);
+    for (const auto& [local, i] : list)
+      touched_at[static_cast<std::size_t>(local)] = static_cast<std::int64_t>(i);
 
     TileState fresh;
     fresh.first.resize(static_cast<std::size_t>(cells) + 1);
@@ -204,10 +213,12 @@ void ExplorationLayer::apply_delta(const mapping::MlsMap& map, const mapping::Ma
       }
       const auto di = static_cast<std::size_t>(i);
       if (static_cast<std::uint32_t>(delta.old_count(di)) != old_count) {
-        throw std::logic_error("ExplorationLayer::update: the delta's old patches do not match the layer");
+        throw std::logic_error(
+            "ExplorationLayer::update: the delta's old patches do not match the layer");
       }
       const CellIndex cell{ti.x * size + (c & (size - 1)), ti.y * size + (c >> tile_log2_)};
-      const mapping::PatchRange now = tile ? tile->patches(c) : mapping::PatchRange{};  // cleared cells
+      const mapping::PatchRange now =
+          tile ? tile->patches(c) : mapping::PatchRange{};  // cleared cells
       for (std::uint32_t j = 0; j < count; ++j) {
         int sources = 0;
         const int top = top_source(delta, di, static_cast<int>(j), sources);
@@ -217,7 +228,8 @@ void ExplorationLayer::apply_delta(const mapping::MlsMap& map, const mapping::Ma
         const bool observed =
             top < 0 || sources > 1 || p != old->seen[old_begin + static_cast<std::uint32_t>(top)];
         if (observed) {
-          detail::observe(h, top < 0, p, mapping::neighbour_count(map, {cell, static_cast<int>(j)}), params_);
+          detail::observe(h, top < 0, p, mapping::neighbour_count(map, {cell, static_cast<int>(j)}),
+                          params_);
         }
         fresh.seen[begin + j] = p;
         fresh.history[begin + j] = h;
@@ -232,7 +244,8 @@ void ExplorationLayer::apply_delta(const mapping::MlsMap& map, const mapping::Ma
   }
 }
 
-void ExplorationLayer::classify_region(const mapping::MlsMap& map, const std::vector<CellIndex>& touched) {
+void ExplorationLayer::classify_region(const mapping::MlsMap& map,
+                                       const std::vector<CellIndex>& touched) {
   // Explored depends on the cell and its 8 neighbours (neighbour count), frontier on the
   // neighbours' explored state: so explored changes within 1 cell of a change, frontier within 2.
   std::unordered_map<std::uint64_t, std::uint8_t> dist;
@@ -254,9 +267,10 @@ void ExplorationLayer::classify_region(const mapping::MlsMap& map, const std::ve
       std::uint32_t k = 0;
       TileState* t = slot({cell, j}, k);
       if (!t) throw std::logic_error("ExplorationLayer::update: a patch near the delta is missing");
-      const bool explored = detail::is_explored(patches[j], mapping::neighbour_count(map, {cell, j}),
-                                                t->history[k], params_, detail::hidden_top(map, {cell, j}),
-                                                detail::unknown_top_beside_known_ground(map, {cell, j}));
+      const bool explored =
+          detail::is_explored(patches[j], mapping::neighbour_count(map, {cell, j}), t->history[k],
+                              params_, detail::hidden_top(map, {cell, j}),
+                              detail::unknown_top_beside_known_ground(map, {cell, j}));
       t->state[k] = explored ? PatchState::explored : PatchState::unexplored;
     }
   }
@@ -318,7 +332,8 @@ void ExplorationLayer::recompute(const mapping::MlsMap& map) {
       match.old_to_new.clear();
       match.new_count.clear();
       const CellIndex cell{ti.x * size + (c & (size - 1)), ti.y * size + (c >> tile_log2_)};
-      if (old_n > 0) match.add_cell(cell, &old->seen[old_begin], old_n, now.begin(), now.size(), gap);
+      if (old_n > 0)
+        match.add_cell(cell, &old->seen[old_begin], old_n, now.begin(), now.size(), gap);
       for (std::uint32_t j = 0; j < m; ++j) {
         const Patch& p = now[static_cast<int>(j)];
         const std::size_t flat = index.tile_start[s] + begin + j;
@@ -345,7 +360,8 @@ void ExplorationLayer::recompute(const mapping::MlsMap& map) {
     const PatchRef ref = index.refs[i];
     const Patch& p = map.patches(ref.cell)[ref.index];
     if (detail::is_explored(p, detail::indexed_neighbours(index, i), history[i], params_,
-                            detail::hidden_top(map, ref), detail::unknown_top_beside_known_ground(map, ref))) {
+                            detail::hidden_top(map, ref),
+                            detail::unknown_top_beside_known_ground(map, ref))) {
       state[i] = PatchState::explored;
     }
   });
@@ -363,7 +379,8 @@ void ExplorationLayer::recompute(const mapping::MlsMap& map) {
     const auto it = fresh_tiles.find(mapping::tile_key(index.tiles[s]));
     if (it == fresh_tiles.end()) continue;
     std::copy(final_state.begin() + static_cast<std::ptrdiff_t>(index.tile_start[s]),
-              final_state.begin() + static_cast<std::ptrdiff_t>(index.tile_start[s] + it->second.state.size()),
+              final_state.begin() +
+                  static_cast<std::ptrdiff_t>(index.tile_start[s] + it->second.state.size()),
               it->second.state.begin());
   }
   tiles_ = std::move(fresh_tiles);

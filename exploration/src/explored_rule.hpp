@@ -2,13 +2,12 @@
 // The explored rule and the stagnation bookkeeping of one patch (DESIGN.md section 5), shared by
 // the incremental and the full path of ExplorationLayer so that both give the same answer.
 
+#include <algorithm>
 #include <strata/exploration/exploration_layer.hpp>
 #include <strata/exploration/frontier_clusters.hpp>
 #include <strata/mapping/neighbours.hpp>
 #include <strata/mapping/patch_index.hpp>
 #include <strata/mapping/patch_math.hpp>
-
-#include <algorithm>
 
 namespace strata::exploration::detail {
 
@@ -45,7 +44,8 @@ inline bool hidden_top(const mapping::MlsMap& map, const mapping::PatchRef& ref)
 /// from below borders no such patch (a wall's top is deep, the floor far below) and is judged
 /// as any patch; so is an edge (fewer than 8 neighbours): the cell beside a plank holds its side
 /// face, whose top no look from above finds better than the plank's cells do.
-inline bool unknown_top_beside_known_ground(const mapping::MlsMap& map, const mapping::PatchRef& ref) {
+inline bool unknown_top_beside_known_ground(const mapping::MlsMap& map,
+                                            const mapping::PatchRef& ref) {
   if (!mapping::top_unknown(map, ref)) return false;
   const auto neighbours = mapping::neighbours8(map, ref);
   for (const auto& nb : neighbours) {
@@ -81,8 +81,9 @@ inline void observe(PatchHistory& h, bool first, const mapping::Patch& p, int ne
     h = PatchHistory{};
   } else {
     const bool more_neighbours = neighbours > h.neighbours;
-    const bool lower_entropy = h.entropy >= params.explored_entropy &&
-                               entropy <= static_cast<double>(h.entropy) - params.min_entropy_decrease;
+    const bool lower_entropy =
+        h.entropy >= params.explored_entropy &&
+        entropy <= static_cast<double>(h.entropy) - params.min_entropy_decrease;
     h.stagnation = more_neighbours || lower_entropy
                        ? std::uint8_t{0}
                        : static_cast<std::uint8_t>(std::min(255, h.stagnation + 1));

@@ -1,10 +1,9 @@
-#include <strata/exploration/information_gain.hpp>
-#include <strata/mapping/neighbours.hpp>
-#include <strata/mapping/parallel_for.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <strata/exploration/information_gain.hpp>
+#include <strata/mapping/neighbours.hpp>
+#include <strata/mapping/parallel_for.hpp>
 #include <vector>
 
 namespace strata::exploration {
@@ -19,7 +18,8 @@ std::string validate(const GainParams& p) {
   if (!(p.unknown_cell_gain >= 0.0) || !std::isfinite(p.unknown_cell_gain)) {
     return "unknown_cell_gain must be >= 0 nat, got " + std::to_string(p.unknown_cell_gain);
   }
-  if (!(p.unknown_band > 0.0)) return "unknown_band must be > 0 m, got " + std::to_string(p.unknown_band);
+  if (!(p.unknown_band > 0.0))
+    return "unknown_band must be > 0 m, got " + std::to_string(p.unknown_band);
   if (!(p.noise.sigma_range > 0.0) || !std::isfinite(p.noise.sigma_range)) {
     return "noise.sigma_range must be > 0 m, got " + std::to_string(p.noise.sigma_range);
   }
@@ -39,7 +39,8 @@ GainEvaluator::GainEvaluator(ScanRays rays, const GainParams& params)
   outcome_.resize(rays_.size());
 }
 
-GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid, const Eigen::Isometry3d& T_world_base) {
+GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid,
+                                   const Eigen::Isometry3d& T_world_base) {
   if (!grid.params().count_unknown) {
     throw std::invalid_argument("GainEvaluator::evaluate: the grid must count unknown cells");
   }
@@ -51,7 +52,8 @@ GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid, const Eigen
   const double min_range = rays_.min_range, max_range = rays_.max_range;
   const mapping::SensorNoise noise = params_.noise;
   const double ground = (T_world_base * Eigen::Vector3d(0.0, 0.0, rays_.ground_z)).z();
-  const double band_top = ground + params_.unknown_band, band_bottom = ground - params_.unknown_band;
+  const double band_top = ground + params_.unknown_band,
+               band_bottom = ground - params_.unknown_band;
 
   // The rays, in parallel: each writes its own outcome. Chunks are handed out as threads become
   // free, since rays differ in cost by direction (and a busy machine slows one thread).
@@ -60,8 +62,10 @@ GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid, const Eigen
     const Eigen::Vector3d d = R * rays_.direction[i].cast<double>();
     // Where the ray leaves the height band in which unknown cells count (it starts inside).
     double unknown_range = max_range;
-    if (d.z() > 1e-12) unknown_range = std::min(max_range, std::max(0.0, (band_top - o.z()) / d.z()));
-    if (d.z() < -1e-12) unknown_range = std::min(max_range, std::max(0.0, (band_bottom - o.z()) / d.z()));
+    if (d.z() > 1e-12)
+      unknown_range = std::min(max_range, std::max(0.0, (band_top - o.z()) / d.z()));
+    if (d.z() < -1e-12)
+      unknown_range = std::min(max_range, std::max(0.0, (band_bottom - o.z()) / d.z()));
     const mapping::RaycastResult r = grid.cast(o, d, max_range, unknown_range);
     RayOutcome& out = outcome_[i];
     out.patch = -1;
@@ -107,7 +111,8 @@ GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid, const Eigen
     information_[id] += 1.0 / static_cast<double>(out.var_m);
   }
   for (const std::uint32_t id : touched_) {
-    g.patch_gain += 0.5 * std::log1p(static_cast<double>(variance_[id]) * information_[id]);  // eq. (3)
+    g.patch_gain +=
+        0.5 * std::log1p(static_cast<double>(variance_[id]) * information_[id]);  // eq. (3)
     information_[id] = 0.0;
   }
   g.patches = touched_.size();

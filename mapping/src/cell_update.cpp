@@ -1,10 +1,9 @@
-#include <strata/mapping/cell_update.hpp>
-#include <strata/mapping/neighbours.hpp>
-#include <strata/mapping/patch_math.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <strata/mapping/cell_update.hpp>
+#include <strata/mapping/neighbours.hpp>
+#include <strata/mapping/patch_math.hpp>
 
 namespace strata::mapping {
 namespace {

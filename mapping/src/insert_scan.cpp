@@ -1,12 +1,11 @@
-#include <strata/mapping/cell_update.hpp>
-#include <strata/mapping/insert_scan.hpp>
-#include <strata/mapping/map_range.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <strata/mapping/cell_update.hpp>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/map_range.hpp>
 #include <unordered_map>
 
 namespace strata::mapping {
@@ -24,7 +23,9 @@ struct CellPoint {
 
 constexpr int kHeightBits = 21;
 
-std::uint32_t cell_of(const CellPoint& p) { return static_cast<std::uint32_t>(p.key >> kHeightBits); }
+std::uint32_t cell_of(const CellPoint& p) {
+  return static_cast<std::uint32_t>(p.key >> kHeightBits);
+}
 
 // LSD radix sort on the low `bits` bits of the key, 11 bits a pass. All digit histograms are
 // counted in one read; passes whose digit is the same for every point are skipped.
@@ -170,7 +171,8 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
   }
 
   // Pass 2: group by cell, lowest point first within a cell.
-  const float z_scale = static_cast<float>((1u << kHeightBits) - 1) / std::max(z_max - z_min, 1e-6f);
+  const float z_scale =
+      static_cast<float>((1u << kHeightBits) - 1) / std::max(z_max - z_min, 1e-6f);
   for (CellPoint& p : points) {
     const auto zq = static_cast<std::uint64_t>((p.z - z_min) * z_scale);
     p.key = (p.key << kHeightBits) | std::min<std::uint64_t>(zq, (1u << kHeightBits) - 1);
@@ -211,9 +213,10 @@ InsertStats insert_scan(MlsMap& map, const data::Scan& scan, const InsertParams&
     max_h = std::max(max_h, cell.back().mean);
     if (params.record_delta) {
       const TileIndex ti = touched_tiles[key >> (2 * log2)];
-      stats.delta.add_cell({ti.x * (1 << log2) + (local & mask), ti.y * (1 << log2) + (local >> log2)},
-                           old.data(), static_cast<int>(old.size()), cell.data(),
-                           static_cast<int>(cell.size()), static_cast<float>(mp.gap));
+      stats.delta.add_cell(
+          {ti.x * (1 << log2) + (local & mask), ti.y * (1 << log2) + (local >> log2)}, old.data(),
+          static_cast<int>(old.size()), cell.data(), static_cast<int>(cell.size()),
+          static_cast<float>(mp.gap));
     }
     begin = end;
   }

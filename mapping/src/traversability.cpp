@@ -1,12 +1,11 @@
-#include <strata/mapping/parallel_for.hpp>
-#include <strata/mapping/patch_index.hpp>
-#include <strata/mapping/traversability.hpp>
-
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <strata/mapping/parallel_for.hpp>
+#include <strata/mapping/patch_index.hpp>
+#include <strata/mapping/traversability.hpp>
 
 namespace strata::mapping {
 namespace {
@@ -22,8 +21,8 @@ std::uint64_t cell_key(CellIndex c) {
 
 // Whether the neighbour of `from` in `cell` (flat index n, or kNeighbourNotIndexed) stands level
 // itself: all 8 of its neighbours exist and lie within max_step of its top.
-bool stands_level(const MlsMap& map, const PatchIndex& index, std::int32_t n, const Patch& from, CellIndex cell,
-                  double max_step) {
+bool stands_level(const MlsMap& map, const PatchIndex& index, std::int32_t n, const Patch& from,
+                  CellIndex cell, double max_step) {
   PatchRef ref;
   if (n == kNeighbourNotIndexed) {
     ref = {cell, *neighbour_in(map, from, cell)};
@@ -39,7 +38,8 @@ bool stands_level(const MlsMap& map, const PatchIndex& index, std::int32_t n, co
 
 // Less than the robot's height of free space between patch i of `cell` and the next one up.
 bool lacks_headroom(const PatchRange& cell, int i, double robot_height) {
-  return i + 1 < cell.size() && cell[i + 1].bottom() - cell[i].mean < static_cast<float>(robot_height);
+  return i + 1 < cell.size() &&
+         cell[i + 1].bottom() - cell[i].mean < static_cast<float>(robot_height);
 }
 
 // t_s * t_r * t_o of one patch (DESIGN.md section 3, steps 1-5).
@@ -97,7 +97,8 @@ float base_value(const MlsMap& map, const PatchIndex& index, std::size_t i,
   const double a = sxz / (6.0 * r * r), b = syz / (6.0 * r * r), c = sz / 9.0;
   double sq = c * c;  // the patch itself, at (0, 0, 0)
   for (std::size_t k = 0; k < 8; ++k) {
-    const double e = dz[k] - (a * kNeighbourOffsets[k][0] * r + b * kNeighbourOffsets[k][1] * r + c);
+    const double e =
+        dz[k] - (a * kNeighbourOffsets[k][0] * r + b * kNeighbourOffsets[k][1] * r + c);
     sq += e * e;
   }
   const double slope = std::atan(std::hypot(a, b));  // angle of the normal to the vertical
@@ -118,7 +119,8 @@ Kernel make_kernel(double sigma) {
 
 // One propagation pass at patch i (step 6): obstacle growing, else a Gaussian 3 x 3 average in
 // which a missing neighbour counts 0.5.
-float propagate(const std::vector<float>& prev, const PatchIndex& index, std::size_t i, const Kernel& w) {
+float propagate(const std::vector<float>& prev, const PatchIndex& index, std::size_t i,
+                const Kernel& w) {
   const float own = prev[i];
   if (own == 0.0f) return 0.0f;
   float sum = w.centre * own, weight = w.centre;
@@ -203,8 +205,10 @@ std::string validate(const TraversabilityParams& p) {
   if (!positive(p.max_slope) || p.max_slope > M_PI / 2) return "max_slope must be in (0, pi/2] rad";
   if (!positive(p.max_roughness)) return "max_roughness must be > 0 m^2";
   if (!positive(p.max_step)) return "max_step must be > 0 m";
-  if (!(p.robot_height >= 0.0) || !std::isfinite(p.robot_height)) return "robot_height must be >= 0 m";
-  if (!(p.robot_radius >= 0.0) || !std::isfinite(p.robot_radius)) return "robot_radius must be >= 0 m";
+  if (!(p.robot_height >= 0.0) || !std::isfinite(p.robot_height))
+    return "robot_height must be >= 0 m";
+  if (!(p.robot_radius >= 0.0) || !std::isfinite(p.robot_radius))
+    return "robot_radius must be >= 0 m";
   if (!positive(p.kernel_sigma)) return "kernel_sigma must be > 0 cells";
   if (p.iterations < -1 || p.iterations > 50) return "iterations must be -1 (automatic) or 0..50";
   return {};
@@ -224,7 +228,8 @@ const TraversabilityMap::TileLayer* TraversabilityMap::slot(PatchRef ref, std::u
   const auto it = tiles.find(tile_key({ref.cell.x >> tile_log2, ref.cell.y >> tile_log2}));
   if (it == tiles.end() || ref.index < 0) return nullptr;
   const std::int32_t mask = (1 << tile_log2) - 1;
-  const auto local = static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2) | (ref.cell.x & mask));
+  const auto local =
+      static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2) | (ref.cell.x & mask));
   k = it->second.first[local] + static_cast<std::uint32_t>(ref.index);
   return k < it->second.first[local + 1] ? &it->second : nullptr;
 }
@@ -271,7 +276,8 @@ TraversabilityMap compute_traversability(const MlsMap& map, const Traversability
 }
 
 void update_traversability(TraversabilityMap& layer, const MlsMap& map,
-                           const std::vector<CellIndex>& touched, const TraversabilityParams& params) {
+                           const std::vector<CellIndex>& touched,
+                           const TraversabilityParams& params) {
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("update_traversability: " + problem);
   if (layer.tile_log2 != map.tile_log2()) {
@@ -300,10 +306,12 @@ void update_traversability(TraversabilityMap& layer, const MlsMap& map,
       }
     }
   }
-  std::sort(tiles.begin(), tiles.end(), [](TileIndex a, TileIndex b) { return tile_key(a) < tile_key(b); });
+  std::sort(tiles.begin(), tiles.end(),
+            [](TileIndex a, TileIndex b) { return tile_key(a) < tile_key(b); });
   tiles.erase(std::unique(tiles.begin(), tiles.end()), tiles.end());
-  tiles.erase(std::remove_if(tiles.begin(), tiles.end(), [&](TileIndex t) { return !map.find_tile(t); }),
-              tiles.end());
+  tiles.erase(
+      std::remove_if(tiles.begin(), tiles.end(), [&](TileIndex t) { return !map.find_tile(t); }),
+      tiles.end());
   const PatchIndex index = build_patch_index(map, tiles);
   std::vector<std::uint8_t> d(index.size(), kFar);
   for (std::size_t i = 0; i < index.size(); ++i) {

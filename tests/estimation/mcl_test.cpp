@@ -1,16 +1,15 @@
 // Monte Carlo localization on an MLS map of the analytic room, with scans simulated from the
 // true pose and odometry drifting as the simulator's does (2 % of distance, 1 degree per metre).
 
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/estimation/mcl.hpp>
 #include <strata/estimation/terrain_pose.hpp>
 #include <strata/mapping/insert_scan.hpp>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <random>
 
 #include "mapping/terrain.hpp"
 
@@ -34,8 +33,9 @@ class MclRoom : public ::testing::Test {
     int seed = 1;
     for (const auto& [x, y] : std::vector<std::pair<double, double>>{
              {0, 0}, {-3, -2}, {-3, 2}, {3, -2}, {3, 2}, {4.5, 0}, {-4.5, 0}, {0, 3}}) {
-      mapping::insert_scan(*map_, data::simulate_scan(*scene_, planar(x, y, 0.3 * x) * mount(), dense, 30.0,
-                                                      0.01, static_cast<std::uint64_t>(seed++)));
+      mapping::insert_scan(
+          *map_, data::simulate_scan(*scene_, planar(x, y, 0.3 * x) * mount(), dense, 30.0, 0.01,
+                                     static_cast<std::uint64_t>(seed++)));
     }
     data::TiltScanPattern sparse;
     sparse.tilt_step = 4.0 * kDeg;
@@ -50,7 +50,9 @@ class MclRoom : public ::testing::Test {
   static Eigen::Isometry3d mount() { return Eigen::Isometry3d(Eigen::Translation3d(0, 0, 0.6)); }
 
   std::vector<Eigen::Vector3f> scan_at(const Eigen::Isometry3d& T_world_base) {
-    return data::simulate_scan(*scene_, T_world_base * mount(), *directions_, 30.0, 0.01, ++scan_seed_).points;
+    return data::simulate_scan(*scene_, T_world_base * mount(), *directions_, 30.0, 0.01,
+                               ++scan_seed_)
+        .points;
   }
 
   // Moves the truth by (forward, turn) and the odometry by the same, perturbed.
@@ -92,13 +94,16 @@ class MclRoom : public ::testing::Test {
   double error_xy(const PoseEstimate& e) const {
     return std::hypot(e.x - truth_.translation().x(), e.y - truth_.translation().y());
   }
-  double error_yaw(const PoseEstimate& e) const { return std::abs(std::remainder(e.yaw - yaw_of(truth_), 2 * M_PI)); }
+  double error_yaw(const PoseEstimate& e) const {
+    return std::abs(std::remainder(e.yaw - yaw_of(truth_), 2 * M_PI));
+  }
 
   static data::AnalyticScene* scene_;
   static mapping::MlsMap* map_;
   static std::vector<Eigen::Vector3f>* directions_;
   Eigen::Isometry3d truth_ = Eigen::Isometry3d::Identity();
-  Eigen::Isometry3d odom_ = Eigen::Isometry3d::Identity(), odom_prev_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d odom_ = Eigen::Isometry3d::Identity(),
+                    odom_prev_ = Eigen::Isometry3d::Identity();
   std::mt19937 rng_{5};
   std::uint64_t scan_seed_ = 100;
 };
@@ -152,7 +157,8 @@ TEST_F(MclRoom, ConvergesGloballyWithinTenScansForMostSeeds) {
       drive(0.2, -5.0 * kDeg, mcl);
       mcl.update(scan_at(truth_), mount());
     }
-    expect_near_truth(mcl.estimate(), 0.1, 2.0 * kDeg, "after tracking, seed " + std::to_string(seed));
+    expect_near_truth(mcl.estimate(), 0.1, 2.0 * kDeg,
+                      "after tracking, seed " + std::to_string(seed));
     EXPECT_EQ(mcl.particles().size(), 1000u) << "seed " << seed;
   }
   EXPECT_GE(localized, 4) << "of 6 seeds";
@@ -184,7 +190,8 @@ TEST_F(MclRoom, RecoversFromKidnapping) {
 // stands the particles' sensors right; the level terrain would pitch every laser line 8 degrees
 // off and the filter would turn and slide the estimate to make them fit.
 TEST_F(MclRoom, TracksARobotPitchedOverLevelTerrainWithItsMeasuredTilt) {
-  const Eigen::Matrix3d pitched = Eigen::AngleAxisd(-8.0 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d pitched =
+      Eigen::AngleAxisd(-8.0 * kDeg, Eigen::Vector3d::UnitY()).toRotationMatrix();
   truth_ = planar(-1.0, -1.5, 0.0);
   MonteCarloLocalization mcl(*map_, nullptr);
   mcl.init_gaussian(-1.0, -1.5, 0.0, 0.0, 0.05, 2.0 * kDeg);
@@ -199,7 +206,8 @@ TEST_F(MclRoom, TracksARobotPitchedOverLevelTerrainWithItsMeasuredTilt) {
 
 TEST(TerrainPose, FollowsARampsHeightAndPitch) {
   const mapping::MlsMap ramp = mapping::test::terrain(0, 40, 0, 20, [](int x, int) {
-    return std::vector<mapping::Patch>{mapping::test::surface_patch(mapping::test::ramp_height(x, -50, 10.0))};
+    return std::vector<mapping::Patch>{
+        mapping::test::surface_patch(mapping::test::ramp_height(x, -50, 10.0))};
   });
   const auto T = pose_on_terrain(ramp, 2.05, 1.05, 0.0, 1.0);
   ASSERT_TRUE(T);

@@ -41,7 +41,8 @@ Patch patch_with_variance(float z, float variance) {
 TEST(ExplorationLayer, BlockOfFloorIsExploredInsideAndFrontierAtItsBorder) {
   // 10 x 10 cells of floor measured to 1 cm: the 8 x 8 inner cells have 8 neighbours and are
   // explored; the 36 border cells have fewer and each touches an inner one.
-  const MlsMap map = terrain(0, 10, 0, 10, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
+  const MlsMap map =
+      terrain(0, 10, 0, 10, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
   const ExplorationLayer layer = layer_for(map);
   EXPECT_EQ(layer.size(), 100u);
   EXPECT_EQ(layer.count(PatchState::explored), 64u);
@@ -134,7 +135,8 @@ TEST(ExplorationLayer, StagnationMakesAPatchExploredAfterThreeObservationsWithou
   off.stagnation_observations = 0;
   MlsMap map2 = terrain(0, 10, 0, 5, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
   ExplorationLayer never = layer_for(map2, off);
-  for (int k = 0; k < 5; ++k) never.update(map2, remeasure(map2, {5, 0}, 9e-5f - 1e-5f * static_cast<float>(k)));
+  for (int k = 0; k < 5; ++k)
+    never.update(map2, remeasure(map2, {5, 0}, 9e-5f - 1e-5f * static_cast<float>(k)));
   EXPECT_EQ(never.history({{5, 0}, 0})->stagnation, 5);
   EXPECT_EQ(state_at(never, 5, 0), PatchState::frontier);
 }
@@ -270,7 +272,8 @@ TEST(ExplorationLayer, ClearedCellsAndCellsOfNewTilesFollowTheirDeltas) {
   ExplorationLayer layer = layer_for(map);
   // Clearing a cell (and one that never held a patch, in a tile that does not exist) and
   // filling one in a new tile: the cleared cell's neighbours lose one neighbour.
-  layer.update(map, mapping::apply_edits(map, {{{5, 5}, {}}, {{40, 40}, {}}, {{-20, 3}, {surface_patch(0)}}}));
+  layer.update(map, mapping::apply_edits(
+                        map, {{{5, 5}, {}}, {{40, 40}, {}}, {{-20, 3}, {surface_patch(0)}}}));
   EXPECT_FALSE(layer.state({{5, 5}, 0}).has_value());
   EXPECT_EQ(state_at(layer, 4, 4), PatchState::frontier);  // 7 neighbours now, next to explored
   EXPECT_EQ(state_at(layer, -20, 3), PatchState::unexplored);
@@ -305,7 +308,8 @@ class ExplorationRoomScans : public ::testing::Test {
  protected:
   static std::vector<Eigen::Isometry3d> poses() {
     std::vector<Eigen::Isometry3d> out;
-    const double xy[][2] = {{-2.0, 0.5}, {-1.0, -1.0}, {0.5, -0.3}, {0.6, -0.3}, {2.0, 0.4}, {2.0, 0.4}};
+    const double xy[][2] = {{-2.0, 0.5}, {-1.0, -1.0}, {0.5, -0.3},
+                            {0.6, -0.3}, {2.0, 0.4},   {2.0, 0.4}};
     for (const auto& p : xy) {
       Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
       T.translation() = Eigen::Vector3d(p[0], p[1], 0.6);

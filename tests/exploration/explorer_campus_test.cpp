@@ -6,12 +6,12 @@
 
 #include <cmath>
 #include <optional>
-#include <string>
 #include <strata/exploration/explorer.hpp>
 #include <strata/robot/robot_model.hpp>
 #include <strata/sim/ground_truth.hpp>
 #include <strata/sim/simulated_robot.hpp>
 #include <strata/sim/world.hpp>
+#include <string>
 
 #include "robot/robot_fixtures.hpp"
 
@@ -99,7 +99,8 @@ double mapped_share(const SiteRun& run, const mapping::MlsMap& truth, double x0,
 
 // Share of the cells of the world box [x0, x1] x [y0, y1] where the built map holds a patch top
 // within 0.1 m of `z` (world).
-double top_share(const SiteRun& run, double res, double x0, double y0, double x1, double y1, double z) {
+double top_share(const SiteRun& run, double res, double x0, double y0, double x1, double y1,
+                 double z) {
   int cells = 0, mapped = 0;
   for (double x = x0 + 0.5 * res; x < x1; x += res) {
     for (double y = y0 + 0.5 * res; y < y1; y += res) {
@@ -131,8 +132,10 @@ TEST(ExplorerCampus, MapsTheRoadUnderTheBridgeAndTheDeck) {
     EXPECT_EQ(run.result.terminated_reason, "no candidates") << why;
     EXPECT_EQ(run.result.falls, 0) << why;
     EXPECT_EQ(run.result.collisions, 0) << why;
-    EXPECT_GE(mapped_share(run, truth, -16.0, 10.5, -14.0, 13.5, road), 0.8) << "road under the deck, " << why;
-    EXPECT_GE(top_share(run, truth.resolution(), -16.0, 8.5, -14.0, 15.5, 1.5), 0.9) << "deck, " << why;
+    EXPECT_GE(mapped_share(run, truth, -16.0, 10.5, -14.0, 13.5, road), 0.8)
+        << "road under the deck, " << why;
+    EXPECT_GE(top_share(run, truth.resolution(), -16.0, 8.5, -14.0, 15.5, 1.5), 0.9)
+        << "deck, " << why;
   }
 }
 

@@ -1,11 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <map>
 #include <strata/exploration/information_gain.hpp>
 #include <strata/exploration/scan_rays.hpp>
 #include <strata/mapping/patch_math.hpp>
 #include <strata/mapping/raycast.hpp>
-
-#include <map>
 
 #include "exploration/exploration_fixtures.hpp"
 #include "mapping/terrain.hpp"
@@ -28,9 +27,7 @@ MlsMap corridor() {
   });
 }
 
-mapping::PatchRef floor_at(const MlsMap& map, double x, double y) {
-  return {map.cell_at(x, y), 0};
-}
+mapping::PatchRef floor_at(const MlsMap& map, double x, double y) { return {map.cell_at(x, y), 0}; }
 
 TEST(ScanRays, ThePaperPatternHas58644RaysFromTheLaser) {
   const ScanRays rays = scan_rays(test::pioneer());
@@ -78,8 +75,10 @@ GainResult reference_gain(const MlsMap& map, const ScanRays& rays, const Eigen::
     const mapping::RaycastResult r = mapping::raycast(map, o, d, rp);
     if (r.hit && r.hit->distance < rays.min_range) continue;
     double band_range = rays.max_range;
-    if (d.z() > 1e-12) band_range = std::min(band_range, (ground + gp.unknown_band - o.z()) / d.z());
-    if (d.z() < -1e-12) band_range = std::min(band_range, (ground - gp.unknown_band - o.z()) / d.z());
+    if (d.z() > 1e-12)
+      band_range = std::min(band_range, (ground + gp.unknown_band - o.z()) / d.z());
+    if (d.z() < -1e-12)
+      band_range = std::min(band_range, (ground - gp.unknown_band - o.z()) / d.z());
     if (band_range > 0.0) {
       mapping::RaycastParams band = rp;
       band.max_range = band_range;
@@ -88,7 +87,8 @@ GainResult reference_gain(const MlsMap& map, const ScanRays& rays, const Eigen::
     if (!r.hit) continue;
     ++g.hits;
     const Patch& p = map.patches(r.hit->cell)[r.hit->patch];
-    const auto key = std::make_pair(mapping::tile_key({r.hit->cell.x, r.hit->cell.y}), r.hit->patch);
+    const auto key =
+        std::make_pair(mapping::tile_key({r.hit->cell.x, r.hit->cell.y}), r.hit->patch);
     auto [it, inserted] = scratch.try_emplace(key, static_cast<double>(p.variance));
     const double var_m = static_cast<float>(gp.noise.variance(r.hit->distance));
     const double after = mapping::kalman_update(p.mean, it->second, p.mean, var_m).variance;
@@ -140,7 +140,6 @@ TEST(InformationGain, ViewpointFacingUnknownSpaceGainsMoreThanOneFacingAMappedWa
   const GainResult gn = eval.evaluate(grid, *north);
   EXPECT_GT(gn.gain, 1.5 * gs.gain) << "north " << gn.gain << ", south " << gs.gain;
   EXPECT_GT(gn.unknown_cells, gs.unknown_cells);
-
 }
 
 // A big explored room (10 x 10 m, walls 2.5 m, no ceiling) beside a small one (2 x 2 m) whose
@@ -189,16 +188,19 @@ TEST(InformationGain, AClosedKnownRoomGivesOnlyPatchGain) {
   const auto& room = test::closed_room();
   GainEvaluator eval(scan_rays(test::pioneer()));
   const mapping::RaycastGrid grid(room.map);
-  const auto level = mapping::closest_level(room.map.patches(room.map.cell_at(0.25, 0.25)), 0.0f, 0.3f);
+  const auto level =
+      mapping::closest_level(room.map.patches(room.map.cell_at(0.25, 0.25)), 0.0f, 0.3f);
   ASSERT_TRUE(level);
-  const auto T = standing_pose(room.map, {room.map.cell_at(0.25, 0.25), *level}, 0.0, test::pioneer());
+  const auto T =
+      standing_pose(room.map, {room.map.cell_at(0.25, 0.25), *level}, 0.0, test::pioneer());
   ASSERT_TRUE(T);
   const GainResult g = eval.evaluate(grid, *T);
   EXPECT_LT(g.unknown_cells, g.rays / 1000);  // at most a few gaps between the patches
   EXPECT_GT(g.hits, g.rays * 99 / 100);
   EXPECT_GT(g.patch_gain, 0.0);
 
-  MlsMap sharper = terrain(0, 10, 0, 10, [](int, int) { return std::vector<Patch>{surface_patch(0.0f)}; });
+  MlsMap sharper =
+      terrain(0, 10, 0, 10, [](int, int) { return std::vector<Patch>{surface_patch(0.0f)}; });
   MlsMap vaguer = terrain(0, 10, 0, 10, [](int, int) {
     Patch p = surface_patch(0.0f);
     p.variance = 4e-4f;

@@ -1,11 +1,10 @@
-#include <strata/mapping/cell_update.hpp>
-#include <strata/mapping/insert_scan.hpp>
-#include <strata/mapping/patch_math.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
+#include <strata/mapping/cell_update.hpp>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/patch_math.hpp>
 
 #include "mapping/scenes.hpp"
 

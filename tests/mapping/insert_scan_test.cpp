@@ -1,5 +1,3 @@
-#include <strata/mapping/insert_scan.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,6 +5,7 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <strata/mapping/insert_scan.hpp>
 
 #include "mapping/scenes.hpp"
 
@@ -54,7 +53,8 @@ TEST(InsertScan, ASurfaceAboveTheSensorIsMarkedAsSeenFromBelow) {
   ASSERT_EQ(cell.size(), 2);
   EXPECT_FALSE(cell[0].top_seen_from_below());
   EXPECT_TRUE(cell[1].top_seen_from_below());
-  insert_scan(map, test::scan_from_world(test::flat(0.0f, 1.0f, 0.0f, 1.0f, 1.4f, 0.1f), {3.0, 0.5, 2.0}));
+  insert_scan(
+      map, test::scan_from_world(test::flat(0.0f, 1.0f, 0.0f, 1.0f, 1.4f, 0.1f), {3.0, 0.5, 2.0}));
   EXPECT_FALSE(map.patches(map.cell_at(0.55, 0.55))[1].top_seen_from_below());
 }
 

@@ -1,12 +1,11 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/map_export.hpp>
 #include <strata/mapping/traversability.hpp>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
 
 #include "mapping/terrain.hpp"
 #include "test_support.hpp"
@@ -36,7 +35,8 @@ TEST(Traversability, PropagationPassesFollowFromTheRobotRadius) {
 }
 
 TEST(Traversability, FlatFloorIsFullyTraversableInsideAndZeroAtItsEdge) {
-  const MlsMap map = terrain(0, 20, 0, 20, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
+  const MlsMap map =
+      terrain(0, 20, 0, 20, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
   const TraversabilityMap t = compute_traversability(map);
   EXPECT_FLOAT_EQ(t_at(t, 10, 10), 1.0f);
   EXPECT_FLOAT_EQ(base_at(t, 0, 5), 0.0f);  // 5 neighbours only
@@ -85,7 +85,8 @@ TEST(Traversability, CheckerboardRoughnessMatchesHandComputation) {
   });
   const TraversabilityParams p;
   const double roughness = 720.0 / 729.0 * h * h;
-  EXPECT_NEAR(base_at(compute_traversability(map, p), 4, 4), 1.0 - roughness / p.max_roughness, 1e-4);
+  EXPECT_NEAR(base_at(compute_traversability(map, p), 4, 4), 1.0 - roughness / p.max_roughness,
+              1e-4);
 }
 
 TEST(Traversability, VerticalPatchesAndLowCeilingsAreNotTraversable) {
@@ -154,7 +155,8 @@ TEST(Traversability, WallsPolesAndStepFacesStayNonTraversable) {
   for (int y = 2; y < 18; ++y) EXPECT_FLOAT_EQ(base_at(tp, 9, y), 0.0f) << y;
   // A pole: one cell, 1.5 m.
   const MlsMap pole = terrain(0, 20, 0, 20, [](int x, int y) {
-    return std::vector<Patch>{x == 10 && y == 10 ? test::wall_patch(0.0f, 1.5f) : surface_patch(0.0f)};
+    return std::vector<Patch>{x == 10 && y == 10 ? test::wall_patch(0.0f, 1.5f)
+                                                 : surface_patch(0.0f)};
   });
   EXPECT_FLOAT_EQ(base_at(compute_traversability(pole), 10, 10), 0.0f);
   // A 0.15 m step: the face cell is vertical with its top level with the upper floor, 0.15 m
@@ -261,7 +263,8 @@ TEST(Traversability, IncrementalUpdateEqualsFullRecomputation) {
   TraversabilityMap layer = compute_traversability(map);
   for (int k = 0; k < 3; ++k) {
     pose.translation() = Eigen::Vector3d(-1.0 + 1.5 * k, -1.0 + 0.7 * k, 0.6);
-    const InsertStats st = insert_scan(map, data::simulate_scan(room, pose, dirs, 30.0, 0.01, 2 + k));
+    const InsertStats st =
+        insert_scan(map, data::simulate_scan(room, pose, dirs, 30.0, 0.01, 2 + k));
     update_traversability(layer, map, st.delta.cells);
     EXPECT_TRUE(layer == compute_traversability(map)) << "after scan " << k;
   }
@@ -289,7 +292,8 @@ TEST(Traversability, IncrementalUpdateOfASmallChangeInALargeMap) {
 }
 
 TEST(Traversability, PngOfTheLayerIsWritten) {
-  const MlsMap map = terrain(0, 12, 0, 7, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
+  const MlsMap map =
+      terrain(0, 12, 0, 7, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
   const std::string path = (strata::test::temp_dir("trav") / "t.png").string();
   export_traversability_png(map, compute_traversability(map), path);
   EXPECT_TRUE(std::filesystem::exists(path));

@@ -1,12 +1,11 @@
-#include <strata/estimation/mcl.hpp>
-#include <strata/estimation/terrain_pose.hpp>
-#include <strata/mapping/cell_region.hpp>
-#include <strata/mapping/parallel_for.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <strata/estimation/mcl.hpp>
+#include <strata/estimation/terrain_pose.hpp>
+#include <strata/mapping/cell_region.hpp>
+#include <strata/mapping/parallel_for.hpp>
 
 #include "endpoint_distance.hpp"
 
@@ -49,17 +48,20 @@ CloudStats cloud_stats(const std::vector<Particle>& ps) {
 std::string validate(const MclParams& p) {
   if (p.num_particles < 1 || p.global_particles < 1) return "particle counts must be >= 1";
   if (p.max_beams < 1) return "max_beams must be >= 1";
-  if (!(p.sigma_hit > 0.0) || !(p.sigma_hit_global > 0.0)) return "sigma_hit and sigma_hit_global must be > 0 m";
+  if (!(p.sigma_hit > 0.0) || !(p.sigma_hit_global > 0.0))
+    return "sigma_hit and sigma_hit_global must be > 0 m";
   if (!(p.outlier_probability > 0.0 && p.outlier_probability < 1.0)) {
     return "outlier_probability must be in (0, 1)";
   }
   if (!(p.independent_beams > 0.0)) return "independent_beams must be > 0";
-  if (!(p.global_min_ess >= 0.0 && p.global_min_ess <= 1.0)) return "global_min_ess must be in [0, 1]";
+  if (!(p.global_min_ess >= 0.0 && p.global_min_ess <= 1.0))
+    return "global_min_ess must be in [0, 1]";
   if (!(p.roughen_xy >= 0.0) || !std::isfinite(p.roughen_xy) || !(p.roughen_yaw >= 0.0) ||
       !std::isfinite(p.roughen_yaw)) {
     return "roughen_xy and roughen_yaw must be finite and >= 0";
   }
-  if (!(p.resample_ess_ratio > 0.0 && p.resample_ess_ratio <= 1.0)) return "resample_ess_ratio must be in (0, 1]";
+  if (!(p.resample_ess_ratio > 0.0 && p.resample_ess_ratio <= 1.0))
+    return "resample_ess_ratio must be in (0, 1]";
   if (!(p.alpha_slow > 0.0 && p.alpha_slow < p.alpha_fast && p.alpha_fast <= 1.0)) {
     return "need 0 < alpha_slow < alpha_fast <= 1";
   }
@@ -83,7 +85,8 @@ MonteCarloLocalization::MonteCarloLocalization(const mapping::MlsMap& map,
   }
   update(map, mapping::full_delta(0, map.revision()));
   if (candidates_.empty()) {
-    throw std::invalid_argument("MonteCarloLocalization: the map has no patch a robot could stand on");
+    throw std::invalid_argument(
+        "MonteCarloLocalization: the map has no patch a robot could stand on");
   }
 }
 
@@ -108,7 +111,8 @@ void MonteCarloLocalization::refresh_cell(mapping::CellIndex c) {
 }
 
 void MonteCarloLocalization::update(const mapping::MlsMap& map, const mapping::MapDelta& delta) {
-  if (&map != &map_) throw std::invalid_argument("MonteCarloLocalization::update: not the filter's map");
+  if (&map != &map_)
+    throw std::invalid_argument("MonteCarloLocalization::update: not the filter's map");
   flat_stale_ = true;
   if (!delta.follows(revision_) || delta.revision != map.revision()) {
     candidates_.clear();
@@ -117,7 +121,8 @@ void MonteCarloLocalization::update(const mapping::MlsMap& map, const mapping::M
     return;
   }
   // Traversability, and with it a patch's candidacy, moves up to its propagation reach.
-  for (const mapping::CellIndex c : mapping::dilate_cells(delta.cells, params_.update_margin_cells)) refresh_cell(c);
+  for (const mapping::CellIndex c : mapping::dilate_cells(delta.cells, params_.update_margin_cells))
+    refresh_cell(c);
   revision_ = map.revision();
 }
 
@@ -141,7 +146,8 @@ std::vector<Eigen::Vector3f> MonteCarloLocalization::candidates() const {
 
 Particle MonteCarloLocalization::random_particle() {
   const std::vector<Eigen::Vector3f>& candidates = flat_candidates();
-  if (candidates.empty()) throw std::logic_error("MonteCarloLocalization: the map has no candidate patch left");
+  if (candidates.empty())
+    throw std::logic_error("MonteCarloLocalization: the map has no candidate patch left");
   std::uniform_int_distribution<std::size_t> pick(0, candidates.size() - 1);
   std::uniform_real_distribution<double> jitter(-0.5 * map_.resolution(), 0.5 * map_.resolution());
   std::uniform_real_distribution<double> yaw(-M_PI, M_PI);
@@ -149,8 +155,8 @@ Particle MonteCarloLocalization::random_particle() {
   return {c.x() + jitter(rng_), c.y() + jitter(rng_), yaw(rng_), c.z(), 1.0};
 }
 
-void MonteCarloLocalization::init_gaussian(double x, double y, double yaw, double z, double sigma_xy,
-                                           double sigma_yaw) {
+void MonteCarloLocalization::init_gaussian(double x, double y, double yaw, double z,
+                                           double sigma_xy, double sigma_yaw) {
   std::normal_distribution<double> n(0.0, 1.0);
   particles_.assign(static_cast<std::size_t>(params_.num_particles), {});
   for (Particle& p : particles_) {
@@ -175,19 +181,23 @@ void MonteCarloLocalization::inject_pending() {
   // Injected before weighting, so that the estimate after an update is the weighted posterior.
   if (pending_global_ > 0) {
     resample(static_cast<std::size_t>(params_.global_particles));
-    const auto n = static_cast<std::size_t>(pending_global_ * static_cast<double>(particles_.size()));
+    const auto n =
+        static_cast<std::size_t>(pending_global_ * static_cast<double>(particles_.size()));
     std::shuffle(particles_.begin(), particles_.end(), rng_);
     for (std::size_t i = 0; i < n; ++i) particles_[i] = random_particle();
   } else if (pending_local_ > 0) {
     const PoseEstimate e = estimate();
-    const Particle best = *std::max_element(particles_.begin(), particles_.end(),
-                                            [](const Particle& a, const Particle& b) { return a.weight < b.weight; });
+    const Particle best =
+        *std::max_element(particles_.begin(), particles_.end(),
+                          [](const Particle& a, const Particle& b) { return a.weight < b.weight; });
     resample(particles_.size());
-    const auto n = static_cast<std::size_t>(pending_local_ * static_cast<double>(particles_.size()));
+    const auto n =
+        static_cast<std::size_t>(pending_local_ * static_cast<double>(particles_.size()));
     std::shuffle(particles_.begin(), particles_.end(), rng_);
     std::normal_distribution<double> g(0.0, 1.0);
     for (std::size_t i = 0; i < n; ++i) {
-      particles_[i] = {e.x + params_.local_sigma_xy * g(rng_), e.y + params_.local_sigma_xy * g(rng_),
+      particles_[i] = {e.x + params_.local_sigma_xy * g(rng_),
+                       e.y + params_.local_sigma_xy * g(rng_),
                        wrap(e.yaw + params_.local_sigma_yaw * g(rng_)), best.z, 0.0};
     }
   }
@@ -197,7 +207,8 @@ void MonteCarloLocalization::inject_pending() {
   pending_global_ = pending_local_ = 0;
 }
 
-void MonteCarloLocalization::predict(const Eigen::Isometry3d& before, const Eigen::Isometry3d& after) {
+void MonteCarloLocalization::predict(const Eigen::Isometry3d& before,
+                                     const Eigen::Isometry3d& after) {
   // sample_motion_model_odometry (Probabilistic Robotics, table 5.6).
   const Eigen::Vector3d d = after.translation() - before.translation();
   const double yaw0 = yaw_of(before), yaw1 = yaw_of(after);
@@ -206,7 +217,8 @@ void MonteCarloLocalization::predict(const Eigen::Isometry3d& before, const Eige
   const double rot2 = wrap(yaw1 - yaw0 - rot1);
   const OdometryNoise& a = params_.motion;
   const double s_rot1 = a.rot_per_rot * std::abs(rot1) + a.rot_per_trans * trans;
-  const double s_trans = a.trans_per_trans * trans + a.trans_per_rot * (std::abs(rot1) + std::abs(rot2));
+  const double s_trans =
+      a.trans_per_trans * trans + a.trans_per_rot * (std::abs(rot1) + std::abs(rot2));
   const double s_rot2 = a.rot_per_rot * std::abs(rot2) + a.rot_per_trans * trans;
   std::normal_distribution<double> n(0.0, 1.0);
   for (Particle& p : particles_) {
@@ -217,11 +229,13 @@ void MonteCarloLocalization::predict(const Eigen::Isometry3d& before, const Eige
     p.y += t * std::sin(p.yaw + r1);
     p.yaw = wrap(p.yaw + r1 + r2);
     // The level follows continuity: the patch of the new cell nearest the old height.
-    if (const auto ref = level_at(map_, p.x, p.y, p.z)) p.z = map_.patches(ref->cell)[ref->index].mean;
+    if (const auto ref = level_at(map_, p.x, p.y, p.z))
+      p.z = map_.patches(ref->cell)[ref->index].mean;
   }
 }
 
-double MonteCarloLocalization::log_likelihood(const Particle& p, const std::vector<Eigen::Vector3f>& beams,
+double MonteCarloLocalization::log_likelihood(const Particle& p,
+                                              const std::vector<Eigen::Vector3f>& beams,
                                               const Eigen::Isometry3d& T_base_sensor, double sigma,
                                               const std::optional<Eigen::Matrix3d>& tilt) const {
   const double floor = std::log(params_.outlier_probability);
@@ -231,7 +245,8 @@ double MonteCarloLocalization::log_likelihood(const Particle& p, const std::vect
   const Eigen::Isometry3f T = (*T_world_base * T_base_sensor).cast<float>();
   detail::TileCursor cursor(map_);
   const float thickness = static_cast<float>(params_.horizontal_thickness);
-  const detail::BeamLogLikelihood& table = sigma == params_.sigma_hit ? tracking_table_ : global_table_;
+  const detail::BeamLogLikelihood& table =
+      sigma == params_.sigma_hit ? tracking_table_ : global_table_;
   double sum = 0.0;
   for (const Eigen::Vector3f& b : beams) {
     sum += table(detail::endpoint_distance(map_, cursor, T * b, thickness, table.cap()));
@@ -242,7 +257,8 @@ double MonteCarloLocalization::log_likelihood(const Particle& p, const std::vect
 void MonteCarloLocalization::update(const std::vector<Eigen::Vector3f>& points_sensor,
                                     const Eigen::Isometry3d& T_base_sensor,
                                     const std::optional<Eigen::Matrix3d>& measured_tilt) {
-  if (particles_.empty()) throw std::logic_error("MonteCarloLocalization::update: initialise first");
+  if (particles_.empty())
+    throw std::logic_error("MonteCarloLocalization::update: initialise first");
   std::vector<Eigen::Vector3f> beams;
   for (const auto& p : points_sensor) {
     if (p.allFinite()) beams.push_back(p);
@@ -251,15 +267,22 @@ void MonteCarloLocalization::update(const std::vector<Eigen::Vector3f>& points_s
   if (beams.size() > static_cast<std::size_t>(params_.max_beams)) {
     std::vector<Eigen::Vector3f> sub;
     const double stride = static_cast<double>(beams.size()) / params_.max_beams;
-    for (int i = 0; i < params_.max_beams; ++i) sub.push_back(beams[static_cast<std::size_t>(i * stride)]);
+    for (int i = 0; i < params_.max_beams; ++i)
+      sub.push_back(beams[static_cast<std::size_t>(i * stride)]);
     beams.swap(sub);
   }
   inject_pending();
   const std::size_t n = particles_.size();
-  const double sigma = n > static_cast<std::size_t>(params_.num_particles) ? params_.sigma_hit_global : params_.sigma_hit;
+  const double sigma = n > static_cast<std::size_t>(params_.num_particles)
+                           ? params_.sigma_hit_global
+                           : params_.sigma_hit;
   std::vector<double> ll(n);
   mapping::parallel_for(
-      n, [&](std::size_t i) { ll[i] = log_likelihood(particles_[i], beams, T_base_sensor, sigma, measured_tilt); }, 64);
+      n,
+      [&](std::size_t i) {
+        ll[i] = log_likelihood(particles_[i], beams, T_base_sensor, sigma, measured_tilt);
+      },
+      64);
 
   // Correlated beams: scale the log-likelihood as if only independent_beams were independent.
   const double nb = static_cast<double>(beams.size());
@@ -280,7 +303,8 @@ void MonteCarloLocalization::update(const std::vector<Eigen::Vector3f>& points_s
   for (std::size_t i = 0; i < n; ++i) {
     particles_[i].weight /= total;
     sq += particles_[i].weight * particles_[i].weight;
-    score += particles_[i].weight * std::exp(ll[i] / nb);  // posterior mean of the per-beam likelihood
+    score +=
+        particles_[i].weight * std::exp(ll[i] / nb);  // posterior mean of the per-beam likelihood
   }
   last_likelihood_ = score;
 
@@ -313,7 +337,8 @@ void MonteCarloLocalization::update(const std::vector<Eigen::Vector3f>& points_s
   }
 }
 
-double MonteCarloLocalization::tempered_scale(const std::vector<double>& ll, double best, double scale) const {
+double MonteCarloLocalization::tempered_scale(const std::vector<double>& ll, double best,
+                                              double scale) const {
   const double target = params_.global_min_ess * static_cast<double>(ll.size());
   // Effective particles (sum w)^2 / sum w^2 after weighting by exp(beta (ll - best)); it falls
   // as beta grows, so bisection finds the largest beta that keeps `target` of them.
@@ -378,11 +403,13 @@ PoseEstimate MonteCarloLocalization::estimate() const {
     if (p.weight > best->weight) best = &p;
   }
   e.ess = sq > 0 ? 1.0 / sq : 0.0;
-  e.converged = std::sqrt(s.cov(0, 0)) < params_.converged_xy && std::sqrt(s.cov(1, 1)) < params_.converged_xy &&
+  e.converged = std::sqrt(s.cov(0, 0)) < params_.converged_xy &&
+                std::sqrt(s.cov(1, 1)) < params_.converged_xy &&
                 std::sqrt(s.cov(2, 2)) < params_.converged_yaw;
   const auto T = pose_on_terrain(map_, s.x, s.y, s.yaw, best->z);
-  e.T_world_base = T ? *T : Eigen::Isometry3d(Eigen::Translation3d(s.x, s.y, best->z) *
-                                              Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()));
+  e.T_world_base = T ? *T
+                     : Eigen::Isometry3d(Eigen::Translation3d(s.x, s.y, best->z) *
+                                         Eigen::AngleAxisd(s.yaw, Eigen::Vector3d::UnitZ()));
   return e;
 }
 

@@ -1,3 +1,8 @@
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <stdexcept>
 #include <strata/estimation/mapping_pipeline.hpp>
 #include <strata/estimation/pose_graph_solver.hpp>
 #include <strata/estimation/preprocess.hpp>
@@ -5,12 +10,6 @@
 #include <strata/estimation/register_scans.hpp>
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/map_range.hpp>
-
-#include <algorithm>
-#include <chrono>
-#include <cmath>
-#include <optional>
-#include <stdexcept>
 
 #include "graph_edges.hpp"
 #include "loop_closure.hpp"
@@ -28,7 +27,9 @@ using Clock = std::chrono::steady_clock;
 constexpr double kSameGuessTranslation = 0.02;
 constexpr double kSameGuessRotation = 0.005;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // Translation and rotation angle of the difference of two poses.
 std::pair<double, double> difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
@@ -120,7 +121,8 @@ void MappingPipeline::catch_up() const {
   if (pending_.empty()) return;
   // Composing many deltas costs more than recomputing: their union soon covers the map.
   const mapping::MapDelta delta =
-      pending_.size() == 1 ? pending_.front() : mapping::full_delta(traversability_.revision, map_.revision());
+      pending_.size() == 1 ? pending_.front()
+                           : mapping::full_delta(traversability_.revision, map_.revision());
   pending_.clear();
   mapping::update_traversability(traversability_, map_, delta, params_.traversability);
   if (mcl_) mcl_->update(map_, delta);
@@ -145,7 +147,8 @@ void MappingPipeline::update_layers(const mapping::MapDelta& delta) {
 
 ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   if (!scan.T_odom_base.matrix().allFinite() || !scan.T_base_sensor.matrix().allFinite()) {
-    throw std::invalid_argument("MappingPipeline::add_scan: scan '" + scan.name + "' has a non-finite pose");
+    throw std::invalid_argument("MappingPipeline::add_scan: scan '" + scan.name +
+                                "' has a non-finite pose");
   }
   // A pose the map cannot hold is rejected before any state changes (insertion would reject its
   // points only after registration, MCL and the scan store had taken the scan).
@@ -166,12 +169,15 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   r.delta.base_revision = r.delta.revision = map_.revision();
 
   auto t = Clock::now();
-  const bool to_scans = params_.register_scans && params_.registration_target == RegistrationTarget::scans;
+  const bool to_scans =
+      params_.register_scans && params_.registration_target == RegistrationTarget::scans;
   // The map's registration and MCL use the preprocessed scan; registration against scans its own.
   FilteredCloud pre;
   if (!to_scans || params_.use_mcl) pre = preprocess(scan.points_sensor, params_.preprocess);
   std::vector<Eigen::Vector3f> meta;
-  if (to_scans) meta = detail::metascan_cloud(scan.points_sensor, params_.preprocess, params_.metascan.voxel_size);
+  if (to_scans)
+    meta =
+        detail::metascan_cloud(scan.points_sensor, params_.preprocess, params_.metascan.voxel_size);
   m.store.put(r.index, scan.points_sensor);
   r.seconds.preprocess = since(t);
 
@@ -188,7 +194,8 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
     if (mcl_) {
       mcl_->predict(m.mcl_odom, scan.T_odom_base);
       const std::vector<Eigen::Vector3f> beams = in_mapped_cells(pre.points, T_pred * T_bs);
-      if (!beams.empty()) mcl_->update(beams, T_ground_sensor, measured_tilt(params_.tilt_from_odometry, scan));
+      if (!beams.empty())
+        mcl_->update(beams, T_ground_sensor, measured_tilt(params_.tilt_from_odometry, scan));
       const PoseEstimate e = mcl_->estimate();
       const Eigen::Isometry3d T_mcl = detail::planar_update(e, T_pred);
       const auto [dt, dr] = difference(T_pred, T_mcl);
@@ -225,21 +232,25 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
       const Eigen::Isometry3d T_reg = reg.T_target_source * T_bs.inverse();
       const auto [dt, dr] = difference(T_pred, T_reg);
       const AcceptanceParams& a = params_.acceptance;
-      const double driven = m.driven_since_registration + difference(prev.T_odom_base, scan.T_odom_base).first;
+      const double driven =
+          m.driven_since_registration + difference(prev.T_odom_base, scan.T_odom_base).first;
       const double max_t = a.max_translation + a.max_translation_per_metre * driven;
       const double max_r = a.max_rotation + a.max_rotation_per_metre * driven;
       if (!reg.ok()) {
         r.reason = reg.reason;
       } else if (reg.inlier_ratio < a.min_inlier_ratio) {
-        r.reason = "inlier ratio " + std::to_string(reg.inlier_ratio) + " below " + std::to_string(a.min_inlier_ratio);
+        r.reason = "inlier ratio " + std::to_string(reg.inlier_ratio) + " below " +
+                   std::to_string(a.min_inlier_ratio);
       } else if (reg.fitness > a.max_fitness) {
-        r.reason = "fitness " + std::to_string(reg.fitness) + " m^2 above " + std::to_string(a.max_fitness);
+        r.reason = "fitness " + std::to_string(reg.fitness) + " m^2 above " +
+                   std::to_string(a.max_fitness);
       } else if (dt > max_t || dr > max_r) {
-        r.reason = "correction of " + std::to_string(dt) + " m, " + std::to_string(dr * 180.0 / M_PI) +
-                   " deg is larger than odometry can be off";
+        r.reason = "correction of " + std::to_string(dt) + " m, " +
+                   std::to_string(dr * 180.0 / M_PI) + " deg is larger than odometry can be off";
       } else if (m.T_map_odom_fix && a.max_translation_after_localization > 0.0) {
         const double since_fix = difference(m.fix_odom, scan.T_odom_base).first;
-        const double max_fix = a.max_translation_after_localization + a.max_translation_per_metre * since_fix;
+        const double max_fix =
+            a.max_translation_after_localization + a.max_translation_per_metre * since_fix;
         if (dt > max_fix) {
           r.reason = "correction of " + std::to_string(dt) + " m is larger than the localization " +
                      std::to_string(since_fix).substr(0, 4) + " m before can be off";
@@ -264,7 +275,8 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
         const Eigen::Isometry3d T_prev = graph_.nodes.back().T_world_node;
         graph_.edges.push_back(detail::measured_edge(
             r.index - 1, r.index, EdgeKind::registration, T_prev.inverse() * T,
-            detail::right_covariance_of_product(reg.covariance, T_prev.inverse(), T_prev.inverse() * T),
+            detail::right_covariance_of_product(reg.covariance, T_prev.inverse(),
+                                                T_prev.inverse() * T),
             params_.registration_sigma_translation, params_.registration_sigma_rotation));
       }
     }
@@ -301,8 +313,8 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
   t = Clock::now();
   graph_.nodes.push_back({static_cast<int>(r.index), T});
   if (r.index > 0) {
-    graph_.edges.push_back(
-        detail::odometry_edge(r.index - 1, r.index, m.scans.back().T_odom_base, scan.T_odom_base, params_.odometry_noise));
+    graph_.edges.push_back(detail::odometry_edge(r.index - 1, r.index, m.scans.back().T_odom_base,
+                                                 scan.T_odom_base, params_.odometry_noise));
   }
   m.scans.push_back({scan.T_odom_base, T_bs, scan.stamp, scan.name});
   m.T_map_odom_fix.reset();
@@ -313,10 +325,12 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
 
   if (params_.loops.enabled && params_.register_scans) {
     t = Clock::now();
-    const detail::LoopContext ctx{m.store, graph_, [&](std::size_t k) { return m.scans[k].T_base_sensor; }};
-    const std::vector<PoseGraphEdge> loops = detail::close_loops(
-        ctx, r.index, params_.loops, params_.registration, params_.preprocess, params_.registration_sigma_translation,
-        params_.registration_sigma_rotation, m.tries, counts_.loop_candidates);
+    const detail::LoopContext ctx{m.store, graph_,
+                                  [&](std::size_t k) { return m.scans[k].T_base_sensor; }};
+    const std::vector<PoseGraphEdge> loops =
+        detail::close_loops(ctx, r.index, params_.loops, params_.registration, params_.preprocess,
+                            params_.registration_sigma_translation,
+                            params_.registration_sigma_rotation, m.tries, counts_.loop_candidates);
     for (const PoseGraphEdge& e : loops) graph_.edges.push_back(e);
     r.loop_closures = static_cast<int>(loops.size());
     counts_.loop_closures += loops.size();
@@ -395,7 +409,8 @@ LocalizeReport MappingPipeline::localize(const ScanInput& scan) {
     const Impl::ScanMeta& last = m.scans.back();
     const Eigen::Isometry3d T_odometry =
         graph_.nodes.back().T_world_node * last.T_odom_base.inverse() * scan.T_odom_base;
-    const double driven = m.driven_since_registration + difference(last.T_odom_base, scan.T_odom_base).first;
+    const double driven =
+        m.driven_since_registration + difference(last.T_odom_base, scan.T_odom_base).first;
     const auto [dt, dr] = difference(T_odometry, T_mcl);
     if (!e.converged) {
       r.reason = "MCL has not converged";

@@ -3,15 +3,14 @@
 /// particles on the terrain, an odometry motion model, a beam-endpoint likelihood against the
 /// patches, low-variance resampling, and recovery from kidnapping (augmented MCL).
 
-#include <strata/mapping/map_layer.hpp>
-#include <strata/mapping/mls_map.hpp>
-#include <strata/mapping/traversability.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <strata/mapping/map_layer.hpp>
+#include <strata/mapping/mls_map.hpp>
+#include <strata/mapping/traversability.hpp>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -50,11 +49,11 @@ struct OdometryNoise {
 };
 
 struct MclParams {
-  int num_particles = 1000;         ///< Particles while tracking.
-  int global_particles = 20000;     ///< Particles of a global (uniform) initialisation.
+  int num_particles = 1000;      ///< Particles while tracking.
+  int global_particles = 20000;  ///< Particles of a global (uniform) initialisation.
   OdometryNoise motion;
-  int max_beams = 500;              ///< Endpoints used per update, evenly subsampled.
-  double sigma_hit = 0.05;          ///< Std-dev of an endpoint's distance to the surface [m].
+  int max_beams = 500;      ///< Endpoints used per update, evenly subsampled.
+  double sigma_hit = 0.05;  ///< Std-dev of an endpoint's distance to the surface [m].
   /// The same while the cloud is larger than num_particles (global search): a wider likelihood
   /// lets the cloud drift into the right basin instead of settling in a nearby wrong one.
   double sigma_hit_global = 0.15;
@@ -70,17 +69,17 @@ struct MclParams {
   /// stay where the uniform draw put them (a few decimetres off) for as long as the robot
   /// moves too little to spread them. 0: off.
   double roughen_xy = 0.05, roughen_yaw = 0.03;
-  double outlier_probability = 0.1; ///< Floor of the per-beam likelihood (unmodelled objects).
+  double outlier_probability = 0.1;  ///< Floor of the per-beam likelihood (unmodelled objects).
   /// Beams count as this many independent ones (laser beams are correlated); the log-likelihood
   /// is scaled by independent_beams / beams used.
   double independent_beams = 40.0;
   double horizontal_thickness = 0.05;  ///< A horizontal patch spans this below its top [m].
-  double resample_ess_ratio = 0.5;  ///< Resample when ESS / N falls below this.
-  double alpha_slow = 0.05;         ///< Long-term average of the likelihood (augmented MCL).
-  double alpha_fast = 0.5;          ///< Short-term average; its drop below the long-term one is
-                                    ///< how a kidnapping shows.
-  double kidnap_ratio = 0.5;        ///< Short / long below this: a kidnapping; the next update
-                                    ///< spreads global_particles over the map again.
+  double resample_ess_ratio = 0.5;     ///< Resample when ESS / N falls below this.
+  double alpha_slow = 0.05;            ///< Long-term average of the likelihood (augmented MCL).
+  double alpha_fast = 0.5;             ///< Short-term average; its drop below the long-term one is
+                                       ///< how a kidnapping shows.
+  double kidnap_ratio = 0.5;           ///< Short / long below this: a kidnapping; the next update
+                                       ///< spreads global_particles over the map again.
   /// Short / long between kidnap_ratio and this: the cloud may sit in a wrong basin nearby; the
   /// next update replaces a share (1 - ratio) of the particles by ones around the estimate.
   double local_ratio = 0.9;
@@ -108,7 +107,7 @@ struct PoseEstimate {
   Eigen::Isometry3d T_world_base = Eigen::Isometry3d::Identity();  ///< On the terrain.
   double x = 0, y = 0, yaw = 0;
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();  ///< Of (x, y, yaw) [m^2, rad^2].
-  double ess = 0;       ///< Effective sample size.
+  double ess = 0;                                        ///< Effective sample size.
   bool converged = false;
 };
 
@@ -146,7 +145,8 @@ class MonteCarloLocalization final : public mapping::MapLayer {
   /// instead of the slope of the terrain under it: the 3 x 3 plane under a particle misjudges
   /// the pitch where the ground bends, at a ramp's foot or crest, by up to the ramp's slope,
   /// and the filter then turns the heading to make the pitched laser line fit.
-  void update(const std::vector<Eigen::Vector3f>& points_sensor, const Eigen::Isometry3d& T_base_sensor,
+  void update(const std::vector<Eigen::Vector3f>& points_sensor,
+              const Eigen::Isometry3d& T_base_sensor,
               const std::optional<Eigen::Matrix3d>& measured_tilt = std::nullopt);
 
   PoseEstimate estimate() const;

@@ -1,13 +1,12 @@
 #pragma once
 /// @file Expected information gain I(v) of a viewpoint (DESIGN.md section 5, paper section 3.2).
 
-#include <strata/exploration/scan_rays.hpp>
-#include <strata/mapping/insert_scan.hpp>
-#include <strata/mapping/raycast_grid.hpp>
-
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <cstdint>
+#include <strata/exploration/scan_rays.hpp>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/raycast_grid.hpp>
 #include <string>
 #include <vector>
 
@@ -35,9 +34,9 @@ struct GainParams {
 std::string validate(const GainParams& params);
 
 struct GainResult {
-  double gain = 0.0;          ///< I(v) = patch_gain + unknown_gain [nat].
-  double patch_gain = 0.0;    ///< Sum over the rays that hit a patch of H(p) - H(p | m) [nat].
-  double unknown_gain = 0.0;  ///< unknown_cell_gain times unknown_cells [nat].
+  double gain = 0.0;              ///< I(v) = patch_gain + unknown_gain [nat].
+  double patch_gain = 0.0;        ///< Sum over the rays that hit a patch of H(p) - H(p | m) [nat].
+  double unknown_gain = 0.0;      ///< unknown_cell_gain times unknown_cells [nat].
   std::size_t rays = 0;           ///< Rays cast.
   std::size_t hits = 0;           ///< Rays that hit a patch within the laser's range.
   std::size_t patches = 0;        ///< Distinct patches hit.

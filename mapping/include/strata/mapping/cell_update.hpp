@@ -3,7 +3,6 @@
 
 #include <strata/mapping/mls_params.hpp>
 #include <strata/mapping/patch.hpp>
-
 #include <vector>
 
 namespace strata::mapping {

@@ -1,11 +1,10 @@
 #pragma once
 /// @file Neighbour relation across levels: how multi-level terrain stays apart.
 
-#include <strata/mapping/cell_index.hpp>
-#include <strata/mapping/mls_map.hpp>
-
 #include <array>
 #include <optional>
+#include <strata/mapping/cell_index.hpp>
+#include <strata/mapping/mls_map.hpp>
 
 namespace strata::mapping {
 

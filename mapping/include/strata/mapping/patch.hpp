@@ -10,9 +10,9 @@ namespace strata::mapping {
 /// vertical ones (walls, poles, step faces) record their extent. The last fields are exploration
 /// bookkeeping (DESIGN.md section 5). Kept at 16 bytes: the map holds hundreds of thousands.
 struct Patch {
-  float mean = 0.0f;      ///< Height of the top surface [m].
-  float variance = 0.0f;  ///< Of `mean` [m^2].
-  float depth = 0.0f;     ///< Vertical extent below the top [m], >= 0.
+  float mean = 0.0f;                   ///< Height of the top surface [m].
+  float variance = 0.0f;               ///< Of `mean` [m^2].
+  float depth = 0.0f;                  ///< Vertical extent below the top [m], >= 0.
   std::int16_t last_entropy_mnat = 0;  ///< Entropy at the last exploration check [1e-3 nat].
   std::uint8_t count = 0;              ///< Measurements, saturating at 255.
   std::uint8_t state = 0;  ///< bit 0: vertical; bit 1: top seen only from below; bits 2-7: 0.
@@ -31,7 +31,8 @@ struct Patch {
   /// patch made otherwise (tests, ground truth, maps saved before the flag) has it clear.
   bool top_seen_from_below() const { return (state & kTopSeenFromBelowBit) != 0; }
   void set_top_seen_from_below(bool b) {
-    state = static_cast<std::uint8_t>(b ? (state | kTopSeenFromBelowBit) : (state & ~kTopSeenFromBelowBit));
+    state = static_cast<std::uint8_t>(b ? (state | kTopSeenFromBelowBit)
+                                        : (state & ~kTopSeenFromBelowBit));
   }
   void add_count(int n) {
     const int c = count + n;
