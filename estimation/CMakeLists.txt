@@ -29,6 +29,7 @@ strata_add_module(estimation
     src/registration/register_scans.cpp
     src/registration/registration_map_layer.cpp
     src/registration/register_scan_to_map.cpp
+    src/pipeline/acceptance.cpp
     src/pipeline/scan_store.cpp
     src/pipeline/graph_edges.cpp
     src/pipeline/loop_closure.cpp

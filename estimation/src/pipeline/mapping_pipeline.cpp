@@ -11,6 +11,7 @@
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/map_range.hpp>
 
+#include "acceptance.hpp"
 #include "graph_edges.hpp"
 #include "loop_closure.hpp"
 #include "metascan.hpp"
@@ -35,15 +36,6 @@ double since(Clock::time_point t) {
 std::pair<double, double> difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
   const Eigen::Isometry3d d = a.inverse() * b;
   return {d.translation().norm(), Eigen::AngleAxisd(d.linear()).angle()};
-}
-
-// MCL's estimate, `dt` [m] and `dr` [rad] from odometry's, is taken only from a converged filter
-// and within what odometry can be off after `driven` metres since the last registration (plus
-// 2 m for the filter's own spread).
-bool mcl_plausible(const PoseEstimate& e, double dt, double dr, const AcceptanceParams& a,
-                   double driven) {
-  const double gate_t = a.max_translation + a.max_translation_per_metre * (driven + 2.0);
-  return e.converged && dt <= gate_t && dr <= a.max_rotation + 0.1;
 }
 
 // The roll and pitch MCL stands its particles with: the odometry's where it measures them.
@@ -199,7 +191,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
       const PoseEstimate e = mcl_->estimate();
       const Eigen::Isometry3d T_mcl = detail::planar_update(e, T_pred);
       const auto [dt, dr] = difference(T_pred, T_mcl);
-      if (mcl_plausible(e, dt, dr, params_.acceptance, m.driven_since_registration)) {
+      if (detail::mcl_plausible(e, dt, dr, params_.acceptance, m.driven_since_registration)) {
         init = T_mcl;
         mcl_moved = dt > kSameGuessTranslation || dr > kSameGuessRotation;
       }
@@ -231,31 +223,11 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
       r.fitness = reg.fitness;
       const Eigen::Isometry3d T_reg = reg.T_target_source * T_bs.inverse();
       const auto [dt, dr] = difference(T_pred, T_reg);
-      const AcceptanceParams& a = params_.acceptance;
       const double driven =
           m.driven_since_registration + difference(prev.T_odom_base, scan.T_odom_base).first;
-      const double max_t = a.max_translation + a.max_translation_per_metre * driven;
-      const double max_r = a.max_rotation + a.max_rotation_per_metre * driven;
-      if (!reg.ok()) {
-        r.reason = reg.reason;
-      } else if (reg.inlier_ratio < a.min_inlier_ratio) {
-        r.reason = "inlier ratio " + std::to_string(reg.inlier_ratio) + " below " +
-                   std::to_string(a.min_inlier_ratio);
-      } else if (reg.fitness > a.max_fitness) {
-        r.reason = "fitness " + std::to_string(reg.fitness) + " m^2 above " +
-                   std::to_string(a.max_fitness);
-      } else if (dt > max_t || dr > max_r) {
-        r.reason = "correction of " + std::to_string(dt) + " m, " +
-                   std::to_string(dr * 180.0 / M_PI) + " deg is larger than odometry can be off";
-      } else if (m.T_map_odom_fix && a.max_translation_after_localization > 0.0) {
-        const double since_fix = difference(m.fix_odom, scan.T_odom_base).first;
-        const double max_fix =
-            a.max_translation_after_localization + a.max_translation_per_metre * since_fix;
-        if (dt > max_fix) {
-          r.reason = "correction of " + std::to_string(dt) + " m is larger than the localization " +
-                     std::to_string(since_fix).substr(0, 4) + " m before can be off";
-        }
-      }
+      std::optional<double> since_fix;
+      if (m.T_map_odom_fix) since_fix = difference(m.fix_odom, scan.T_odom_base).first;
+      r.reason = detail::rejection_reason(reg, dt, dr, driven, since_fix, params_.acceptance);
       if (r.reason.empty()) {
         T = T_reg;
         r.verdict = ScanVerdict::registered;
@@ -414,7 +386,7 @@ LocalizeReport MappingPipeline::localize(const ScanInput& scan) {
     const auto [dt, dr] = difference(T_odometry, T_mcl);
     if (!e.converged) {
       r.reason = "MCL has not converged";
-    } else if (!mcl_plausible(e, dt, dr, params_.acceptance, driven)) {
+    } else if (!detail::mcl_plausible(e, dt, dr, params_.acceptance, driven)) {
       r.reason =
           "MCL's estimate is " + std::to_string(dt) + " m from odometry's, more than it can be off";
     } else {
