@@ -4,6 +4,8 @@
 // recomputing it. The pipeline is configured as `strata build-map` configures it for each source.
 // Usage: pipeline_bench [--repeat N] [--scans 100] [--log DIR] [--config FILE.yaml] [--json FILE]
 
+#include "pipeline_bench.hpp"
+
 #include <sys/resource.h>
 
 #include <chrono>
@@ -16,16 +18,18 @@
 
 #include "bench_flags.hpp"
 #include "build_map/build_map_config.hpp"
-#include "pipeline_bench.hpp"
 
 namespace strata::bench {
 
 Clocks clocks_now() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
-  const auto tv = [](const timeval& t) { return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec); };
-  return {std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(),
-          tv(u.ru_utime) + tv(u.ru_stime)};
+  const auto tv = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return {
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(),
+      tv(u.ru_utime) + tv(u.ru_stime)};
 }
 
 Clocks operator-(const Clocks& a, const Clocks& b) { return {a.wall - b.wall, a.cpu - b.cpu}; }
@@ -81,19 +85,26 @@ PipelineRun run_source(const std::string& dir, data::SourceFormat format,
 nlohmann::json stage_table(const std::string& name, const PipelineRun& run) {
   const estimation::StageSeconds& s = run.counts.seconds;
   const double n = static_cast<double>(run.scans);
-  const std::vector<std::pair<const char*, double>> stages = {
-      {"preprocess", s.preprocess}, {"mcl", s.mcl},         {"registration", s.registration},
-      {"insertion", s.insertion},   {"layers", s.layers},   {"graph", s.graph},
-      {"loop_closure", s.loop_closure}, {"optimization", s.optimization}, {"refinement", s.refinement},
-      {"rebuild", s.rebuild}};
-  std::printf("%s: %zu scans of %.0f points on average\n", name.c_str(), run.scans, run.mean_points);
+  const std::vector<std::pair<const char*, double>> stages = {{"preprocess", s.preprocess},
+                                                              {"mcl", s.mcl},
+                                                              {"registration", s.registration},
+                                                              {"insertion", s.insertion},
+                                                              {"layers", s.layers},
+                                                              {"graph", s.graph},
+                                                              {"loop_closure", s.loop_closure},
+                                                              {"optimization", s.optimization},
+                                                              {"refinement", s.refinement},
+                                                              {"rebuild", s.rebuild}};
+  std::printf("%s: %zu scans of %.0f points on average\n", name.c_str(), run.scans,
+              run.mean_points);
   nlohmann::json per_scan;
   for (const auto& [stage, seconds] : stages) {
     std::printf("  %-14s %8.4f s per scan\n", stage, seconds / n);
     per_scan[stage] = seconds / n;
   }
-  std::printf("  %-14s %8.4f s per scan wall, %.4f s CPU (target <= 0.15 s per 80,000-point scan)\n", "whole",
-              run.time.wall / n, run.time.cpu / n);
+  std::printf(
+      "  %-14s %8.4f s per scan wall, %.4f s CPU (target <= 0.15 s per 80,000-point scan)\n",
+      "whole", run.time.wall / n, run.time.cpu / n);
   return {{"scans", run.scans},
           {"points_per_scan", run.mean_points},
           {"seconds_per_scan_by_stage", per_scan},
@@ -109,17 +120,18 @@ nlohmann::json bench_3dtk(const std::string& data_dir, int repeat) {
   }
   std::vector<Eigen::Isometry3d> frames;
   for (int i = 0; i < 3; ++i) {
-    frames.push_back(data::read_3dtk_last_frame(dir + "/slam6d_2009_frames/" + data::threedtk_file_name(i, "frames")));
+    frames.push_back(data::read_3dtk_last_frame(dir + "/slam6d_2009_frames/" +
+                                                data::threedtk_file_name(i, "frames")));
   }
   nlohmann::json out;
-  const std::vector<std::pair<std::string, std::function<void(estimation::MappingPipelineParams&)>>> variants = {
-      {"3DTK, build-map (scans target, joint refinement)", {}},
-      {"3DTK, scans target without the joint refinement",
-       [](estimation::MappingPipelineParams& p) { p.metascan.refinement_rounds = 0; }},
-      {"3DTK, scan-to-map registration", [](estimation::MappingPipelineParams& p) {
-         p.registration_target = estimation::RegistrationTarget::map;
-         p.metascan.refinement_rounds = 0;
-       }}};
+  const std::vector<std::pair<std::string, std::function<void(estimation::MappingPipelineParams&)>>>
+      variants = {{"3DTK, build-map (scans target, joint refinement)", {}},
+                  {"3DTK, scans target without the joint refinement",
+                   [](estimation::MappingPipelineParams& p) { p.metascan.refinement_rounds = 0; }},
+                  {"3DTK, scan-to-map registration", [](estimation::MappingPipelineParams& p) {
+                     p.registration_target = estimation::RegistrationTarget::map;
+                     p.metascan.refinement_rounds = 0;
+                   }}};
   for (const auto& [name, tweak] : variants) {
     PipelineRun best;
     for (int k = 0; k < repeat; ++k) {
@@ -134,8 +146,8 @@ nlohmann::json bench_3dtk(const std::string& data_dir, int repeat) {
       worst_t = std::max(worst_t, d.translation().norm());
       worst_r = std::max(worst_r, Eigen::AngleAxisd(d.linear()).angle() * 180.0 / M_PI);
     }
-    std::printf("  against the slam6d frames (from the .pose guesses): worst %.2f cm, %.3f deg\n\n", 100 * worst_t,
-                worst_r);
+    std::printf("  against the slam6d frames (from the .pose guesses): worst %.2f cm, %.3f deg\n\n",
+                100 * worst_t, worst_r);
     j["slam6d_worst_translation_m"] = worst_t;
     j["slam6d_worst_rotation_deg"] = worst_r;
     out[name] = j;
@@ -148,7 +160,10 @@ nlohmann::json bench_3dtk(const std::string& data_dir, int repeat) {
 int main(int argc, char** argv) {
   using namespace strata;
   const bench::Flags flags(argc, argv,
-                           {{"--repeat", "3"}, {"--scans", "100"}, {"--log", ""}, {"--config", ""},
+                           {{"--repeat", "3"},
+                            {"--scans", "100"},
+                            {"--log", ""},
+                            {"--config", ""},
                             {"--json", "pipeline_bench.json"}});
   if (!flags.ok()) {
     std::cerr << flags.usage("pipeline_bench") << "\n";
@@ -164,9 +179,11 @@ int main(int argc, char** argv) {
                ("strata_pipeline_bench_campus_" + std::to_string(flags.integer("--scans"))))
                   .string();
   }
-  std::printf("strata mapping-pipeline benchmark: %u hardware threads; the pipeline runs on one thread (Ceres with "
-              "1 thread), the simulator casts rays on all of them\n\n",
-              std::thread::hardware_concurrency());
+  std::printf(
+      "strata mapping-pipeline benchmark: %u hardware threads; the pipeline runs on one thread "
+      "(Ceres with "
+      "1 thread), the simulator casts rays on all of them\n\n",
+      std::thread::hardware_concurrency());
   nlohmann::json j;
   j["hardware_threads"] = std::thread::hardware_concurrency();
   j["pipeline_threads"] = 1;
@@ -175,6 +192,7 @@ int main(int argc, char** argv) {
   j["campus"] = bench::bench_campus(log_dir, flags.integer("--scans"), campus);
   j["layers"] = bench::bench_layers(log_dir, campus, std::max(repeat, 5));
   data::write_file_atomically(flags.text("--json"), j.dump(2) + "\n");
-  std::printf("campus log kept in %s (--log DIR reuses it)\nwrote %s\n", log_dir.c_str(), flags.text("--json").c_str());
+  std::printf("campus log kept in %s (--log DIR reuses it)\nwrote %s\n", log_dir.c_str(),
+              flags.text("--json").c_str());
   return 0;
 }

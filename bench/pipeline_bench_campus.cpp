@@ -18,14 +18,15 @@ namespace {
 
 // A loop around the campus that keeps clear of every building, lamp, tree, the abysm and the
 // steep slope, and passes under the bridge and back: about 137 m (world x, y).
-const std::vector<Eigen::Vector2d> kRoute = {{0, 0},   {12, 0},   {12, -3.5}, {-12, -3.5}, {-12, 4},
-                                             {-12, 12}, {-20, 12}, {-12, 12},  {-3, 18},    {0, 15},
-                                             {12, 13},  {22, 10},  {14, 6},    {0, 6},      {0, 0}};
+const std::vector<Eigen::Vector2d> kRoute = {
+    {0, 0},   {12, 0}, {12, -3.5}, {-12, -3.5}, {-12, 4}, {-12, 12}, {-20, 12}, {-12, 12},
+    {-3, 18}, {0, 15}, {12, 13},   {22, 10},    {14, 6},  {0, 6},    {0, 0}};
 
 // Drives the route steering by the true pose (as a person with a remote would), so the robot
 // goes where the route says while its odometry drifts, and scans every `spacing` metres.
 data::ScanLog drive(const sim::RayCaster& world, int scans, double spacing, std::string& stop) {
-  robot::RobotModel model = robot::load_robot_model(std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf");
+  robot::RobotModel model =
+      robot::load_robot_model(std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf");
   const double base_height = -model.ground_z();
   sim::SimulatedRobot robot(world, std::move(model), kRoute[0].x(), kRoute[0].y(), 0.0);
   data::ScanLog log;
@@ -47,11 +48,13 @@ data::ScanLog drive(const sim::RayCaster& world, int scans, double spacing, std:
       const double left = (kRoute[k] - here).norm();
       if (left < 0.05) break;
       const Eigen::Vector2d target = here + (kRoute[k] - here) * (std::min(left, spacing) / left);
-      const Eigen::Isometry3d T_odom_world = robot.odometry() * robot.true_pose_for_evaluation().inverse();
+      const Eigen::Isometry3d T_odom_world =
+          robot.odometry() * robot.true_pose_for_evaluation().inverse();
       const Eigen::Vector3d goal = T_odom_world * Eigen::Vector3d(target.x(), target.y(), 0.0);
       const robot::FollowResult f = robot.follow_segment(goal.head<2>());
       if (f.reason != robot::StopReason::reached) {
-        stop = std::string(robot::to_string(f.reason)) + " at waypoint " + std::to_string(k) + ": " + f.detail;
+        stop = std::string(robot::to_string(f.reason)) + " at waypoint " + std::to_string(k) +
+               ": " + f.detail;
         return log;
       }
       scan();
@@ -63,8 +66,8 @@ data::ScanLog drive(const sim::RayCaster& world, int scans, double spacing, std:
 // RMS height difference of the map's horizontal patches (taken to the world by T_world_map)
 // against the ground truth's horizontal patch of that cell closest in height, over the pairs
 // within 0.15 m (as tests/estimation/mapping_pipeline_test.cpp).
-double height_rmse(const mapping::MlsMap& map, const mapping::MlsMap& truth, const Eigen::Isometry3d& T_world_map,
-                   std::size_t& pairs) {
+double height_rmse(const mapping::MlsMap& map, const mapping::MlsMap& truth,
+                   const Eigen::Isometry3d& T_world_map, std::size_t& pairs) {
   double sq = 0;
   pairs = 0;
   map.for_each_cell([&](mapping::CellIndex c, mapping::PatchRange patches) {
@@ -93,7 +96,8 @@ double height_rmse(const mapping::MlsMap& map, const mapping::MlsMap& truth, con
 }  // namespace
 
 nlohmann::json bench_campus(const std::string& log_dir, int scans, PipelineRun& run) {
-  const sim::RayCaster world(sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/campus.sdf"));
+  const sim::RayCaster world(
+      sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/campus.sdf"));
   std::string stop;
   if (!std::filesystem::exists(std::filesystem::path(log_dir) / "sensor.yaml")) {
     const Clocks t0 = clocks_now();
@@ -114,11 +118,13 @@ nlohmann::json bench_campus(const std::string& log_dir, int scans, PipelineRun& 
   const mapping::MlsMap truth_map = sim::ground_truth_map(world, gp);
   std::size_t pairs = 0;
   const double rmse = height_rmse(run.map, truth_map, T_world_map, pairs);
-  std::printf("campus log: APE %.3f m (max %.3f m; odometry %.3f m), %zu registered, %zu failures, %zu loop closures\n",
-              est.ape.rmse, est.ape.max, odo.ape.rmse, run.counts.registered, run.counts.registration_failures,
-              run.counts.loop_closures);
-  std::printf("campus log: map height RMSE %.4f m over %zu patches; %zu patches in the map\n\n", rmse, pairs,
-              run.map.patch_count());
+  std::printf(
+      "campus log: APE %.3f m (max %.3f m; odometry %.3f m), %zu registered, %zu failures, %zu "
+      "loop closures\n",
+      est.ape.rmse, est.ape.max, odo.ape.rmse, run.counts.registered,
+      run.counts.registration_failures, run.counts.loop_closures);
+  std::printf("campus log: map height RMSE %.4f m over %zu patches; %zu patches in the map\n\n",
+              rmse, pairs, run.map.patch_count());
   j["drive_stop"] = stop;
   j["ape_rmse_m"] = est.ape.rmse;
   j["ape_max_m"] = est.ape.max;

@@ -34,9 +34,12 @@ nlohmann::json bench_layers(const std::string& log_dir, const PipelineRun& run, 
     map.for_each_cell([&](mapping::CellIndex, mapping::PatchRange) { ++n; });
     return n;
   }();
-  std::printf("derived layers after one scan on the campus log's map (%zu patches, %zu cells), best of %d:\n",
-              map.patch_count(), cells, repeat);
-  nlohmann::json j = {{"patches", map.patch_count()}, {"cells", cells}, {"scans", nlohmann::json::array()}};
+  std::printf(
+      "derived layers after one scan on the campus log's map (%zu patches, %zu cells), best of "
+      "%d:\n",
+      map.patch_count(), cells, repeat);
+  nlohmann::json j = {
+      {"patches", map.patch_count()}, {"cells", cells}, {"scans", nlohmann::json::array()}};
   std::vector<double> ratios;
   const std::size_t n = run.trajectory.size();
   for (const std::size_t k : {n / 4, n / 2, 3 * n / 4, n - 1}) {
@@ -48,18 +51,22 @@ nlohmann::json bench_layers(const std::string& log_dir, const PipelineRun& run, 
     std::optional<mapping::TraversabilityMap> t_copy;
     std::optional<estimation::RegistrationMapLayer> w_copy;
     std::optional<estimation::MonteCarloLocalization> m_copy;
-    const Timing trav_delta = time_it(repeat, [&] { t_copy = trav_before; },
-                                      [&] { mapping::update_traversability(*t_copy, map, delta, p.traversability); });
-    const Timing trav_full =
-        time_it(repeat, [] {}, [&] { t_copy = mapping::compute_traversability(map, p.traversability); });
-    mapping::update_traversability(trav, map, delta, p.traversability);  // MCL reads the current one
-    const Timing walls_delta = time_it(repeat, [&] { w_copy = walls; }, [&] { w_copy->update(map, delta); });
-    const Timing walls_full =
-        time_it(repeat, [] {}, [&] { w_copy.emplace(map, p.registration.refine.wall_search_cells); });
-    const Timing mcl_delta = time_it(repeat, [&] { m_copy.emplace(mcl); }, [&] { m_copy->update(map, delta); });
-    const Timing mcl_full = time_it(repeat, [&] { m_copy.emplace(mcl); }, [&] {
-      m_copy->update(map, mapping::full_delta(map.revision(), map.revision()));
-    });
+    const Timing trav_delta = time_it(
+        repeat, [&] { t_copy = trav_before; },
+        [&] { mapping::update_traversability(*t_copy, map, delta, p.traversability); });
+    const Timing trav_full = time_it(
+        repeat, [] {}, [&] { t_copy = mapping::compute_traversability(map, p.traversability); });
+    mapping::update_traversability(trav, map, delta,
+                                   p.traversability);  // MCL reads the current one
+    const Timing walls_delta = time_it(
+        repeat, [&] { w_copy = walls; }, [&] { w_copy->update(map, delta); });
+    const Timing walls_full = time_it(
+        repeat, [] {}, [&] { w_copy.emplace(map, p.registration.refine.wall_search_cells); });
+    const Timing mcl_delta = time_it(
+        repeat, [&] { m_copy.emplace(mcl); }, [&] { m_copy->update(map, delta); });
+    const Timing mcl_full = time_it(
+        repeat, [&] { m_copy.emplace(mcl); },
+        [&] { m_copy->update(map, mapping::full_delta(map.revision(), map.revision())); });
     walls.update(map, delta);
     mcl.update(map, delta);
 
@@ -73,18 +80,21 @@ nlohmann::json bench_layers(const std::string& log_dir, const PipelineRun& run, 
              {"traversability", trav_delta, trav_full},
              {"registration walls", walls_delta, walls_full},
              {"MCL candidates", mcl_delta, mcl_full}}) {
-      std::printf("    %-20s delta %7.2f ms, full %7.2f ms: %5.1f %%\n", name, 1e3 * td.best_s, 1e3 * tf.best_s,
-                  100 * td.best_s / tf.best_s);
-      js[name] = {{"delta_ms", 1e3 * td.best_s}, {"full_ms", 1e3 * tf.best_s}, {"ratio", td.best_s / tf.best_s}};
+      std::printf("    %-20s delta %7.2f ms, full %7.2f ms: %5.1f %%\n", name, 1e3 * td.best_s,
+                  1e3 * tf.best_s, 100 * td.best_s / tf.best_s);
+      js[name] = {{"delta_ms", 1e3 * td.best_s},
+                  {"full_ms", 1e3 * tf.best_s},
+                  {"ratio", td.best_s / tf.best_s}};
     }
-    std::printf("    %-20s delta %7.2f ms, full %7.2f ms: %5.1f %% (target <= 10 %%)\n", "all three", 1e3 * d,
-                1e3 * f, 100 * d / f);
+    std::printf("    %-20s delta %7.2f ms, full %7.2f ms: %5.1f %% (target <= 10 %%)\n",
+                "all three", 1e3 * d, 1e3 * f, 100 * d / f);
     js["all"] = {{"delta_ms", 1e3 * d}, {"full_ms", 1e3 * f}, {"ratio", d / f}};
     j["scans"].push_back(js);
   }
   std::sort(ratios.begin(), ratios.end());
   j["median_ratio"] = 0.5 * (ratios[1] + ratios[2]);
-  std::printf("  median of the four: %.1f %% of a full recomputation\n\n", 100 * j["median_ratio"].get<double>());
+  std::printf("  median of the four: %.1f %% of a full recomputation\n\n",
+              100 * j["median_ratio"].get<double>());
   return j;
 }
 

@@ -8,6 +8,12 @@
 //                       [--queries N] [--roadmap-neighbours K] [--json FILE]
 // Without --map the campus ground truth is computed from data/worlds/campus.sdf.
 
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <random>
 #include <strata/data/atomic_file.hpp>
 #include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/map_file.hpp>
@@ -17,14 +23,6 @@
 #include <strata/sim/ground_truth.hpp>
 #include <strata/sim/ray_caster.hpp>
 #include <strata/sim/world.hpp>
-
-#include <nlohmann/json.hpp>
-
-#include <chrono>
-#include <cmath>
-#include <cstdio>
-#include <iostream>
-#include <random>
 #include <string>
 #include <thread>
 
@@ -43,7 +41,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 double quantile(std::vector<double> v, double q) {
   if (v.empty()) return NAN;
   std::sort(v.begin(), v.end());
-  const std::size_t k = std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())) - 1));
+  const std::size_t k = std::min(
+      v.size() - 1, static_cast<std::size_t>(std::ceil(q * static_cast<double>(v.size())) - 1));
   return v[q <= 0.0 ? 0 : k];
 }
 
@@ -56,13 +55,21 @@ std::uint32_t draw_node(const planning::PatchGraph& g, std::mt19937& rng) {
   }
 }
 
-nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int queries, const planning::PlannerParams& params) {
+nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int queries,
+                   const planning::PlannerParams& params) {
   nlohmann::json j = {{"map", name}, {"patches", map.patch_count()}};
   const mapping::TraversabilityParams tp;
   mapping::TraversabilityMap layer;
-  j["traversability_full_ms"] = bench::time_it(repeat, [] {}, [&] { layer = mapping::compute_traversability(map, tp); }).best_s * 1e3;
+  j["traversability_full_ms"] =
+      bench::time_it(
+          repeat, [] {}, [&] { layer = mapping::compute_traversability(map, tp); })
+          .best_s *
+      1e3;
   planning::PatchGraph graph;
-  const double graph_full = bench::time_it(repeat, [] {}, [&] { graph = planning::build_patch_graph(map, layer); }).best_s;
+  const double graph_full =
+      bench::time_it(
+          repeat, [] {}, [&] { graph = planning::build_patch_graph(map, layer); })
+          .best_s;
   j["graph_full_ms"] = graph_full * 1e3;
   j["traversable_patches"] = graph.traversable_nodes;
 
@@ -75,13 +82,21 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
   std::uint32_t source = draw_node(graph, rng);
   for (int k = 0; k < 2000; ++k) {
     const std::uint32_t c = draw_node(graph, rng);
-    if ((graph.centre[c] - mid).head<2>().norm() < (graph.centre[source] - mid).head<2>().norm()) source = c;
+    if ((graph.centre[c] - mid).head<2>().norm() < (graph.centre[source] - mid).head<2>().norm())
+      source = c;
   }
   planning::DijkstraResult dj;
-  j["dijkstra_all_ms"] = bench::time_it(repeat, [] {}, [&] { dj = planning::dijkstra(graph, source); }).best_s * 1e3;
+  j["dijkstra_all_ms"] = bench::time_it(
+                             repeat, [] {}, [&] { dj = planning::dijkstra(graph, source); })
+                             .best_s *
+                         1e3;
   j["dijkstra_settled"] = dj.settled;
   planning::TravelCosts tc;
-  j["travel_costs_ms"] = bench::time_it(repeat, [] {}, [&] { tc = planning::travel_costs(graph, graph.ref(source)); }).best_s * 1e3;
+  j["travel_costs_ms"] =
+      bench::time_it(
+          repeat, [] {}, [&] { tc = planning::travel_costs(graph, graph.ref(source)); })
+          .best_s *
+      1e3;
 
   // The planner: graph plus roadmap grown to its density.
   auto t0 = std::chrono::steady_clock::now();
@@ -94,16 +109,21 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
   int exact = 0, other = 0, invalid = 0;
   while (static_cast<int>(query_ms.size()) < queries) {
     const std::uint32_t a = draw_node(graph, rng), b = draw_node(graph, rng);
-    if (graph.component(a) != graph.component(b) || (graph.centre[a] - graph.centre[b]).head<2>().norm() < 10.0f) continue;
-    const planning::PlanResult r = planner.plan(graph.centre[a].cast<double>(), graph.centre[b].cast<double>());
-    if (r.status == planning::PlanStatus::invalid_start || r.status == planning::PlanStatus::invalid_goal) {
+    if (graph.component(a) != graph.component(b) ||
+        (graph.centre[a] - graph.centre[b]).head<2>().norm() < 10.0f)
+      continue;
+    const planning::PlanResult r =
+        planner.plan(graph.centre[a].cast<double>(), graph.centre[b].cast<double>());
+    if (r.status == planning::PlanStatus::invalid_start ||
+        r.status == planning::PlanStatus::invalid_goal) {
       ++invalid;  // the footprint does not fit there: not a query
       continue;
     }
     query_ms.push_back(r.seconds * 1e3);
     if (r.status != planning::PlanStatus::exact) {
       ++other;
-      j["queries_not_exact_said"].push_back(std::string(planning::to_string(r.status)) + ": " + r.message);
+      j["queries_not_exact_said"].push_back(std::string(planning::to_string(r.status)) + ": " +
+                                            r.message);
       continue;
     }
     ++exact;
@@ -124,12 +144,19 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
   const mapping::InsertStats scan = mapping::insert_scan(map, bench::scan_of_map(map, sensor, 1));
   j["scan_touched_cells"] = scan.delta.size();
   const mapping::TraversabilityMap before = layer;
-  j["traversability_delta_ms"] = bench::time_it(repeat, [&] { layer = before; },
-                                                [&] { mapping::update_traversability(layer, map, scan.delta, tp); }).best_s * 1e3;
+  j["traversability_delta_ms"] =
+      bench::time_it(
+          repeat, [&] { layer = before; },
+          [&] { mapping::update_traversability(layer, map, scan.delta, tp); })
+          .best_s *
+      1e3;
   const planning::PatchGraph graph_before = graph;
   planning::PatchGraph updated;
-  const double graph_delta = bench::time_it(repeat, [&] { updated = graph_before; },
-                                            [&] { planning::update_patch_graph(updated, map, layer, scan.delta, tp); }).best_s;
+  const double graph_delta =
+      bench::time_it(
+          repeat, [&] { updated = graph_before; },
+          [&] { planning::update_patch_graph(updated, map, layer, scan.delta, tp); })
+          .best_s;
   j["graph_delta_ms"] = graph_delta * 1e3;
   j["graph_delta_share"] = graph_delta / graph_full;
   j["graph_delta_equals_full"] = updated == planning::build_patch_graph(map, layer);
@@ -152,12 +179,19 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
     }
     const mapping::MapDelta local = mapping::apply_edits(map, edit);
     const mapping::TraversabilityMap layer_before = layer;
-    j["local_traversability_ms"] = bench::time_it(repeat, [&] { layer = layer_before; },
-                                                  [&] { mapping::update_traversability(layer, map, local, tp); }).best_s * 1e3;
+    j["local_traversability_ms"] =
+        bench::time_it(
+            repeat, [&] { layer = layer_before; },
+            [&] { mapping::update_traversability(layer, map, local, tp); })
+            .best_s *
+        1e3;
     const planning::PatchGraph g_before = planner.graph();
     planning::PatchGraph g_local;
-    j["local_graph_ms"] = bench::time_it(repeat, [&] { g_local = g_before; },
-                                         [&] { planning::update_patch_graph(g_local, map, layer, local, tp); }).best_s * 1e3;
+    j["local_graph_ms"] = bench::time_it(
+                              repeat, [&] { g_local = g_before; },
+                              [&] { planning::update_patch_graph(g_local, map, layer, local, tp); })
+                              .best_s *
+                          1e3;
     t0 = std::chrono::steady_clock::now();
     planner.update(map, local);
     j["local_planner_ms"] = seconds_since(t0) * 1e3;
@@ -170,21 +204,25 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
     a = draw_node(planner.graph(), rng);
     b = draw_node(planner.graph(), rng);
     if ((planner.graph().centre[a] - planner.graph().centre[b]).head<2>().norm() < 20.0f) continue;
-    current = planner.plan(planner.graph().centre[a].cast<double>(), planner.graph().centre[b].cast<double>());
+    current = planner.plan(planner.graph().centre[a].cast<double>(),
+                           planner.graph().centre[b].cast<double>());
   }
   std::size_t cells = 0;
   map.for_each_cell([&](mapping::CellIndex, mapping::PatchRange) { ++cells; });
   mapping::MapDelta change = mapping::full_delta(0, 0);
   bool first = true;
   double length = 0.0;
-  for (std::size_t i = 0; i + 1 < current.waypoints.size(); ++i) length += (current.waypoints[i + 1] - current.waypoints[i]).norm();
+  for (std::size_t i = 0; i + 1 < current.waypoints.size(); ++i)
+    length += (current.waypoints[i + 1] - current.waypoints[i]).norm();
   for (std::uint32_t k = 0; first || change.size() < cells / 20; ++k) {
     // Scans from points along the path ahead of the robot (ground it will drive on), 2.7 m
     // apart, from 2 m past its position on.
     double s = 2.0 + std::fmod(2.7 * k, std::max(0.1, length - 2.0));
     std::size_t i = 0;
-    while ((current.waypoints[i + 1] - current.waypoints[i]).norm() < s) s -= (current.waypoints[i + 1] - current.waypoints[i]).norm(), ++i;
-    const Eigen::Vector3d w = current.waypoints[i] + s * (current.waypoints[i + 1] - current.waypoints[i]).normalized();
+    while ((current.waypoints[i + 1] - current.waypoints[i]).norm() < s)
+      s -= (current.waypoints[i + 1] - current.waypoints[i]).norm(), ++i;
+    const Eigen::Vector3d w =
+        current.waypoints[i] + s * (current.waypoints[i + 1] - current.waypoints[i]).normalized();
     const Eigen::Vector3d at = w + Eigen::Vector3d(0, 0, 0.6);
     const mapping::InsertStats st = mapping::insert_scan(map, bench::scan_of_map(map, at, 10 + k));
     change = first ? st.delta : mapping::compose(change, st.delta);
@@ -199,7 +237,8 @@ nlohmann::json run(mapping::MlsMap map, const std::string& name, int repeat, int
     }
   }
   const Eigen::Vector3d p = 0.5 * (current.waypoints[longest] + current.waypoints[longest + 1]);
-  const Eigen::Vector2d along = (current.waypoints[longest + 1] - current.waypoints[longest]).head<2>().normalized();
+  const Eigen::Vector2d along =
+      (current.waypoints[longest + 1] - current.waypoints[longest]).head<2>().normalized();
   std::vector<mapping::CellEdit> wall;
   for (double s = -1.5; s <= 1.5; s += 0.05) {
     const mapping::CellIndex c = map.cell_at(p.x() - along.y() * s, p.y() + along.x() * s);
@@ -279,14 +318,17 @@ void print(const nlohmann::json& a, const nlohmann::json& b) {
   };
   std::printf("%-50s %14s %14s   %s\n", "", "synthetic", "campus", "target");
   for (const auto& r : rows) {
-    std::printf("%-50s %14s %14s   %s\n", r.label, num(a, r.key, r.fmt).c_str(), num(b, r.key, r.fmt).c_str(), r.target);
+    std::printf("%-50s %14s %14s   %s\n", r.label, num(a, r.key, r.fmt).c_str(),
+                num(b, r.key, r.fmt).c_str(), r.target);
   }
   for (const nlohmann::json* j : {&a, &b}) {
     if (j->is_null()) continue;
-    std::printf("%s: graph delta equals full build: %s; path invalid after the change: %s, replan: %s\n",
-                (*j)["map"].get<std::string>().c_str(), (*j)["graph_delta_equals_full"].get<bool>() ? "yes" : "NO",
-                (*j)["change_path_was_invalid"].get<bool>() ? "yes" : "no",
-                (*j)["change_replan_status"].get<std::string>().c_str());
+    std::printf(
+        "%s: graph delta equals full build: %s; path invalid after the change: %s, replan: %s\n",
+        (*j)["map"].get<std::string>().c_str(),
+        (*j)["graph_delta_equals_full"].get<bool>() ? "yes" : "NO",
+        (*j)["change_path_was_invalid"].get<bool>() ? "yes" : "no",
+        (*j)["change_replan_status"].get<std::string>().c_str());
   }
 }
 
@@ -294,37 +336,49 @@ void print(const nlohmann::json& a, const nlohmann::json& b) {
 
 int main(int argc, char** argv) {
   const bench::Flags flags(argc, argv,
-                           {{"--map", ""}, {"--maps", "both"}, {"--repeat", "5"}, {"--queries", "50"},
-                            {"--json", "planning_bench.json"}, {"--roadmap-neighbours", "-1"}});
+                           {{"--map", ""},
+                            {"--maps", "both"},
+                            {"--repeat", "5"},
+                            {"--queries", "50"},
+                            {"--json", "planning_bench.json"},
+                            {"--roadmap-neighbours", "-1"}});
   if (!flags.ok()) {
     std::cerr << flags.usage("planning_bench") << "\n";
     return 2;
   }
   const std::string which = flags.text("--maps"), map_path = flags.text("--map");
-  const int repeat = std::max(1, flags.integer("--repeat")), queries = std::max(1, flags.integer("--queries"));
-  planning::PlannerParams params;  // the defaults, a 1 s time limit per query
+  const int repeat = std::max(1, flags.integer("--repeat")),
+            queries = std::max(1, flags.integer("--queries"));
+  planning::PlannerParams params;                    // the defaults, a 1 s time limit per query
   if (flags.integer("--roadmap-neighbours") >= 0) {  // -1: the planner's default
     params.roadmap_neighbours = static_cast<unsigned>(flags.integer("--roadmap-neighbours"));
   }
   try {
     nlohmann::json synthetic, campus;
     if (which == "both" || which == "synthetic") {
-      synthetic = run(bench::synthetic_terrain(), "synthetic 45 x 45 m terrain", repeat, queries, params);
+      synthetic =
+          run(bench::synthetic_terrain(), "synthetic 45 x 45 m terrain", repeat, queries, params);
     }
     if (which == "both" || which == "campus") {
       mapping::MlsMap truth;
       if (map_path.empty()) {
-        const sim::RayCaster world(sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/campus.sdf"));
+        const sim::RayCaster world(
+            sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/campus.sdf"));
         truth = sim::ground_truth_map(world);
       } else {
         truth = mapping::load_map(map_path);
       }
-      campus = run(std::move(truth), map_path.empty() ? "campus ground truth" : map_path, repeat, queries, params);
+      campus = run(std::move(truth), map_path.empty() ? "campus ground truth" : map_path, repeat,
+                   queries, params);
     }
-    std::printf("strata planning benchmark, %u threads, best of %d, %d queries per map, roadmap neighbours %u\n\n",
-                std::thread::hardware_concurrency(), repeat, queries, params.roadmap_neighbours);
+    std::printf(
+        "strata planning benchmark, %u threads, best of %d, %d queries per map, roadmap neighbours "
+        "%u\n\n",
+        std::thread::hardware_concurrency(), repeat, queries, params.roadmap_neighbours);
     print(synthetic, campus);
-    const nlohmann::json j = {{"threads", std::thread::hardware_concurrency()}, {"synthetic", synthetic}, {"campus", campus}};
+    const nlohmann::json j = {{"threads", std::thread::hardware_concurrency()},
+                              {"synthetic", synthetic},
+                              {"campus", campus}};
     data::write_file_atomically(flags.text("--json"), j.dump(2) + "\n");
     std::printf("\nwrote %s\n", flags.text("--json").c_str());
   } catch (const std::exception& e) {

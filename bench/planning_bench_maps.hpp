@@ -1,14 +1,13 @@
 #pragma once
 // The maps of the planning benchmark and the simulated scans that change them.
 
+#include <cmath>
+#include <random>
 #include <strata/data/scan.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/raycast.hpp>
-
-#include <cmath>
-#include <random>
 #include <vector>
 
 namespace strata::bench {
@@ -47,8 +46,10 @@ inline mapping::MlsMap synthetic_terrain() {
 /// MLS from `sensor` [m], each first hit returned with 1 cm of range noise; a hit on a horizontal
 /// patch lies on its top (the ray caster treats it as a 5 cm slab, whose sides are no surface).
 /// Inserted, it updates the patches it hits the way a real scan of that surface would.
-inline data::Scan scan_of_map(const mapping::MlsMap& map, const Eigen::Vector3d& sensor, std::uint32_t seed) {
-  static const std::vector<Eigen::Vector3f> dirs = data::tilt_scan_directions(data::TiltScanPattern{});
+inline data::Scan scan_of_map(const mapping::MlsMap& map, const Eigen::Vector3d& sensor,
+                              std::uint32_t seed) {
+  static const std::vector<Eigen::Vector3f> dirs =
+      data::tilt_scan_directions(data::TiltScanPattern{});
   std::mt19937 rng(seed);
   std::normal_distribution<float> noise(0.0f, 0.01f);
   data::Scan scan;

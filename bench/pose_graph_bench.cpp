@@ -59,15 +59,18 @@ Run solve(const estimation::PoseGraph& g, CostModel model, int threads, double p
 #endif
 int STRATA_BENCH_ENTRY(int argc, char** argv) {
   const strata::bench::Flags flags(argc, argv,
-                           {{"--data", strata::bench::default_data_dir()}, {"--repeat", "3"}, {"--threads", "1"},
-                            {"--json", "pose_graph_bench.json"}},
-                           {"--all"});
+                                   {{"--data", strata::bench::default_data_dir()},
+                                    {"--repeat", "3"},
+                                    {"--threads", "1"},
+                                    {"--json", "pose_graph_bench.json"}},
+                                   {"--all"});
   if (!flags.ok()) {
     std::cerr << flags.usage("pose_graph_bench") << "\n";
     return 2;
   }
   const std::string data_dir = flags.text("--data"), json_path = flags.text("--json");
-  const int repeat = std::max(1, flags.integer("--repeat")), threads = std::max(1, flags.integer("--threads"));
+  const int repeat = std::max(1, flags.integer("--repeat")),
+            threads = std::max(1, flags.integer("--threads"));
   const bool all = flags.has("--all");
   const std::string dir = data_dir + "/se_sync_pose_graphs";
   if (!std::filesystem::is_directory(dir)) {

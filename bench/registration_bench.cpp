@@ -182,8 +182,9 @@ nlohmann::json errors(const Eigen::Isometry3d& T_ref, const Eigen::Isometry3d& T
 #endif
 int STRATA_BENCH_ENTRY(int argc, char** argv) {
   const strata::bench::Flags flags(argc, argv,
-                           {{"--data", strata::bench::default_data_dir()}, {"--repeat", "3"},
-                            {"--json", "registration_bench.json"}});
+                                   {{"--data", strata::bench::default_data_dir()},
+                                    {"--repeat", "3"},
+                                    {"--json", "registration_bench.json"}});
   if (!flags.ok()) {
     std::cerr << flags.usage("registration_bench") << "\n";
     return 2;
