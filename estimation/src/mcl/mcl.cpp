@@ -239,9 +239,17 @@ double MonteCarloLocalization::log_likelihood(const Particle& p,
                                               const Eigen::Isometry3d& T_base_sensor, double sigma,
                                               const std::optional<Eigen::Matrix3d>& tilt) const {
   const double floor = std::log(params_.outlier_probability);
-  auto T_world_base = pose_on_terrain(map_, p.x, p.y, p.yaw, p.z);
+  // With a measured tilt the terrain gives only the height: its plane is not fitted.
+  std::optional<Eigen::Isometry3d> T_world_base;
+  if (!tilt) {
+    T_world_base = pose_on_terrain(map_, p.x, p.y, p.yaw, p.z);
+  } else if (const auto ref = level_at(map_, p.x, p.y, p.z)) {
+    T_world_base.emplace(Eigen::Isometry3d::Identity());
+    T_world_base->linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()) * *tilt;
+    T_world_base->translation() =
+        Eigen::Vector3d(p.x, p.y, map_.patches(ref->cell)[ref->index].mean);
+  }
   if (!T_world_base) return beams.size() * floor - 50.0;  // off the map: worse than any fit
-  if (tilt) T_world_base->linear() = Eigen::AngleAxisd(p.yaw, Eigen::Vector3d::UnitZ()) * *tilt;
   const Eigen::Isometry3f T = (*T_world_base * T_base_sensor).cast<float>();
   detail::TileCursor cursor(map_);
   const float thickness = static_cast<float>(params_.horizontal_thickness);
