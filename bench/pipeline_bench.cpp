@@ -85,16 +85,7 @@ PipelineRun run_source(const std::string& dir, data::SourceFormat format,
 nlohmann::json stage_table(const std::string& name, const PipelineRun& run) {
   const estimation::StageSeconds& s = run.counts.seconds;
   const double n = static_cast<double>(run.scans);
-  const std::vector<std::pair<const char*, double>> stages = {{"preprocess", s.preprocess},
-                                                              {"mcl", s.mcl},
-                                                              {"registration", s.registration},
-                                                              {"insertion", s.insertion},
-                                                              {"layers", s.layers},
-                                                              {"graph", s.graph},
-                                                              {"loop_closure", s.loop_closure},
-                                                              {"optimization", s.optimization},
-                                                              {"refinement", s.refinement},
-                                                              {"rebuild", s.rebuild}};
+  const std::vector<std::pair<const char*, double>> stages = s.named();
   std::printf("%s: %zu scans of %.0f points on average\n", name.c_str(), run.scans,
               run.mean_points);
   nlohmann::json per_scan;

@@ -10,20 +10,12 @@ namespace {
 
 nlohmann::ordered_json stage_seconds(const BuildMapResult& r) {
   const estimation::StageSeconds& s = r.counts.seconds;
-  return {{"read", r.read_seconds},
-          {"preprocess", s.preprocess},
-          {"mcl", s.mcl},
-          {"registration", s.registration},
-          {"insertion", s.insertion},
-          {"layers", s.layers},
-          {"graph", s.graph},
-          {"loop_closure", s.loop_closure},
-          {"optimization", s.optimization},
-          {"refinement", s.refinement},
-          {"rebuild", s.rebuild},
-          {"pipeline", s.total + s.optimization + s.refinement + s.rebuild},
-          {"outputs", r.output_seconds},
-          {"wall", r.wall_seconds}};
+  nlohmann::ordered_json j = {{"read", r.read_seconds}};
+  for (const auto& [stage, seconds] : s.named()) j[stage] = seconds;
+  j["pipeline"] = s.total + s.optimization + s.refinement + s.rebuild;
+  j["outputs"] = r.output_seconds;
+  j["wall"] = r.wall_seconds;
+  return j;
 }
 
 nlohmann::ordered_json scan_list(const BuildMapResult& r, bool rejected) {

@@ -57,14 +57,16 @@ std::string validate(const MappingPipelineParams& p) {
   if (!(s = prefixed("mcl", validate(p.mcl))).empty()) return s;
   const int reach = mapping::propagation_iterations(p.traversability, p.map.resolution) + 1;
   if (p.mcl.update_margin_cells < reach) {
-    return "mcl.update_margin_cells must be >= traversability's reach, " + std::to_string(reach) + " cells";
+    return "mcl.update_margin_cells must be >= traversability's reach, " + std::to_string(reach) +
+           " cells";
   }
   if (!(s = prefixed("graph", validate(p.graph))).empty()) return s;
   const AcceptanceParams& a = p.acceptance;
-  if (!(a.min_inlier_ratio >= 0.0 && a.min_inlier_ratio <= 1.0)) return "acceptance.min_inlier_ratio must be in [0, 1]";
+  if (!(a.min_inlier_ratio >= 0.0 && a.min_inlier_ratio <= 1.0))
+    return "acceptance.min_inlier_ratio must be in [0, 1]";
   if (!positive(a.max_fitness)) return "acceptance.max_fitness must be > 0 m^2";
-  if (!positive(a.max_translation) || !positive(a.max_rotation) || !non_negative(a.max_translation_per_metre) ||
-      !non_negative(a.max_rotation_per_metre)) {
+  if (!positive(a.max_translation) || !positive(a.max_rotation) ||
+      !non_negative(a.max_translation_per_metre) || !non_negative(a.max_rotation_per_metre)) {
     return "acceptance.max_translation and max_rotation must be > 0, their growth per metre >= 0";
   }
   if (!non_negative(a.max_translation_after_localization)) {
@@ -76,7 +78,8 @@ std::string validate(const MappingPipelineParams& p) {
   if (l.max_candidates < 0) return "loops.max_candidates must be >= 0";
   if (l.retry_after < 1) return "loops.retry_after must be >= 1";
   if (!positive(l.voxel_size)) return "loops.voxel_size must be > 0 m";
-  if (!(l.min_inlier_ratio >= 0.0 && l.min_inlier_ratio <= 1.0)) return "loops.min_inlier_ratio must be in [0, 1]";
+  if (!(l.min_inlier_ratio >= 0.0 && l.min_inlier_ratio <= 1.0))
+    return "loops.min_inlier_ratio must be in [0, 1]";
   if (!positive(l.max_fitness) || !positive(l.max_translation) || !positive(l.max_rotation)) {
     return "loops.max_fitness, max_translation and max_rotation must be > 0";
   }
@@ -86,8 +89,9 @@ std::string validate(const MappingPipelineParams& p) {
   if (m.refinement_rounds < 0) return "metascan.refinement_rounds must be >= 0";
   if (!positive(m.refinement_radius)) return "metascan.refinement_radius must be > 0 m";
   const OdometryEdgeNoise& n = p.odometry_noise;
-  if (!non_negative(n.translation_per_metre) || !positive(n.translation_floor) || !non_negative(n.yaw_per_metre) ||
-      !non_negative(n.yaw_per_radian) || !positive(n.rotation_floor) || !positive(n.vertical) || !positive(n.tilt)) {
+  if (!non_negative(n.translation_per_metre) || !positive(n.translation_floor) ||
+      !non_negative(n.yaw_per_metre) || !non_negative(n.yaw_per_radian) ||
+      !positive(n.rotation_floor) || !positive(n.vertical) || !positive(n.tilt)) {
     return "odometry_noise: the floors, vertical and tilt must be > 0, the rates >= 0";
   }
   if (!positive(p.registration_sigma_translation) || !positive(p.registration_sigma_rotation)) {
@@ -105,27 +109,45 @@ const char* to_string(RegistrationTarget target) {
 
 const char* to_string(ScanVerdict v) {
   switch (v) {
-    case ScanVerdict::first: return "first";
-    case ScanVerdict::registered: return "registered";
-    case ScanVerdict::rejected: return "rejected";
-    case ScanVerdict::unregistered: return "unregistered";
+    case ScanVerdict::first:
+      return "first";
+    case ScanVerdict::registered:
+      return "registered";
+    case ScanVerdict::rejected:
+      return "rejected";
+    case ScanVerdict::unregistered:
+      return "unregistered";
   }
   return "?";
 }
 
+namespace {
+
+// Every stage but total, in pipeline order: one list for the sum and for the reports.
+constexpr std::pair<const char*, double StageSeconds::*> kStages[] = {
+    {"preprocess", &StageSeconds::preprocess},
+    {"mcl", &StageSeconds::mcl},
+    {"registration", &StageSeconds::registration},
+    {"insertion", &StageSeconds::insertion},
+    {"layers", &StageSeconds::layers},
+    {"graph", &StageSeconds::graph},
+    {"loop_closure", &StageSeconds::loop_closure},
+    {"optimization", &StageSeconds::optimization},
+    {"refinement", &StageSeconds::refinement},
+    {"rebuild", &StageSeconds::rebuild}};
+
+}  // namespace
+
 StageSeconds& StageSeconds::operator+=(const StageSeconds& o) {
-  preprocess += o.preprocess;
-  mcl += o.mcl;
-  registration += o.registration;
-  insertion += o.insertion;
-  layers += o.layers;
-  graph += o.graph;
-  loop_closure += o.loop_closure;
-  optimization += o.optimization;
-  refinement += o.refinement;
-  rebuild += o.rebuild;
+  for (const auto& [name, stage] : kStages) this->*stage += o.*stage;
   total += o.total;
   return *this;
+}
+
+std::vector<std::pair<const char*, double>> StageSeconds::named() const {
+  std::vector<std::pair<const char*, double>> out;
+  for (const auto& [name, stage] : kStages) out.emplace_back(name, this->*stage);
+  return out;
 }
 
 }  // namespace strata::estimation

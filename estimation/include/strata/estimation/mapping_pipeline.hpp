@@ -24,6 +24,7 @@
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/traversability.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace strata::estimation {
@@ -31,17 +32,17 @@ namespace strata::estimation {
 /// One scan as it arrives.
 struct ScanInput {
   std::vector<Eigen::Vector3f> points_sensor;  ///< Raw points in the sensor frame [m].
-  Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();   ///< Odometry at the scan.
+  Eigen::Isometry3d T_odom_base = Eigen::Isometry3d::Identity();    ///< Odometry at the scan.
   Eigen::Isometry3d T_base_sensor = Eigen::Isometry3d::Identity();  ///< Sensor mounting.
-  double stamp = 0.0;  ///< [s]
-  std::string name;    ///< For reports (file name of a logged scan).
+  double stamp = 0.0;                                               ///< [s]
+  std::string name;  ///< For reports (file name of a logged scan).
 };
 
 /// What became of a scan.
 enum class ScanVerdict {
-  first,       ///< The first scan: it defines the map frame.
-  registered,  ///< Registration passed acceptance; inserted at its pose.
-  rejected,    ///< Registration failed or was rejected; inserted at the MCL (or odometry) pose.
+  first,         ///< The first scan: it defines the map frame.
+  registered,    ///< Registration passed acceptance; inserted at its pose.
+  rejected,      ///< Registration failed or was rejected; inserted at the MCL (or odometry) pose.
   unregistered,  ///< Registration is off: inserted at the MCL (or odometry) pose.
 };
 
@@ -53,6 +54,9 @@ struct StageSeconds {
   double preprocess = 0, mcl = 0, registration = 0, insertion = 0, layers = 0, graph = 0,
          loop_closure = 0, optimization = 0, refinement = 0, rebuild = 0, total = 0;
   StageSeconds& operator+=(const StageSeconds& o);
+  /// The stages by name, in pipeline order ("preprocess", "mcl", ..., "rebuild"; not total),
+  /// for reports that list them.
+  std::vector<std::pair<const char*, double>> named() const;
 };
 
 /// The pipeline's account of one scan.
