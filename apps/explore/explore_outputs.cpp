@@ -22,8 +22,7 @@ namespace {
 
 mapping::ExplorationStateFn state_fn(const exploration::ExplorationLayer& layer) {
   return [&layer](mapping::PatchRef ref) {
-    const auto s = layer.state(ref);
-    return static_cast<mapping::ExplorationState>(s ? static_cast<std::uint8_t>(*s) : 0);
+    return layer.state(ref).value_or(mapping::ExplorationState::unexplored);
   };
 }
 

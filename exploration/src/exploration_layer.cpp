@@ -40,18 +40,6 @@ int top_source(const mapping::MapDelta& d, std::size_t i, int j, int& sources) {
 
 }  // namespace
 
-const char* to_string(PatchState state) {
-  switch (state) {
-    case PatchState::explored:
-      return "explored";
-    case PatchState::frontier:
-      return "frontier";
-    case PatchState::unexplored:
-      break;
-  }
-  return "unexplored";
-}
-
 std::string validate(const FrontierParams& p) {
   if (!std::isfinite(p.explored_entropy)) {
     return "explored_entropy must be finite, got " + std::to_string(p.explored_entropy);

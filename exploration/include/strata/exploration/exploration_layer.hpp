@@ -2,28 +2,23 @@
 /// @file The explored / frontier state of every patch: a layer derived from the MLS map and kept
 /// current from its deltas (DESIGN.md sections 2 and 5, paper section 3.1).
 
+#include <cstddef>
+#include <cstdint>
+#include <optional>
 #include <strata/exploration/frontier_params.hpp>
+#include <strata/mapping/exploration_state.hpp>
 #include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/map_layer.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/neighbours.hpp>
-
-#include <cstddef>
-#include <cstdint>
-#include <optional>
 #include <unordered_map>
 #include <vector>
 
 namespace strata::exploration {
 
-enum class PatchState : std::uint8_t {
-  unexplored = 0,  ///< Neither explored nor next to an explored patch.
-  explored = 1,    ///< 8 neighbours and entropy below the threshold, or stagnated.
-  frontier = 2,    ///< Unexplored with at least one explored neighbour.
-};
-
-/// "unexplored", "explored", "frontier".
-const char* to_string(PatchState state);
+/// unexplored, explored or frontier; the pictures and views of mapping/ and viewer/ draw the
+/// same states (mapping::to_string names them).
+using PatchState = mapping::ExplorationState;
 
 /// What the stagnation rule remembers of a patch between observations.
 ///
@@ -34,9 +29,9 @@ const char* to_string(PatchState state);
 /// compared with the best of its earlier observations (lowest entropy, most neighbours); when
 /// neither improved on them, `stagnation` counts up, otherwise it restarts at 0.
 struct PatchHistory {
-  float entropy = 0.0f;          ///< Lowest at any observation [nat].
-  std::uint8_t neighbours = 0;   ///< Most at any observation (0..8).
-  std::uint8_t stagnation = 0;   ///< Observations in a row that improved neither (saturates).
+  float entropy = 0.0f;            ///< Lowest at any observation [nat].
+  std::uint8_t neighbours = 0;     ///< Most at any observation (0..8).
+  std::uint8_t stagnation = 0;     ///< Observations in a row that improved neither (saturates).
   std::uint16_t observations = 0;  ///< Observations in all (saturates at 65535).
 
   bool operator==(const PatchHistory& o) const {
