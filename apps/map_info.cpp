@@ -1,14 +1,12 @@
 // strata map info: the figures of a saved map.
 
-#include <strata/mapping/map_file.hpp>
-#include <strata/mapping/map_stats.hpp>
-#include <strata/mapping/patch.hpp>
-
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <strata/mapping/map_file.hpp>
+#include <strata/mapping/map_stats.hpp>
+#include <strata/mapping/patch.hpp>
 #include <string>
 
 #include "commands.hpp"
@@ -21,7 +19,8 @@ void add_map_info(CLI::App& map) {
     bool json = false;
   };
   auto o = std::make_shared<Options>();
-  CLI::App* cmd = map.add_subcommand("info", "Print the cells, patches, bounds and memory of a map");
+  CLI::App* cmd =
+      map.add_subcommand("info", "Print the cells, patches, bounds and memory of a map");
   cmd->add_option("file", o->file, "Map file (.mls)")->required()->check(CLI::ExistingFile);
   cmd->add_flag("--json", o->json, "Print JSON instead of text");
   cmd->callback([o] {

@@ -2,7 +2,6 @@
 // Shared helpers of the test suites: where the third-party data is, and small assertions.
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <cstdlib>
@@ -40,7 +39,8 @@ struct TempDirs {
   std::vector<std::filesystem::path> dirs;
   ~TempDirs() {
     const char* keep = std::getenv("STRATA_KEEP_TEST_DIRS");
-    if ((keep && *keep && std::string(keep) != "0") || ::testing::UnitTest::GetInstance()->Failed()) return;
+    if ((keep && *keep && std::string(keep) != "0") || ::testing::UnitTest::GetInstance()->Failed())
+      return;
     for (const std::filesystem::path& p : dirs) {
       std::error_code ec;
       std::filesystem::remove_all(p, ec);

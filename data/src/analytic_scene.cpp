@@ -1,14 +1,13 @@
-#include <strata/data/analytic_scene.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
+#include <strata/data/analytic_scene.hpp>
 
 namespace strata::data {
 
-std::optional<double> AnalyticScene::cast(const Eigen::Vector3d& origin,
-                                          const Eigen::Vector3d& dir, double max_range) const {
+std::optional<double> AnalyticScene::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& dir,
+                                          double max_range) const {
   double best = std::numeric_limits<double>::infinity();
   for (const Box& b : boxes) {
     // Slab test: the ray is inside the box for t in [t_near, t_far].
@@ -56,8 +55,8 @@ AnalyticScene demo_room_scene() {
   auto box = [&](double x0, double y0, double z0, double x1, double y1, double z1) {
     s.boxes.push_back({Eigen::Vector3d(x0, y0, z0), Eigen::Vector3d(x1, y1, z1)});
   };
-  box(-6, -4, -0.2, 6, 4, 0.0);         // floor, top at z = 0
-  box(-6.2, -4, 0, -6, 4, 2.5);         // walls
+  box(-6, -4, -0.2, 6, 4, 0.0);  // floor, top at z = 0
+  box(-6.2, -4, 0, -6, 4, 2.5);  // walls
   box(6, -4, 0, 6.2, 4, 2.5);
   box(-6, -4.2, 0, 6, -4, 2.5);
   box(-6, 4, 0, 6, 4.2, 2.5);
@@ -69,8 +68,8 @@ AnalyticScene demo_room_scene() {
   box(3.15, 1.75, 0, 3.2, 1.8, 0.72);
   box(-4.0, -4.0, 1.2, -2.0, 0.0, 1.3);  // gallery deck over a passage, on a pier
   box(-4.0, -0.1, 0, -3.8, 0.0, 1.2);
-  box(-1.0, 2.5, 0, 1.0, 4.0, 0.15);     // a step
-  box(1.5, -2.5, 0, 1.8, -2.2, 2.5);     // a pillar
+  box(-1.0, 2.5, 0, 1.0, 4.0, 0.15);  // a step
+  box(1.5, -2.5, 0, 1.8, -2.2, 2.5);  // a pillar
   return s;
 }
 

@@ -1,5 +1,3 @@
-#include <strata/data/atomic_file.hpp>
-
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -10,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <strata/data/atomic_file.hpp>
 
 namespace strata::data {
 namespace {
@@ -32,10 +31,9 @@ void sync_file(const std::string& path) {
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write) {
   const std::filesystem::path target(path);
-  const std::string tmp =
-      (target.parent_path() / ("." + target.filename().string() + ".tmp" +
-                               std::to_string(::getpid())))
-          .string();
+  const std::string tmp = (target.parent_path() /
+                           ("." + target.filename().string() + ".tmp" + std::to_string(::getpid())))
+                              .string();
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

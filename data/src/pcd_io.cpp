@@ -1,13 +1,12 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/data/pcd_io.hpp>
-
 #include <cstdint>
 #include <cstring>
 #include <iomanip>
 #include <limits>
 #include <ostream>
 #include <sstream>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/pcd_io.hpp>
 
 #include "text_lines.hpp"
 
@@ -138,7 +137,8 @@ Header parse_header(const std::string& text, const std::string& path) {
   if (counts.empty()) counts.assign(h.fields.size(), 1);
   if (sizes.size() != h.fields.size() || types.size() != h.fields.size() ||
       counts.size() != h.fields.size()) {
-    throw ParseError::in_file(path, "FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
+    throw ParseError::in_file(path,
+                              "FIELDS, SIZE, TYPE and COUNT list different numbers of fields");
   }
   std::size_t offset = 0;
   for (std::size_t i = 0; i < h.fields.size(); ++i) {
@@ -208,11 +208,13 @@ std::string lzf_decompress(const char* in, std::size_t in_size, std::size_t out_
     } else {  // back reference
       std::size_t len = ctrl >> 5;
       if (len == 7) {
-        if (ip >= in_size) throw ParseError::at_offset(path, base_offset + ip, "corrupt compressed data");
+        if (ip >= in_size)
+          throw ParseError::at_offset(path, base_offset + ip, "corrupt compressed data");
         len += static_cast<unsigned char>(in[ip++]);
       }
       len += 2;
-      if (ip >= in_size) throw ParseError::at_offset(path, base_offset + ip, "corrupt compressed data");
+      if (ip >= in_size)
+        throw ParseError::at_offset(path, base_offset + ip, "corrupt compressed data");
       const std::size_t back = ((ctrl & 0x1f) << 8) + static_cast<unsigned char>(in[ip++]) + 1;
       if (back > op || op + len > out_size) {
         throw ParseError::at_offset(path, base_offset + ip, "corrupt compressed data");
@@ -220,7 +222,8 @@ std::string lzf_decompress(const char* in, std::size_t in_size, std::size_t out_
       for (std::size_t k = 0; k < len; ++k, ++op) out[op] = out[op - back];
     }
   }
-  if (op != out_size) throw ParseError::at_offset(path, base_offset + ip, "compressed data too short");
+  if (op != out_size)
+    throw ParseError::at_offset(path, base_offset + ip, "compressed data too short");
   return out;
 }
 
@@ -296,9 +299,9 @@ PcdCloud read_pcd(const std::string& path) {
     const char* base = text.data() + h.data_offset;
     for (std::size_t i = 0; i < h.points; ++i) {
       const char* r = base + i * rec;
-      cloud.points[i] = Eigen::Vector3f(read_value(r + fx.offset, fx.size),
-                                        read_value(r + fy.offset, fy.size),
-                                        read_value(r + fz.offset, fz.size));
+      cloud.points[i] =
+          Eigen::Vector3f(read_value(r + fx.offset, fx.size), read_value(r + fy.offset, fy.size),
+                          read_value(r + fz.offset, fz.size));
     }
   } else if (h.data == "binary_compressed") {
     if (text.size() - h.data_offset < 8) {
@@ -308,7 +311,8 @@ PcdCloud read_pcd(const std::string& path) {
     std::memcpy(&csize, text.data() + h.data_offset, 4);
     std::memcpy(&usize, text.data() + h.data_offset + 4, 4);
     if (h.points > std::numeric_limits<std::uint32_t>::max() / rec || usize != h.points * rec) {
-      throw ParseError::at_offset(path, h.data_offset + 4, "uncompressed size does not match POINTS");
+      throw ParseError::at_offset(path, h.data_offset + 4,
+                                  "uncompressed size does not match POINTS");
     }
     if (text.size() - h.data_offset - 8 < csize) {
       throw ParseError::at_offset(path, text.size(), "file ends inside the compressed data");

@@ -193,10 +193,9 @@ ScanLogIndex read_scan_log_index(const std::string& dir) {
       for (const YAML::Node& t : y["T_base_sensor_per_scan"])
         sensor.T_base_sensor.push_back(from_row_major(t, yaml_path));
       if (sensor.T_base_sensor.size() != count) {
-        throw ParseError::in_file(yaml_path, "T_base_sensor_per_scan has " +
-                                                 std::to_string(sensor.T_base_sensor.size()) +
-                                                 " entries for " + std::to_string(count) +
-                                                 " scans");
+        throw ParseError::in_file(
+            yaml_path, "T_base_sensor_per_scan has " + std::to_string(sensor.T_base_sensor.size()) +
+                           " entries for " + std::to_string(count) + " scans");
       }
     } else {
       throw ParseError::in_file(yaml_path, "no T_base_sensor");

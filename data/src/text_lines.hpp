@@ -2,13 +2,12 @@
 // Internal: line-by-line parsing of whitespace-separated numeric text files with line numbers
 // for the error messages.
 
-#include <strata/data/parse_error.hpp>
-
 #include <charconv>
 #include <cmath>
-#include <system_error>
+#include <strata/data/parse_error.hpp>
 #include <string>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace strata::data::detail {

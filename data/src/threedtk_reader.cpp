@@ -1,12 +1,11 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/data/threedtk_reader.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
 #include <stdexcept>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/threedtk_reader.hpp>
 
 #include "text_lines.hpp"
 
@@ -98,9 +97,9 @@ std::vector<Eigen::Vector3f> read_3dtk_points(const std::string& path) {
     if (detail::is_blank_or_comment(line)) return;
     const std::vector<double> v = detail::parse_numbers(line, path, line_no);
     if (v.size() != 3 && v.size() != 4) {
-      throw ParseError::at_line(path, line_no,
-                                "expected 3 numbers (x y z) or 4 (x y z reflectance), got " +
-                                    std::to_string(v.size()));
+      throw ParseError::at_line(
+          path, line_no,
+          "expected 3 numbers (x y z) or 4 (x y z reflectance), got " + std::to_string(v.size()));
     }
     points.push_back((m * Eigen::Vector3d(v[0], v[1], v[2])).cast<float>());
   });
@@ -136,7 +135,8 @@ Scan read_3dtk_scan(const std::string& dir, int index, ThreeDtkPoseSource source
   if (source == ThreeDtkPoseSource::initial_pose) {
     scan.T_world_sensor = read_3dtk_pose((base / threedtk_file_name(index, "pose")).string());
   } else {
-    const std::filesystem::path fdir = frames_dir.empty() ? base : std::filesystem::path(frames_dir);
+    const std::filesystem::path fdir =
+        frames_dir.empty() ? base : std::filesystem::path(frames_dir);
     scan.T_world_sensor =
         read_3dtk_last_frame((fdir / threedtk_file_name(index, "frames")).string());
   }

@@ -1,8 +1,7 @@
-#include <strata/data/tilt_scan_pattern.hpp>
-
 #include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
+#include <strata/data/tilt_scan_pattern.hpp>
 #include <string>
 
 namespace strata::data {
@@ -17,9 +16,8 @@ std::vector<Eigen::Vector3f> tilt_scan_directions(const TiltScanPattern& p) {
   if (p.pan_count < 1 || p.beams < 1 || !(p.tilt_step > 0.0) || !(p.tilt_max >= p.tilt_min) ||
       !(p.field_of_view >= 0.0)) {
     throw std::invalid_argument("tilt_scan_directions: invalid pattern (pan_count " +
-                                std::to_string(p.pan_count) + ", beams " +
-                                std::to_string(p.beams) + ", tilt_step " +
-                                std::to_string(p.tilt_step) + ")");
+                                std::to_string(p.pan_count) + ", beams " + std::to_string(p.beams) +
+                                ", tilt_step " + std::to_string(p.tilt_step) + ")");
   }
   const int tilts = tilt_steps(p);
   std::vector<Eigen::Vector3f> dirs;

@@ -1,11 +1,10 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/data/trajectory.hpp>
-
 #include <cmath>
 #include <iomanip>
 #include <limits>
 #include <ostream>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/trajectory.hpp>
 
 #include "text_lines.hpp"
 
@@ -18,9 +17,9 @@ Trajectory read_tum(const std::string& path) {
     if (detail::is_blank_or_comment(line)) return;
     const std::vector<double> v = detail::parse_numbers(line, path, line_no);
     if (v.size() != 8) {
-      throw ParseError::at_line(path, line_no,
-                                "expected 8 numbers (stamp tx ty tz qx qy qz qw), got " +
-                                    std::to_string(v.size()));
+      throw ParseError::at_line(
+          path, line_no,
+          "expected 8 numbers (stamp tx ty tz qx qy qz qw), got " + std::to_string(v.size()));
     }
     Eigen::Quaterniond q(v[7], v[4], v[5], v[6]);
     if (std::abs(q.norm() - 1.0) > 1e-3) {
@@ -42,8 +41,8 @@ void write_tum(const std::string& path, const Trajectory& trajectory) {
     for (const StampedPose& p : trajectory.poses) {
       const Eigen::Vector3d& t = p.position;
       const Eigen::Quaterniond& q = p.orientation;
-      out << p.stamp << ' ' << t.x() << ' ' << t.y() << ' ' << t.z() << ' ' << q.x() << ' '
-          << q.y() << ' ' << q.z() << ' ' << q.w() << '\n';
+      out << p.stamp << ' ' << t.x() << ' ' << t.y() << ' ' << t.z() << ' ' << q.x() << ' ' << q.y()
+          << ' ' << q.z() << ' ' << q.w() << '\n';
     }
   });
 }

@@ -307,7 +307,8 @@ bool Explorer::Impl::keep_after_scan(Goal& goal, std::size_t& next, Progress& pr
   if (r.replanned) ++result.replans;
   if (r.plan.status != planning::PlanStatus::exact) return false;
   // A replanned detour: deciding anew plans along the Dijkstra's path instead.
-  if (r.replanned && r.plan.length > kDetourFactor * polyline_length(rest) + kDetourSlack) return false;
+  if (r.replanned && r.plan.length > kDetourFactor * polyline_length(rest) + kDetourSlack)
+    return false;
   goal.waypoints = r.plan.waypoints;
   next = 1;
   const double way_left = polyline_length(goal.waypoints);

@@ -1,8 +1,7 @@
-#include <strata/exploration/frontier_clusters.hpp>
-
 #include <algorithm>
 #include <numeric>
 #include <stdexcept>
+#include <strata/exploration/frontier_clusters.hpp>
 #include <unordered_map>
 
 namespace strata::exploration {
@@ -86,7 +85,8 @@ FrontierClusters cluster_frontiers(const mapping::MlsMap& map, const Exploration
     FrontierCluster& c = all[static_cast<std::size_t>(cluster_of_root[r])];
     c.patches.push_back(frontier[i]);
     const Eigen::Vector2d xy = map.cell_center(frontier[i].cell);
-    c.centroid += Eigen::Vector3d(xy.x(), xy.y(), map.patches(frontier[i].cell)[frontier[i].index].mean);
+    c.centroid +=
+        Eigen::Vector3d(xy.x(), xy.y(), map.patches(frontier[i].cell)[frontier[i].index].mean);
   }
   FrontierClusters out;
   for (FrontierCluster& c : all) {
@@ -99,7 +99,9 @@ FrontierClusters cluster_frontiers(const mapping::MlsMap& map, const Exploration
     out.clusters.push_back(std::move(c));
   }
   std::stable_sort(out.clusters.begin(), out.clusters.end(),
-                   [](const FrontierCluster& a, const FrontierCluster& b) { return a.patches.size() > b.patches.size(); });
+                   [](const FrontierCluster& a, const FrontierCluster& b) {
+                     return a.patches.size() > b.patches.size();
+                   });
   return out;
 }
 

@@ -27,8 +27,9 @@ double sensor_height(const robot::RobotModel& model) {
   return model.T_base_sensor().translation().z() - model.ground_z();
 }
 
-std::optional<Eigen::Isometry3d> standing_pose(const mapping::MlsMap& map, const mapping::PatchRef& ref,
-                                               double yaw, const robot::RobotModel& model) {
+std::optional<Eigen::Isometry3d> standing_pose(const mapping::MlsMap& map,
+                                               const mapping::PatchRef& ref, double yaw,
+                                               const robot::RobotModel& model) {
   const mapping::PatchRange cell = map.patches(ref.cell);
   if (ref.index < 0 || ref.index >= cell.size()) return std::nullopt;
   const Eigen::Vector2d c = map.cell_center(ref.cell);

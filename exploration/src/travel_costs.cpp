@@ -1,8 +1,7 @@
-#include <strata/exploration/travel_costs.hpp>
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <strata/exploration/travel_costs.hpp>
 
 namespace strata::exploration {
 namespace {
@@ -59,7 +58,8 @@ std::optional<double> TravelCosts::cost(const mapping::PatchRef& ref) const {
 
 std::optional<TravelCosts> compute_travel_costs(const mapping::MlsMap& map,
                                                 const mapping::TraversabilityMap& traversability,
-                                                const Eigen::Vector3d& ground, const TravelParams& params,
+                                                const Eigen::Vector3d& ground,
+                                                const TravelParams& params,
                                                 const planning::PatchGraph* graph) {
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("compute_travel_costs: " + problem);

@@ -1,16 +1,18 @@
-#include <strata/exploration/utility.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <strata/exploration/utility.hpp>
 
 namespace strata::exploration {
 
 const char* to_string(Strategy s) {
   switch (s) {
-    case Strategy::nearest_frontier: return "nearest-frontier";
-    case Strategy::max_gain: return "max-gain";
-    case Strategy::paper: break;
+    case Strategy::nearest_frontier:
+      return "nearest-frontier";
+    case Strategy::max_gain:
+      return "max-gain";
+    case Strategy::paper:
+      break;
   }
   return "paper";
 }
@@ -23,15 +25,19 @@ std::optional<Strategy> parse_strategy(const std::string& name) {
 }
 
 std::string validate(const UtilityParams& p) {
-  if (!(p.alpha >= 0.0 && p.alpha <= 1.0)) return "alpha must be in [0, 1], got " + std::to_string(p.alpha);
+  if (!(p.alpha >= 0.0 && p.alpha <= 1.0))
+    return "alpha must be in [0, 1], got " + std::to_string(p.alpha);
   return {};
 }
 
 double strategy_alpha(const UtilityParams& p) {
   switch (p.strategy) {
-    case Strategy::nearest_frontier: return 0.0;
-    case Strategy::max_gain: return 1.0;
-    case Strategy::paper: break;
+    case Strategy::nearest_frontier:
+      return 0.0;
+    case Strategy::max_gain:
+      return 1.0;
+    case Strategy::paper:
+      break;
   }
   return p.alpha;
 }

@@ -55,7 +55,8 @@ std::string validate(const ExplorationParams& p) {
   return {};
 }
 
-ViewpointSelector::ViewpointSelector(const robot::RobotModel& model, const ExplorationParams& params)
+ViewpointSelector::ViewpointSelector(const robot::RobotModel& model,
+                                     const ExplorationParams& params)
     : model_(model),
       params_(checked(params)),
       gain_(scan_rays(model, params.scan_pattern), params.gain),
@@ -71,7 +72,8 @@ std::optional<GainResult> ViewpointSelector::gain_at(const mapping::RaycastGrid&
 void ViewpointSelector::exclude_near(std::vector<Exclusion> discs) {
   for (const Exclusion& e : discs) {
     if (!(e.radius >= 0.0) || !std::isfinite(e.radius) || !e.point.allFinite()) {
-      throw std::invalid_argument("ViewpointSelector::exclude_near: a disc needs a finite point and radius >= 0");
+      throw std::invalid_argument(
+          "ViewpointSelector::exclude_near: a disc needs a finite point and radius >= 0");
     }
   }
   excluded_ = std::move(discs);
@@ -101,8 +103,7 @@ void ViewpointSelector::keep_inside_region(const mapping::MlsMap& map,
 
 void ViewpointSelector::drop_excluded(CandidateSet& set) const {
   const Region& region = params_.region;
-  if (excluded_.empty() && region.unbounded())
-    return;
+  if (excluded_.empty() && region.unbounded()) return;
   std::vector<Candidate> kept;
   kept.reserve(set.candidates.size());
   for (Candidate& c : set.candidates) {
@@ -198,7 +199,8 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
 
   t0 = std::chrono::steady_clock::now();
   const Eigen::Vector3d ground = T_world_base * Eigen::Vector3d(0.0, 0.0, model_.ground_z());
-  const std::optional<TravelCosts> costs = compute_travel_costs(map, traversability, ground, params_.travel, graph);
+  const std::optional<TravelCosts> costs =
+      compute_travel_costs(map, traversability, ground, params_.travel, graph);
   out.seconds.travel = seconds_since(t0);
   if (!costs) {
     out.seconds.total = seconds_since(t_start);
@@ -208,8 +210,8 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
 
   t0 = std::chrono::steady_clock::now();
   const mapping::RaycastGrid grid(map);
-  out.candidates = find_candidates(grid, layer, out.frontiers, traversability, *costs, sensor_height_,
-                                   params_.candidates);
+  out.candidates = find_candidates(grid, layer, out.frontiers, traversability, *costs,
+                                   sensor_height_, params_.candidates);
   drop_excluded(out.candidates);
   out.seconds.candidates = seconds_since(t0);
   if (out.candidates.candidates.empty()) {
@@ -248,7 +250,8 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
     out.evaluated[*out.chosen].gain = g ? g->gain : 0.0;
   }
   out.seconds.gain = seconds_since(t0);
-  out.T_world_goal = standing_pose(map, best.patch, yaw, model_).value_or(Eigen::Isometry3d::Identity());
+  out.T_world_goal =
+      standing_pose(map, best.patch, yaw, model_).value_or(Eigen::Isometry3d::Identity());
   out.path = costs->path(best.patch);
   out.seconds.total = seconds_since(t_start);
   return out;

@@ -1,8 +1,7 @@
-#include <strata/mapping/cell_region.hpp>
-
 #include <algorithm>
 #include <cstdint>
 #include <stdexcept>
+#include <strata/mapping/cell_region.hpp>
 #include <unordered_set>
 
 namespace strata::mapping {
@@ -12,7 +11,8 @@ namespace {
 constexpr std::int64_t kMaxDenseCells = std::int64_t{1} << 24;
 
 std::uint64_t key(std::int32_t x, std::int32_t y) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 32) | static_cast<std::uint32_t>(x);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(y)) << 32) |
+         static_cast<std::uint32_t>(x);
 }
 
 std::vector<CellIndex> dilate_sparse(const std::vector<CellIndex>& cells, int r) {
@@ -28,7 +28,8 @@ std::vector<CellIndex> dilate_sparse(const std::vector<CellIndex>& cells, int r)
     out.push_back({static_cast<std::int32_t>(static_cast<std::uint32_t>(k)),
                    static_cast<std::int32_t>(static_cast<std::uint32_t>(k >> 32))});
   }
-  std::sort(out.begin(), out.end(), [](CellIndex a, CellIndex b) { return a.y < b.y || (a.y == b.y && a.x < b.x); });
+  std::sort(out.begin(), out.end(),
+            [](CellIndex a, CellIndex b) { return a.y < b.y || (a.y == b.y && a.x < b.x); });
   return out;
 }
 
@@ -53,7 +54,8 @@ std::vector<CellIndex> dilate_cells(const std::vector<CellIndex>& cells, int rad
   // Separable: mark, grow along x (a running count of marks in the window), then along y.
   std::vector<std::uint8_t> mark(static_cast<std::size_t>(w * h), 0), row(mark.size(), 0);
   for (const CellIndex c : cells) mark[static_cast<std::size_t>((c.y - y0) * w + (c.x - x0))] = 1;
-  auto grow = [radius](const std::uint8_t* in, std::uint8_t* out, std::int64_t n, std::int64_t stride) {
+  auto grow = [radius](const std::uint8_t* in, std::uint8_t* out, std::int64_t n,
+                       std::int64_t stride) {
     int count = 0;
     for (std::int64_t i = 0; i < n + radius; ++i) {
       if (i < n) count += in[i * stride];
@@ -62,8 +64,10 @@ std::vector<CellIndex> dilate_cells(const std::vector<CellIndex>& cells, int rad
       if (at >= 0 && at < n) out[at * stride] = count > 0;
     }
   };
-  for (std::int64_t y = 0; y < h; ++y) grow(&mark[static_cast<std::size_t>(y * w)], &row[static_cast<std::size_t>(y * w)], w, 1);
-  for (std::int64_t x = 0; x < w; ++x) grow(&row[static_cast<std::size_t>(x)], &mark[static_cast<std::size_t>(x)], h, w);
+  for (std::int64_t y = 0; y < h; ++y)
+    grow(&mark[static_cast<std::size_t>(y * w)], &row[static_cast<std::size_t>(y * w)], w, 1);
+  for (std::int64_t x = 0; x < w; ++x)
+    grow(&row[static_cast<std::size_t>(x)], &mark[static_cast<std::size_t>(x)], h, w);
   std::vector<CellIndex> out;
   for (std::int64_t y = 0; y < h; ++y) {
     for (std::int64_t x = 0; x < w; ++x) {

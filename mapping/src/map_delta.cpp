@@ -1,9 +1,8 @@
-#include <strata/mapping/map_delta.hpp>
-#include <strata/mapping/mls_map.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <strata/mapping/map_delta.hpp>
+#include <strata/mapping/mls_map.hpp>
 #include <unordered_map>
 
 namespace strata::mapping {
@@ -15,12 +14,14 @@ std::uint64_t cell_key(CellIndex c) {
 }
 
 // Overlap (positive) or minus the gap (negative) of the spans [a0, a1] and [b0, b1].
-float span_overlap(float a0, float a1, float b0, float b1) { return std::min(a1, b1) - std::max(a0, b0); }
+float span_overlap(float a0, float a1, float b0, float b1) {
+  return std::min(a1, b1) - std::max(a0, b0);
+}
 
 }  // namespace
 
-void MapDelta::add_cell(CellIndex cell, const Patch* old_patches, int old_n, const Patch* new_patches,
-                        int new_n, float gap) {
+void MapDelta::add_cell(CellIndex cell, const Patch* old_patches, int old_n,
+                        const Patch* new_patches, int new_n, float gap) {
   cells.push_back(cell);
   new_count.push_back(static_cast<std::uint8_t>(new_n));
   for (int k = 0; k < old_n; ++k) {
@@ -28,7 +29,8 @@ void MapDelta::add_cell(CellIndex cell, const Patch* old_patches, int old_n, con
     int best = kVanished;
     float best_overlap = -gap;  // farther than gap: vanished
     for (int j = 0; j < new_n; ++j) {
-      const float v = span_overlap(o.bottom(), o.mean, new_patches[j].bottom(), new_patches[j].mean);
+      const float v =
+          span_overlap(o.bottom(), o.mean, new_patches[j].bottom(), new_patches[j].mean);
       if (v >= best_overlap) {  // ties: the higher patch, as closest_level breaks them
         best_overlap = v;
         best = j;
@@ -74,7 +76,8 @@ MapDelta compose(const MapDelta& first, const MapDelta& second) {
       for (int k = 0; k < first.old_count(i); ++k) {
         const int mid = first.new_index(i, k);
         const bool known = mid != MapDelta::kVanished && mid < second.old_count(j);
-        d.old_to_new.push_back(static_cast<std::int16_t>(known ? second.new_index(j, mid) : MapDelta::kVanished));
+        d.old_to_new.push_back(
+            static_cast<std::int16_t>(known ? second.new_index(j, mid) : MapDelta::kVanished));
       }
     }
     d.old_begin.push_back(static_cast<std::uint32_t>(d.old_to_new.size()));
@@ -97,7 +100,8 @@ MapDelta apply_edits(MlsMap& map, const std::vector<CellEdit>& edits) {
   for (std::size_t i = 0; i < edits.size(); ++i) {
     if (edits[i].patches.size() > 255) {
       throw std::invalid_argument("apply_edits: more than 255 patches in cell (" +
-                                  std::to_string(edits[i].cell.x) + ", " + std::to_string(edits[i].cell.y) + ")");
+                                  std::to_string(edits[i].cell.x) + ", " +
+                                  std::to_string(edits[i].cell.y) + ")");
     }
     last[cell_key(edits[i].cell)] = i;
   }

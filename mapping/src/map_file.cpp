@@ -1,13 +1,12 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/mapping/map_file.hpp>
-
 #include <zlib.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <set>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/mapping/map_file.hpp>
 #include <vector>
 
 namespace strata::mapping {
@@ -114,9 +113,9 @@ std::string encode_map(const MlsMap& map) {
 
 MlsMap decode_map(const std::string& bytes, const std::string& name) {
   if (bytes.size() < kHeaderBytes + 4) {
-    throw data::ParseError::at_offset(name, bytes.size(),
-                                      "file is truncated: " + std::to_string(bytes.size()) +
-                                          " bytes is less than a .mls header");
+    throw data::ParseError::at_offset(
+        name, bytes.size(),
+        "file is truncated: " + std::to_string(bytes.size()) + " bytes is less than a .mls header");
   }
   if (std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0) {
     throw data::ParseError::at_offset(name, 0, "not a strata .mls map (wrong magic)");

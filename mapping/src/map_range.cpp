@@ -1,8 +1,7 @@
-#include <strata/mapping/map_range.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
+#include <strata/mapping/map_range.hpp>
 
 namespace strata::mapping {
 

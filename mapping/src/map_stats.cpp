@@ -1,6 +1,5 @@
-#include <strata/mapping/map_stats.hpp>
-
 #include <limits>
+#include <strata/mapping/map_stats.hpp>
 
 namespace strata::mapping {
 

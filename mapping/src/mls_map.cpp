@@ -1,7 +1,6 @@
-#include <strata/mapping/mls_map.hpp>
-
 #include <algorithm>
 #include <stdexcept>
+#include <strata/mapping/mls_map.hpp>
 
 namespace strata::mapping {
 

@@ -1,6 +1,5 @@
-#include <strata/mapping/mls_params.hpp>
-
 #include <cmath>
+#include <strata/mapping/mls_params.hpp>
 
 namespace strata::mapping {
 

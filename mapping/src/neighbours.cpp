@@ -1,6 +1,5 @@
-#include <strata/mapping/neighbours.hpp>
-
 #include <cmath>
+#include <strata/mapping/neighbours.hpp>
 
 namespace strata::mapping {
 
@@ -18,7 +17,8 @@ std::optional<int> closest_level(PatchRange patches, float z, float tolerance) {
 }
 
 std::optional<int> neighbour_in(const MlsMap& map, const Patch& p, CellIndex other) {
-  return closest_level(map.patches(other), p.mean, static_cast<float>(map.params().max_neighbour_dz));
+  return closest_level(map.patches(other), p.mean,
+                       static_cast<float>(map.params().max_neighbour_dz));
 }
 
 std::array<std::optional<PatchRef>, 8> neighbours8(const MlsMap& map, PatchRef ref) {

@@ -1,11 +1,10 @@
 #pragma once
 // What raycast() and RaycastGrid::cast() share of their cell walk, so that both decide alike.
 
-#include <strata/mapping/patch.hpp>
-
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <strata/mapping/patch.hpp>
 #include <utility>
 
 namespace strata::mapping::detail {

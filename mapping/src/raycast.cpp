@@ -1,12 +1,10 @@
-#include <strata/mapping/raycast.hpp>
-
-#include <strata/mapping/map_range.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <strata/mapping/map_range.hpp>
+#include <strata/mapping/raycast.hpp>
 
 #include "ray_walk.hpp"
 

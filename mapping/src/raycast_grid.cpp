@@ -1,13 +1,11 @@
-#include <strata/mapping/raycast_grid.hpp>
-
-#include <strata/mapping/map_range.hpp>
-
 #include <algorithm>
 #include <bitset>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <stdexcept>
+#include <strata/mapping/map_range.hpp>
+#include <strata/mapping/raycast_grid.hpp>
 
 #include "ray_walk.hpp"
 
@@ -37,7 +35,8 @@ RaycastGrid::RaycastGrid(const MlsMap& map, const RaycastParams& params)
   tiles_y_ = bounds->max.y - bounds->min.y + 1;
   std::vector<TileIndex> order;
   map.for_each_tile([&](TileIndex t, const Tile&) { order.push_back(t); });
-  std::sort(order.begin(), order.end(), [](TileIndex a, TileIndex b) { return tile_key(a) < tile_key(b); });
+  std::sort(order.begin(), order.end(),
+            [](TileIndex a, TileIndex b) { return tile_key(a) < tile_key(b); });
   infos_.resize(order.size());
   const int cells = 1 << (2 * map.tile_log2());
   const auto thickness = static_cast<float>(params_.horizontal_thickness);
@@ -101,7 +100,8 @@ PatchRange RaycastGrid::patches(CellIndex cell) const {
   return ti ? ti->tile->patches(map_->local_index(cell)) : PatchRange{};
 }
 
-RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction) const {
+RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin,
+                                const Eigen::Vector3d& direction) const {
   return cast(origin, direction, params_.max_range, params_.max_range);
 }
 
@@ -133,7 +133,8 @@ double from_fixed(std::int64_t f) { return static_cast<double>(f) * (1.0 / kFixe
 
 // Crossings k = 0, 1, ... at times next + k delta before T (strictly when `strict`), at most cap;
 // inv_delta = 1 / delta.
-std::int64_t crossings_before(double next, double inv_delta, double T, bool strict, std::int64_t cap) {
+std::int64_t crossings_before(double next, double inv_delta, double T, bool strict,
+                              std::int64_t cap) {
   if (next > T || (strict && next == T) || cap <= 0) return 0;
   const double q = (T - next) * inv_delta;
   std::int64_t k = static_cast<std::int64_t>(std::floor(q)) + 1;
@@ -191,8 +192,10 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
   const double delta_x = step_x ? res / std::abs(d.x()) : kNoStep;
   const double delta_y = step_y ? res / std::abs(d.y()) : kNoStep;
   const double inv_delta_x = std::abs(d.x()) * inv_res, inv_delta_y = std::abs(d.y()) * inv_res;
-  double next_x = step_x > 0 ? (ix + 1 - gx) * delta_x : (step_x < 0 ? (gx - ix) * delta_x : kNoStep);
-  double next_y = step_y > 0 ? (iy + 1 - gy) * delta_y : (step_y < 0 ? (gy - iy) * delta_y : kNoStep);
+  double next_x =
+      step_x > 0 ? (ix + 1 - gx) * delta_x : (step_x < 0 ? (gx - ix) * delta_x : kNoStep);
+  double next_y =
+      step_y > 0 ? (iy + 1 - gy) * delta_y : (step_y < 0 ? (gy - iy) * delta_y : kNoStep);
 
   double box_exit = -kInf;
   // The box of the tiles' cells (empty without tiles).
@@ -217,8 +220,10 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
   for (;;) {
     // Entering a block: how the ray leaves it, and how it is walked.
     const std::int32_t bx = ix >> kBlockLog2, by = iy >> kBlockLog2;
-    const std::int64_t nx = step_x > 0 ? bx * kB + kB - ix : (step_x < 0 ? ix - bx * kB + 1 : kNever);
-    const std::int64_t ny = step_y > 0 ? by * kB + kB - iy : (step_y < 0 ? iy - by * kB + 1 : kNever);
+    const std::int64_t nx =
+        step_x > 0 ? bx * kB + kB - ix : (step_x < 0 ? ix - bx * kB + 1 : kNever);
+    const std::int64_t ny =
+        step_y > 0 ? by * kB + kB - iy : (step_y < 0 ? iy - by * kB + 1 : kNever);
     const double tx = step_x ? next_x + static_cast<double>(nx - 1) * delta_x : kInf;
     const double ty = step_y ? next_y + static_cast<double>(ny - 1) * delta_y : kInf;
     if ((ix >> log2) != tile_ix || (iy >> log2) != tile_iy) {
@@ -239,7 +244,8 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
         const bool clear = lo > b.max_top + kSkipMargin || hi < b.min_bottom - kSkipMargin;
         // Past counting, a block nothing in it can be hit in is jumped whatever its empty cells.
         const bool past_counting = count_unknown && t0 >= count_end;
-        mode = !clear ? Mode::test : (b.empty == 0 || past_counting ? Mode::none : Mode::empty_only);
+        mode =
+            !clear ? Mode::test : (b.empty == 0 || past_counting ? Mode::none : Mode::empty_only);
       }
     }
 
@@ -266,15 +272,17 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
         if ((ends ? range : t_leave) <= count_end) {
           unknown += cells;
         } else {  // counting ends inside the block: the cells entered before count_end
-          unknown += static_cast<std::uint32_t>(1 + crossings_before(next_x, inv_delta_x, count_end, true, kx) +
-                                                crossings_before(next_y, inv_delta_y, count_end, true, ky));
+          unknown += static_cast<std::uint32_t>(
+              1 + crossings_before(next_x, inv_delta_x, count_end, true, kx) +
+              crossings_before(next_y, inv_delta_y, count_end, true, ky));
         }
       }
       ix += static_cast<std::int32_t>(kx) * step_x;
       iy += static_cast<std::int32_t>(ky) * step_y;
       if (ends) break;
       if (t_leave >= box_exit) {
-        if (t_leave < count_end) unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
+        if (t_leave < count_end)
+          unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
         break;
       }
       if (t_leave >= count_end) {  // past counting: nothing to find above or below every patch
@@ -403,7 +411,8 @@ RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vect
       if (last) goto done;
       const bool ax = fx < fy;  // the next step's axis
       if (leaves_box(ix, iy, ax, step_x, step_y, bx0, bx1, by0, by1, box_exit)) {
-        if (count_unknown && t1 < count_end) unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
+        if (count_unknown && t1 < count_end)
+          unknown += static_cast<std::uint32_t>(std::abs(ex - ix) + std::abs(ey - iy));
         goto done;
       }
       if (!count_unknown || t1 >= count_end) {

@@ -1,8 +1,7 @@
-#include <strata/mapping/tile.hpp>
-
 #include <algorithm>
 #include <cassert>
 #include <stdexcept>
+#include <strata/mapping/tile.hpp>
 
 namespace strata::mapping {
 namespace {

@@ -1,11 +1,10 @@
 #pragma once
 // Internal: a set of cells kept as one byte per cell of each tile it reaches.
 
-#include <strata/mapping/cell_index.hpp>
-
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
+#include <strata/mapping/cell_index.hpp>
 #include <unordered_map>
 #include <vector>
 
@@ -20,10 +19,13 @@ class CellMask {
   void mark_square(mapping::CellIndex c, int r) {
     const int x0 = c.x - r, x1 = c.x + r, y0 = c.y - r, y1 = c.y + r;
     const mapping::TileIndex t{c.x >> log2_, c.y >> log2_};
-    if ((x0 >> log2_) == t.x && (x1 >> log2_) == t.x && (y0 >> log2_) == t.y && (y1 >> log2_) == t.y) {
+    if ((x0 >> log2_) == t.x && (x1 >> log2_) == t.x && (y0 >> log2_) == t.y &&
+        (y1 >> log2_) == t.y) {
       std::uint8_t* m = tile(t);  // fast path: the square lies in one tile
       const int mask = size_ - 1;
-      for (int y = y0; y <= y1; ++y) std::memset(m + (((y & mask) << log2_) | (x0 & mask)), 1, static_cast<std::size_t>(2 * r + 1));
+      for (int y = y0; y <= y1; ++y)
+        std::memset(m + (((y & mask) << log2_) | (x0 & mask)), 1,
+                    static_cast<std::size_t>(2 * r + 1));
       return;
     }
     for (int y = y0; y <= y1; ++y) {
@@ -34,7 +36,9 @@ class CellMask {
     }
   }
 
-  const std::unordered_map<std::uint64_t, std::vector<std::uint8_t>>& tiles() const { return tiles_; }
+  const std::unordered_map<std::uint64_t, std::vector<std::uint8_t>>& tiles() const {
+    return tiles_;
+  }
 
   /// Whether cell c is in the set.
   bool contains(mapping::CellIndex c) const {
@@ -45,7 +49,9 @@ class CellMask {
   bool touches_tile(mapping::TileIndex t) const { return tiles_.count(mapping::tile_key(t)) > 0; }
 
  private:
-  int local(mapping::CellIndex c) const { return ((c.y & (size_ - 1)) << log2_) | (c.x & (size_ - 1)); }
+  int local(mapping::CellIndex c) const {
+    return ((c.y & (size_ - 1)) << log2_) | (c.x & (size_ - 1));
+  }
   std::uint8_t* tile(mapping::TileIndex t) {
     const std::uint64_t key = mapping::tile_key(t);
     if (key != last_key_ || !last_) {
@@ -81,20 +87,22 @@ class DenseCellMask {
     cells_.assign(width_ * static_cast<std::size_t>(hi_.y - lo_.y + 1), 0);
     for (const mapping::CellIndex c : cells) {
       for (int y = c.y - r; y <= c.y + r; ++y) {
-        std::memset(&cells_[static_cast<std::size_t>(y - lo_.y) * width_ + static_cast<std::size_t>(c.x - r - lo_.x)], 1,
-                    static_cast<std::size_t>(2 * r + 1));
+        std::memset(&cells_[static_cast<std::size_t>(y - lo_.y) * width_ +
+                            static_cast<std::size_t>(c.x - r - lo_.x)],
+                    1, static_cast<std::size_t>(2 * r + 1));
       }
     }
   }
   bool empty() const { return cells_.empty(); }
   bool contains(mapping::CellIndex c) const {
     if (cells_.empty() || c.x < lo_.x || c.y < lo_.y || c.x > hi_.x || c.y > hi_.y) return false;
-    return cells_[static_cast<std::size_t>(c.y - lo_.y) * width_ + static_cast<std::size_t>(c.x - lo_.x)] != 0;
+    return cells_[static_cast<std::size_t>(c.y - lo_.y) * width_ +
+                  static_cast<std::size_t>(c.x - lo_.x)] != 0;
   }
   /// Whether the box [a, b] (any corner order) misses the set's bounding box.
   bool box_outside(mapping::CellIndex a, mapping::CellIndex b) const {
-    return cells_.empty() || std::max(a.x, b.x) < lo_.x || std::min(a.x, b.x) > hi_.x || std::max(a.y, b.y) < lo_.y ||
-           std::min(a.y, b.y) > hi_.y;
+    return cells_.empty() || std::max(a.x, b.x) < lo_.x || std::min(a.x, b.x) > hi_.x ||
+           std::max(a.y, b.y) < lo_.y || std::min(a.y, b.y) > hi_.y;
   }
 
  private:

@@ -1,9 +1,8 @@
-#include <strata/planning/dijkstra.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <queue>
 #include <stdexcept>
+#include <strata/planning/dijkstra.hpp>
 #include <string>
 #include <utility>
 
@@ -56,7 +55,8 @@ class BucketQueue {
  private:
   static constexpr std::uint64_t kBuckets = 1024;
   struct Later {
-    bool operator()(const std::pair<std::uint64_t, Entry>& a, const std::pair<std::uint64_t, Entry>& b) const {
+    bool operator()(const std::pair<std::uint64_t, Entry>& a,
+                    const std::pair<std::uint64_t, Entry>& b) const {
       return a.first > b.first;
     }
   };
@@ -64,7 +64,9 @@ class BucketQueue {
   std::vector<std::vector<Entry>> ring_;
   std::uint64_t current_ = 0;
   std::size_t in_ring_ = 0;
-  std::priority_queue<std::pair<std::uint64_t, Entry>, std::vector<std::pair<std::uint64_t, Entry>>, Later> far_;
+  std::priority_queue<std::pair<std::uint64_t, Entry>, std::vector<std::pair<std::uint64_t, Entry>>,
+                      Later>
+      far_;
 };
 
 }  // namespace
@@ -72,8 +74,8 @@ class BucketQueue {
 DijkstraResult dijkstra(const PatchGraph& graph, std::uint32_t source) {
   const std::size_t n = graph.nodes();
   if (source >= n) {
-    throw std::out_of_range("dijkstra: source " + std::to_string(source) + " outside the graph of " +
-                            std::to_string(n) + " nodes");
+    throw std::out_of_range("dijkstra: source " + std::to_string(source) +
+                            " outside the graph of " + std::to_string(n) + " nodes");
   }
   DijkstraResult r;
   r.source = source;
@@ -116,7 +118,9 @@ AStarResult astar(const PatchGraph& graph, std::uint32_t source, std::uint32_t g
   }
   // Every step costs at least its 3D length, so the straight distance never overestimates.
   const Eigen::Vector3f target = graph.centre[goal];
-  auto h = [&](std::uint32_t v) { return static_cast<double>((graph.centre[v] - target).norm()) * (1.0 - 1e-6); };
+  auto h = [&](std::uint32_t v) {
+    return static_cast<double>((graph.centre[v] - target).norm()) * (1.0 - 1e-6);
+  };
   std::vector<double> g(n, DijkstraResult::kUnreachable);
   std::vector<std::int32_t> parent(n, -1);
   std::vector<std::uint8_t> closed(n, 0);

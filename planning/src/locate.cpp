@@ -1,10 +1,8 @@
-#include <strata/planning/locate.hpp>
-
-#include <strata/mapping/map_range.hpp>
-
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <strata/mapping/map_range.hpp>
+#include <strata/planning/locate.hpp>
 
 namespace strata::planning {
 

@@ -1,17 +1,16 @@
-#include <strata/planning/mls_planner.hpp>
-
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/SE2StateSpace.h>
 #include <ompl/geometric/planners/prm/PRMstar.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
-#include <strata/mapping/map_range.hpp>
 
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
+#include <strata/mapping/map_range.hpp>
+#include <strata/planning/mls_planner.hpp>
 
 #include "planner_impl.hpp"
 
@@ -66,21 +65,30 @@ std::optional<PlannerType> parse_planner_type(const std::string& name) {
 
 const char* to_string(PlannerType type) {
   switch (type) {
-    case PlannerType::prmstar: return "prmstar";
-    case PlannerType::lazyprmstar: return "lazyprmstar";
-    case PlannerType::rrtstar: return "rrtstar";
+    case PlannerType::prmstar:
+      return "prmstar";
+    case PlannerType::lazyprmstar:
+      return "lazyprmstar";
+    case PlannerType::rrtstar:
+      return "rrtstar";
   }
   return "?";
 }
 
 const char* to_string(PlanStatus status) {
   switch (status) {
-    case PlanStatus::exact: return "exact";
-    case PlanStatus::approximate: return "approximate";
-    case PlanStatus::no_path: return "no path";
-    case PlanStatus::timeout: return "timeout";
-    case PlanStatus::invalid_start: return "invalid start";
-    case PlanStatus::invalid_goal: return "invalid goal";
+    case PlanStatus::exact:
+      return "exact";
+    case PlanStatus::approximate:
+      return "approximate";
+    case PlanStatus::no_path:
+      return "no path";
+    case PlanStatus::timeout:
+      return "timeout";
+    case PlanStatus::invalid_start:
+      return "invalid start";
+    case PlanStatus::invalid_goal:
+      return "invalid goal";
   }
   return "?";
 }
@@ -107,7 +115,8 @@ std::string validate(const PlannerParams& p) {
   return mapping::validate(p.traversability);
 }
 
-MlsPlanner::Impl::Impl(const mapping::MlsMap& m, const mapping::TraversabilityMap& l, const PlannerParams& p)
+MlsPlanner::Impl::Impl(const mapping::MlsMap& m, const mapping::TraversabilityMap& l,
+                       const PlannerParams& p)
     : map(m), layer(l), params(p) {
   surface.map = &map;
   surface.traversability = &layer;
@@ -121,8 +130,8 @@ MlsPlanner::Impl::Impl(const mapping::MlsMap& m, const mapping::TraversabilityMa
 void MlsPlanner::Impl::ensure_current() {
   if (layer.revision != map.revision()) {
     throw std::logic_error("MlsPlanner: the traversability layer reflects map revision " +
-                           std::to_string(layer.revision) + ", the map is at " + std::to_string(map.revision()) +
-                           "; update it first");
+                           std::to_string(layer.revision) + ", the map is at " +
+                           std::to_string(map.revision()) + "; update it first");
   }
   if (revision != map.revision()) recompute();  // missed changes: no delta to follow
 }
@@ -153,17 +162,22 @@ void MlsPlanner::Impl::build_space() {
 void MlsPlanner::Impl::make_planner() {
   lazy.reset();
   switch (params.type) {
-    case PlannerType::prmstar: planner = std::make_shared<og::PRMstar>(si); break;
-    case PlannerType::rrtstar: planner = std::make_shared<og::RRTstar>(si); break;
+    case PlannerType::prmstar:
+      planner = std::make_shared<og::PRMstar>(si);
+      break;
+    case PlannerType::rrtstar:
+      planner = std::make_shared<og::RRTstar>(si);
+      break;
     case PlannerType::lazyprmstar: {
       lazy = std::make_shared<detail::ReusableLazyPrmStar>(si, params.roadmap_neighbours);
       // Edges that cannot be walked at all (a level jump, a step, an obstacle on the line) are
       // never added: only the footprint is checked lazily.
       const std::shared_ptr<detail::StepCostObjective> opt = objective;
       const detail::ReusableLazyPrmStar* prm = lazy.get();
-      lazy->setConnectionFilter([opt, prm](const og::LazyPRM::Vertex& a, const og::LazyPRM::Vertex& b) {
-        return opt->walkable(prm->state_of(a), prm->state_of(b));
-      });
+      lazy->setConnectionFilter(
+          [opt, prm](const og::LazyPRM::Vertex& a, const og::LazyPRM::Vertex& b) {
+            return opt->walkable(prm->state_of(a), prm->state_of(b));
+          });
       const detail::QueryEnds* e = &ends;
       lazy->set_goal_test([e](const ob::State* st) { return e->is_goal(detail::read_state(st)); });
       planner = lazy;
@@ -189,14 +203,17 @@ void MlsPlanner::Impl::ensure_ready(const ob::ProblemDefinitionPtr& pdef) {
 
 void MlsPlanner::Impl::grow_to_density() {
   if (params.type == PlannerType::rrtstar || graph->traversable_nodes == 0) return;
-  const double area = static_cast<double>(graph->traversable_nodes) * map.resolution() * map.resolution();
-  const auto target = std::max(params.roadmap_min_vertices, static_cast<std::size_t>(params.roadmap_density * area));
+  const double area =
+      static_cast<double>(graph->traversable_nodes) * map.resolution() * map.resolution();
+  const auto target = std::max(params.roadmap_min_vertices,
+                               static_cast<std::size_t>(params.roadmap_density * area));
   auto pdef = problem();
   ensure_ready(pdef);
   // Bounded in time too: where few samples are valid, PRM* could take long to reach the count.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   auto count = [this] {
-    return lazy ? lazy->vertex_count() : std::static_pointer_cast<og::PRMstar>(planner)->milestoneCount();
+    return lazy ? lazy->vertex_count()
+                : std::static_pointer_cast<og::PRMstar>(planner)->milestoneCount();
   };
   const ob::PlannerTerminationCondition ptc(
       [&] { return count() >= target || std::chrono::steady_clock::now() > deadline; });
@@ -217,8 +234,8 @@ bool MlsPlanner::Impl::outgrew_space() const {
                 tb->min.y * s < bounds.low[1] || (tb->max.y + 1) * s > bounds.high[1]);
 }
 
-std::optional<double> MlsPlanner::Impl::fitting_yaw(const mapping::PatchRef& ref, double x, double y,
-                                                    double preferred) const {
+std::optional<double> MlsPlanner::Impl::fitting_yaw(const mapping::PatchRef& ref, double x,
+                                                    double y, double preferred) const {
   for (int k = 0; k < kYawChoices; ++k) {
     const double yaw = std::remainder(preferred + 2.0 * M_PI * k / kYawChoices, 2.0 * M_PI);
     if (footprint_clear(surface, ref, x, y, yaw)) return yaw;
@@ -250,11 +267,14 @@ TravelCosts MlsPlanner::travel_costs(const Eigen::Vector3d& from) const {
   check_position(impl_->map, from, "the position", "MlsPlanner::travel_costs");
   impl_->ensure_current();
   const auto ref = patch_at(from);
-  if (!ref) throw std::invalid_argument("MlsPlanner::travel_costs: " + position_text(from) + " is on no patch of the map");
+  if (!ref)
+    throw std::invalid_argument("MlsPlanner::travel_costs: " + position_text(from) +
+                                " is on no patch of the map");
   return planning::travel_costs(*impl_->graph, *ref);
 }
 
-bool MlsPlanner::can_stand(const Eigen::Vector3d& position, double preferred_yaw, bool require_turning_room) const {
+bool MlsPlanner::can_stand(const Eigen::Vector3d& position, double preferred_yaw,
+                           bool require_turning_room) const {
   Impl& m = *impl_;
   m.ensure_current();
   const auto ref = patch_at(position);
@@ -265,7 +285,8 @@ bool MlsPlanner::can_stand(const Eigen::Vector3d& position, double preferred_yaw
   return !require_turning_room || turning_room(m.surface, *ref, position.x(), position.y());
 }
 
-PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal, std::optional<double> start_yaw) {
+PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d& goal,
+                            std::optional<double> start_yaw) {
   Impl& m = *impl_;
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult r;
@@ -280,30 +301,43 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   check_yaw(start_yaw, "MlsPlanner::plan");
   m.ensure_current();
   const PatchGraph& graph = *m.graph;
-  if (graph.traversable_nodes == 0) return done(PlanStatus::no_path, "the map has no traversable patch");
+  if (graph.traversable_nodes == 0)
+    return done(PlanStatus::no_path, "the map has no traversable patch");
   const auto sref = patch_at(start);
-  if (!sref) return done(PlanStatus::invalid_start, "the start " + position_text(start) + " is on no patch of the map");
+  if (!sref)
+    return done(PlanStatus::invalid_start,
+                "the start " + position_text(start) + " is on no patch of the map");
   const auto gref = patch_at(goal);
-  if (!gref) return done(PlanStatus::invalid_goal, "the goal " + position_text(goal) + " is on no patch of the map");
+  if (!gref)
+    return done(PlanStatus::invalid_goal,
+                "the goal " + position_text(goal) + " is on no patch of the map");
   const std::uint32_t sn = *graph.node(*sref), gn = *graph.node(*gref);
   if (!graph.traversable(sn)) {
-    return done(PlanStatus::invalid_start, "the start " + position_text(start) +
-                                               " is on a patch that is not traversable (an obstacle, a wall or too close to one)");
+    return done(
+        PlanStatus::invalid_start,
+        "the start " + position_text(start) +
+            " is on a patch that is not traversable (an obstacle, a wall or too close to one)");
   }
   if (!graph.traversable(gn)) {
-    return done(PlanStatus::invalid_goal, "the goal " + position_text(goal) +
-                                              " is on a patch that is not traversable (an obstacle, a wall or too close to one)");
+    return done(
+        PlanStatus::invalid_goal,
+        "the goal " + position_text(goal) +
+            " is on a patch that is not traversable (an obstacle, a wall or too close to one)");
   }
   const double heading = std::atan2(goal.y() - start.y(), goal.x() - start.x());
   std::optional<double> syaw = start_yaw;
   if (syaw ? !footprint_clear(m.surface, *sref, start.x(), start.y(), *syaw)
            : !(syaw = m.fitting_yaw(*sref, start.x(), start.y(), heading))) {
-    return done(PlanStatus::invalid_start, "the robot's footprint does not fit at the start " + position_text(start));
+    return done(PlanStatus::invalid_start,
+                "the robot's footprint does not fit at the start " + position_text(start));
   }
   const auto gyaw = m.fitting_yaw(*gref, goal.x(), goal.y(), heading);
-  if (!gyaw) return done(PlanStatus::invalid_goal, "the robot's footprint does not fit at the goal " + position_text(goal));
+  if (!gyaw)
+    return done(PlanStatus::invalid_goal,
+                "the robot's footprint does not fit at the goal " + position_text(goal));
   if (graph.component(sn) != graph.component(gn)) {
-    return done(PlanStatus::no_path, "the goal is not reachable from the start over traversable patches");
+    return done(PlanStatus::no_path,
+                "the goal is not reachable from the start over traversable patches");
   }
 
   const SurfaceState s_state{start.x(), start.y(), *syaw, graph.centre[sn].z()};
@@ -311,13 +345,14 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   ob::ScopedState<> s(m.space), g(m.space);
   write_state(s.get(), s_state);
   write_state(g.get(), g_state);
-  const ScopedValue<detail::QueryEnds> ends(m.ends, {true, s_state, g_state, start_yaw.has_value()});
+  const ScopedValue<detail::QueryEnds> ends(m.ends,
+                                            {true, s_state, g_state, start_yaw.has_value()});
   auto pdef = m.problem();
   pdef->setStartAndGoalStates(s, g, 1e-6);
   // The roadmap planners end with their first solution (the cheapest roadmap path that
   // validates); RRT* refines for the whole time. No threshold comes from a known optimum.
-  m.objective->setCostThreshold(ob::Cost(m.params.type == PlannerType::rrtstar ? 0.0
-                                                                                : std::numeric_limits<double>::infinity()));
+  m.objective->setCostThreshold(ob::Cost(
+      m.params.type == PlannerType::rrtstar ? 0.0 : std::numeric_limits<double>::infinity()));
   m.ensure_ready(pdef);
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(m.params.time_limit);
@@ -334,13 +369,16 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
           ? "no path found within " + std::to_string(m.params.max_checks) + " checks"
           : "no path found within " + std::to_string(m.params.time_limit) + " s";
   if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL) {
-    result = status == ob::PlannerStatus::INVALID_START ? PlanStatus::invalid_start : PlanStatus::invalid_goal;
-    message = std::string("OMPL rejected the ") + (result == PlanStatus::invalid_start ? "start" : "goal") + " state";
+    result = status == ob::PlannerStatus::INVALID_START ? PlanStatus::invalid_start
+                                                        : PlanStatus::invalid_goal;
+    message = std::string("OMPL rejected the ") +
+              (result == PlanStatus::invalid_start ? "start" : "goal") + " state";
   } else if (status != ob::PlannerStatus::TIMEOUT && status != ob::PlannerStatus::EXACT_SOLUTION &&
              status != ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     message = "OMPL ended with " + status.asString();
   }
-  if (status == ob::PlannerStatus::EXACT_SOLUTION || status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
+  if (status == ob::PlannerStatus::EXACT_SOLUTION ||
+      status == ob::PlannerStatus::APPROXIMATE_SOLUTION) {
     og::PathGeometric p(*std::static_pointer_cast<og::PathGeometric>(pdef->getSolutionPath()));
     if (exact && m.params.simplify) {
       // The checks read the surface's footprint: simplified with the margin, valid without it.
@@ -362,7 +400,8 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   m.ends.active = false;
   if (m.lazy) {
     m.lazy->forget_query();  // keep the roadmap for the next query
-  } else if (m.params.type == PlannerType::prmstar && turning_room(m.surface, *sref, start.x(), start.y()) &&
+  } else if (m.params.type == PlannerType::prmstar &&
+             turning_room(m.surface, *sref, start.x(), start.y()) &&
              turning_room(m.surface, *gref, goal.x(), goal.y())) {
     m.planner->clearQuery();
   } else {
@@ -388,7 +427,8 @@ void MlsPlanner::build_roadmap(double seconds) {
 std::size_t MlsPlanner::roadmap_vertices() const {
   const Impl& m = *impl_;
   if (m.lazy) return m.lazy->vertex_count();
-  if (m.params.type == PlannerType::prmstar) return std::static_pointer_cast<og::PRMstar>(m.planner)->milestoneCount();
+  if (m.params.type == PlannerType::prmstar)
+    return std::static_pointer_cast<og::PRMstar>(m.planner)->milestoneCount();
   return 0;
 }
 

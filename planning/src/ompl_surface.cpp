@@ -43,7 +43,8 @@ ob::StateSpacePtr make_surface_space(const mapping::MlsMap& map, double margin) 
   xy.setHigh(1, (bounds ? (bounds->max.y + 1) * s : 1.0) + margin);
   plane->setBounds(xy);
   auto level = std::make_shared<ob::RealVectorStateSpace>(1);
-  level->setBounds((heights ? heights->first : 0.0) - margin, (heights ? heights->second : 0.0) + margin);
+  level->setBounds((heights ? heights->first : 0.0) - margin,
+                   (heights ? heights->second : 0.0) + margin);
   auto space = std::make_shared<ob::CompoundStateSpace>();
   space->addSubspace(plane, 1.0);
   space->addSubspace(level, 1.0);
@@ -78,10 +79,12 @@ void TraversableSampler::sampleUniform(ob::State* state) {
   if (!written) space_->allocDefaultStateSampler()->sampleUniform(state);
 }
 
-void TraversableSampler::sampleUniformNear(ob::State* state, const ob::State* near, double distance) {
+void TraversableSampler::sampleUniformNear(ob::State* state, const ob::State* near,
+                                           double distance) {
   const SurfaceState n = read_state(near);
-  write_state(state, {n.x + rng_.uniformReal(-distance, distance),
-                      n.y + rng_.uniformReal(-distance, distance), rng_.uniformReal(-M_PI, M_PI), n.z});
+  write_state(state,
+              {n.x + rng_.uniformReal(-distance, distance),
+               n.y + rng_.uniformReal(-distance, distance), rng_.uniformReal(-M_PI, M_PI), n.z});
 }
 
 void TraversableSampler::sampleGaussian(ob::State* state, const ob::State* mean, double std_dev) {
@@ -95,11 +98,12 @@ bool SurfaceValidityChecker::isValid(const ob::State* state) const {
   const auto ref = patch_near(surface_, s.x, s.y, s.z);
   if (!ref || traversability(surface_, *ref) <= 0.0f) return false;
   if (turning_room(surface_, *ref, s.x, s.y)) return true;
-  return (ends_.is_start(s) || ends_.is_goal(s)) && footprint_clear(surface_, *ref, s.x, s.y, s.yaw);
+  return (ends_.is_start(s) || ends_.is_goal(s)) &&
+         footprint_clear(surface_, *ref, s.x, s.y, s.yaw);
 }
 
-bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b, bool at_start,
-                        std::optional<double> start_yaw) {
+bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b,
+                        bool at_start, std::optional<double> start_yaw) {
   const auto from = patch_near(s, a.x, a.y, a.z);
   const auto to = patch_near(s, b.x, b.y, b.z);
   if (!from || !to) return false;
@@ -109,7 +113,8 @@ bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceSt
   // Between the ends a state has room to turn; at the start the turn to the heading is checked
   // from the robot's heading, or, not knowing it, the footprint along the heading.
   if (at_start && !turning_room(s, *from, a.x, a.y) &&
-      !(start_yaw ? turn_clear(s, *from, a.x, a.y, *start_yaw, heading) : footprint_clear(s, *from, a.x, a.y, heading))) {
+      !(start_yaw ? turn_clear(s, *from, a.x, a.y, *start_yaw, heading)
+                  : footprint_clear(s, *from, a.x, a.y, heading))) {
     return false;
   }
   const WalkResult w = walk_segment(s, *from, {a.x, a.y}, {b.x, b.y}, heading, heading, true);
@@ -119,7 +124,8 @@ bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceSt
 bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2) const {
   const SurfaceState a = read_state(s1), b = read_state(s2);
   const bool start = ends_.is_start(a);
-  return robot_motion_valid(surface_, a, b, start, start && ends_.yaw_known ? std::optional<double>(a.yaw) : std::nullopt);
+  return robot_motion_valid(surface_, a, b, start,
+                            start && ends_.yaw_known ? std::optional<double>(a.yaw) : std::nullopt);
 }
 
 bool SurfaceMotionValidator::checkMotion(const ob::State* s1, const ob::State* s2,

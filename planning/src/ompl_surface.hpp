@@ -3,9 +3,6 @@
 // that selects the level (which patch of the cell); the level follows from continuity along a
 // motion (DESIGN.md section 4).
 
-#include <strata/planning/dijkstra.hpp>
-#include <strata/planning/surface_walk.hpp>
-
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/OptimizationObjective.h>
 #include <ompl/base/SpaceInformation.h>
@@ -15,6 +12,8 @@
 
 #include <memory>
 #include <optional>
+#include <strata/planning/dijkstra.hpp>
+#include <strata/planning/surface_walk.hpp>
 #include <vector>
 
 namespace strata::planning::detail {
@@ -52,15 +51,20 @@ struct QueryEnds {
   bool active = false;
   SurfaceState start, goal;
   bool yaw_known = false;  ///< The start's yaw is the robot's heading (else one that fits).
-  bool is_start(const SurfaceState& s) const { return active && s.x == start.x && s.y == start.y && s.z == start.z; }
-  bool is_goal(const SurfaceState& s) const { return active && s.x == goal.x && s.y == goal.y && s.z == goal.z; }
+  bool is_start(const SurfaceState& s) const {
+    return active && s.x == start.x && s.y == start.y && s.z == start.z;
+  }
+  bool is_goal(const SurfaceState& s) const {
+    return active && s.x == goal.x && s.y == goal.y && s.z == goal.z;
+  }
 };
 
 /// Valid: the state stands on a traversable patch with room to turn in place (a query's start or
 /// goal: the footprint fits at its yaw).
 class SurfaceValidityChecker : public ob::StateValidityChecker {
  public:
-  SurfaceValidityChecker(const ob::SpaceInformationPtr& si, const Surface& surface, const QueryEnds& ends)
+  SurfaceValidityChecker(const ob::SpaceInformationPtr& si, const Surface& surface,
+                         const QueryEnds& ends)
       : ob::StateValidityChecker(si), surface_(surface), ends_(ends) {}
   bool isValid(const ob::State* state) const override;
 
@@ -74,7 +78,8 @@ class SurfaceValidityChecker : public ob::StateValidityChecker {
 /// (walk_segment with the footprint at every cell) and reach the second state's own patch.
 class SurfaceMotionValidator : public ob::MotionValidator {
  public:
-  SurfaceMotionValidator(const ob::SpaceInformationPtr& si, const Surface& surface, const QueryEnds& ends)
+  SurfaceMotionValidator(const ob::SpaceInformationPtr& si, const Surface& surface,
+                         const QueryEnds& ends)
       : ob::MotionValidator(si), surface_(surface), ends_(ends) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override;
   bool checkMotion(const ob::State* s1, const ob::State* s2,
@@ -88,8 +93,8 @@ class SurfaceMotionValidator : public ob::MotionValidator {
 /// The motion from a to b as the robot drives it. `at_start`: a is where the robot stands, maybe
 /// without room to turn: the turn from `start_yaw` to the heading is checked (not knowing it, the
 /// footprint along the heading).
-bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b, bool at_start,
-                        std::optional<double> start_yaw);
+bool robot_motion_valid(const Surface& s, const SurfaceState& a, const SurfaceState& b,
+                        bool at_start, std::optional<double> start_yaw);
 
 /// Integrates paper eq. (1) along a motion (walk_segment's cost). A motion that cannot be walked
 /// costs kBrokenMotion more than its length, so that lazy planners try it last.

@@ -1,10 +1,9 @@
-#include <strata/mapping/parallel_for.hpp>
-#include <strata/planning/patch_graph.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <strata/mapping/parallel_for.hpp>
+#include <strata/planning/patch_graph.hpp>
 
 #include "patch_graph_build.hpp"
 
@@ -27,7 +26,8 @@ TileContext tile_context(const PatchGraph& g, const mapping::MlsMap& map,
       ctx.block[dy + 1][dx + 1] = bt == g.block_of.end() ? nullptr : &g.blocks[bt->second];
       if (!tile || tile->total_patches() == 0) continue;
       const auto lt = layer.tiles.find(mapping::tile_key(t));
-      if (lt == layer.tiles.end() || lt->second.first.size() != static_cast<std::size_t>(cells) + 1 ||
+      if (lt == layer.tiles.end() ||
+          lt->second.first.size() != static_cast<std::size_t>(cells) + 1 ||
           lt->second.first.back() != tile->total_patches()) {
         throw std::invalid_argument(
             "build_patch_graph: the traversability layer does not cover the map at tile (" +
@@ -55,13 +55,16 @@ void compute_cell(PatchGraph& g, const mapping::MlsMap& map, const TileContext& 
   const float max_step = static_cast<float>(g.cost.max_step);
   if (tl.first[static_cast<std::size_t>(local) + 1] - tl.first[static_cast<std::size_t>(local)] !=
       static_cast<std::uint32_t>(own.size())) {
-    throw std::invalid_argument("build_patch_graph: the traversability layer does not match the map's patches");
+    throw std::invalid_argument(
+        "build_patch_graph: the traversability layer does not match the map's patches");
   }
   for (int i = 0; i < own.size(); ++i) {
     const std::uint32_t id = base + static_cast<std::uint32_t>(i);
-    const float t = tl.value[tl.first[static_cast<std::size_t>(local)] + static_cast<std::uint32_t>(i)];
+    const float t =
+        tl.value[tl.first[static_cast<std::size_t>(local)] + static_cast<std::uint32_t>(i)];
     g.traversability[id] = t;
-    g.centre[id] = Eigen::Vector3f(static_cast<float>(c.x()), static_cast<float>(c.y()), own[i].mean);
+    g.centre[id] =
+        Eigen::Vector3f(static_cast<float>(c.x()), static_cast<float>(c.y()), own[i].mean);
     g.node_block[id] = ctx.block_index;
     std::uint32_t* target = &g.edge_target[8 * static_cast<std::size_t>(id)];
     float* cost = &g.edge_cost[8 * static_cast<std::size_t>(id)];
@@ -83,22 +86,26 @@ void compute_cell(PatchGraph& g, const mapping::MlsMap& map, const TileContext& 
       const mapping::Patch& q = nt->patches(nlocal)[*level];
       if (std::abs(q.mean - own[i].mean) > max_step) continue;
       const auto& ntl = *ctx.trav[ty][tx];
-      const float tv = ntl.value[ntl.first[static_cast<std::size_t>(nlocal)] + static_cast<std::uint32_t>(*level)];
+      const float tv = ntl.value[ntl.first[static_cast<std::size_t>(nlocal)] +
+                                 static_cast<std::uint32_t>(*level)];
       if (tv <= 0.0f) continue;
       const double hx = mapping::kNeighbourOffsets[k][0] * map.resolution();
       const double hy = mapping::kNeighbourOffsets[k][1] * map.resolution();
       const double dz = static_cast<double>(q.mean) - static_cast<double>(own[i].mean);
-      target[k] = nb->first + (*nb->cell_first)[static_cast<std::size_t>(nlocal)] + static_cast<std::uint32_t>(*level);
-      cost[k] = static_cast<float>(step_cost(std::sqrt(hx * hx + hy * hy + dz * dz), tv, g.cost.penalty_weight));
+      target[k] = nb->first + (*nb->cell_first)[static_cast<std::size_t>(nlocal)] +
+                  static_cast<std::uint32_t>(*level);
+      cost[k] = static_cast<float>(
+          step_cost(std::sqrt(hx * hx + hy * hy + dz * dz), tv, g.cost.penalty_weight));
     }
   }
 }
 
 void clear_ids(PatchGraph& g, std::uint32_t begin, std::uint32_t end, std::uint32_t block) {
   std::fill(g.traversability.begin() + begin, g.traversability.begin() + end, 0.0f);
-  std::fill(g.edge_target.begin() + 8 * std::size_t{begin}, g.edge_target.begin() + 8 * std::size_t{end},
-            PatchGraph::kNoEdge);
-  std::fill(g.local_component.begin() + begin, g.local_component.begin() + end, PatchGraph::kNoComponent);
+  std::fill(g.edge_target.begin() + 8 * std::size_t{begin},
+            g.edge_target.begin() + 8 * std::size_t{end}, PatchGraph::kNoEdge);
+  std::fill(g.local_component.begin() + begin, g.local_component.begin() + end,
+            PatchGraph::kNoComponent);
   std::fill(g.node_block.begin() + begin, g.node_block.begin() + end, block);
 }
 
@@ -194,7 +201,8 @@ void label_global_components(PatchGraph& g) {
   std::vector<std::uint32_t> parent(slots);
   std::iota(parent.begin(), parent.end(), 0u);
   for (const PatchGraph::Block& b : g.blocks) {
-    for (const auto& [lu, other, lv] : b.links) unite(parent, b.component_base + lu, g.blocks[other].component_base + lv);
+    for (const auto& [lu, other, lv] : b.links)
+      unite(parent, b.component_base + lu, g.blocks[other].component_base + lv);
   }
   g.component_root.resize(slots);
   for (std::uint32_t s = 0; s < slots; ++s) g.component_root[s] = find_root(parent, s);
@@ -209,7 +217,8 @@ std::optional<std::uint32_t> PatchGraph::node(const mapping::PatchRef& ref) cons
   if (it == block_of.end() || ref.index < 0) return std::nullopt;
   const Block& b = blocks[it->second];
   const std::int32_t mask = (1 << tile_log2) - 1;
-  const auto local = static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2) | (ref.cell.x & mask));
+  const auto local =
+      static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2) | (ref.cell.x & mask));
   const std::vector<std::uint32_t>& cf = *b.cell_first;
   if (static_cast<std::uint32_t>(ref.index) >= cf[local + 1] - cf[local]) return std::nullopt;
   return b.first + cf[local] + static_cast<std::uint32_t>(ref.index);
@@ -230,7 +239,8 @@ PatchGraph build_patch_graph(const mapping::MlsMap& map, const mapping::Traversa
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("build_patch_graph: " + problem);
   if (layer.tile_log2 != map.tile_log2()) {
-    throw std::invalid_argument("build_patch_graph: the traversability layer has another tile size than the map");
+    throw std::invalid_argument(
+        "build_patch_graph: the traversability layer has another tile size than the map");
   }
   PatchGraph g;
   g.resolution = map.resolution();
@@ -240,15 +250,17 @@ PatchGraph build_patch_graph(const mapping::MlsMap& map, const mapping::Traversa
   std::vector<mapping::TileIndex> tiles;
   map.for_each_tile([&](mapping::TileIndex t, const mapping::Tile&) { tiles.push_back(t); });
   // Key order: deterministic numbering whatever the hash map's order.
-  std::sort(tiles.begin(), tiles.end(),
-            [](mapping::TileIndex a, mapping::TileIndex b) { return mapping::tile_key(a) < mapping::tile_key(b); });
+  std::sort(tiles.begin(), tiles.end(), [](mapping::TileIndex a, mapping::TileIndex b) {
+    return mapping::tile_key(a) < mapping::tile_key(b);
+  });
   const int cells = 1 << (2 * g.tile_log2);
   std::uint32_t total = 0;
   for (const mapping::TileIndex t : tiles) {
     PatchGraph::Block b;
     b.tile = t;
     b.first = total;
-    b.cell_first = std::make_shared<const std::vector<std::uint32_t>>(detail::cell_offsets(map.find_tile(t), cells));
+    b.cell_first = std::make_shared<const std::vector<std::uint32_t>>(
+        detail::cell_offsets(map.find_tile(t), cells));
     b.capacity = detail::block_capacity(b.count());
     total += b.capacity;
     g.block_of.emplace(mapping::tile_key(t), static_cast<std::uint32_t>(g.blocks.size()));
@@ -269,15 +281,20 @@ PatchGraph build_patch_graph(const mapping::MlsMap& map, const mapping::Traversa
   g.node_block.assign(total, 0);
   g.local_component.assign(total, PatchGraph::kNoComponent);
   // Tiles write disjoint id ranges: they run in parallel.
-  mapping::parallel_for(g.blocks.size(), [&](std::size_t s) {
-    const auto b = static_cast<std::uint32_t>(s);
-    detail::clear_ids(g, g.blocks[s].first, g.blocks[s].first + g.blocks[s].capacity, b);
-    if (g.blocks[s].count() == 0) return;
-    const detail::TileContext ctx = detail::tile_context(g, map, layer, b);
-    for (int local = 0; local < cells; ++local) detail::compute_cell(g, map, ctx, local);
-    detail::label_local_components(g, b);
-  }, 4);
-  mapping::parallel_for(g.blocks.size(), [&](std::size_t b) { detail::collect_links(g, static_cast<std::uint32_t>(b)); }, 4);
+  mapping::parallel_for(
+      g.blocks.size(),
+      [&](std::size_t s) {
+        const auto b = static_cast<std::uint32_t>(s);
+        detail::clear_ids(g, g.blocks[s].first, g.blocks[s].first + g.blocks[s].capacity, b);
+        if (g.blocks[s].count() == 0) return;
+        const detail::TileContext ctx = detail::tile_context(g, map, layer, b);
+        for (int local = 0; local < cells; ++local) detail::compute_cell(g, map, ctx, local);
+        detail::label_local_components(g, b);
+      },
+      4);
+  mapping::parallel_for(
+      g.blocks.size(),
+      [&](std::size_t b) { detail::collect_links(g, static_cast<std::uint32_t>(b)); }, 4);
   detail::label_global_components(g);
   return g;
 }
@@ -285,7 +302,8 @@ PatchGraph build_patch_graph(const mapping::MlsMap& map, const mapping::Traversa
 bool PatchGraph::operator==(const PatchGraph& o) const {
   if (tile_log2 != o.tile_log2 || resolution != o.resolution) return false;
   // Targets as patches: (tile key, offset within the tile).
-  auto target_of = [](const PatchGraph& g, std::uint32_t v) -> std::pair<std::uint64_t, std::uint32_t> {
+  auto target_of = [](const PatchGraph& g,
+                      std::uint32_t v) -> std::pair<std::uint64_t, std::uint32_t> {
     if (v == kNoEdge) return {0, kNoEdge};
     const Block& b = g.blocks[g.node_block[v]];
     return {mapping::tile_key(b.tile), v - b.first};
@@ -307,7 +325,8 @@ bool PatchGraph::operator==(const PatchGraph& o) const {
       const std::uint32_t u = x.first + k, v = y.first + k;
       if (traversability[u] != o.traversability[v] || centre[u] != o.centre[v]) return false;
       for (std::size_t e = 0; e < 8; ++e) {
-        if (target_of(*this, edge_target[8 * std::size_t{u} + e]) != target_of(o, o.edge_target[8 * std::size_t{v} + e]) ||
+        if (target_of(*this, edge_target[8 * std::size_t{u} + e]) !=
+                target_of(o, o.edge_target[8 * std::size_t{v} + e]) ||
             (edge_target[8 * std::size_t{u} + e] != kNoEdge &&
              edge_cost[8 * std::size_t{u} + e] != o.edge_cost[8 * std::size_t{v} + e])) {
           return false;
@@ -316,7 +335,8 @@ bool PatchGraph::operator==(const PatchGraph& o) const {
       const std::uint32_t cu = component(u), cv = o.component(v);
       if ((cu == kNoComponent) != (cv == kNoComponent)) return false;
       if (cu == kNoComponent) continue;
-      if (a_to_b.emplace(cu, cv).first->second != cv || b_to_a.emplace(cv, cu).first->second != cu) return false;
+      if (a_to_b.emplace(cu, cv).first->second != cv || b_to_a.emplace(cv, cu).first->second != cu)
+        return false;
     }
   }
   return true;

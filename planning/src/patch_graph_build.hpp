@@ -1,9 +1,8 @@
 #pragma once
 // Internal: the per-cell and per-tile work shared by build_patch_graph and update_patch_graph.
 
-#include <strata/planning/patch_graph.hpp>
-
 #include <cstdint>
+#include <strata/planning/patch_graph.hpp>
 #include <vector>
 
 namespace strata::planning::detail {

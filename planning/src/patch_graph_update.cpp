@@ -1,11 +1,10 @@
 // update_patch_graph: the patch graph as a layer that follows map deltas (DESIGN.md 2).
 
-#include <strata/mapping/parallel_for.hpp>
-#include <strata/planning/patch_graph.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <strata/mapping/parallel_for.hpp>
+#include <strata/planning/patch_graph.hpp>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -16,7 +15,8 @@ namespace strata::planning {
 namespace {
 
 std::uint64_t cell_key(mapping::CellIndex c) {
-  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) | static_cast<std::uint32_t>(c.y);
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(c.x)) << 32) |
+         static_cast<std::uint32_t>(c.y);
 }
 
 // A tile whose numbering changes: its old ids and, per old offset, the new offset (or none).
@@ -39,7 +39,8 @@ Renumbering renumber(const PatchGraph& g, const mapping::MlsMap& map, std::uint3
   r.block = b;
   r.old_first = block.first;
   r.old_count = block.count();
-  r.cell_first = std::make_shared<const std::vector<std::uint32_t>>(detail::cell_offsets(map.find_tile(block.tile), cells));
+  r.cell_first = std::make_shared<const std::vector<std::uint32_t>>(
+      detail::cell_offsets(map.find_tile(block.tile), cells));
   const std::vector<std::uint32_t>& oc = *block.cell_first;
   const std::vector<std::uint32_t>& nc = *r.cell_first;
   r.new_offset.assign(r.old_count, PatchGraph::kNoEdge);
@@ -47,13 +48,15 @@ Renumbering renumber(const PatchGraph& g, const mapping::MlsMap& map, std::uint3
     const auto l = static_cast<std::size_t>(local);
     const std::uint32_t n_old = oc[l + 1] - oc[l];
     if (n_old == 0) continue;
-    const mapping::CellIndex cell{block.tile.x * size + (local & (size - 1)), block.tile.y * size + (local >> log2)};
+    const mapping::CellIndex cell{block.tile.x * size + (local & (size - 1)),
+                                  block.tile.y * size + (local >> log2)};
     const auto it = touched.find(cell_key(cell));
     for (std::uint32_t k = 0; k < n_old; ++k) {
       std::int64_t to = k;
       if (it != touched.end()) {
-        to = k < static_cast<std::uint32_t>(delta.old_count(it->second)) ? delta.new_index(it->second, static_cast<int>(k))
-                                                                         : mapping::MapDelta::kVanished;
+        to = k < static_cast<std::uint32_t>(delta.old_count(it->second))
+                 ? delta.new_index(it->second, static_cast<int>(k))
+                 : mapping::MapDelta::kVanished;
       }
       if (to >= 0 && static_cast<std::uint32_t>(to) < nc[l + 1] - nc[l]) {
         r.new_offset[oc[l] + k] = nc[l] + static_cast<std::uint32_t>(to);
@@ -72,14 +75,15 @@ void grow_arrays(PatchGraph& g, std::size_t n) {
   g.local_component.resize(n, PatchGraph::kNoComponent);
 }
 
-
 using Touched = std::unordered_map<std::uint64_t, std::size_t>;  // cell key -> index in the delta
 
 // The renumberings of the recounted tiles (new tiles get an empty block first) and their new
 // ranges: in place when the tile still fits its block, else past the end of the ids, which then
 // end at `next_free`.
-std::vector<Renumbering> plan_moves(PatchGraph& g, const mapping::MlsMap& map, const std::unordered_set<std::uint64_t>& recount,
-                                    const Touched& touched, const mapping::MapDelta& delta, std::size_t& next_free) {
+std::vector<Renumbering> plan_moves(PatchGraph& g, const mapping::MlsMap& map,
+                                    const std::unordered_set<std::uint64_t>& recount,
+                                    const Touched& touched, const mapping::MapDelta& delta,
+                                    std::size_t& next_free) {
   const int cells = 1 << (2 * g.tile_log2);
   std::vector<Renumbering> moves;
   for (const std::uint64_t key : recount) {
@@ -87,7 +91,8 @@ std::vector<Renumbering> plan_moves(PatchGraph& g, const mapping::MlsMap& map, c
       PatchGraph::Block b;
       b.tile = mapping::tile_from_key(key);
       b.first = static_cast<std::uint32_t>(g.nodes());
-      b.cell_first = std::make_shared<const std::vector<std::uint32_t>>(static_cast<std::size_t>(cells) + 1, 0u);
+      b.cell_first = std::make_shared<const std::vector<std::uint32_t>>(
+          static_cast<std::size_t>(cells) + 1, 0u);
       g.block_of.emplace(key, static_cast<std::uint32_t>(g.blocks.size()));
       g.blocks.push_back(std::move(b));
     }
@@ -118,7 +123,8 @@ void remap_edges(PatchGraph& g, const mapping::MlsMap& map, const std::vector<Re
   // Each source once: a ring cell may border two renumbered tiles.
   std::vector<std::uint32_t> sources;
   for (const Renumbering& r : moves) {
-    for (std::uint32_t id = r.old_first; id < r.old_first + r.old_count; ++id) sources.push_back(id);
+    for (std::uint32_t id = r.old_first; id < r.old_first + r.old_count; ++id)
+      sources.push_back(id);
     const mapping::TileIndex t = g.blocks[r.block].tile;
     for (int y = -1; y <= size; ++y) {
       const bool full_row = y == -1 || y == size;
@@ -128,7 +134,8 @@ void remap_edges(PatchGraph& g, const mapping::MlsMap& map, const std::vector<Re
         if (bt == g.block_of.end() || moved.count(bt->second)) continue;
         const PatchGraph::Block& nb = g.blocks[bt->second];
         const auto l = static_cast<std::size_t>(map.local_index(c));
-        for (std::uint32_t id = nb.first + (*nb.cell_first)[l]; id < nb.first + (*nb.cell_first)[l + 1]; ++id) {
+        for (std::uint32_t id = nb.first + (*nb.cell_first)[l];
+             id < nb.first + (*nb.cell_first)[l + 1]; ++id) {
           sources.push_back(id);
         }
       }
@@ -164,7 +171,8 @@ void move_blocks(PatchGraph& g, const std::vector<Renumbering>& moves, std::size
       const std::uint32_t from = r.old_first + k;
       t[to] = g.traversability[from];
       c[to] = g.centre[from];
-      std::copy_n(g.edge_target.begin() + 8 * std::size_t{from}, 8, et.begin() + 8 * std::size_t{to});
+      std::copy_n(g.edge_target.begin() + 8 * std::size_t{from}, 8,
+                  et.begin() + 8 * std::size_t{to});
       std::copy_n(g.edge_cost.begin() + 8 * std::size_t{from}, 8, ec.begin() + 8 * std::size_t{to});
     }
     detail::clear_ids(g, block.first, block.first + block.capacity, r.block);
@@ -180,8 +188,8 @@ void move_blocks(PatchGraph& g, const std::vector<Renumbering>& moves, std::size
 }
 
 // How much the values of one recomputed cell moved (old values at the same ids).
-CellChange cell_change(const PatchGraph& g, mapping::CellIndex cell, std::uint32_t base, int n, const float* old_t,
-                       const float* old_z, bool recounted) {
+CellChange cell_change(const PatchGraph& g, mapping::CellIndex cell, std::uint32_t base, int n,
+                       const float* old_t, const float* old_z, bool recounted) {
   CellChange c{cell, 0.0f, 0.0f};
   if (recounted) {
     c.traversability = c.height = INFINITY;  // patches appeared, vanished or merged
@@ -197,38 +205,46 @@ CellChange cell_change(const PatchGraph& g, mapping::CellIndex cell, std::uint32
 
 // Recomputes the nodes of the dirty cells, tile by tile (tiles write disjoint id ranges: in
 // parallel), noting in `u` how much each cell's values moved. Returns the blocks it touched.
-std::vector<std::uint32_t> recompute_dirty(PatchGraph& g, const mapping::MlsMap& map, const mapping::TraversabilityMap& layer,
+std::vector<std::uint32_t> recompute_dirty(PatchGraph& g, const mapping::MlsMap& map,
+                                           const mapping::TraversabilityMap& layer,
                                            const detail::CellMask& dirty, const Touched& touched,
                                            const mapping::MapDelta& delta, GraphUpdate& u) {
   const int log2 = g.tile_log2, size = 1 << log2, cells = size * size;
   std::vector<std::pair<std::uint64_t, const std::vector<std::uint8_t>*>> work;
   for (const auto& [key, mask] : dirty.tiles()) {
-    if (g.block_of.count(key) && map.find_tile(mapping::tile_from_key(key))) work.emplace_back(key, &mask);
+    if (g.block_of.count(key) && map.find_tile(mapping::tile_from_key(key)))
+      work.emplace_back(key, &mask);
   }
   std::vector<std::vector<CellChange>> changes(work.size());
   std::vector<std::size_t> recomputed(work.size(), 0);
-  mapping::parallel_for(work.size(), [&](std::size_t w) {
-    const std::uint32_t b = g.block_of.at(work[w].first);
-    const detail::TileContext ctx = detail::tile_context(g, map, layer, b);
-    const PatchGraph::Block& block = g.blocks[b];
-    float old_t[256], old_z[256];
-    for (int local = 0; local < cells; ++local) {
-      if (!(*work[w].second)[static_cast<std::size_t>(local)]) continue;
-      const int n = ctx.map[1][1]->patch_count(local);
-      const std::uint32_t base = block.first + (*block.cell_first)[static_cast<std::size_t>(local)];
-      for (int i = 0; i < n; ++i) {
-        old_t[i] = g.traversability[base + static_cast<std::uint32_t>(i)];
-        old_z[i] = g.centre[base + static_cast<std::uint32_t>(i)].z();
-      }
-      detail::compute_cell(g, map, ctx, local);
-      recomputed[w] += static_cast<std::size_t>(n);
-      const mapping::CellIndex cell{block.tile.x * size + (local & (size - 1)), block.tile.y * size + (local >> log2)};
-      const auto t = touched.find(cell_key(cell));
-      const bool recounted = t != touched.end() && delta.old_count(t->second) != delta.new_count[t->second];
-      const CellChange c = cell_change(g, cell, base, n, old_t, old_z, recounted);
-      if (c.traversability > 0.0f || c.height > 0.0f) changes[w].push_back(c);
-    }
-  }, 1);
+  mapping::parallel_for(
+      work.size(),
+      [&](std::size_t w) {
+        const std::uint32_t b = g.block_of.at(work[w].first);
+        const detail::TileContext ctx = detail::tile_context(g, map, layer, b);
+        const PatchGraph::Block& block = g.blocks[b];
+        float old_t[256], old_z[256];
+        for (int local = 0; local < cells; ++local) {
+          if (!(*work[w].second)[static_cast<std::size_t>(local)]) continue;
+          const int n = ctx.map[1][1]->patch_count(local);
+          const std::uint32_t base =
+              block.first + (*block.cell_first)[static_cast<std::size_t>(local)];
+          for (int i = 0; i < n; ++i) {
+            old_t[i] = g.traversability[base + static_cast<std::uint32_t>(i)];
+            old_z[i] = g.centre[base + static_cast<std::uint32_t>(i)].z();
+          }
+          detail::compute_cell(g, map, ctx, local);
+          recomputed[w] += static_cast<std::size_t>(n);
+          const mapping::CellIndex cell{block.tile.x * size + (local & (size - 1)),
+                                        block.tile.y * size + (local >> log2)};
+          const auto t = touched.find(cell_key(cell));
+          const bool recounted =
+              t != touched.end() && delta.old_count(t->second) != delta.new_count[t->second];
+          const CellChange c = cell_change(g, cell, base, n, old_t, old_z, recounted);
+          if (c.traversability > 0.0f || c.height > 0.0f) changes[w].push_back(c);
+        }
+      },
+      1);
   std::vector<std::uint32_t> blocks;
   for (std::size_t w = 0; w < work.size(); ++w) {
     blocks.push_back(g.block_of.at(work[w].first));
@@ -240,16 +256,18 @@ std::vector<std::uint32_t> recompute_dirty(PatchGraph& g, const mapping::MlsMap&
 
 }  // namespace
 
-GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map, const mapping::TraversabilityMap& layer,
-                               const mapping::MapDelta& delta, const mapping::TraversabilityParams& trav) {
+GraphUpdate update_patch_graph(PatchGraph& g, const mapping::MlsMap& map,
+                               const mapping::TraversabilityMap& layer,
+                               const mapping::MapDelta& delta,
+                               const mapping::TraversabilityParams& trav) {
   if (layer.revision != map.revision()) {
     throw std::logic_error("update_patch_graph: the traversability layer reflects map revision " +
-                           std::to_string(layer.revision) + ", the map is at " + std::to_string(map.revision()) +
-                           "; update it first");
+                           std::to_string(layer.revision) + ", the map is at " +
+                           std::to_string(map.revision()) + "; update it first");
   }
   GraphUpdate u;
-  if (!delta.follows(g.revision) || delta.revision != map.revision() || g.tile_log2 != map.tile_log2() ||
-      g.resolution != map.resolution()) {
+  if (!delta.follows(g.revision) || delta.revision != map.revision() ||
+      g.tile_log2 != map.tile_log2() || g.resolution != map.resolution()) {
     g = build_patch_graph(map, layer, g.cost);
     u.full = true;
     u.nodes_recomputed = g.nodes();

@@ -1,14 +1,13 @@
 #pragma once
 // Internal: the state of an MlsPlanner, shared by its query, update and path-check files.
 
-#include <strata/planning/mls_planner.hpp>
-
 #include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/geometric/PathGeometric.h>
 
 #include <memory>
 #include <optional>
+#include <strata/planning/mls_planner.hpp>
 #include <string>
 
 #include "ompl_surface.hpp"
@@ -54,7 +53,8 @@ struct MlsPlanner::Impl {
   bool outgrew_space() const;
 
   /// A yaw at which the footprint fits at a position, trying `preferred` first.
-  std::optional<double> fitting_yaw(const mapping::PatchRef& ref, double x, double y, double preferred) const;
+  std::optional<double> fitting_yaw(const mapping::PatchRef& ref, double x, double y,
+                                    double preferred) const;
 
   // Paths (planner_paths.cpp).
   bool path_valid(const og::PathGeometric& path) const;

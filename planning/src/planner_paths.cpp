@@ -1,11 +1,10 @@
 // Paths as the robot drives them: shortening, description, re-validation and replanning.
 
-#include <strata/mapping/map_range.hpp>
-#include <strata/planning/mls_planner.hpp>
-
 #include <cmath>
 #include <optional>
 #include <stdexcept>
+#include <strata/mapping/map_range.hpp>
+#include <strata/planning/mls_planner.hpp>
 #include <string>
 
 #include "planner_impl.hpp"
@@ -18,7 +17,8 @@ using detail::SurfaceState;
 bool MlsPlanner::Impl::path_valid(const og::PathGeometric& path) const {
   for (std::size_t i = 0; i < path.getStateCount(); ++i) {
     if (!si->isValid(path.getState(i))) return false;
-    if (i + 1 < path.getStateCount() && !si->checkMotion(path.getState(i), path.getState(i + 1))) return false;
+    if (i + 1 < path.getStateCount() && !si->checkMotion(path.getState(i), path.getState(i + 1)))
+      return false;
   }
   return true;
 }
@@ -33,7 +33,8 @@ void MlsPlanner::Impl::shorten(og::PathGeometric& path) const {
   if (n < 3) return;
   // Cost along the path up to each state, to compare a shortcut with what it replaces.
   std::vector<double> along(n, 0.0);
-  for (std::size_t i = 1; i < n; ++i) along[i] = along[i - 1] + motion_cost(states[i - 1], states[i]);
+  for (std::size_t i = 1; i < n; ++i)
+    along[i] = along[i - 1] + motion_cost(states[i - 1], states[i]);
   std::vector<std::size_t> keep{0};
   std::size_t i = 0;
   while (i + 1 < n) {
@@ -144,7 +145,8 @@ void MlsPlanner::Impl::describe(const og::PathGeometric& path, PlanResult& r) co
   }
 }
 
-PathCheck MlsPlanner::check_path(const std::vector<Eigen::Vector3d>& waypoints, std::optional<double> start_yaw) const {
+PathCheck MlsPlanner::check_path(const std::vector<Eigen::Vector3d>& waypoints,
+                                 std::optional<double> start_yaw) const {
   const Impl& m = *impl_;
   PathCheck check;
   auto fail = [&](std::size_t segment, std::string reason) {
@@ -181,22 +183,26 @@ PathCheck MlsPlanner::check_path(const std::vector<Eigen::Vector3d>& waypoints, 
     const auto from = patch_near(m.surface, a.x(), a.y(), a.z());
     const auto to = patch_near(m.surface, b.x(), b.y(), b.z());
     if (!from || !to) return fail(i, "a waypoint is on no patch any more");
-    if (traversability(m.surface, *from) <= 0.0f) return fail(i, "a waypoint is not traversable any more");
+    if (traversability(m.surface, *from) <= 0.0f)
+      return fail(i, "a waypoint is not traversable any more");
     if (i > 0 && !turning_room(m.surface, *from, a.x(), a.y())) {
       return fail(i, "no room to turn at a waypoint any more");
     }
     const SurfaceState sa{a.x(), a.y(), 0.0, a.z()}, sb{b.x(), b.y(), 0.0, b.z()};
     if (!detail::robot_motion_valid(m.surface, sa, sb, i == 0, i == 0 ? start_yaw : std::nullopt)) {
       const double heading = std::atan2(b.y() - a.y(), b.x() - a.x());
-      const WalkResult w = walk_segment(m.surface, *from, a.head<2>(), b.head<2>(), heading, heading, true);
-      return fail(i, w.valid ? (w.end == *to ? "no room for the turn at the start" : "the segment ends on another level")
+      const WalkResult w =
+          walk_segment(m.surface, *from, a.head<2>(), b.head<2>(), heading, heading, true);
+      return fail(i, w.valid ? (w.end == *to ? "no room for the turn at the start"
+                                             : "the segment ends on another level")
                              : w.reason);
     }
   }
   return check;
 }
 
-Revalidation MlsPlanner::revalidate(const std::vector<Eigen::Vector3d>& waypoints, std::optional<double> start_yaw) {
+Revalidation MlsPlanner::revalidate(const std::vector<Eigen::Vector3d>& waypoints,
+                                    std::optional<double> start_yaw) {
   Revalidation r;
   impl_->ensure_current();
   r.check = check_path(waypoints, start_yaw);

@@ -1,10 +1,9 @@
 // MlsPlanner::update: the patch graph and the roadmap follow map deltas (DESIGN.md 2).
 
-#include <strata/planning/mls_planner.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <strata/planning/mls_planner.hpp>
 
 #include "cell_mask.hpp"
 #include "planner_impl.hpp"
@@ -30,7 +29,8 @@ void MlsPlanner::Impl::invalidate_roadmap(const std::vector<CellChange>& changes
       1 + static_cast<int>(std::ceil(turning_radius(m.params.footprint) / map.resolution()));
   std::vector<mapping::CellIndex> changed;
   for (const CellChange& c : changes) {
-    if (c.traversability > kRoadmapTraversabilityChange || c.height > kRoadmapHeightChange) changed.push_back(c.cell);
+    if (c.traversability > kRoadmapTraversabilityChange || c.height > kRoadmapHeightChange)
+      changed.push_back(c.cell);
   }
   if (changed.empty()) return;
   const detail::DenseCellMask near(changed, reach), crossed(changed, 1);
@@ -56,11 +56,12 @@ void MlsPlanner::Impl::invalidate_roadmap(const std::vector<CellChange>& changes
 
 void MlsPlanner::update(const mapping::MlsMap& map, const mapping::MapDelta& delta) {
   Impl& m = *impl_;
-  if (&map != &m.map) throw std::invalid_argument("MlsPlanner::update: the map is not the one the planner plans on");
+  if (&map != &m.map)
+    throw std::invalid_argument("MlsPlanner::update: the map is not the one the planner plans on");
   if (m.layer.revision != map.revision()) {
     throw std::logic_error("MlsPlanner::update: the traversability layer reflects map revision " +
-                           std::to_string(m.layer.revision) + ", the map is at " + std::to_string(map.revision()) +
-                           "; update it first");
+                           std::to_string(m.layer.revision) + ", the map is at " +
+                           std::to_string(map.revision()) + "; update it first");
   }
   if (!delta.follows(m.revision) || delta.revision != map.revision()) {
     m.recompute();
@@ -69,7 +70,8 @@ void MlsPlanner::update(const mapping::MlsMap& map, const mapping::MapDelta& del
   const GraphUpdate g = update_patch_graph(*m.graph, map, m.layer, delta, m.params.traversability);
   m.revision = map.revision();
   if (delta.cells.empty()) return;
-  if (g.full || m.outgrew_space()) {  // the space's bounds must hold the map: new space, new roadmap
+  if (g.full ||
+      m.outgrew_space()) {  // the space's bounds must hold the map: new space, new roadmap
     m.build_space();
     m.grow_to_density();
     return;

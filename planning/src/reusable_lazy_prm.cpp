@@ -1,15 +1,14 @@
 #include "reusable_lazy_prm.hpp"
 
 #include <ompl/base/OptimizationObjective.h>
-
 #include <ompl/geometric/planners/prm/ConnectionStrategy.h>
 
 #include <boost/graph/adjacency_list.hpp>
 
-
 namespace strata::planning::detail {
 
-ReusableLazyPrmStar::ReusableLazyPrmStar(const ompl::base::SpaceInformationPtr& si, unsigned neighbours)
+ReusableLazyPrmStar::ReusableLazyPrmStar(const ompl::base::SpaceInformationPtr& si,
+                                         unsigned neighbours)
     : ompl::geometric::LazyPRM(si, neighbours == 0), neighbours_(neighbours) {
   setName(neighbours == 0 ? "LazyPRMstar" : "LazyPRM");
 }
@@ -22,7 +21,8 @@ void ReusableLazyPrmStar::setup() {
   if (neighbours_ > 0) nearest = ompl::geometric::KStrategy<Vertex>(neighbours_, nn_);
   connectionStrategy_ = [this, nearest](const Vertex m) -> const std::vector<Vertex>& {
     connect_ = nearest(m);
-    if (is_goal_ && !startM_.empty() && is_goal_(stateProperty_[m])) connect_.push_back(startM_.front());
+    if (is_goal_ && !startM_.empty() && is_goal_(stateProperty_[m]))
+      connect_.push_back(startM_.front());
     return connect_;
   };
 }

@@ -22,7 +22,9 @@ class ReusableLazyPrmStar : public ompl::geometric::LazyPRM {
   /// While set, the query's goal is connected to the query's start too (besides its nearest
   /// vertices), so that a straight motion between them is always among the candidates: through
   /// a door barely wider than the robot, random vertices never line up.
-  void set_goal_test(std::function<bool(const ompl::base::State*)> is_goal) { is_goal_ = std::move(is_goal); }
+  void set_goal_test(std::function<bool(const ompl::base::State*)> is_goal) {
+    is_goal_ = std::move(is_goal);
+  }
 
   /// Adds sampled milestones until `ptc` (the roadmap a later query starts from). Needs setup().
   void grow(const ompl::base::PlannerTerminationCondition& ptc);
@@ -30,9 +32,10 @@ class ReusableLazyPrmStar : public ompl::geometric::LazyPRM {
   /// Marks as unchecked every vertex for which `vertex_affected` holds and every edge for which
   /// `edge_affected` holds, and recomputes with the current objective the costs of the edges for
   /// which `cost_affected` holds. @return the number of edges whose cost was recomputed.
-  std::size_t invalidate(const std::function<bool(const ompl::base::State*)>& vertex_affected,
-                         const std::function<bool(const ompl::base::State*, const ompl::base::State*)>& edge_affected,
-                         const std::function<bool(const ompl::base::State*, const ompl::base::State*)>& cost_affected);
+  std::size_t invalidate(
+      const std::function<bool(const ompl::base::State*)>& vertex_affected,
+      const std::function<bool(const ompl::base::State*, const ompl::base::State*)>& edge_affected,
+      const std::function<bool(const ompl::base::State*, const ompl::base::State*)>& cost_affected);
 
   /// Ends the query like clearQuery; the query's start and goal vertices stay in the roadmap with
   /// their validity unknown (they may lack room to turn, which later queries then find out).

@@ -1,9 +1,7 @@
-#include <strata/planning/surface_walk.hpp>
-
-#include <strata/mapping/map_range.hpp>
-
 #include <algorithm>
 #include <cmath>
+#include <strata/mapping/map_range.hpp>
+#include <strata/planning/surface_walk.hpp>
 
 namespace strata::planning {
 
@@ -25,9 +23,11 @@ namespace {
 
 // The per-cell test of the footprint: cell (cx, cy), at horizontal distance `d` from the centre,
 // holds a patch on the centre's level that the robot can stand over.
-bool cell_clear(const Surface& s, const mapping::Patch& base, mapping::CellIndex q, double d, double slope) {
+bool cell_clear(const Surface& s, const mapping::Patch& base, mapping::CellIndex q, double d,
+                double slope) {
   const mapping::PatchRange patches = s.map->patches(q);
-  const auto level = mapping::closest_level(patches, base.mean, static_cast<float>(s.level_tolerance));
+  const auto level =
+      mapping::closest_level(patches, base.mean, static_cast<float>(s.level_tolerance));
   if (!level) return false;  // unknown ground or a drop under the robot
   const int best = *level;
   const mapping::Patch& p = patches[best];
@@ -36,7 +36,8 @@ bool cell_clear(const Surface& s, const mapping::Patch& base, mapping::CellIndex
     const auto b = s.traversability->base({q, best});
     if (!b || *b <= 0.0f) return false;
   }
-  if (best + 1 < patches.size() && patches[best + 1].bottom() - p.mean < static_cast<float>(s.footprint.robot_height)) {
+  if (best + 1 < patches.size() &&
+      patches[best + 1].bottom() - p.mean < static_cast<float>(s.footprint.robot_height)) {
     return false;
   }
   return std::abs(p.mean - base.mean) <= s.cost.max_step + d * slope;
@@ -44,7 +45,8 @@ bool cell_clear(const Surface& s, const mapping::Patch& base, mapping::CellIndex
 
 }  // namespace
 
-bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x, double y, double yaw) {
+bool footprint_clear(const Surface& s, const mapping::PatchRef& centre, double x, double y,
+                     double yaw) {
   const mapping::MlsMap& map = *s.map;
   const mapping::Patch& base = map.patches(centre.cell)[centre.index];
   const double c = std::cos(yaw), sn = std::sin(yaw);
@@ -79,12 +81,14 @@ bool turning_room(const Surface& s, const mapping::PatchRef& centre, double x, d
   const double reach = turning_radius(s.footprint);
   const double h = 0.5 * map.resolution();
   const double slope = std::tan(s.footprint.max_slope);
-  const mapping::CellIndex lo = map.cell_at(x - reach, y - reach), hi = map.cell_at(x + reach, y + reach);
+  const mapping::CellIndex lo = map.cell_at(x - reach, y - reach),
+                           hi = map.cell_at(x + reach, y + reach);
   for (int cy = lo.y; cy <= hi.y; ++cy) {
     for (int cx = lo.x; cx <= hi.x; ++cx) {
       const Eigen::Vector2d p = map.cell_center({cx, cy});
       // Every cell whose square the disc overlaps: its nearest point lies within the reach.
-      const double qx = std::max(0.0, std::abs(p.x() - x) - h), qy = std::max(0.0, std::abs(p.y() - y) - h);
+      const double qx = std::max(0.0, std::abs(p.x() - x) - h),
+                   qy = std::max(0.0, std::abs(p.y() - y) - h);
       if (qx * qx + qy * qy >= reach * reach) continue;
       if (!cell_clear(s, base, {cx, cy}, std::hypot(p.x() - x, p.y() - y), slope)) return false;
     }
@@ -92,8 +96,8 @@ bool turning_room(const Surface& s, const mapping::PatchRef& centre, double x, d
   return true;
 }
 
-bool turn_clear(const Surface& s, const mapping::PatchRef& centre, double x, double y, double yaw_from,
-                double yaw_to) {
+bool turn_clear(const Surface& s, const mapping::PatchRef& centre, double x, double y,
+                double yaw_from, double yaw_to) {
   const double turn = std::remainder(yaw_to - yaw_from, 2.0 * M_PI);
   const int n = std::max(1, static_cast<int>(std::ceil(std::abs(turn) / (5.0 * M_PI / 180.0))));
   for (int k = 0; k <= n; ++k) {
@@ -102,9 +106,9 @@ bool turn_clear(const Surface& s, const mapping::PatchRef& centre, double x, dou
   return true;
 }
 
-WalkResult walk_segment(const Surface& s, const mapping::PatchRef& start, const Eigen::Vector2d& from,
-                        const Eigen::Vector2d& to, double yaw_from, double yaw_to,
-                        bool check_footprint) {
+WalkResult walk_segment(const Surface& s, const mapping::PatchRef& start,
+                        const Eigen::Vector2d& from, const Eigen::Vector2d& to, double yaw_from,
+                        double yaw_to, bool check_footprint) {
   const mapping::MlsMap& map = *s.map;
   WalkResult w;
   w.end = start;
@@ -140,7 +144,8 @@ WalkResult walk_segment(const Surface& s, const mapping::PatchRef& start, const 
       const mapping::PatchRef next{c, best};
       const float t = traversability(s, next);
       if (t <= 0.0f) {
-        w.reason = "non-traversable patch at cell (" + std::to_string(c.x) + ", " + std::to_string(c.y) + ")";
+        w.reason = "non-traversable patch at cell (" + std::to_string(c.x) + ", " +
+                   std::to_string(c.y) + ")";
         return w;
       }
       step_dz = patches[best].mean - cur_top;
@@ -157,7 +162,8 @@ WalkResult walk_segment(const Surface& s, const mapping::PatchRef& start, const 
     }
     prev = p;
     if (check_footprint && !footprint_clear(s, cur, p.x(), p.y(), yaw_from + f * dyaw)) {
-      w.reason = "the footprint does not fit at (" + std::to_string(p.x()) + ", " + std::to_string(p.y()) + ")";
+      w.reason = "the footprint does not fit at (" + std::to_string(p.x()) + ", " +
+                 std::to_string(p.y()) + ")";
       return w;
     }
   }

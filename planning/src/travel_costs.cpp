@@ -1,8 +1,7 @@
-#include <strata/planning/dijkstra.hpp>
-#include <strata/planning/travel_costs.hpp>
-
 #include <algorithm>
 #include <stdexcept>
+#include <strata/planning/dijkstra.hpp>
+#include <strata/planning/travel_costs.hpp>
 #include <string>
 
 namespace strata::planning {
@@ -10,9 +9,9 @@ namespace strata::planning {
 TravelCosts travel_costs(const PatchGraph& graph, const mapping::PatchRef& source) {
   const auto s = graph.node(source);
   if (!s) {
-    throw std::invalid_argument("travel_costs: the source (cell " + std::to_string(source.cell.x) + ", " +
-                                std::to_string(source.cell.y) + ", patch " + std::to_string(source.index) +
-                                ") is not a patch of the graph");
+    throw std::invalid_argument("travel_costs: the source (cell " + std::to_string(source.cell.x) +
+                                ", " + std::to_string(source.cell.y) + ", patch " +
+                                std::to_string(source.index) + ") is not a patch of the graph");
   }
   DijkstraResult d = dijkstra(graph, *s);
   TravelCosts t;
@@ -35,7 +34,8 @@ std::int64_t TravelCosts::id_of(const mapping::PatchRef& ref) const {
   if (it == block_of_.end() || ref.index < 0) return -1;
   const PatchGraph::Block& b = blocks_[it->second];
   const std::int32_t mask = (1 << tile_log2_) - 1;
-  const auto local = static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2_) | (ref.cell.x & mask));
+  const auto local =
+      static_cast<std::size_t>(((ref.cell.y & mask) << tile_log2_) | (ref.cell.x & mask));
   const std::vector<std::uint32_t>& cf = *b.cell_first;
   if (static_cast<std::uint32_t>(ref.index) >= cf[local + 1] - cf[local]) return -1;
   return static_cast<std::int64_t>(b.first) + cf[local] + static_cast<std::uint32_t>(ref.index);

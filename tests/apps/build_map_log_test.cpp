@@ -25,10 +25,12 @@ namespace fs = std::filesystem;
 // Six scans of a drive around the foyer of indoor.sdf, on half the paper's laser lines
 // (quicker, still full 3D scans).
 std::string simulated_log(const fs::path& dir) {
-  const sim::RayCaster world(sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/indoor.sdf"));
-  sim::SimulatedRobot robot(world,
-                            robot::load_robot_model(std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"),
-                            0.0, 0.0, 0.0);
+  const sim::RayCaster world(
+      sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/indoor.sdf"));
+  sim::SimulatedRobot robot(
+      world,
+      robot::load_robot_model(std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"), 0.0,
+      0.0, 0.0);
   sim::ScanDriveParams p;
   p.scan_every = 1.2;
   p.pattern.tilt_step = 2.0 * M_PI / 180.0;
@@ -53,7 +55,8 @@ class BuildMapLog : public ::testing::Test {
   static void SetUpTestSuite() {
     // One folder per process: ctest runs the tests of this suite in parallel processes, each
     // with its own SetUpTestSuite, which must not clear another's log.
-    dir_ = new fs::path(fs::temp_directory_path() / ("strata_test_build_map_log_" + std::to_string(::getpid())));
+    dir_ = new fs::path(fs::temp_directory_path() /
+                        ("strata_test_build_map_log_" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
     log_ = new std::string(simulated_log(*dir_));
@@ -74,7 +77,8 @@ TEST_F(BuildMapLog, CorruptScanIsNamedSkippedAndCountedAndTheRunGoesOn) {
   fs::copy(*log_, log, fs::copy_options::recursive);
   const std::size_t n = data::read_scan_log(log.string()).scans.size();
   ASSERT_GE(n, 6u);
-  data::write_file_atomically((log / "scans" / "000003.pcd").string(), "VERSION .7\nFIELDS x y\ngarbage\n");
+  data::write_file_atomically((log / "scans" / "000003.pcd").string(),
+                              "VERSION .7\nFIELDS x y\ngarbage\n");
   const fs::path out = *dir_ / "out_corrupt";
   const BuildMapResult r = run_build_map(options(log.string(), out));
   ASSERT_EQ(r.skipped.size(), 1u);
@@ -102,7 +106,8 @@ TEST_F(BuildMapLog, CorruptScanIsNamedSkippedAndCountedAndTheRunGoesOn) {
   const data::ScanLog all = data::read_scan_log(log_->c_str());
   EXPECT_EQ(t.poses[3].stamp, all.odometry.poses[4].stamp);  // scan 3 is missing
   EXPECT_EQ(mapping::load_map((out / "map.mls").string()).patch_count(), s["patches"]);
-  for (const char* name : {"map.ply", "map_height.png", "map_traversability.png", "graph.g2o", "report.html"}) {
+  for (const char* name :
+       {"map.ply", "map_height.png", "map_traversability.png", "graph.g2o", "report.html"}) {
     EXPECT_GT(fs::file_size(out / name), 100u) << name;
   }
   EXPECT_FALSE(fs::exists(out / ".scratch"));
@@ -118,7 +123,8 @@ TEST_F(BuildMapLog, AFolderHoldingARunIsRefusedWithoutForce) {
     run_build_map(o);
     FAIL() << "a second run into the same folder must be refused";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("already holds a run (map.mls"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("already holds a run (map.mls"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("--force"), std::string::npos) << e.what();
   }
   EXPECT_EQ(fs::last_write_time(out / "summary.json"), before);
@@ -128,7 +134,9 @@ TEST_F(BuildMapLog, AFolderHoldingARunIsRefusedWithoutForce) {
   const BuildMapResult r = run_build_map(o);
   EXPECT_FALSE(fs::exists(out / ".map.ply.tmp123"));
   EXPECT_EQ(r.counts.registered, 0u);
-  EXPECT_EQ(nlohmann::json::parse(data::read_file((out / "summary.json").string()))["options"]["register"], false);
+  EXPECT_EQ(nlohmann::json::parse(
+                data::read_file((out / "summary.json").string()))["options"]["register"],
+            false);
 }
 
 }  // namespace

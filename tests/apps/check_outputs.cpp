@@ -8,15 +8,15 @@
 #include <exception>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <strata/viewer/csv_table.hpp>
-#include <strata/viewer/run_folder.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <string>
 #include <strata/data/atomic_file.hpp>
 #include <strata/data/trajectory.hpp>
 #include <strata/estimation/g2o_io.hpp>
 #include <strata/mapping/map_file.hpp>
+#include <strata/viewer/csv_table.hpp>
+#include <strata/viewer/run_folder.hpp>
+#include <string>
 
 #include "build_map/build_map_options.hpp"
 #include "explore/explore_run.hpp"
@@ -27,7 +27,8 @@ namespace fs = std::filesystem;
 
 void check_ply(const std::string& bytes) {
   const std::size_t end = bytes.find("end_header\n");
-  if (bytes.rfind("ply\n", 0) != 0 || end == std::string::npos) throw std::runtime_error("no PLY header");
+  if (bytes.rfind("ply\n", 0) != 0 || end == std::string::npos)
+    throw std::runtime_error("no PLY header");
   std::istringstream header(bytes.substr(0, end));
   std::size_t vertices = 0, faces = 0;
   for (std::string line; std::getline(header, line);) {
@@ -37,7 +38,8 @@ void check_ply(const std::string& bytes) {
   // x y z float, r g b uchar; faces are quads: a uchar count and four int indices.
   const std::size_t want = end + 11 + vertices * 15 + faces * 17;
   if (bytes.size() != want) {
-    throw std::runtime_error(std::to_string(bytes.size()) + " bytes, the header says " + std::to_string(want));
+    throw std::runtime_error(std::to_string(bytes.size()) + " bytes, the header says " +
+                             std::to_string(want));
   }
 }
 
@@ -62,10 +64,12 @@ void check(const fs::path& p, const std::string& name) {
     if (strata::data::read_tum(path).poses.empty()) throw std::runtime_error("no poses");
   } else if (name == "metrics.csv" || name == "decisions.csv") {
     const strata::viewer::CsvTable t = strata::viewer::read_csv(path);
-    strata::viewer::require_columns(
-        t, path, name == "metrics.csv" ? strata::viewer::metrics_columns() : strata::viewer::decision_columns());
+    strata::viewer::require_columns(t, path,
+                                    name == "metrics.csv" ? strata::viewer::metrics_columns()
+                                                          : strata::viewer::decision_columns());
     const std::string bytes = strata::data::read_file(path);
-    if (bytes.empty() || bytes.back() != '\n') throw std::runtime_error("does not end with a whole line");
+    if (bytes.empty() || bytes.back() != '\n')
+      throw std::runtime_error("does not end with a whole line");
   } else if (name == "paths.json") {
     strata::viewer::read_paths_json(path);
   } else if (name == "graph.g2o") {
@@ -76,7 +80,8 @@ void check(const fs::path& p, const std::string& name) {
   } else if (name == "summary.json") {
     const nlohmann::json j = nlohmann::json::parse(strata::data::read_file(path));
     const bool explore = j.contains("terminated_reason");
-    if (!j.contains("scans") || !(explore || j.contains("outputs"))) throw std::runtime_error("keys missing");
+    if (!j.contains("scans") || !(explore || j.contains("outputs")))
+      throw std::runtime_error("keys missing");
   }
 }
 
@@ -93,7 +98,8 @@ int main(int argc, char** argv) {
     explore = explore || std::strcmp(argv[i], "--explore") == 0;
   }
   int broken = 0;
-  for (const std::string& name : explore ? strata::apps::explore_outputs() : strata::apps::build_map_outputs()) {
+  for (const std::string& name :
+       explore ? strata::apps::explore_outputs() : strata::apps::build_map_outputs()) {
     const fs::path p = fs::path(argv[1]) / name;
     if (!fs::exists(p)) {
       std::printf("%s: absent\n", name.c_str());

@@ -15,7 +15,8 @@ namespace {
 
 std::string error_of(const std::string& yaml, StackConfig& c, bool check = true) {
   try {
-    apply_yaml(yaml, "cfg.yaml", [&](Visitor& v) { visit(v, c); }, check);
+    apply_yaml(
+        yaml, "cfg.yaml", [&](Visitor& v) { visit(v, c); }, check);
   } catch (const ConfigError& e) {
     return e.what();
   }
@@ -28,28 +29,30 @@ std::string error_of(const std::string& yaml) {
 }
 
 void apply(const std::string& yaml, StackConfig& c, bool check = true) {
-  apply_yaml(yaml, "cfg.yaml", [&](Visitor& v) { visit(v, c); }, check);
+  apply_yaml(
+      yaml, "cfg.yaml", [&](Visitor& v) { visit(v, c); }, check);
 }
 
 TEST(Config, OnlyTheKeysPresentOverride) {
   StackConfig c;
   c.pipeline.loops.max_candidates = 7;  // set by the caller before loading: kept
-  apply("pipeline:\n"
-        "  loops:\n"
-        "    search_radius: 6.5\n"
-        "  registration:\n"
-        "    coarse:\n"
-        "      method: gicp\n"
-        "  use_mcl: false\n"
-        "  mcl:\n"
-        "    seed: 18446744073709551615\n"
-        "planner:\n"
-        "  type: rrtstar\n"
-        "  footprint: {width: 0.6}\n"
-        "sim:\n"
-        "  ground_truth:\n"
-        "    variance: 2.5e-4\n",
-        c);
+  apply(
+      "pipeline:\n"
+      "  loops:\n"
+      "    search_radius: 6.5\n"
+      "  registration:\n"
+      "    coarse:\n"
+      "      method: gicp\n"
+      "  use_mcl: false\n"
+      "  mcl:\n"
+      "    seed: 18446744073709551615\n"
+      "planner:\n"
+      "  type: rrtstar\n"
+      "  footprint: {width: 0.6}\n"
+      "sim:\n"
+      "  ground_truth:\n"
+      "    variance: 2.5e-4\n",
+      c);
   const StackConfig d;
   EXPECT_EQ(c.pipeline.loops.search_radius, 6.5);
   EXPECT_EQ(c.pipeline.loops.max_candidates, 7);
@@ -78,16 +81,19 @@ TEST(Config, EmptyFileAndEmptySectionsChangeNothing) {
 }
 
 TEST(Config, UnknownKeyNamesPathFileAndLine) {
-  const std::string e = error_of("pipeline:\n  loops:\n    search_radius: 3\n    serch_radius: 3\n");
-  EXPECT_EQ(e.rfind("cfg.yaml:4: unknown key 'pipeline.loops.serch_radius' (pipeline.loops has: enabled, "
-                    "search_radius",
-                    0),
-            0u)
+  const std::string e =
+      error_of("pipeline:\n  loops:\n    search_radius: 3\n    serch_radius: 3\n");
+  EXPECT_EQ(
+      e.rfind("cfg.yaml:4: unknown key 'pipeline.loops.serch_radius' (pipeline.loops has: enabled, "
+              "search_radius",
+              0),
+      0u)
       << e;
   EXPECT_EQ(e.find('\n'), std::string::npos);
-  EXPECT_EQ(error_of("pipelin:\n  x: 1\n").rfind("cfg.yaml:1: unknown key 'pipelin' (the top level has: "
-                                                 "pipeline, planner, exploration, loop, sim)",
-                                                 0),
+  EXPECT_EQ(error_of("pipelin:\n  x: 1\n")
+                .rfind("cfg.yaml:1: unknown key 'pipelin' (the top level has: "
+                       "pipeline, planner, exploration, loop, sim)",
+                       0),
             0u);
   EXPECT_NE(error_of("planner:\n  footprint:\n    depth: 1\n").find("'planner.footprint.depth'"),
             std::string::npos);
@@ -103,7 +109,8 @@ TEST(Config, WrongTypesNameTheKey) {
   EXPECT_EQ(error_of("pipeline:\n  mcl:\n    seed: -3\n"),
             "cfg.yaml:3: pipeline.mcl.seed: expected a non-negative integer, got '-3'");
   EXPECT_EQ(error_of("pipeline:\n  registration:\n    coarse:\n      method: ndt\n"),
-            "cfg.yaml:4: pipeline.registration.coarse.method: expected one of none, icp, gicp, got 'ndt'");
+            "cfg.yaml:4: pipeline.registration.coarse.method: expected one of none, icp, gicp, got "
+            "'ndt'");
   EXPECT_EQ(error_of("pipeline:\n  loops: 3\n"),
             "cfg.yaml:2: pipeline.loops: expected a map of keys, got '3'");
   EXPECT_EQ(error_of("pipeline:\n  map:\n    resolution: [1, 2]\n"),
@@ -120,8 +127,10 @@ TEST(Config, ValuesValidateRejectsNameKeyFileAndLine) {
   // ... and by the pipeline's (loops.* is checked there).
   const std::string b = error_of("pipeline:\n  use_mcl: true\n  loops:\n    search_radius: 0\n");
   EXPECT_EQ(b, "cfg.yaml:4: invalid pipeline: loops.search_radius must be > 0 m") << b;
-  EXPECT_NE(error_of("planner:\n  time_limit: -2\n").find("cfg.yaml:2: invalid planner: "), std::string::npos);
-  EXPECT_NE(error_of("sim:\n  robot:\n    speed: 0\n").find("cfg.yaml:3: invalid sim.robot: "), std::string::npos);
+  EXPECT_NE(error_of("planner:\n  time_limit: -2\n").find("cfg.yaml:2: invalid planner: "),
+            std::string::npos);
+  EXPECT_NE(error_of("sim:\n  robot:\n    speed: 0\n").find("cfg.yaml:3: invalid sim.robot: "),
+            std::string::npos);
 }
 
 TEST(Config, DefaultsPrintAndLoadBackUnchanged) {
@@ -135,7 +144,8 @@ TEST(Config, DefaultsPrintAndLoadBackUnchanged) {
   apply(text, back);
   EXPECT_EQ(print_config(back), text);
   EXPECT_EQ(back.pipeline.loops.search_radius, 4.0);
-  EXPECT_EQ(back.pipeline.acceptance.max_rotation, estimation::AcceptanceParams{}.max_rotation);  // bit for bit
+  EXPECT_EQ(back.pipeline.acceptance.max_rotation,
+            estimation::AcceptanceParams{}.max_rotation);  // bit for bit
 }
 
 // Gives every visited field a value different from its default (numbers nudged by awkward
@@ -185,7 +195,8 @@ TEST(Config, LoadConfigNamesAFileItCannotRead) {
     load_config((dir / "none.yaml").string(), c);
     FAIL();
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), (dir / "none.yaml").string() + ": cannot read the configuration file");
+    EXPECT_EQ(std::string(e.what()),
+              (dir / "none.yaml").string() + ": cannot read the configuration file");
   }
   std::ofstream((dir / "c.yaml").string()) << "pipeline:\n  base_height: 0.25\n";
   load_config((dir / "c.yaml").string(), c);

@@ -1,12 +1,12 @@
 // Progress on stderr: the status text, plain lines when not on a terminal (the first, then at
 // most one a second, and the last), a bar redrawn in place on one.
 
+#include "run/progress.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
 #include <string>
-
-#include "run/progress.hpp"
 
 namespace strata::apps {
 namespace {
@@ -53,7 +53,8 @@ TEST(Progress, BarRedrawnInPlaceOnATerminal) {
   p.update(4, "y");
   p.finish();
   const std::string s = captured(f);
-  EXPECT_NE(s.find("\rbuild-map [===============>              ] 2/4 scans"), std::string::npos) << s;
+  EXPECT_NE(s.find("\rbuild-map [===============>              ] 2/4 scans"), std::string::npos)
+      << s;
   EXPECT_NE(s.find("\r\033[Ka warning\n"), std::string::npos) << s;  // the bar's line cleared first
   EXPECT_NE(s.find("[==============================] 4/4 scans"), std::string::npos) << s;
   EXPECT_EQ(s.back(), '\n');

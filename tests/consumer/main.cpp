@@ -1,12 +1,11 @@
 // Builds a flat 4 x 4 m floor patch by patch, judges it, plans across it, and checks the answer:
 // what a user of the installed strata::mapping and strata::planning does first.
 
+#include <cmath>
+#include <cstdio>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/traversability.hpp>
 #include <strata/planning/mls_planner.hpp>
-
-#include <cmath>
-#include <cstdio>
 
 int main() {
   strata::mapping::MlsMap map;

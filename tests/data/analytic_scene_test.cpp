@@ -1,9 +1,8 @@
-#include <strata/data/analytic_scene.hpp>
-#include <strata/data/tilt_scan_pattern.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <strata/data/analytic_scene.hpp>
+#include <strata/data/tilt_scan_pattern.hpp>
 
 namespace strata::data {
 namespace {
@@ -41,7 +40,8 @@ TEST(AnalyticScene, SimulatedRoomScanHasRangesOfTheRoom) {
   room.boxes.push_back({{4, -5, 0}, {5, 5, 3}});    // wall at x = 4
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = Eigen::Vector3d(0, 0, 1);
-  const Scan scan = simulate_scan(room, pose, {Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, 0, -1)}, 30);
+  const Scan scan =
+      simulate_scan(room, pose, {Eigen::Vector3f(1, 0, 0), Eigen::Vector3f(0, 0, -1)}, 30);
   ASSERT_EQ(scan.points.size(), 2u);
   EXPECT_NEAR(scan.points[0].x(), 4.0f, 1e-6f);
   EXPECT_NEAR(scan.points[1].z(), -1.0f, 1e-6f);

@@ -1,9 +1,8 @@
-#include <strata/data/atomic_file.hpp>
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <stdexcept>
+#include <strata/data/atomic_file.hpp>
 
 #include "test_support.hpp"
 

@@ -1,11 +1,10 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/data/pcd_io.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/pcd_io.hpp>
 
 #include "test_support.hpp"
 
@@ -24,8 +23,8 @@ class PcdRoundTrip : public ::testing::TestWithParam<PcdEncoding> {};
 
 TEST_P(PcdRoundTrip, PointsAndViewpointSurvive) {
   const auto pts = random_points(1000);
-  Eigen::Isometry3d vp = Eigen::Translation3d(1, 2, 3) *
-                         Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
+  Eigen::Isometry3d vp =
+      Eigen::Translation3d(1, 2, 3) * Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ());
   const std::string path = (test::temp_dir("pcd") / "c.pcd").string();
   write_pcd(path, pts, GetParam(), vp);
   const PcdCloud c = read_pcd(path);
@@ -116,7 +115,8 @@ TEST(Pcd, MalformedFilesGiveOneLineWithPlace) {
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("bad.pcd:11:"), std::string::npos) << e.what();
   }
-  write_file_atomically(path, "FIELDS a b\nSIZE 4 4\nTYPE F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2\n");
+  write_file_atomically(path,
+                        "FIELDS a b\nSIZE 4 4\nTYPE F F\nWIDTH 1\nPOINTS 1\nDATA ascii\n1 2\n");
   EXPECT_THROW(read_pcd(path), ParseError);  // no x field
   write_file_atomically(path, "hello world\n");
   EXPECT_THROW(read_pcd(path), ParseError);

@@ -1,12 +1,11 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/data/threedtk_reader.hpp>
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/threedtk_reader.hpp>
 
 #include "test_support.hpp"
 
@@ -115,8 +114,8 @@ TEST_F(ThreeDtkRealData, PoseAndSlam6dResultAgreeAsDocumented) {
   // SOURCE.md table: the two pose sources differ by <= 1.7 cm and <= 0.8 degrees.
   for (int i : {1, 2}) {
     const Scan a = read_3dtk_scan(*dir_, i, ThreeDtkPoseSource::initial_pose);
-    const Scan b = read_3dtk_scan(*dir_, i, ThreeDtkPoseSource::last_frame,
-                                  *dir_ + "/slam6d_2009_frames");
+    const Scan b =
+        read_3dtk_scan(*dir_, i, ThreeDtkPoseSource::last_frame, *dir_ + "/slam6d_2009_frames");
     EXPECT_LT((a.T_world_sensor.translation() - b.T_world_sensor.translation()).norm(), 0.017);
     EXPECT_LT(angle_between(a.T_world_sensor.linear(), b.T_world_sensor.linear()),
               0.8 * M_PI / 180);

@@ -1,10 +1,9 @@
-#include <strata/data/atomic_file.hpp>
-#include <strata/data/parse_error.hpp>
-#include <strata/data/trajectory.hpp>
-
 #include <gtest/gtest.h>
 
 #include <random>
+#include <strata/data/atomic_file.hpp>
+#include <strata/data/parse_error.hpp>
+#include <strata/data/trajectory.hpp>
 
 #include "test_support.hpp"
 

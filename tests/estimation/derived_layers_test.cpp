@@ -1,14 +1,14 @@
 // The estimation layers derived from the MLS map (registration's wall lines, MCL's candidate
 // patches) kept current from map deltas equal a full recomputation after every real scan.
 
+#include <gtest/gtest.h>
+
 #include <strata/data/threedtk_reader.hpp>
 #include <strata/estimation/mapping_pipeline.hpp>
 #include <strata/estimation/mcl.hpp>
 #include <strata/estimation/registration_map_layer.hpp>
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/traversability.hpp>
-
-#include <gtest/gtest.h>
 
 #include "test_support.hpp"
 
@@ -102,17 +102,20 @@ TEST(DerivedLayers, PipelineLayersEqualRecomputationWhenRead) {
       pipeline.add_scan(in);
       if (attach) {
         EXPECT_EQ(other.revision(), pipeline.map().revision());
-        EXPECT_TRUE(pipeline.traversability() == mapping::compute_traversability(pipeline.map(), p.traversability));
+        EXPECT_TRUE(pipeline.traversability() ==
+                    mapping::compute_traversability(pipeline.map(), p.traversability));
       }
     }
     pipeline.finish();
-    const mapping::TraversabilityMap fresh = mapping::compute_traversability(pipeline.map(), p.traversability);
+    const mapping::TraversabilityMap fresh =
+        mapping::compute_traversability(pipeline.map(), p.traversability);
     EXPECT_TRUE(pipeline.traversability() == fresh) << "attached: " << attach;
     EXPECT_EQ(pipeline.traversability().revision, pipeline.map().revision());
     ASSERT_NE(pipeline.mcl(), nullptr);
     EXPECT_EQ(pipeline.mcl()->revision(), pipeline.map().revision());
-    EXPECT_EQ(pipeline.mcl()->candidates(),
-              MonteCarloLocalization(pipeline.map(), &pipeline.traversability(), p.mcl).candidates());
+    EXPECT_EQ(
+        pipeline.mcl()->candidates(),
+        MonteCarloLocalization(pipeline.map(), &pipeline.traversability(), p.mcl).candidates());
   }
 }
 

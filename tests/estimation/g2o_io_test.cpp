@@ -112,8 +112,9 @@ TEST(G2oIo, MalformedLinesFailNamingFileAndLine) {
 
 // Graphs as published: each oddity loads with one warning naming the line and the treatment.
 TEST(G2oIo, GraphsAsPublishedLoadWithOneWarningEach) {
-  const std::string v = "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nVERTEX_SE3:QUAT 1 1 0 0 0 0 0 1\n"
-                        "VERTEX_SE3:QUAT 2 2 0 0 0 0 0 1\n";
+  const std::string v =
+      "VERTEX_SE3:QUAT 0 0 0 0 0 0 0 1\nVERTEX_SE3:QUAT 1 1 0 0 0 0 0 1\n"
+      "VERTEX_SE3:QUAT 2 2 0 0 0 0 0 1\n";
   const std::string edge01 = "EDGE_SE3:QUAT 0 1 1 0 0 0 0 0 1";
   const std::string identity = " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 1 0 0 1 0 1\n";
   auto load = [&](const std::string& text, std::vector<std::string>& warnings) {
@@ -133,7 +134,9 @@ TEST(G2oIo, GraphsAsPublishedLoadWithOneWarningEach) {
   EXPECT_TRUE(validate(g).empty());
   // Zero information: dropped.
   const std::string zero = " 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n";
-  g = load(v + edge01 + identity + "EDGE_SE3:QUAT 1 2 1 0 0 0 0 0 1" + identity + "EDGE_SE3:QUAT 0 2 2 0 0 0 0 0 1" + zero, w);
+  g = load(v + edge01 + identity + "EDGE_SE3:QUAT 1 2 1 0 0 0 0 0 1" + identity +
+               "EDGE_SE3:QUAT 0 2 2 0 0 0 0 0 1" + zero,
+           w);
   ASSERT_EQ(w.size(), 1u);
   EXPECT_NE(w[0].find("pub.g2o:6: the information matrix is zero"), std::string::npos) << w[0];
   EXPECT_EQ(g.edges.size(), 2u);
@@ -143,22 +146,27 @@ TEST(G2oIo, GraphsAsPublishedLoadWithOneWarningEach) {
   EXPECT_NE(w[0].find("pub.g2o:4: the edge has no information matrix"), std::string::npos) << w[0];
   EXPECT_TRUE(g.edges[0].information.isIdentity());
   // A self-loop: dropped. A duplicate edge: both kept.
-  g = load(v + edge01 + identity + "EDGE_SE3:QUAT 1 1 0 0 0 0 0 0 1" + identity + edge01 + identity +
-               "EDGE_SE3:QUAT 1 2 1 0 0 0 0 0 1" + identity, w);
+  g = load(v + edge01 + identity + "EDGE_SE3:QUAT 1 1 0 0 0 0 0 0 1" + identity + edge01 +
+               identity + "EDGE_SE3:QUAT 1 2 1 0 0 0 0 0 1" + identity,
+           w);
   ASSERT_EQ(w.size(), 2u);
-  EXPECT_NE(w[0].find("pub.g2o:5: the edge connects vertex 1 to itself"), std::string::npos) << w[0];
-  EXPECT_NE(w[1].find("pub.g2o:6: the edge 0-1 repeats the one on line 4"), std::string::npos) << w[1];
+  EXPECT_NE(w[0].find("pub.g2o:5: the edge connects vertex 1 to itself"), std::string::npos)
+      << w[0];
+  EXPECT_NE(w[1].find("pub.g2o:6: the edge 0-1 repeats the one on line 4"), std::string::npos)
+      << w[1];
   EXPECT_EQ(g.edges.size(), 3u);
   // A vertex without edges and two components.
-  g = load(v + "VERTEX_SE3:QUAT 3 3 0 0 0 0 0 1\nVERTEX_SE3:QUAT 4 4 0 0 0 0 0 1\n" + edge01 + identity +
-               "EDGE_SE3:QUAT 3 4 1 0 0 0 0 0 1" + identity, w);
+  g = load(v + "VERTEX_SE3:QUAT 3 3 0 0 0 0 0 1\nVERTEX_SE3:QUAT 4 4 0 0 0 0 0 1\n" + edge01 +
+               identity + "EDGE_SE3:QUAT 3 4 1 0 0 0 0 0 1" + identity,
+           w);
   ASSERT_EQ(w.size(), 2u);
   EXPECT_NE(w[0].find("1 vertices have no edges (the first: id 2)"), std::string::npos) << w[0];
   EXPECT_NE(w[1].find("2 connected components"), std::string::npos) << w[1];
   // Blocks not positive definite either: rejected, naming the line.
-  EXPECT_NE(parse_error_of(v + edge01 + " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 -1 0 0 1 0 1\n")
-                .find("bad.g2o:4: information matrix is not positive definite, and neither are its"),
-            std::string::npos);
+  EXPECT_NE(
+      parse_error_of(v + edge01 + " 1 0 0 0 0 0 1 0 0 0 0 1 0 0 0 -1 0 0 1 0 1\n")
+          .find("bad.g2o:4: information matrix is not positive definite, and neither are its"),
+      std::string::npos);
   // 2D, the same rule on (x, y) and theta.
   g = load("VERTEX_SE2 0 0 0 0\nVERTEX_SE2 1 1 0 0\nEDGE_SE2 0 1 1 0 0 1 0 3 1 0 1\n", w);
   ASSERT_EQ(w.size(), 1u);

@@ -1,20 +1,19 @@
 // The mapping pipeline (DESIGN.md 7) on simulated logs with drifting odometry, with ground truth
 // from the simulator, and on the real 3DTK scans from perturbed initial poses.
 
-#include <strata/data/scan_log.hpp>
-#include <strata/data/threedtk_reader.hpp>
-#include <strata/estimation/mapping_pipeline.hpp>
-#include <strata/sim/ground_truth.hpp>
-#include <strata/sim/simulated_robot.hpp>
-#include <strata/sim/world.hpp>
-
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <cmath>
+#include <strata/data/scan_log.hpp>
+#include <strata/data/threedtk_reader.hpp>
+#include <strata/estimation/mapping_pipeline.hpp>
 #include <strata/estimation/preprocess.hpp>
 #include <strata/estimation/register_scan_to_map.hpp>
 #include <strata/mapping/insert_scan.hpp>
+#include <strata/sim/ground_truth.hpp>
+#include <strata/sim/simulated_robot.hpp>
+#include <strata/sim/world.hpp>
 
 #include "test_support.hpp"
 
@@ -23,7 +22,9 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 
-std::string world_file(const std::string& name) { return std::string(STRATA_SOURCE_DIR) + "/data/worlds/" + name; }
+std::string world_file(const std::string& name) {
+  return std::string(STRATA_SOURCE_DIR) + "/data/worlds/" + name;
+}
 std::string pioneer() { return std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"; }
 
 struct SimulatedLog {
@@ -32,7 +33,8 @@ struct SimulatedLog {
   double base_height = 0;
 };
 
-void scan_into(sim::SimulatedRobot& robot, const data::TiltScanPattern& pattern, data::ScanLog& log) {
+void scan_into(sim::SimulatedRobot& robot, const data::TiltScanPattern& pattern,
+               data::ScanLog& log) {
   robot::RobotScan sc = robot.take_scan(pattern);
   data::add_scan(log, std::move(sc.scan.points), sc.scan.stamp, sc.T_odom_base, sc.T_base_sensor,
                  robot.true_pose_for_evaluation());
@@ -42,14 +44,16 @@ void scan_into(sim::SimulatedRobot& robot, const data::TiltScanPattern& pattern,
 // along the first leg) with the simulator's default odometry drift, scanning every 2 m. The
 // driver sees the true pose (as a person steering it would), so the robot goes where the path
 // says while its odometry drifts.
-SimulatedLog simulate(const sim::RayCaster& world, const std::vector<Eigen::Vector2d>& path, std::uint64_t seed) {
+SimulatedLog simulate(const sim::RayCaster& world, const std::vector<Eigen::Vector2d>& path,
+                      std::uint64_t seed) {
   robot::RobotModel model = robot::load_robot_model(pioneer());
   const double base_height = -model.ground_z();
   sim::SimRobotParams rp;
   rp.seed = seed;
   rp.lidar.seed = seed + 100;
   const Eigen::Vector2d d = path[1] - path[0];
-  sim::SimulatedRobot robot(world, std::move(model), path[0].x(), path[0].y(), std::atan2(d.y(), d.x()), rp);
+  sim::SimulatedRobot robot(world, std::move(model), path[0].x(), path[0].y(),
+                            std::atan2(d.y(), d.x()), rp);
   SimulatedLog s;
   s.T_world_odom = robot.T_world_odom_for_evaluation();
   s.base_height = base_height;
@@ -68,7 +72,8 @@ SimulatedLog simulate(const sim::RayCaster& world, const std::vector<Eigen::Vect
       if (left < 0.05) break;
       const Eigen::Vector2d target = here + (path[k] - here) * (std::min(left, 2.0) / left);
       // The world target in the odometry frame as it has drifted by now.
-      const Eigen::Isometry3d T_odom_world = robot.odometry() * robot.true_pose_for_evaluation().inverse();
+      const Eigen::Isometry3d T_odom_world =
+          robot.odometry() * robot.true_pose_for_evaluation().inverse();
       const Eigen::Vector3d goal = T_odom_world * Eigen::Vector3d(target.x(), target.y(), 0.0);
       const robot::FollowResult f = robot.follow_segment(goal.head<2>());
       EXPECT_EQ(f.reason, robot::StopReason::reached) << f.detail;
@@ -123,7 +128,8 @@ std::vector<Eigen::Isometry3d> odometry(const SimulatedLog& s) {
 // RMS height difference of the horizontal patches of `map` (odometry frame; the robot started
 // heading along +x at the origin, so only the height differs from the world frame) against the
 // ground truth's patch of the same cell closest in height, over the pairs within 0.15 m.
-double height_rmse(const mapping::MlsMap& map, const mapping::MlsMap& truth, double dz, std::size_t& pairs) {
+double height_rmse(const mapping::MlsMap& map, const mapping::MlsMap& truth, double dz,
+                   std::size_t& pairs) {
   double sq = 0;
   pairs = 0;
   map.for_each_cell([&](mapping::CellIndex c, mapping::PatchRange patches) {
@@ -148,17 +154,18 @@ double height_rmse(const mapping::MlsMap& map, const mapping::MlsMap& truth, dou
   return pairs ? std::sqrt(sq / static_cast<double>(pairs)) : INFINITY;
 }
 
-void expect_better_than_odometry(const std::string& world_name, const std::vector<Eigen::Vector2d>& path,
-                                 std::uint64_t seed) {
+void expect_better_than_odometry(const std::string& world_name,
+                                 const std::vector<Eigen::Vector2d>& path, std::uint64_t seed) {
   const sim::RayCaster world(sim::load_world(world_file(world_name)));
   const SimulatedLog s = simulate(world, path, seed);
   ASSERT_GE(s.log.scans.size(), 10u);
   const Run r = run(s);
   const double e_odom = ape(s, odometry(s));
   const double e_est = ape(s, r.estimated);
-  std::printf("%s: %zu scans, odometry APE %.3f m, pipeline APE %.3f m, %zu of %zu registered, %zu loops\n",
-              world_name.c_str(), s.log.scans.size(), e_odom, e_est, r.counts.registered, r.counts.scans - 1,
-              r.counts.loop_closures);
+  std::printf(
+      "%s: %zu scans, odometry APE %.3f m, pipeline APE %.3f m, %zu of %zu registered, %zu loops\n",
+      world_name.c_str(), s.log.scans.size(), e_odom, e_est, r.counts.registered,
+      r.counts.scans - 1, r.counts.loop_closures);
   EXPECT_LT(3.0 * e_est, e_odom) << "odometry " << e_odom << " m, pipeline " << e_est << " m";
   // Every loop closure agrees with the true relative pose.
   for (const PoseGraphEdge& e : r.graph.edges) {
@@ -167,11 +174,13 @@ void expect_better_than_odometry(const std::string& world_name, const std::vecto
                                     s.log.ground_truth->poses[e.to].T_world_body();
     const Eigen::Isometry3d d = truth.inverse() * e.T_from_to;
     EXPECT_LT(d.translation().norm(), 0.05) << "loop " << e.from << "-" << e.to;
-    EXPECT_LT(Eigen::AngleAxisd(d.linear()).angle(), 1.0 * kDeg) << "loop " << e.from << "-" << e.to;
+    EXPECT_LT(Eigen::AngleAxisd(d.linear()).angle(), 1.0 * kDeg)
+        << "loop " << e.from << "-" << e.to;
   }
   sim::GroundTruthParams gp;
   const Eigen::Vector3d lo = s.T_world_odom.translation();
-  gp.region = Eigen::AlignedBox2d(Eigen::Vector2d(lo.x() - 35, lo.y() - 35), Eigen::Vector2d(lo.x() + 35, lo.y() + 35));
+  gp.region = Eigen::AlignedBox2d(Eigen::Vector2d(lo.x() - 35, lo.y() - 35),
+                                  Eigen::Vector2d(lo.x() + 35, lo.y() + 35));
   const mapping::MlsMap truth = sim::ground_truth_map(world, gp);
   std::size_t pairs = 0;
   const double h = height_rmse(r.map, truth, s.T_world_odom.translation().z(), pairs);
@@ -181,12 +190,14 @@ void expect_better_than_odometry(const std::string& world_name, const std::vecto
 }
 
 TEST(MappingPipeline, IndoorLogBeatsOdometryThreefoldAndMatchesTheTruth) {
-  expect_better_than_odometry("indoor.sdf",
-                              {{0, 0}, {4.5, 0}, {4.5, 4}, {4.5, 0}, {12.5, 0}, {12.5, -4}, {12.5, 0}, {0, 0}}, 7);
+  expect_better_than_odometry(
+      "indoor.sdf",
+      {{0, 0}, {4.5, 0}, {4.5, 4}, {4.5, 0}, {12.5, 0}, {12.5, -4}, {12.5, 0}, {0, 0}}, 7);
 }
 
 TEST(MappingPipeline, CampusLogBeatsOdometryThreefoldAndMatchesTheTruth) {
-  expect_better_than_odometry("campus.sdf", {{0, 0}, {7, 0}, {7, -4}, {-7, -4}, {-7, 4}, {0, 4}, {0, 0}}, 11);
+  expect_better_than_odometry("campus.sdf",
+                              {{0, 0}, {7, 0}, {7, -4}, {-7, -4}, {-7, 4}, {0, 4}, {0, 0}}, 11);
 }
 
 }  // namespace
@@ -200,7 +211,8 @@ namespace {
 // wall (the cases that slid onto the near face by the wall's thickness).
 TEST(MappingPipeline, RegistrationAgainstTheTrueMapOfAnIndoorDrive) {
   const sim::RayCaster world(sim::load_world(world_file("indoor.sdf")));
-  const SimulatedLog s = simulate(world, {{0, 0}, {4.5, 0}, {4.5, 4}, {4.5, 0}, {12.5, 0}, {12.5, -4}, {12.5, 0}}, 7);
+  const SimulatedLog s =
+      simulate(world, {{0, 0}, {4.5, 0}, {4.5, 4}, {4.5, 0}, {12.5, 0}, {12.5, -4}, {12.5, 0}}, 7);
   mapping::MlsMap map;
   mapping::InsertParams ip;
   ip.min_range = s.log.sensor.min_range;
@@ -208,14 +220,17 @@ TEST(MappingPipeline, RegistrationAgainstTheTrueMapOfAnIndoorDrive) {
   RegistrationMapLayer layer;
   const MappingPipelineParams pp;
   for (std::size_t i = 0; i < s.log.scans.size(); ++i) {
-    const Eigen::Isometry3d T_true = s.T_world_odom.inverse() * s.log.ground_truth->poses[i].T_world_body();
+    const Eigen::Isometry3d T_true =
+        s.T_world_odom.inverse() * s.log.ground_truth->poses[i].T_world_body();
     const Eigen::Isometry3d T_bs = s.log.T_base_sensor(i);
     if (i > 0) {
       Eigen::Isometry3d init = T_true;
       init.translation() += Eigen::Vector3d(0.08, -0.05, 0.0);
-      init.linear() = Eigen::AngleAxisd(2 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() * init.linear();
+      init.linear() =
+          Eigen::AngleAxisd(2 * kDeg, Eigen::Vector3d::UnitZ()).toRotationMatrix() * init.linear();
       const FilteredCloud pre = preprocess(s.log.scans[i].points, pp.preprocess);
-      const RegistrationResult r = register_scan_to_map(pre.points, map, layer, init * T_bs, pp.registration);
+      const RegistrationResult r =
+          register_scan_to_map(pre.points, map, layer, init * T_bs, pp.registration);
       EXPECT_TRUE(r.ok()) << "scan " << i << ": " << r.reason;
       const Eigen::Isometry3d d = (r.T_target_source * T_bs.inverse()).inverse() * T_true;
       EXPECT_LT(d.translation().norm(), 0.03) << "scan " << i;

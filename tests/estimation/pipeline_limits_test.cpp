@@ -1,12 +1,11 @@
 // The mapping pipeline's limits: a non-finite pose, or a sensor position the map cannot hold, is
 // one line of std::invalid_argument and leaves the pipeline as it was.
 
-#include <strata/estimation/mapping_pipeline.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <strata/estimation/mapping_pipeline.hpp>
 #include <string>
 
 namespace strata::estimation {

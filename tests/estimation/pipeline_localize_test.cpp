@@ -3,14 +3,13 @@
 // its odometry is 0.16 m and 2 degrees off; the map and the pose graph stay as they were. And
 // tilt_from_odometry: a scan goes in with the roll and pitch odometry measured against gravity.
 
+#include <gtest/gtest.h>
+
+#include <cmath>
 #include <strata/estimation/mapping_pipeline.hpp>
 #include <strata/robot/scan_pattern.hpp>
 #include <strata/sim/lidar.hpp>
 #include <strata/sim/world.hpp>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
 
 namespace strata::estimation {
 namespace {
@@ -205,7 +204,8 @@ TEST(PipelineTilt, PlanarOdometryOnATiltedBaseIsReported) {
                                                     static_cast<std::uint64_t>(k + 1)));
       ASSERT_EQ(r.verdict, ScanVerdict::registered) << r.reason;
       if (measured) {
-        EXPECT_LT(r.tilt_disagreement, 1.5 * kDeg);  // registration's own error; the warning needs 3
+        EXPECT_LT(r.tilt_disagreement,
+                  1.5 * kDeg);  // registration's own error; the warning needs 3
       } else if (k == 1) {
         EXPECT_NEAR(r.tilt_disagreement, 6.0 * kDeg, 1.5 * kDeg);
         EXPECT_FALSE(r.warning.empty());

@@ -135,25 +135,26 @@ TEST_P(ThreeDtkRegistration, MatchesSlam6dFrames) {
   r.T_target_source = Eigen::Isometry3d::Identity();
   for (int i = 1; i <= c.index; ++i) {
     const data::Scan guess = data::read_3dtk_scan(*dir, i);
-    const Eigen::Isometry3d T_init = c.from_identity ? r.T_target_source
-                                                     : s0.T_world_sensor.inverse() * guess.T_world_sensor;
+    const Eigen::Isometry3d T_init =
+        c.from_identity ? r.T_target_source : s0.T_world_sensor.inverse() * guess.T_world_sensor;
     const auto source = prepared(guess.points, 0.03, lo, hi);
     r = register_scans(source, target, T_init, params);
     ASSERT_TRUE(r.ok()) << "scan " << i << ": " << to_string(r.failure) << ": " << r.reason;
-    for (const auto& p : source) target.push_back((r.T_target_source * p.cast<double>()).cast<float>());
+    for (const auto& p : source)
+      target.push_back((r.T_target_source * p.cast<double>()).cast<float>());
   }
   const data::Scan si = data::read_3dtk_scan(*dir, c.index, ThreeDtkPoseSource::last_frame, frames);
   expect_within(r, s0.T_world_sensor.inverse() * si.T_world_sensor, 0.03, 1.0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Scans, ThreeDtkRegistration,
-    ::testing::Values(ThreeDtkCase{1, false}, ThreeDtkCase{1, true}, ThreeDtkCase{2, false},
-                      ThreeDtkCase{2, true}),
-    [](const ::testing::TestParamInfo<ThreeDtkCase>& param_info) {
-      const ThreeDtkCase& c = param_info.param;
-      return "scan" + std::to_string(c.index) + (c.from_identity ? "_from_identity" : "_from_pose");
-    });
+INSTANTIATE_TEST_SUITE_P(Scans, ThreeDtkRegistration,
+                         ::testing::Values(ThreeDtkCase{1, false}, ThreeDtkCase{1, true},
+                                           ThreeDtkCase{2, false}, ThreeDtkCase{2, true}),
+                         [](const ::testing::TestParamInfo<ThreeDtkCase>& param_info) {
+                           const ThreeDtkCase& c = param_info.param;
+                           return "scan" + std::to_string(c.index) +
+                                  (c.from_identity ? "_from_identity" : "_from_pose");
+                         });
 
 }  // namespace
 }  // namespace strata::estimation

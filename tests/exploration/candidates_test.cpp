@@ -1,10 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <set>
 #include <strata/exploration/candidates.hpp>
 #include <strata/exploration/scan_rays.hpp>
 #include <strata/mapping/raycast.hpp>
-
-#include <set>
 
 #include "exploration/exploration_fixtures.hpp"
 #include "mapping/terrain.hpp"
@@ -18,7 +17,8 @@ struct Generated {
   CandidateSet set;
 };
 
-Generated generate(const test::ScannedWorld& w, const Eigen::Isometry3d& robot, const CandidateParams& p = {}) {
+Generated generate(const test::ScannedWorld& w, const Eigen::Isometry3d& robot,
+                   const CandidateParams& p = {}) {
   Generated g;
   g.clusters = cluster_frontiers(w.map, w.layer);
   g.costs = compute_travel_costs(w.map, w.traversability,
@@ -55,19 +55,22 @@ TEST(Candidates, LieOnReachableTraversablePatchesWithLineOfSightAndSeeUnseenArea
     const auto& members = g.clusters.clusters[c.cluster].patches;
     EXPECT_NE(std::find(members.begin(), members.end(), c.frontier), members.end());
     const Eigen::Vector2d fxy = w.map.cell_center(c.frontier.cell);
-    const Eigen::Vector3d target(fxy.x(), fxy.y(), w.map.patches(c.frontier.cell)[c.frontier.index].mean + 0.02);
+    const Eigen::Vector3d target(fxy.x(), fxy.y(),
+                                 w.map.patches(c.frontier.cell)[c.frontier.index].mean + 0.02);
     mapping::RaycastParams rp;
     rp.max_range = (target - c.sensor).norm();
     const Eigen::Vector3d v = target - c.sensor;
     const mapping::RaycastResult r = mapping::raycast(w.map, c.sensor, v, rp);
-    const bool free = !r.hit || r.hit->cell == c.frontier.cell || r.hit->distance >= rp.max_range - 0.05;
+    const bool free =
+        !r.hit || r.hit->cell == c.frontier.cell || r.hit->distance >= rp.max_range - 0.05;
     // Lines between cell centres at exactly 45 degrees pass through cell corners, where
     // raycast() may take either neighbour (its documentation); the grid's walk decides there.
     const bool corner = std::abs(std::abs(v.x()) - std::abs(v.y())) < 1e-9;
     EXPECT_TRUE(free || corner) << "candidate " << c.sensor.transpose();
     if (!free && corner) {
       const auto gr = mapping::RaycastGrid(w.map).cast(c.sensor, v, rp.max_range);
-      EXPECT_TRUE(!gr.hit || gr.hit->cell == c.frontier.cell || gr.hit->distance >= rp.max_range - 0.05);
+      EXPECT_TRUE(!gr.hit || gr.hit->cell == c.frontier.cell ||
+                  gr.hit->distance >= rp.max_range - 0.05);
       ++corners;
     }
     near_door = near_door || (c.sensor.head<2>() - Eigen::Vector2d(3.1, 0.0)).norm() < 1.5;
@@ -76,11 +79,13 @@ TEST(Candidates, LieOnReachableTraversablePatchesWithLineOfSightAndSeeUnseenArea
   EXPECT_LT(corners, cands.size() / 10 + 1);
   // Merged per cell and level: no patch twice, and deterministic order.
   std::set<std::tuple<int, int, int>> seen;
-  for (const Candidate& c : cands) EXPECT_TRUE(seen.insert({c.patch.cell.x, c.patch.cell.y, c.patch.index}).second);
+  for (const Candidate& c : cands)
+    EXPECT_TRUE(seen.insert({c.patch.cell.x, c.patch.cell.y, c.patch.index}).second);
   const Generated again = generate(w, test::on_floor(0.5, 0.2));
   ASSERT_EQ(again.set.candidates.size(), cands.size());
   EXPECT_EQ(again.set.candidates.front().patch, cands.front().patch);
-  EXPECT_EQ(g.set.stats.merged, cands.size() + g.set.stats.no_line_of_sight + g.set.stats.too_little_unseen);
+  EXPECT_EQ(g.set.stats.merged,
+            cands.size() + g.set.stats.no_line_of_sight + g.set.stats.too_little_unseen);
   EXPECT_EQ(g.set.stats.beams, g.set.stats.sources * 16u * 5u);
   std::size_t every_other = 0;  // frontier_stride 2: patches 0, 2, 4, ... of each cluster
   for (const auto& cl : g.clusters.clusters) every_other += (cl.patches.size() + 1) / 2;
@@ -165,7 +170,8 @@ TEST(Candidates, UnseenAreaThresholdAndStrideThinThem) {
   strict.unseen_azimuths = 8;
   const Generated none = generate(w, test::on_floor(0.5, 0.2), strict);
   EXPECT_TRUE(none.set.candidates.empty());
-  EXPECT_EQ(none.set.stats.too_little_unseen, none.set.stats.merged - none.set.stats.no_line_of_sight);
+  EXPECT_EQ(none.set.stats.too_little_unseen,
+            none.set.stats.merged - none.set.stats.no_line_of_sight);
   CandidateParams sparse;
   sparse.frontier_stride = 4;
   const Generated fewer = generate(w, test::on_floor(0.5, 0.2), sparse);
@@ -215,7 +221,8 @@ TEST(Candidates, AFrontierBelowTheGroundBesideItIsSeenFromThatGround) {
 
 TEST(Candidates, SamplingIsUniformWithoutReplacementAndSeeded) {
   EXPECT_EQ(sample_candidates(5, 50, 1), (std::vector<std::size_t>{0, 1, 2, 3, 4}));
-  const auto a = sample_candidates(200, 50, 7), b = sample_candidates(200, 50, 7), c = sample_candidates(200, 50, 8);
+  const auto a = sample_candidates(200, 50, 7), b = sample_candidates(200, 50, 7),
+             c = sample_candidates(200, 50, 8);
   EXPECT_EQ(a, b);
   EXPECT_NE(a, c);
   ASSERT_EQ(a.size(), 50u);

@@ -2,6 +2,7 @@
 // Fixtures of the exploration tests: the shipped robot, small simulated worlds scanned into maps
 // with every derived layer, and analytic maps.
 
+#include <Eigen/Geometry>
 #include <strata/exploration/exploration_layer.hpp>
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/traversability.hpp>
@@ -9,8 +10,6 @@
 #include <strata/robot/scan_pattern.hpp>
 #include <strata/sim/lidar.hpp>
 #include <strata/sim/world.hpp>
-
-#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -53,14 +52,16 @@ struct ScannedWorld {
   ScannedWorld(const std::string& models, const std::vector<Eigen::Isometry3d>& poses,
                const std::string& name) {
     const auto dir = strata::test::temp_dir(name);
-    const sim::RayCaster caster(sim::load_world(strata::test::write_world(dir, name + ".sdf", models)));
+    const sim::RayCaster caster(
+        sim::load_world(strata::test::write_world(dir, name + ".sdf", models)));
     const auto lines = robot::scan_lines(robot::scan_pattern_for(pioneer().laser()), pioneer());
     traversability = mapping::compute_traversability(map);
     std::uint64_t seed = 1;
     for (const Eigen::Isometry3d& T : poses) {
       sim::LidarParams lp;
       lp.seed = seed++;
-      const mapping::InsertStats st = mapping::insert_scan(map, sim::simulate_scan(caster, pioneer(), lines, T, lp));
+      const mapping::InsertStats st =
+          mapping::insert_scan(map, sim::simulate_scan(caster, pioneer(), lines, T, lp));
       layer.update(map, st.delta);
       mapping::update_traversability(traversability, map, st.delta);
     }
@@ -69,17 +70,18 @@ struct ScannedWorld {
 
 /// The room with a door scanned from four places inside.
 inline const ScannedWorld& room_with_door() {
-  static const ScannedWorld w(room_with_door_models(),
-                              {on_floor(-1.5, 0.0), on_floor(0.0, 1.0), on_floor(1.5, -0.8), on_floor(0.5, 0.2)},
-                              "door_room");
+  static const ScannedWorld w(
+      room_with_door_models(),
+      {on_floor(-1.5, 0.0), on_floor(0.0, 1.0), on_floor(1.5, -0.8), on_floor(0.5, 0.2)},
+      "door_room");
   return w;
 }
 
 /// The closed room of the simulator tests (with a ceiling) scanned from six places.
 inline const ScannedWorld& closed_room() {
   static const ScannedWorld w(strata::test::box_room_models(),
-                              {on_floor(-1.8, 0.0), on_floor(0.0, 1.0), on_floor(1.8, -0.8), on_floor(0.5, -1.0),
-                               on_floor(-1.0, -1.0), on_floor(1.5, 1.0)},
+                              {on_floor(-1.8, 0.0), on_floor(0.0, 1.0), on_floor(1.8, -0.8),
+                               on_floor(0.5, -1.0), on_floor(-1.0, -1.0), on_floor(1.5, 1.0)},
                               "closed_room");
   return w;
 }

@@ -34,7 +34,7 @@ TEST(FrontierClusters, BorderRingAndARingAroundAHoleAreTwoClusters) {
   EXPECT_EQ(all.dropped_clusters, 0u);
   EXPECT_NEAR(all.clusters[1].centroid.x(), 1.05, 1e-9);  // centred on the hole's cell centre
   EXPECT_NEAR(all.clusters[1].centroid.y(), 0.55, 1e-9);
-  EXPECT_NEAR(all.clusters[0].centroid.x(), 1.0, 1e-9);   // the ring's centre
+  EXPECT_NEAR(all.clusters[0].centroid.x(), 1.0, 1e-9);  // the ring's centre
 
   // A minimum of 9 patches drops the ring around the hole.
   FrontierParams p;
@@ -65,7 +65,8 @@ TEST(FrontierClusters, LevelsOfMultiLevelTerrainAreNotJoined) {
 
 TEST(FrontierClusters, NoFrontierNoCluster) {
   // Every patch unexplored (a single row has no patch with 8 neighbours): no frontier at all.
-  const MlsMap map = terrain(0, 10, 0, 1, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
+  const MlsMap map =
+      terrain(0, 10, 0, 1, [](int, int) { return std::vector<Patch>{surface_patch(0)}; });
   const FrontierClusters c = cluster_frontiers(map, layer_for(map));
   EXPECT_TRUE(c.clusters.empty());
   EXPECT_EQ(c.dropped_clusters, 0u);

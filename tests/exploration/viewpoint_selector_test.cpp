@@ -1,8 +1,7 @@
 #include <gtest/gtest.h>
 
-#include <strata/exploration/viewpoint_selector.hpp>
-
 #include <algorithm>
+#include <strata/exploration/viewpoint_selector.hpp>
 
 #include "exploration/exploration_fixtures.hpp"
 
@@ -17,7 +16,8 @@ ExplorationParams quick(Strategy s = Strategy::paper, double alpha = 0.55) {
   return p;
 }
 
-Decision decide(const test::ScannedWorld& w, const ExplorationParams& p, const Eigen::Isometry3d& robot) {
+Decision decide(const test::ScannedWorld& w, const ExplorationParams& p,
+                const Eigen::Isometry3d& robot) {
   ViewpointSelector selector(test::pioneer(), p);
   return selector.decide(w.map, w.layer, w.traversability, robot, 3);
 }
@@ -36,9 +36,11 @@ TEST(ViewpointSelector, ChoosesAReachableCandidateAndItsPath) {
   EXPECT_EQ(d.path.back(), best->patch);
   for (std::size_t i = 1; i < d.path.size(); ++i) {  // a walk from neighbour to neighbour
     const auto nb = mapping::neighbours8(w.map, d.path[i - 1]);
-    EXPECT_NE(std::find(nb.begin(), nb.end(), std::optional<mapping::PatchRef>(d.path[i])), nb.end());
+    EXPECT_NE(std::find(nb.begin(), nb.end(), std::optional<mapping::PatchRef>(d.path[i])),
+              nb.end());
   }
-  const Eigen::Vector3d contact = d.T_world_goal * Eigen::Vector3d(0, 0, test::pioneer().ground_z());
+  const Eigen::Vector3d contact =
+      d.T_world_goal * Eigen::Vector3d(0, 0, test::pioneer().ground_z());
   EXPECT_NEAR(contact.z(), w.map.patches(best->patch.cell)[best->patch.index].mean, 1e-6);
   EXPECT_GT(d.evaluated[*d.chosen].gain, 0.0);
   EXPECT_GE(d.seconds.total, d.seconds.gain);

@@ -1,18 +1,17 @@
 // Revisions and deltas (DESIGN.md 2): every change raises the revision and says what it did, and a
 // layer updated from deltas equals a full recomputation.
 
-#include <strata/data/analytic_scene.hpp>
-#include <strata/data/threedtk_reader.hpp>
-#include <strata/data/tilt_scan_pattern.hpp>
-#include <strata/mapping/insert_scan.hpp>
-#include <strata/mapping/cell_region.hpp>
-#include <strata/mapping/map_delta.hpp>
-#include <strata/mapping/traversability.hpp>
-
 #include <gtest/gtest.h>
 
 #include <map>
 #include <set>
+#include <strata/data/analytic_scene.hpp>
+#include <strata/data/threedtk_reader.hpp>
+#include <strata/data/tilt_scan_pattern.hpp>
+#include <strata/mapping/cell_region.hpp>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/map_delta.hpp>
+#include <strata/mapping/traversability.hpp>
 
 #include "scenes.hpp"
 #include "test_support.hpp"
@@ -45,7 +44,8 @@ std::map<std::pair<int, int>, std::vector<int>> mapping_of(const MapDelta& d) {
 TEST(MapDelta, InsertionRaisesTheRevisionOnceAndNamesEveryTouchedCell) {
   MlsMap map;
   const std::uint64_t r0 = map.revision();
-  const InsertStats st = insert_scan(map, scan_from_world(flat(0.0f, 1.0f, 0.0f, 0.5f, 0.0f), {0, 0, 1}));
+  const InsertStats st =
+      insert_scan(map, scan_from_world(flat(0.0f, 1.0f, 0.0f, 0.5f, 0.0f), {0, 0, 1}));
   EXPECT_EQ(st.delta.base_revision, r0);
   EXPECT_EQ(st.delta.revision, r0 + 1);
   EXPECT_EQ(map.revision(), r0 + 1);
@@ -63,12 +63,14 @@ TEST(MapDelta, InsertionRaisesTheRevisionOnceAndNamesEveryTouchedCell) {
 TEST(MapDelta, OldPatchesMapToWhatTheyBecame) {
   MlsMap map;
   // Cell (0, 0): floor at 0 and a shelf at 0.5; cell (1, 0): floor only.
-  std::vector<Eigen::Vector3f> pts{{0.05f, 0.05f, 0.0f}, {0.05f, 0.05f, 0.5f}, {0.15f, 0.05f, 0.0f}};
+  std::vector<Eigen::Vector3f> pts{
+      {0.05f, 0.05f, 0.0f}, {0.05f, 0.05f, 0.5f}, {0.15f, 0.05f, 0.0f}};
   insert_scan(map, scan_from_world(pts, {0, 0, 1}));
   ASSERT_EQ(map.patches({0, 0}).size(), 2);
   // A box front between them joins them into one vertical patch; the floor of (1, 0) only gets a
   // Kalman update; (2, 0) is new.
-  std::vector<Eigen::Vector3f> more{{0.05f, 0.05f, 0.2f}, {0.15f, 0.05f, 0.001f}, {0.25f, 0.05f, 0.0f}};
+  std::vector<Eigen::Vector3f> more{
+      {0.05f, 0.05f, 0.2f}, {0.15f, 0.05f, 0.001f}, {0.25f, 0.05f, 0.0f}};
   const InsertStats st = insert_scan(map, scan_from_world(more, {0, 0, 1}));
   ASSERT_EQ(map.patches({0, 0}).size(), 1);
   const auto m = mapping_of(st.delta);
@@ -82,7 +84,8 @@ TEST(MapDelta, EditsClearAndReplaceCellsAsOneChange) {
   const Patch two[2] = {flat_patch(0.0f), flat_patch(2.0f)};
   map.set_patches({3, 4}, two, 2);
   const std::uint64_t r = map.revision();
-  const MapDelta d = apply_edits(map, {{{3, 4}, {flat_patch(2.02f)}}, {{5, 5}, {}}, {{6, 6}, {flat_patch(1.0f)}}});
+  const MapDelta d =
+      apply_edits(map, {{{3, 4}, {flat_patch(2.02f)}}, {{5, 5}, {}}, {{6, 6}, {flat_patch(1.0f)}}});
   EXPECT_EQ(d.base_revision, r);
   EXPECT_EQ(d.revision, r + 1);
   EXPECT_EQ(map.patches({3, 4}).size(), 1);
@@ -100,7 +103,8 @@ TEST(MapDelta, ComposedDeltasMapThroughBothChanges) {
   const MlsMap before = map;
   std::vector<Eigen::Vector3f> b = wall_x(0.25f, 0.0f, 0.6f, 0.0f, 0.5f);  // joins them in one row
   const InsertStats s1 = insert_scan(map, scan_from_world(b, {0, 0, 2}));
-  const InsertStats s2 = insert_scan(map, scan_from_world(flat(0.4f, 1.0f, 0.0f, 0.6f, 0.0f), {0, 0, 2}));
+  const InsertStats s2 =
+      insert_scan(map, scan_from_world(flat(0.4f, 1.0f, 0.0f, 0.6f, 0.0f), {0, 0, 2}));
   const MapDelta c = compose(s1.delta, s2.delta);
   EXPECT_EQ(c.base_revision, s1.delta.base_revision);
   EXPECT_EQ(c.revision, s2.delta.revision);
@@ -109,7 +113,8 @@ TEST(MapDelta, ComposedDeltasMapThroughBothChanges) {
   MapDelta direct;
   for (const CellIndex cell : c.cells) {
     const PatchRange o = before.patches(cell), n = map.patches(cell);
-    direct.add_cell(cell, o.begin(), o.size(), n.begin(), n.size(), static_cast<float>(map.params().gap));
+    direct.add_cell(cell, o.begin(), o.size(), n.begin(), n.size(),
+                    static_cast<float>(map.params().gap));
   }
   EXPECT_EQ(mapping_of(c), mapping_of(direct));
   EXPECT_GT(c.size(), s1.delta.size());
@@ -120,7 +125,8 @@ TEST(MapDelta, ComposedDeltasMapThroughBothChanges) {
 TEST(MapDelta, ReplacingTheMapIsAFullChangePastBothRevisions) {
   MlsMap map, rebuilt;
   insert_scan(map, scan_from_world(flat(0.0f, 1.0f, 0.0f, 1.0f, 0.0f), {0, 0, 1}));
-  for (int k = 0; k < 3; ++k) insert_scan(rebuilt, scan_from_world(flat(0.0f, 1.0f, 0.0f, 1.0f, 0.1f), {0, 0, 1}));
+  for (int k = 0; k < 3; ++k)
+    insert_scan(rebuilt, scan_from_world(flat(0.0f, 1.0f, 0.0f, 1.0f, 0.1f), {0, 0, 1}));
   const std::uint64_t r = std::max(map.revision(), rebuilt.revision());
   const MapDelta d = replace_map(map, rebuilt);
   EXPECT_TRUE(d.full);
@@ -134,7 +140,8 @@ TEST(MapDelta, ReplacingTheMapIsAFullChangePastBothRevisions) {
 
 // The traversability layer kept current from the deltas of a sequence of scans equals a full
 // recomputation after every scan; a delta that skips a change makes it recompute.
-void expect_layer_follows(MlsMap& map, const std::vector<data::Scan>& scans, const InsertParams& ip) {
+void expect_layer_follows(MlsMap& map, const std::vector<data::Scan>& scans,
+                          const InsertParams& ip) {
   TraversabilityMap layer = compute_traversability(map);
   MapDelta skipped;
   for (std::size_t k = 0; k < scans.size(); ++k) {
@@ -157,7 +164,8 @@ TEST(MapDelta, TraversabilityFromDeltasOfSimulatedScansEqualsRecomputation) {
   for (int k = 0; k < 4; ++k) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.translation() = Eigen::Vector3d(-2.0 + 1.2 * k, -0.5 + 0.4 * k, 0.6);
-    scans.push_back(data::simulate_scan(room, pose, dirs, 30.0, 0.01, 10 + static_cast<unsigned>(k)));
+    scans.push_back(
+        data::simulate_scan(room, pose, dirs, 30.0, 0.01, 10 + static_cast<unsigned>(k)));
   }
   MlsMap map;
   expect_layer_follows(map, scans, {});

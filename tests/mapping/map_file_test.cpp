@@ -1,13 +1,12 @@
+#include <gtest/gtest.h>
+
+#include <cstring>
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/atomic_file.hpp>
 #include <strata/data/parse_error.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/map_file.hpp>
-
-#include <gtest/gtest.h>
-
-#include <cstring>
 
 #include "test_support.hpp"
 
@@ -68,8 +67,8 @@ TEST_F(MapFile, EmptyMapRoundTrips) {
 
 TEST_F(MapFile, TruncatedFilesFailWithAClearMessage) {
   const std::string bytes = data::read_file(path_);
-  for (std::size_t keep : {std::size_t{0}, std::size_t{10}, std::size_t{64}, bytes.size() / 2,
-                           bytes.size() - 1}) {
+  for (std::size_t keep :
+       {std::size_t{0}, std::size_t{10}, std::size_t{64}, bytes.size() / 2, bytes.size() - 1}) {
     const std::string m = load_error(bytes.substr(0, keep));
     EXPECT_TRUE(m.find("truncated") != std::string::npos) << m;
   }

@@ -1,7 +1,7 @@
+#include <gtest/gtest.h>
+
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/neighbours.hpp>
-
-#include <gtest/gtest.h>
 
 #include "mapping/scenes.hpp"
 

@@ -1,13 +1,12 @@
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/raycast.hpp>
 #include <strata/mapping/raycast_grid.hpp>
-
-#include <gtest/gtest.h>
-
-#include <random>
-#include <set>
 
 #include "mapping/scenes.hpp"
 

@@ -1,10 +1,9 @@
-#include <strata/mapping/insert_scan.hpp>
-#include <strata/mapping/raycast.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/raycast.hpp>
 
 #include "mapping/scenes.hpp"
 
@@ -56,7 +55,8 @@ TEST(Raycast, CountsTheUnknownCellsCrossed) {
   const RaycastResult walked = raycast(map, {0.05, 0.05, 1.0}, {1, 0, 0}, p, &cells);
   EXPECT_EQ(walked.unknown_cells, 31u);
   ASSERT_EQ(cells.size(), 31u);
-  for (int i = 0; i < 31; ++i) EXPECT_EQ(cells[static_cast<std::size_t>(i)], (CellIndex{20 + i, 0}));
+  for (int i = 0; i < 31; ++i)
+    EXPECT_EQ(cells[static_cast<std::size_t>(i)], (CellIndex{20 + i, 0}));
   // Going the other way every cell is unknown but the start cell.
   const RaycastResult back = raycast(map, {0.05, 0.05, 1.0}, {-1, 0, 0}, p);
   EXPECT_EQ(back.unknown_cells, 50u);
@@ -132,8 +132,9 @@ TEST(Raycast, HitsATableTopFromBelowAtItsUnderside) {
 }
 
 TEST(Raycast, AgreesWithAFineMarchOnRandomRays) {
-  std::vector<Eigen::Vector3f> pts = test::surface(-3.0f, 3.0f, -3.0f, 3.0f, 0.05f,
-                                                   [](float x, float y) { return 0.3f * std::sin(x) * std::cos(y); });
+  std::vector<Eigen::Vector3f> pts =
+      test::surface(-3.0f, 3.0f, -3.0f, 3.0f, 0.05f,
+                    [](float x, float y) { return 0.3f * std::sin(x) * std::cos(y); });
   test::append(pts, test::wall_x(1.55f, -3.0f, 3.0f, -0.5f, 1.5f));
   test::append(pts, test::flat(-2.0f, 0.0f, -1.0f, 1.0f, 1.4f));
   const MlsMap map = map_of(pts);

@@ -1,11 +1,10 @@
 #pragma once
 // Analytic point sets for the mapping tests: every figure they produce is known exactly.
 
-#include <strata/data/scan.hpp>
-
 #include <Eigen/Core>
 #include <cmath>
 #include <functional>
+#include <strata/data/scan.hpp>
 #include <vector>
 
 namespace strata::mapping::test {

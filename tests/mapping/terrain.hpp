@@ -1,9 +1,8 @@
 #pragma once
 // Analytic MLS maps built patch by patch: the terrains of the traversability and planning tests.
 
-#include <strata/mapping/mls_map.hpp>
-
 #include <functional>
+#include <strata/mapping/mls_map.hpp>
 #include <vector>
 
 namespace strata::mapping::test {

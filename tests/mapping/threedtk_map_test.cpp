@@ -1,13 +1,12 @@
 // The MLS map of the real 3DTK scans (skipped where ../shared/data is absent).
 
-#include <strata/data/threedtk_reader.hpp>
-#include <strata/mapping/insert_scan.hpp>
-#include <strata/mapping/map_stats.hpp>
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <strata/data/threedtk_reader.hpp>
+#include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/map_stats.hpp>
 
 #include "test_support.hpp"
 

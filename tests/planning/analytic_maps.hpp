@@ -1,14 +1,13 @@
 #pragma once
 // The analytic terrains of the planning unit tests and their known optima.
 
-#include <strata/planning/dijkstra.hpp>
-#include <strata/planning/locate.hpp>
-#include <strata/planning/mls_planner.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <strata/planning/dijkstra.hpp>
+#include <strata/planning/locate.hpp>
+#include <strata/planning/mls_planner.hpp>
 
 #include "mapping/terrain.hpp"
 
@@ -38,7 +37,8 @@ struct Scene {
   PatchGraph graph;
 
   explicit Scene(mapping::MlsMap m)
-      : map(std::move(m)), layer(mapping::compute_traversability(map)),
+      : map(std::move(m)),
+        layer(mapping::compute_traversability(map)),
         graph(build_patch_graph(map, layer)) {}
 
   std::uint32_t node(const Eigen::Vector3d& p) const {
@@ -57,7 +57,8 @@ struct Scene {
 /// on a traversable patch, and the cost is within 10 % of the Dijkstra optimum between the ends
 /// (any-angle paths may cost up to 8 % less than 8-connected ones).
 inline void expect_valid_and_near_optimal(const Scene& s, MlsPlanner& planner, const PlanResult& r,
-                                          const Eigen::Vector3d& start, const Eigen::Vector3d& goal) {
+                                          const Eigen::Vector3d& start,
+                                          const Eigen::Vector3d& goal) {
   ASSERT_EQ(r.status, PlanStatus::exact) << to_string(r.status) << ": " << r.message;
   ASSERT_GE(r.waypoints.size(), 2u);
   EXPECT_TRUE(planner.check_path(r.waypoints).valid) << planner.check_path(r.waypoints).reason;

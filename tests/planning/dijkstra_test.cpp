@@ -32,13 +32,16 @@ TEST(Dijkstra, RampWithinTheLimitCostsItsSlopeAndPenalty) {
   }));
   EXPECT_NEAR(s.t(30, 15), 0.6f, 1e-5f);
   const double step = kRes / std::cos(10.0 * M_PI / 180.0) + (1.0 / 0.6 - 1.0);
-  const double z0 = mapping::test::ramp_height(10, -100, 10.0), z1 = mapping::test::ramp_height(50, -100, 10.0);
+  const double z0 = mapping::test::ramp_height(10, -100, 10.0),
+               z1 = mapping::test::ramp_height(50, -100, 10.0);
   EXPECT_NEAR(s.dijkstra_cost(at(10, 15, z0), at(50, 15, z1)), 40 * step, 1e-3);
 }
 
 TEST(Dijkstra, RampBeyondTheLimitLeavesTheTopUnreachable) {
   const Scene s(terrain(0, 80, 0, 30, [](int x, int) {
-    const float z = x < 20 ? 0.0f : (x < 40 ? mapping::test::ramp_height(x, 20, 30.0) : mapping::test::ramp_height(40, 20, 30.0));
+    const float z = x < 20 ? 0.0f
+                           : (x < 40 ? mapping::test::ramp_height(x, 20, 30.0)
+                                     : mapping::test::ramp_height(40, 20, 30.0));
     return std::vector<mapping::Patch>{surface_patch(z)};
   }));
   const double top = mapping::test::ramp_height(40, 20, 30.0);

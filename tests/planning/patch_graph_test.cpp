@@ -1,14 +1,14 @@
 // The patch graph as a layer of the map (DESIGN.md 2): updated from deltas it equals a graph built
 // from scratch, after real scans, merges, cleared cells and new tiles alike.
 
+#include <gtest/gtest.h>
+
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/traversability.hpp>
 #include <strata/planning/patch_graph.hpp>
-
-#include <gtest/gtest.h>
 
 #include "planning/analytic_maps.hpp"
 
@@ -53,7 +53,8 @@ TEST(PatchGraph, UpdatedFromTheDeltasOfRealScansItEqualsAFullBuild) {
   std::size_t renumbered = 0, recomputed = 0;
   for (int k = 0; k < 4; ++k) {
     pose.translation() = Eigen::Vector3d(-1.0 + 1.2 * k, -1.0 + 0.6 * k, 0.6);
-    const mapping::InsertStats st = mapping::insert_scan(map, data::simulate_scan(room, pose, dirs, 30.0, 0.01, 2 + k));
+    const mapping::InsertStats st =
+        mapping::insert_scan(map, data::simulate_scan(room, pose, dirs, 30.0, 0.01, 2 + k));
     mapping::update_traversability(layer, map, st.delta);
     const GraphUpdate u = update_patch_graph(graph, map, layer, st.delta);
     EXPECT_FALSE(u.full);
@@ -73,7 +74,8 @@ TEST(PatchGraph, MergesClearedCellsAndNewTilesLeaveNoDanglingEdges) {
   // A floor with a shelf level in a band of cells; then edits that merge the two levels, clear a
   // block of cells, fill a new tile far away and grow a tile past its spare ids.
   mapping::MlsMap map = terrain(0, 64, 0, 64, [](int x, int) {
-    if (x >= 20 && x < 26) return std::vector<mapping::Patch>{surface_patch(0.0f), surface_patch(0.9f)};
+    if (x >= 20 && x < 26)
+      return std::vector<mapping::Patch>{surface_patch(0.0f), surface_patch(0.9f)};
     return std::vector<mapping::Patch>{surface_patch(0.0f)};
   });
   mapping::TraversabilityMap layer = mapping::compute_traversability(map);
@@ -101,16 +103,19 @@ TEST(PatchGraph, MergesClearedCellsAndNewTilesLeaveNoDanglingEdges) {
   apply(fresh);
   // Three levels in many cells of one tile: more patches than its block has spare ids.
   for (int y = 32; y < 64; ++y) {
-    for (int x = 32; x < 48; ++x) crowd.push_back({{x, y}, {surface_patch(0.0f), surface_patch(1.0f), surface_patch(2.0f)}});
+    for (int x = 32; x < 48; ++x)
+      crowd.push_back({{x, y}, {surface_patch(0.0f), surface_patch(1.0f), surface_patch(2.0f)}});
   }
   apply(crowd);
 }
 
 TEST(PatchGraph, AMissedRevisionOrAFullDeltaRebuildsIt) {
-  mapping::MlsMap map = terrain(0, 40, 0, 40, [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; });
+  mapping::MlsMap map = terrain(
+      0, 40, 0, 40, [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; });
   mapping::TraversabilityMap layer = mapping::compute_traversability(map);
   PatchGraph graph = build_patch_graph(map, layer);
-  mapping::apply_edits(map, {{{10, 10}, {wall_patch(0.0f, 1.0f)}}});  // a change the graph never sees
+  mapping::apply_edits(map,
+                       {{{10, 10}, {wall_patch(0.0f, 1.0f)}}});  // a change the graph never sees
   const mapping::MapDelta d = mapping::apply_edits(map, {{{30, 30}, {wall_patch(0.0f, 1.0f)}}});
   layer = mapping::compute_traversability(map);
   EXPECT_TRUE(update_patch_graph(graph, map, layer, d).full);

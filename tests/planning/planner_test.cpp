@@ -1,10 +1,10 @@
 // OMPL on the analytic terrains: valid paths within 10 % of the Dijkstra optimum, and a status
 // on every result.
 
+#include <gtest/gtest.h>
+
 #include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/traversability.hpp>
-
-#include <gtest/gtest.h>
 
 #include "planning/analytic_maps.hpp"
 
@@ -40,7 +40,8 @@ TEST(Planner, RampWithinTheLimit) {
   }));
   MlsPlanner planner(s.map, s.layer, quick());
   const double top = mapping::test::ramp_height(60, 20, 10.0);
-  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(75, 15, top)), at(5, 15), at(75, 15, top));
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(75, 15, top)), at(5, 15),
+                                at(75, 15, top));
 }
 
 TEST(Planner, UnreachableGoalIsNoPathNeverApproximate) {
@@ -71,10 +72,10 @@ TEST(Planner, BadStartsAndGoalsGiveTheirStatusAndOneLine) {
     EXPECT_FALSE(r.message.empty());
     EXPECT_EQ(r.message.find('\n'), std::string::npos);
   };
-  expect(planner.plan(at(100, 20), at(10, 10)), PlanStatus::invalid_start);      // off the map
+  expect(planner.plan(at(100, 20), at(10, 10)), PlanStatus::invalid_start);  // off the map
   expect(planner.plan(at(10, 10), at(100, 20)), PlanStatus::invalid_goal);
   expect(planner.plan(at(10, 10), at(10, 10, 5.0)), PlanStatus::invalid_goal);  // no level there
-  expect(planner.plan(at(0, 20), at(10, 10)), PlanStatus::invalid_start);        // the map's edge
+  expect(planner.plan(at(0, 20), at(10, 10)), PlanStatus::invalid_start);       // the map's edge
   expect(planner.plan(at(10, 10), at(39, 39)), PlanStatus::invalid_goal);
   expect(planner.plan(at(20, 10, 2.0), at(10, 10)), PlanStatus::invalid_start);  // on the wall
   expect(planner.plan(at(10, 10), at(20, 10, 1.0)), PlanStatus::invalid_goal);   // inside it
@@ -109,14 +110,16 @@ TEST(Planner, AroundAnAbysmAndAPlatform) {
     return std::vector<mapping::Patch>{surface_patch(up ? 0.3f : 0.0f)};
   }));
   MlsPlanner planner(s.map, s.layer, quick());
-  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(55, 20)), at(10, 20), at(55, 20));
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(55, 20)), at(10, 20),
+                                at(55, 20));
 }
 
 // A wall across the map (x = 30) with a door of `door` cells centred on y = 20.
 Scene door_scene(int door) {
   const int lo = 20 - door / 2;
   return Scene(terrain(0, 60, 0, 40, [=](int x, int y) {
-    if (x == 30 && (y < lo || y >= lo + door)) return std::vector<mapping::Patch>{wall_patch(0.0f, 2.0f)};
+    if (x == 30 && (y < lo || y >= lo + door))
+      return std::vector<mapping::Patch>{wall_patch(0.0f, 2.0f)};
     return std::vector<mapping::Patch>{surface_patch(0.0f)};
   }));
 }
@@ -128,7 +131,8 @@ TEST(Planner, DoorExactlyOneRobotWidePasses) {
   PlannerParams p = quick();
   p.time_limit = 5.0;
   MlsPlanner planner(s.map, s.layer, p);
-  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(50, 20)), at(10, 20), at(50, 20));
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(10, 20), at(50, 20)), at(10, 20),
+                                at(50, 20));
 }
 
 TEST(Planner, DoorSlightlyTooNarrowIsNoPath) {
@@ -238,8 +242,10 @@ float bridge_height(int x) {
 }
 Scene bridge_scene() {
   return Scene(terrain(0, 150, 0, 30, [](int x, int y) {
-    if (y < 10 || y >= 20 || x < 14 || x >= 136) return std::vector<mapping::Patch>{surface_patch(0.0f)};
-    if (x >= 60 && x < 90) return std::vector<mapping::Patch>{surface_patch(0.0f), surface_patch(kDeck)};
+    if (y < 10 || y >= 20 || x < 14 || x >= 136)
+      return std::vector<mapping::Patch>{surface_patch(0.0f)};
+    if (x >= 60 && x < 90)
+      return std::vector<mapping::Patch>{surface_patch(0.0f), surface_patch(kDeck)};
     return std::vector<mapping::Patch>{surface_patch(bridge_height(x))};
   }));
 }
@@ -276,7 +282,8 @@ TEST(Planner, TwoLevelsThroughTheRampAndUnderTheDeck) {
   expect_valid_and_near_optimal(s, planner, under, at(75, 2), at(75, 27));
   for (const auto& w : under.waypoints) EXPECT_LT(w.z(), 0.05);
   // From the road near one end onto the deck (the roadmap of the first query is reused).
-  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(80, 15, kDeck)), at(5, 15), at(80, 15, kDeck));
+  expect_valid_and_near_optimal(s, planner, planner.plan(at(5, 15), at(80, 15, kDeck)), at(5, 15),
+                                at(80, 15, kDeck));
 }
 
 TEST(Planner, RoadmapSurvivesAMapChangeAndThePathIsReplannedWhenItBecameInvalid) {

@@ -2,12 +2,12 @@
 // fresh one and it still plans correctly; it follows the caller's traversability parameters;
 // a stale or missed change is handled, never silently used.
 
+#include <gtest/gtest.h>
+
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/tilt_scan_pattern.hpp>
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/map_delta.hpp>
-
-#include <gtest/gtest.h>
 
 #include "planning/analytic_maps.hpp"
 
@@ -29,7 +29,8 @@ TEST(PlannerUpdate, AfterRealScansTheGraphEqualsAFreshOneAndPlansStayCorrect) {
   MlsPlanner planner(map, layer, p);
   for (int k = 0; k < 3; ++k) {
     pose.translation() = Eigen::Vector3d(-1.0 + 1.5 * k, -1.0 + 0.7 * k, 0.6);
-    const mapping::InsertStats st = mapping::insert_scan(map, data::simulate_scan(room, pose, dirs, 30.0, 0.01, 2 + k));
+    const mapping::InsertStats st =
+        mapping::insert_scan(map, data::simulate_scan(room, pose, dirs, 30.0, 0.01, 2 + k));
     mapping::update_traversability(layer, map, st.delta);
     planner.update(map, st.delta);
     EXPECT_EQ(planner.revision(), map.revision());
@@ -43,8 +44,9 @@ TEST(PlannerUpdate, AfterRealScansTheGraphEqualsAFreshOneAndPlansStayCorrect) {
   double best = 0.0;
   for (std::uint32_t u = 0; u < g.nodes(); u += 97) {
     for (std::uint32_t v = 0; v < g.nodes(); v += 89) {
-      if (g.traversability[u] < 0.8f || g.traversability[v] < 0.8f || g.component(u) != g.component(v) ||
-          std::abs(g.centre[u].z()) > 0.3f || std::abs(g.centre[v].z()) > 0.3f) {
+      if (g.traversability[u] < 0.8f || g.traversability[v] < 0.8f ||
+          g.component(u) != g.component(v) || std::abs(g.centre[u].z()) > 0.3f ||
+          std::abs(g.centre[v].z()) > 0.3f) {
         continue;
       }
       const double d = (g.centre[u] - g.centre[v]).head<2>().norm();
@@ -62,7 +64,8 @@ TEST(PlannerUpdate, FollowsTheCallersTraversabilityParameters) {
   tp.robot_radius = 0.45;
   ASSERT_EQ(mapping::propagation_iterations(tp, kRes), 3);
   ASSERT_EQ(mapping::change_reach(tp, kRes), 5);
-  mapping::MlsMap map = terrain(0, 80, 0, 60, [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; });
+  mapping::MlsMap map = terrain(
+      0, 80, 0, 60, [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; });
   mapping::TraversabilityMap layer = mapping::compute_traversability(map, tp);
   PlannerParams p;
   p.traversability = tp;
@@ -84,7 +87,8 @@ TEST(PlannerUpdate, FollowsTheCallersTraversabilityParameters) {
 }
 
 TEST(PlannerUpdate, AStaleLayerIsAnErrorAndAMissedChangeIsRecomputed) {
-  mapping::MlsMap map = terrain(0, 60, 0, 40, [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; });
+  mapping::MlsMap map = terrain(
+      0, 60, 0, 40, [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; });
   mapping::TraversabilityMap layer = mapping::compute_traversability(map);
   MlsPlanner planner(map, layer, {});
   std::vector<mapping::CellEdit> wall;
@@ -100,9 +104,9 @@ TEST(PlannerUpdate, AStaleLayerIsAnErrorAndAMissedChangeIsRecomputed) {
   const mapping::MlsMap other = map;
   EXPECT_THROW(planner.update(other, d), std::invalid_argument);
   // A full delta (a rebuilt map) recomputes too.
-  const mapping::MapDelta full = mapping::replace_map(map, terrain(0, 60, 0, 40, [](int, int) {
-                                                        return std::vector<mapping::Patch>{surface_patch(0.0f)};
-                                                      }));
+  const mapping::MapDelta full = mapping::replace_map(
+      map, terrain(0, 60, 0, 40,
+                   [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; }));
   mapping::update_traversability(layer, map, full);
   planner.update(map, full);
   EXPECT_TRUE(planner.graph() == build_patch_graph(map, layer));

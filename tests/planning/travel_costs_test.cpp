@@ -1,13 +1,12 @@
 // Travel costs to every patch at once (DESIGN.md 4): the bucket-queue Dijkstra against a heap
 // reference and A*, paths that sum to their costs, and costs that outlive a change of the graph.
 
-#include <strata/mapping/map_delta.hpp>
-#include <strata/planning/travel_costs.hpp>
-
 #include <gtest/gtest.h>
 
 #include <queue>
 #include <random>
+#include <strata/mapping/map_delta.hpp>
+#include <strata/planning/travel_costs.hpp>
 
 #include "planning/analytic_maps.hpp"
 
@@ -64,7 +63,9 @@ TEST(TravelCosts, BucketDijkstraEqualsTheHeapReference) {
     for (std::uint32_t v = 0; v < s.graph.nodes(); ++v) {
       ASSERT_EQ(d.cost[v], ref[v]) << "node " << v;  // the same sums: exactly equal
       reached += d.reachable(v);
-      if (d.parent[v] >= 0) largest_step = std::max(largest_step, d.cost[v] - d.cost[static_cast<std::size_t>(d.parent[v])]);
+      if (d.parent[v] >= 0)
+        largest_step =
+            std::max(largest_step, d.cost[v] - d.cost[static_cast<std::size_t>(d.parent[v])]);
     }
     EXPECT_EQ(reached, d.settled);
     EXPECT_GT(reached, s.graph.traversable_nodes / 2);
@@ -112,13 +113,14 @@ TEST(TravelCosts, EveryGoalGetsTheExactCostAndAPathThatSumsToIt) {
     EXPECT_NEAR(sum, costs.cost(goal), 1e-6 * (1.0 + sum));
   }
   EXPECT_GT(reachable, 30);
-  EXPECT_GT(unreachable, 0);  // platform tops
+  EXPECT_GT(unreachable, 0);                       // platform tops
   EXPECT_FALSE(costs.reachable({{500, 500}, 0}));  // not a patch of the map
   EXPECT_THROW(travel_costs(s.graph, {{500, 500}, 0}), std::invalid_argument);
 }
 
 TEST(TravelCosts, StayUsableAfterTheGraphChanges) {
-  mapping::MlsMap map = terrain(0, 80, 0, 40, [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; });
+  mapping::MlsMap map = terrain(
+      0, 80, 0, 40, [](int, int) { return std::vector<mapping::Patch>{surface_patch(0.0f)}; });
   mapping::TraversabilityMap layer = mapping::compute_traversability(map);
   PatchGraph graph = build_patch_graph(map, layer);
   const mapping::PatchRef source{{5, 20}, 0}, goal{{70, 20}, 0};
@@ -129,7 +131,8 @@ TEST(TravelCosts, StayUsableAfterTheGraphChanges) {
   std::vector<mapping::CellEdit> edits;
   for (int y = 0; y < 30; ++y) edits.push_back({{40, y}, {wall_patch(0.0f, 1.5f)}});
   for (int y = 0; y < 32; ++y) {
-    for (int x = 0; x < 32; ++x) edits.push_back({{x, y}, {surface_patch(0.0f), surface_patch(1.0f)}});
+    for (int x = 0; x < 32; ++x)
+      edits.push_back({{x, y}, {surface_patch(0.0f), surface_patch(1.0f)}});
   }
   const mapping::MapDelta d = mapping::apply_edits(map, edits);
   mapping::update_traversability(layer, map, d);

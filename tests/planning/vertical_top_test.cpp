@@ -2,10 +2,10 @@
 // lands on a deck over a wall is drivable end to end, a deck with open edges is entered only by
 // its ramp, and walls, poles and step faces stay non-traversable.
 
+#include <gtest/gtest.h>
+
 #include <strata/mapping/insert_scan.hpp>
 #include <strata/mapping/traversability.hpp>
-
-#include <gtest/gtest.h>
 
 #include "planning/analytic_maps.hpp"
 #include "planning/sim_scenes.hpp"
@@ -38,7 +38,9 @@ struct Truth {
   mapping::MlsMap map;
   mapping::TraversabilityMap layer;
   explicit Truth(const std::string& path)
-      : world(sim::load_world(path)), map(sim::ground_truth_map(world)), layer(mapping::compute_traversability(map)) {}
+      : world(sim::load_world(path)),
+        map(sim::ground_truth_map(world)),
+        layer(mapping::compute_traversability(map)) {}
   // The patch at (x, y) whose top is closest to z.
   mapping::PatchRef at_xyz(double x, double y, double z) const {
     return *locate_patch(map, layer, x, y, z);
@@ -53,7 +55,9 @@ TEST(VerticalTop, ARampLandingOnADeckOverAWallIsDrivableEndToEnd) {
   for (int cx = 38; cx <= 42; ++cx) {
     const mapping::PatchRange cell = t.map.patches({cx, 0});
     for (int i = 0; i < cell.size(); ++i) {
-      if (cell[i].is_vertical() && std::abs(cell[i].mean - kDeckTop) < 0.05 && *t.layer.value({{cx, 0}, i}) > 0.0f) ++landing;
+      if (cell[i].is_vertical() && std::abs(cell[i].mean - kDeckTop) < 0.05 &&
+          *t.layer.value({{cx, 0}, i}) > 0.0f)
+        ++landing;
     }
   }
   EXPECT_GT(landing, 0);
@@ -90,7 +94,8 @@ TEST(VerticalTop, ADeckWithOpenEdgesIsEnteredOnlyByItsRamp) {
   for (std::size_t i = 0; i + 1 < r.waypoints.size(); ++i) {
     const bool climbs = r.waypoints[i + 1].z() - r.waypoints[i].z() > 0.3;
     if (climbs) {
-      EXPECT_LT(std::min(r.waypoints[i].x(), r.waypoints[i + 1].x()), 4.0) << "climbs the deck's side";
+      EXPECT_LT(std::min(r.waypoints[i].x(), r.waypoints[i + 1].x()), 4.0)
+          << "climbs the deck's side";
     }
   }
   // Without the ramp there is no way up at all.
@@ -103,8 +108,10 @@ TEST(VerticalTop, WallsPolesAndStepFacesStayNonTraversable) {
   const auto dir = st::temp_dir("vtop");
   const std::string path = st::write_world(
       dir, "obstacles.sdf",
-      st::aabb_model("ground", -5, -5, -0.2, 5, 5, 0) + st::aabb_model("thin_wall", -3.05, -2, 0, -2.95, 2, 2.0) +
-          st::model_xml("pole", st::pose_xml(0.05, 3.05, 1.0), "<cylinder><radius>0.06</radius><length>2.0</length></cylinder>") +
+      st::aabb_model("ground", -5, -5, -0.2, 5, 5, 0) +
+          st::aabb_model("thin_wall", -3.05, -2, 0, -2.95, 2, 2.0) +
+          st::model_xml("pole", st::pose_xml(0.05, 3.05, 1.0),
+                        "<cylinder><radius>0.06</radius><length>2.0</length></cylinder>") +
           st::aabb_model("step", 2.0, -2, 0, 4.5, 2, 0.15));
   const Truth t(path);
   auto all_zero = [&](double x, double y) {
@@ -127,9 +134,9 @@ TEST(VerticalTop, WallsPolesAndStepFacesStayNonTraversable) {
 TEST(VerticalTop, AThickWallSeenOnlyFromItsSidesStaysNonTraversable) {
   // A wall 0.6 m thick and 2 m high, scanned by the robot's laser (0.6 m up) from both sides: its
   // top is never seen, its faces become vertical patches, its inside stays unknown.
-  const std::string path =
-      st::write_world(st::temp_dir("vtop"), "thick.sdf",
-                      st::aabb_model("ground", -6, -6, -0.2, 6, 6, 0) + st::aabb_model("wall", -0.3, -3, 0, 0.3, 3, 2.0));
+  const std::string path = st::write_world(st::temp_dir("vtop"), "thick.sdf",
+                                           st::aabb_model("ground", -6, -6, -0.2, 6, 6, 0) +
+                                               st::aabb_model("wall", -0.3, -3, 0, 0.3, 3, 2.0));
   const sim::RayCaster world(sim::load_world(path));
   mapping::MlsMap map;
   for (const double x : {-2.0, 2.0}) {
@@ -146,7 +153,8 @@ TEST(VerticalTop, AThickWallSeenOnlyFromItsSidesStaysNonTraversable) {
       unknown += cell.empty();
       for (int i = 0; i < cell.size(); ++i) {
         vertical += cell[i].is_vertical();
-        EXPECT_FLOAT_EQ(*layer.value({{cx, cy}, i}), 0.0f) << "cell " << cx << ", " << cy << " patch " << i;
+        EXPECT_FLOAT_EQ(*layer.value({{cx, cy}, i}), 0.0f)
+            << "cell " << cx << ", " << cy << " patch " << i;
       }
     }
   }

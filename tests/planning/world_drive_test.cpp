@@ -2,9 +2,9 @@
 // ground truth of the shipped worlds, over the campus bridge and under it, with no fall and no
 // collision. A few paths only: the suite stays short.
 
-#include <strata/mapping/traversability.hpp>
-
 #include <gtest/gtest.h>
+
+#include <strata/mapping/traversability.hpp>
 
 #include "planning/analytic_maps.hpp"
 #include "planning/sim_scenes.hpp"
@@ -19,13 +19,14 @@ struct World {
   mapping::MlsMap map;
   mapping::TraversabilityMap layer;
   explicit World(const std::string& name)
-      : caster(sim::load_world(strata::test::world_file(name))), map(sim::ground_truth_map(caster)),
+      : caster(sim::load_world(strata::test::world_file(name))),
+        map(sim::ground_truth_map(caster)),
         layer(mapping::compute_traversability(map)) {}
 };
 
 // Plans, checks the plan against the exact optimum (computed here, after the query) and drives it.
-Drive plan_and_drive(const World& w, MlsPlanner& planner, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-                     PlanResult* out = nullptr) {
+Drive plan_and_drive(const World& w, MlsPlanner& planner, const Eigen::Vector3d& from,
+                     const Eigen::Vector3d& to, PlanResult* out = nullptr) {
   const PlanResult r = planner.plan(from, to);
   EXPECT_EQ(r.status, PlanStatus::exact) << r.message;
   if (r.status != PlanStatus::exact) return {};

@@ -138,16 +138,15 @@ TEST(ExploreOverRos, TwoRoomsEndByThemselvesAndCoverWhatTheDirectRunCovers) {
   // Everything else the node publishes, counted.
   std::atomic<int> markers{0}, frontiers{0}, candidates{0}, viewpoints{0}, paths{0};
   std::vector<::ros::Subscriber> others;
-  for (const auto& [topic, n] : std::vector<std::pair<std::string, std::atomic<int>*>>{
-           {"/explore/map_markers", &markers},
-           {"/explore/frontiers", &frontiers},
-           {"/explore/candidates", &candidates},
-           {"/explore/viewpoint", &viewpoints},
-           {"/explore/path", &paths}}) {
+  for (const auto& [topic, n] :
+       std::vector<std::pair<std::string, std::atomic<int>*>>{{"/explore/map_markers", &markers},
+                                                              {"/explore/frontiers", &frontiers},
+                                                              {"/explore/candidates", &candidates},
+                                                              {"/explore/viewpoint", &viewpoints},
+                                                              {"/explore/path", &paths}}) {
     std::atomic<int>* counter = n;
     others.push_back(nh.subscribe<topic_tools::ShapeShifter>(
-        topic, 2,
-        [counter](const topic_tools::ShapeShifter::ConstPtr&) { ++*counter; }));
+        topic, 2, [counter](const topic_tools::ShapeShifter::ConstPtr&) { ++*counter; }));
   }
   tf2_ros::Buffer tf_buffer;
   tf2_ros::TransformListener tf_listener(tf_buffer);
@@ -268,8 +267,8 @@ TEST(ExploreOverRos, AssembledCloudsExploreTwoRoomsToTheEnd) {
   // The robot sweeps by itself whenever it stands and publishes PointCloud2s (scan_mode cloud on
   // both sides): every scan is the first cloud after the robot came to rest.
   const auto dir = strata::test::temp_dir("explore_over_ros_cloud");
-  const std::string world = strata::test::write_world(dir, "two_rooms.sdf",
-                                                      strata::test::two_rooms_models());
+  const std::string world =
+      strata::test::write_world(dir, "two_rooms.sdf", strata::test::two_rooms_models());
   ::ros::NodeHandle nh("/cloud_mode");
   nh.setParam("/use_sim_time", true);
   nh.setParam("robot_description", data::read_file(strata::test::pioneer_urdf()));

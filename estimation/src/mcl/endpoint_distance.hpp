@@ -1,11 +1,10 @@
 #pragma once
 // Internal: how far a beam endpoint lies from the MLS surface, the measure of MCL's likelihood.
 
-#include <strata/mapping/mls_map.hpp>
-
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
+#include <strata/mapping/mls_map.hpp>
 
 namespace strata::estimation::detail {
 
@@ -44,22 +43,25 @@ inline float distance_in_cell(mapping::PatchRange patches, float z, float thickn
 /// Distance of endpoint q to the surface: in its own cell vertically, and through the cell
 /// boundary nearest in x and in y, so that a wall hit a little in front of the wall's cell still
 /// counts as near it. Capped at `cap`.
-inline float endpoint_distance(const mapping::MlsMap& map, TileCursor& cursor, const Eigen::Vector3f& q,
-                               float thickness, float cap) {
+inline float endpoint_distance(const mapping::MlsMap& map, TileCursor& cursor,
+                               const Eigen::Vector3f& q, float thickness, float cap) {
   const float inv = static_cast<float>(1.0 / map.resolution());
   const float gx = q.x() * inv, gy = q.y() * inv;
-  const mapping::CellIndex c{static_cast<std::int32_t>(std::floor(gx)), static_cast<std::int32_t>(std::floor(gy))};
+  const mapping::CellIndex c{static_cast<std::int32_t>(std::floor(gx)),
+                             static_cast<std::int32_t>(std::floor(gy))};
   float d = distance_in_cell(cursor.patches(c), q.z(), thickness);
   const float res = static_cast<float>(map.resolution());
   const float fx = gx - static_cast<float>(c.x), fy = gy - static_cast<float>(c.y);
   const float bx = (fx < 0.5f ? fx : 1.0f - fx) * res;  // to the nearer x boundary
   const float by = (fy < 0.5f ? fy : 1.0f - fy) * res;
   if (bx < d) {
-    const float dz = distance_in_cell(cursor.patches({fx < 0.5f ? c.x - 1 : c.x + 1, c.y}), q.z(), thickness);
+    const float dz =
+        distance_in_cell(cursor.patches({fx < 0.5f ? c.x - 1 : c.x + 1, c.y}), q.z(), thickness);
     d = std::min(d, std::sqrt(bx * bx + dz * dz));
   }
   if (by < d) {
-    const float dz = distance_in_cell(cursor.patches({c.x, fy < 0.5f ? c.y - 1 : c.y + 1}), q.z(), thickness);
+    const float dz =
+        distance_in_cell(cursor.patches({c.x, fy < 0.5f ? c.y - 1 : c.y + 1}), q.z(), thickness);
     d = std::min(d, std::sqrt(by * by + dz * dz));
   }
   return std::min(d, cap);

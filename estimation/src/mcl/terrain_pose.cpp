@@ -1,11 +1,11 @@
-#include <strata/estimation/terrain_pose.hpp>
-
 #include <Eigen/Dense>
 #include <cmath>
+#include <strata/estimation/terrain_pose.hpp>
 
 namespace strata::estimation {
 
-std::optional<mapping::PatchRef> level_at(const mapping::MlsMap& map, double x, double y, double z) {
+std::optional<mapping::PatchRef> level_at(const mapping::MlsMap& map, double x, double y,
+                                          double z) {
   const mapping::CellIndex c = map.cell_at(x, y);
   const auto i = mapping::closest_level(map.patches(c), static_cast<float>(z),
                                         static_cast<float>(map.params().max_neighbour_dz));

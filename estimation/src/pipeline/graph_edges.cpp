@@ -50,13 +50,15 @@ PoseGraphEdge odometry_edge(std::size_t from, std::size_t to, const Eigen::Isome
   const double st = n.translation_floor + n.translation_per_metre * d;
   const double sy = n.rotation_floor + n.yaw_per_metre * d + n.yaw_per_radian * turn;
   Matrix6d cov = Matrix6d::Zero();
-  cov.diagonal() << st * st, st * st, n.vertical * n.vertical, n.tilt * n.tilt, n.tilt * n.tilt, sy * sy;
+  cov.diagonal() << st * st, st * st, n.vertical * n.vertical, n.tilt * n.tilt, n.tilt * n.tilt,
+      sy * sy;
   e.information = g2o_information(cov);
   return e;
 }
 
-PoseGraphEdge measured_edge(std::size_t from, std::size_t to, EdgeKind kind, const Eigen::Isometry3d& T_from_to,
-                            const Matrix6d& cov, double sigma_translation, double sigma_rotation) {
+PoseGraphEdge measured_edge(std::size_t from, std::size_t to, EdgeKind kind,
+                            const Eigen::Isometry3d& T_from_to, const Matrix6d& cov,
+                            double sigma_translation, double sigma_rotation) {
   PoseGraphEdge e;
   e.from = from;
   e.to = to;

@@ -17,8 +17,8 @@ Matrix6d g2o_information(const Matrix6d& cov_translation_rotation);
 /// The covariance over (translation, rotation vector) of a right perturbation of M = A X B,
 /// given that of a left perturbation of X ordered (rotation vector, translation), which is what
 /// RegistrationResult::covariance holds: delta_R = Ad(M^-1 A) delta_L.
-Matrix6d right_covariance_of_product(const Matrix6d& cov_left_rotation_first, const Eigen::Isometry3d& A,
-                                     const Eigen::Isometry3d& M);
+Matrix6d right_covariance_of_product(const Matrix6d& cov_left_rotation_first,
+                                     const Eigen::Isometry3d& A, const Eigen::Isometry3d& M);
 
 /// The odometry edge between scans `from` and `to`: the relative odometry pose, with standard
 /// deviations from `noise` growing with the distance driven and the angle turned.
@@ -27,7 +27,8 @@ PoseGraphEdge odometry_edge(std::size_t from, std::size_t to, const Eigen::Isome
 
 /// An edge measured by registration: T_from_to with the registration's covariance propagated
 /// (right_covariance_of_product) plus isotropic floors.
-PoseGraphEdge measured_edge(std::size_t from, std::size_t to, EdgeKind kind, const Eigen::Isometry3d& T_from_to,
+PoseGraphEdge measured_edge(std::size_t from, std::size_t to, EdgeKind kind,
+                            const Eigen::Isometry3d& T_from_to,
                             const Matrix6d& cov_translation_rotation, double sigma_translation,
                             double sigma_rotation);
 

@@ -29,9 +29,11 @@ struct LoopContext {
 /// from the estimated relative pose, and returns a loop-closure edge (from the old scan to i)
 /// for each registration that converges with the required inlier ratio and fitness and moves the
 /// estimate by no more than the limits. `candidates` counts the registrations tried.
-std::vector<PoseGraphEdge> close_loops(const LoopContext& ctx, std::size_t i, const LoopClosureParams& loops,
-                                       const RegistrationParams& registration, const PreprocessParams& preprocess,
-                                       double sigma_translation, double sigma_rotation, LoopTries& tries,
+std::vector<PoseGraphEdge> close_loops(const LoopContext& ctx, std::size_t i,
+                                       const LoopClosureParams& loops,
+                                       const RegistrationParams& registration,
+                                       const PreprocessParams& preprocess, double sigma_translation,
+                                       double sigma_rotation, LoopTries& tries,
                                        std::size_t& candidates);
 
 }  // namespace strata::estimation::detail

@@ -6,8 +6,8 @@
 
 namespace strata::estimation::detail {
 
-std::vector<Eigen::Vector3f> metascan_cloud(const std::vector<Eigen::Vector3f>& raw, const PreprocessParams& pre,
-                                            double voxel_size) {
+std::vector<Eigen::Vector3f> metascan_cloud(const std::vector<Eigen::Vector3f>& raw,
+                                            const PreprocessParams& pre, double voxel_size) {
   PreprocessParams p = pre;
   p.voxel_size = voxel_size;
   return preprocess(raw, p).points;
@@ -38,7 +38,8 @@ RefinementStats refine_jointly(const ScanStore& store, std::vector<Eigen::Isomet
   const std::size_t n = T_map_base.size();
   if (n < 2) return stats;
   std::vector<std::vector<Eigen::Vector3f>> clouds(n);
-  for (std::size_t k = 0; k < n; ++k) clouds[k] = metascan_cloud(store.get(k), pre, params.voxel_size);
+  for (std::size_t k = 0; k < n; ++k)
+    clouds[k] = metascan_cloud(store.get(k), pre, params.voxel_size);
   const double r2 = params.refinement_radius * params.refinement_radius;
   for (int round = 0; round < params.refinement_rounds; ++round) {
     ++stats.rounds;
@@ -46,19 +47,23 @@ RefinementStats refine_jointly(const ScanStore& store, std::vector<Eigen::Isomet
     for (std::size_t i = 1; i < n; ++i) {
       std::vector<Eigen::Vector3f> target;
       for (std::size_t j = 0; j < n; ++j) {
-        if (j == i || (T_map_base[j].translation() - T_map_base[i].translation()).squaredNorm() > r2) continue;
+        if (j == i ||
+            (T_map_base[j].translation() - T_map_base[i].translation()).squaredNorm() > r2)
+          continue;
         const Eigen::Isometry3f T = (T_map_base[j] * T_base_sensor(j)).cast<float>();
         for (const Eigen::Vector3f& p : clouds[j]) target.push_back(T * p);
       }
       if (target.empty()) continue;
       const Eigen::Isometry3d T_bs = T_base_sensor(i);
       ++stats.registrations;
-      const RegistrationResult reg = register_scans(clouds[i], target, T_map_base[i] * T_bs, registration);
+      const RegistrationResult reg =
+          register_scans(clouds[i], target, T_map_base[i] * T_bs, registration);
       const Eigen::Isometry3d T_new = reg.T_target_source * T_bs.inverse();
       const Eigen::Isometry3d d = T_map_base[i].inverse() * T_new;
       const double moved = d.translation().norm();
-      if (!reg.ok() || reg.inlier_ratio < acceptance.min_inlier_ratio || reg.fitness > acceptance.max_fitness ||
-          moved > acceptance.max_translation || Eigen::AngleAxisd(d.linear()).angle() > acceptance.max_rotation) {
+      if (!reg.ok() || reg.inlier_ratio < acceptance.min_inlier_ratio ||
+          reg.fitness > acceptance.max_fitness || moved > acceptance.max_translation ||
+          Eigen::AngleAxisd(d.linear()).angle() > acceptance.max_rotation) {
         ++stats.rejected;
         continue;
       }

@@ -36,10 +36,10 @@ class Metascan {
 };
 
 struct RefinementStats {
-  int rounds = 0;                   ///< Rounds run.
-  std::size_t registrations = 0;    ///< Tried.
-  std::size_t rejected = 0;         ///< Failed or outside the acceptance limits: pose kept.
-  double last_move = 0.0;           ///< Largest translation of the last round [m].
+  int rounds = 0;                 ///< Rounds run.
+  std::size_t registrations = 0;  ///< Tried.
+  std::size_t rejected = 0;       ///< Failed or outside the acceptance limits: pose kept.
+  double last_move = 0.0;         ///< Largest translation of the last round [m].
 };
 
 /// Rounds of re-registering every scan but the first (the gauge) against the points of all other

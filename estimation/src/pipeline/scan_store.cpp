@@ -26,7 +26,8 @@ std::string fresh_scratch_dir() {
 
 }  // namespace
 
-ScanStore::ScanStore(const std::string& dir) : dir_(dir.empty() ? fresh_scratch_dir() : dir), owned_(dir.empty()) {
+ScanStore::ScanStore(const std::string& dir)
+    : dir_(dir.empty() ? fresh_scratch_dir() : dir), owned_(dir.empty()) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec || !std::filesystem::is_directory(dir_)) {
@@ -52,7 +53,8 @@ void ScanStore::put(std::size_t index, const std::vector<Eigen::Vector3f>& point
   const std::uint64_t n = points.size();
   out.write(kMagic, sizeof kMagic);
   out.write(reinterpret_cast<const char*>(&n), sizeof n);
-  for (const Eigen::Vector3f& q : points) out.write(reinterpret_cast<const char*>(q.data()), 3 * sizeof(float));
+  for (const Eigen::Vector3f& q : points)
+    out.write(reinterpret_cast<const char*>(q.data()), 3 * sizeof(float));
   out.flush();
   if (!out) throw std::runtime_error("cannot write the scratch scan " + p);
 }

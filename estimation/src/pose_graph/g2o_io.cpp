@@ -122,23 +122,28 @@ bool is_pd(const Eigen::MatrixXd& m) {
   return Eigen::LLT<Eigen::MatrixXd>(m).info() == Eigen::Success && m.isApprox(m.transpose(), 1e-9);
 }
 
-std::optional<Eigen::Matrix<double, 6, 6>> repaired_information(const Eigen::Matrix<double, 6, 6>& info, int dim,
-                                                                const LineParser& p, Warnings& warn) {
+std::optional<Eigen::Matrix<double, 6, 6>> repaired_information(
+    const Eigen::Matrix<double, 6, 6>& info, int dim, const LineParser& p, Warnings& warn) {
   const int n = dim == 3 ? 6 : 3, nt = dim == 3 ? 3 : 2;
   if (is_pd(info.topLeftCorner(n, n))) return info;
   if (info.topLeftCorner(n, n).isZero(0.0)) {
-    warn(p.file(), p.line(), "the information matrix is zero: the edge constrains nothing and is dropped");
+    warn(p.file(), p.line(),
+         "the information matrix is zero: the edge constrains nothing and is dropped");
     return std::nullopt;
   }
   if (is_pd(info.topLeftCorner(nt, nt)) && is_pd(info.block(nt, nt, n - nt, n - nt))) {
     Eigen::Matrix<double, 6, 6> b = Eigen::Matrix<double, 6, 6>::Zero();
     b.topLeftCorner(nt, nt) = info.topLeftCorner(nt, nt);
     b.block(nt, nt, n - nt, n - nt) = info.block(nt, nt, n - nt, n - nt);
-    warn(p.file(), p.line(), "the information matrix is not positive definite, its translation and rotation blocks are: "
-            "its block-diagonal part is used");
+    warn(
+        p.file(), p.line(),
+        "the information matrix is not positive definite, its translation and rotation blocks are: "
+        "its block-diagonal part is used");
     return b;
   }
-  p.fail("information matrix is not positive definite, and neither are its translation and rotation blocks");
+  p.fail(
+      "information matrix is not positive definite, and neither are its translation and rotation "
+      "blocks");
 }
 
 void parse_line(const std::vector<std::string_view>& t, const LineParser& p, int& dimension,
@@ -178,15 +183,19 @@ void parse_line(const std::vector<std::string_view>& t, const LineParser& p, int
     raw.edge.T_from_to = planar_pose(v[0], v[1], v[2]);
   }
   if (raw.from_id == raw.to_id) {
-    warn(p.file(), p.line(), "the edge connects vertex " + std::to_string(raw.from_id) + " to itself: it constrains nothing and is dropped");
+    warn(p.file(), p.line(),
+         "the edge connects vertex " + std::to_string(raw.from_id) +
+             " to itself: it constrains nothing and is dropped");
     return;
   }
   if (t.size() == without + 1) {
-    warn(p.file(), p.line(), "the edge has no information matrix: the identity is used (g2o's default)");
+    warn(p.file(), p.line(),
+         "the edge has no information matrix: the identity is used (g2o's default)");
     raw.edge.information.setIdentity();
     if (dim == 2) raw.edge.information.bottomRightCorner<3, 3>().setZero();
   } else {
-    const auto info = repaired_information(upper_triangular(v, dim == 3 ? 7 : 3, dim == 3 ? 6 : 3), dim, p, warn);
+    const auto info =
+        repaired_information(upper_triangular(v, dim == 3 ? 7 : 3, dim == 3 ? 6 : 3), dim, p, warn);
     if (!info) return;
     raw.edge.information = *info;
   }
@@ -198,23 +207,25 @@ void parse_line(const std::vector<std::string_view>& t, const LineParser& p, int
 
 // Warnings about the graph as a whole: edges measured twice, vertices nothing constrains, and
 // components that share no edge (each keeps its first vertex fixed).
-void note_structure(const std::string& path, const std::vector<RawEdge>& edges, const PoseGraph& graph,
-                    const Warnings& warn) {
+void note_structure(const std::string& path, const std::vector<RawEdge>& edges,
+                    const PoseGraph& graph, const Warnings& warn) {
   std::map<std::pair<int, int>, std::size_t> first_line;
   for (const RawEdge& e : edges) {
     const auto key = std::minmax(e.from_id, e.to_id);
     const auto [it, fresh] = first_line.emplace(key, e.line);
     if (!fresh) {
-      warn(path, e.line, "the edge " + std::to_string(e.from_id) + "-" + std::to_string(e.to_id) +
-                             " repeats the one on line " + std::to_string(it->second) +
-                             ": both are kept as independent measurements");
+      warn(path, e.line,
+           "the edge " + std::to_string(e.from_id) + "-" + std::to_string(e.to_id) +
+               " repeats the one on line " + std::to_string(it->second) +
+               ": both are kept as independent measurements");
     }
   }
   std::vector<bool> linked(graph.nodes.size(), false);
   for (const PoseGraphEdge& e : graph.edges) linked[e.from] = linked[e.to] = true;
   const auto lone = static_cast<std::size_t>(std::count(linked.begin(), linked.end(), false));
   if (lone > 0 && !graph.nodes.empty()) {
-    const auto first = static_cast<std::size_t>(std::find(linked.begin(), linked.end(), false) - linked.begin());
+    const auto first =
+        static_cast<std::size_t>(std::find(linked.begin(), linked.end(), false) - linked.begin());
     warn(path, std::to_string(lone) + " vertices have no edges (the first: id " +
                    std::to_string(graph.nodes[first].id) + "): they keep their poses");
   }

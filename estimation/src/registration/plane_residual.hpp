@@ -38,7 +38,8 @@ namespace strata::estimation::detail {
 // the left Jacobian of SO(3), I at omega = 0 (Barfoot, State Estimation for Robotics, 7.1.5).
 // The robust loss (Huber or Cauchy) wraps r.
 /// R = Exp(omega) and, when wanted, the left Jacobian J_l(omega) of SO(3) (formula above).
-inline void exp_and_left_jacobian(const Eigen::Vector3d& omega, Eigen::Matrix3d& R, Eigen::Matrix3d* J_l) {
+inline void exp_and_left_jacobian(const Eigen::Vector3d& omega, Eigen::Matrix3d& R,
+                                  Eigen::Matrix3d* J_l) {
   const double t = omega.norm();
   R = t > 0.0 ? Eigen::AngleAxisd(t, omega / t).toRotationMatrix() : Eigen::Matrix3d::Identity();
   if (!J_l) return;

@@ -38,9 +38,10 @@ std::size_t add_residuals(ceres::Problem& problem, const std::vector<Eigen::Vect
 // The rounds' residuals in batches of kBatch (PlaneResidualBatch), robustly weighted at delta = 0.
 constexpr std::size_t kBatch = 128;
 
-std::size_t add_batched_residuals(ceres::Problem& problem, const std::vector<Eigen::Vector3d>& points,
-                                  const std::vector<Correspondence>& corr, const ceres::LossFunction& loss,
-                                  double* delta) {
+std::size_t add_batched_residuals(ceres::Problem& problem,
+                                  const std::vector<Eigen::Vector3d>& points,
+                                  const std::vector<Correspondence>& corr,
+                                  const ceres::LossFunction& loss, double* delta) {
   std::size_t added = 0;
   std::vector<PlaneResidualBatch::Item> items;
   items.reserve(kBatch);
@@ -202,7 +203,8 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
       converged =
           Eigen::Vector3d(delta[0], delta[1], delta[2]).norm() < params.rotation_tolerance &&
           Eigen::Vector3d(delta[3], delta[4], delta[5]).norm() < params.translation_tolerance;
-      for (std::size_t k = 0; k + 1 < recent.size() && !converged; ++k) converged = near(recent[k], T);
+      for (std::size_t k = 0; k + 1 < recent.size() && !converged; ++k)
+        converged = near(recent[k], T);
       recent.push_back(T);
       if (recent.size() > kCycle) recent.erase(recent.begin());
     }

@@ -22,8 +22,8 @@ constexpr double kWallFootClearance = 0.1;
 // max_distance.
 detail::Correspondence closest_surface(const Eigen::Vector3d& p, const Eigen::Vector2d& origin,
                                        const mapping::MlsMap& map,
-                                       const RegistrationMapLayer& surfaces, int radius, double max_distance,
-                                       double max_wall_distance) {
+                                       const RegistrationMapLayer& surfaces, int radius,
+                                       double max_distance, double max_wall_distance) {
   detail::Correspondence best;
   best.n.setZero();
   best.distance = max_distance;
@@ -75,18 +75,21 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
                                         const RegistrationParams& params) {
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("register_scan_to_map: " + problem);
-  return register_scan_to_map(source, map, RegistrationMapLayer(map, params.refine.wall_search_cells),
+  return register_scan_to_map(source, map,
+                              RegistrationMapLayer(map, params.refine.wall_search_cells),
                               T_map_source_init, params);
 }
 
 RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& source,
-                                        const mapping::MlsMap& map, const RegistrationMapLayer& surfaces,
+                                        const mapping::MlsMap& map,
+                                        const RegistrationMapLayer& surfaces,
                                         const Eigen::Isometry3d& T_map_source_init,
                                         const RegistrationParams& params) {
   const std::string problem = validate(params);
   if (!problem.empty()) throw std::invalid_argument("register_scan_to_map: " + problem);
   if (surfaces.wall_search_cells() != params.refine.wall_search_cells) {
-    throw std::invalid_argument("register_scan_to_map: the layer's wall_search_cells differs from the params'");
+    throw std::invalid_argument(
+        "register_scan_to_map: the layer's wall_search_cells differs from the params'");
   }
   using detail::failed_result;
   if (!T_map_source_init.matrix().allFinite()) {
@@ -103,8 +106,9 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
 
   const int radius = params.refine.wall_search_cells;
   const Eigen::Vector2d centre = T_map_source_init.translation().head<2>();
-  const detail::CoarseAlignment coarse = detail::coarse_align(
-      source, surface_samples(map, centre, params.coarse.map_radius), T_map_source_init, params.coarse);
+  const detail::CoarseAlignment coarse =
+      detail::coarse_align(source, surface_samples(map, centre, params.coarse.map_radius),
+                           T_map_source_init, params.coarse);
 
   const double max_distance = params.refine.max_correspondence_distance;
   // Which face of a wall the sensor sees is judged from its initial position.
@@ -113,8 +117,8 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
                                           std::vector<detail::Correspondence>& out) {
     out.reserve(points.size());
     for (std::size_t i = 0; i < points.size(); ++i) {
-      detail::Correspondence c =
-          closest_surface(points[i], origin, map, surfaces, radius, max_distance, params.refine.max_wall_distance);
+      detail::Correspondence c = closest_surface(points[i], origin, map, surfaces, radius,
+                                                 max_distance, params.refine.max_wall_distance);
       if (c.n.isZero()) continue;
       c.source = static_cast<int>(i);
       out.push_back(c);

@@ -1,11 +1,10 @@
-#include <strata/estimation/registration_map_layer.hpp>
-
 #include <Eigen/Eigenvalues>
-#include <strata/mapping/neighbours.hpp>
-#include <strata/mapping/cell_region.hpp>
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <strata/estimation/registration_map_layer.hpp>
+#include <strata/mapping/cell_region.hpp>
+#include <strata/mapping/neighbours.hpp>
 
 namespace strata::estimation {
 namespace {
@@ -24,7 +23,8 @@ std::uint64_t cell_key(mapping::CellIndex c) {
 // holding the ground it stands on (a horizontal patch at or a little below its bottom, so that
 // a roof or a deck a wall rises from elsewhere does not count). Zero when there is none or no
 // clear side (a post in the open, a wall whose floor is not mapped).
-Eigen::Vector2d seen_side(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p) {
+Eigen::Vector2d seen_side(const mapping::MlsMap& map, mapping::CellIndex c,
+                          const mapping::Patch& p) {
   constexpr float kAbove = 0.1f;  // ground this far above the bottom still counts [m]
   const float below = static_cast<float>(map.params().max_neighbour_dz);
   const float gap = static_cast<float>(map.params().gap);
@@ -68,7 +68,8 @@ bool fit_wall(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::P
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   for (const auto& x : centres) cov += (x - mean) * (x - mean).transpose();
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
-  if (!(eig.eigenvalues()[1] > 0.0) || eig.eigenvalues()[0] > kMaxLineRatio * eig.eigenvalues()[1]) {
+  if (!(eig.eigenvalues()[1] > 0.0) ||
+      eig.eigenvalues()[0] > kMaxLineRatio * eig.eigenvalues()[1]) {
     return false;
   }
   w.bottom = p.bottom();
@@ -174,8 +175,8 @@ bool RegistrationMapLayer::operator==(const RegistrationMapLayer& o) const {
   return radius_ == o.radius_ && walls_ == o.walls_ && slab_tops_ == o.slab_tops_;
 }
 
-std::vector<Eigen::Vector3f> surface_samples(const mapping::MlsMap& map, const Eigen::Vector2d& centre,
-                                             double radius) {
+std::vector<Eigen::Vector3f> surface_samples(const mapping::MlsMap& map,
+                                             const Eigen::Vector2d& centre, double radius) {
   std::vector<Eigen::Vector3f> cloud;
   const auto step = static_cast<float>(map.resolution());
   const double r2 = radius * radius;
@@ -190,7 +191,8 @@ std::vector<Eigen::Vector3f> surface_samples(const mapping::MlsMap& map, const E
       for (int local = 0; local < tile->cell_count(); ++local) {
         const mapping::PatchRange patches = tile->patches(local);
         if (patches.empty()) continue;
-        const Eigen::Vector2d xy = map.cell_center({tx * size + (local & (size - 1)), ty * size + (local >> log2)});
+        const Eigen::Vector2d xy =
+            map.cell_center({tx * size + (local & (size - 1)), ty * size + (local >> log2)});
         if ((xy - centre).squaredNorm() > r2) continue;
         const auto x = static_cast<float>(xy.x()), y = static_cast<float>(xy.y());
         for (const mapping::Patch& p : patches) {

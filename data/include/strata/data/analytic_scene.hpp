@@ -2,12 +2,11 @@
 /// @file A scene of axis-aligned boxes with exact ray casting: known truth for tests, the demo and
 /// benchmarks, where no simulator or recorded data is needed.
 
-#include <strata/data/scan.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <optional>
+#include <strata/data/scan.hpp>
 #include <vector>
 
 namespace strata::data {

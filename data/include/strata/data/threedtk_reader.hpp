@@ -4,9 +4,8 @@
 /// 3DTK is left-handed (x right, y up, z forward) and in centimetres; everything returned here is
 /// converted to strata's frame (right-handed: x forward, y left, z up) and to metres.
 
-#include <strata/data/scan.hpp>
-
 #include <Eigen/Geometry>
+#include <strata/data/scan.hpp>
 #include <string>
 #include <vector>
 
@@ -46,7 +45,8 @@ std::string threedtk_file_name(int index, const std::string& ext);
 /// @throws std::runtime_error when `dir` is not a readable folder.
 std::vector<int> list_3dtk_scans(const std::string& dir);
 
-/// Reads scan `index` of `dir` with its pose. `frames_dir` holds the .frames files (default: `dir`).
+/// Reads scan `index` of `dir` with its pose. `frames_dir` holds the .frames files (default:
+/// `dir`).
 Scan read_3dtk_scan(const std::string& dir, int index,
                     ThreeDtkPoseSource source = ThreeDtkPoseSource::initial_pose,
                     const std::string& frames_dir = "");

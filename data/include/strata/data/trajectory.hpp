@@ -14,9 +14,7 @@ struct StampedPose {
   Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();  ///< World <- body, unit.
 
   /// T_world_body as an isometry.
-  Eigen::Isometry3d T_world_body() const {
-    return Eigen::Translation3d(position) * orientation;
-  }
+  Eigen::Isometry3d T_world_body() const { return Eigen::Translation3d(position) * orientation; }
   static StampedPose from(double stamp, const Eigen::Isometry3d& T_world_body) {
     return {stamp, T_world_body.translation(), Eigen::Quaterniond(T_world_body.rotation())};
   }

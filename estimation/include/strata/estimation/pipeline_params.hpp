@@ -24,7 +24,7 @@ struct AcceptanceParams {
   double min_inlier_ratio = 0.15;  ///< Share of scan points within inlier_distance of the map.
   double max_fitness = 0.15;       ///< Mean squared correspondence distance [m^2].
   double max_translation = 0.3;    ///< Largest correction of the prediction [m], plus
-  double max_translation_per_metre = 0.1;  ///< this per metre driven since the last accepted one;
+  double max_translation_per_metre = 0.1;    ///< this per metre driven since the last accepted one;
   double max_rotation = 5.0 * M_PI / 180.0;  ///< [rad], plus
   double max_rotation_per_metre = 2.0 * M_PI / 180.0;  ///< [rad/m].
   /// After a localization since the last scan (MappingPipeline::localize) the prediction is
@@ -42,13 +42,13 @@ struct LoopClosureParams {
   int max_candidates = 1;      ///< Registrations tried per scan (the nearest first).
   /// A pair is tried again only after this many scans (it failed, or it is already closed).
   int retry_after = 20;
-  double voxel_size = 0.2;        ///< Both scans are downsampled to this first [m].
+  double voxel_size = 0.2;  ///< Both scans are downsampled to this first [m].
   /// Verification of the scan-to-scan registration. Correct loop closures between scans up to
   /// 4 m apart in the simulated logs: inlier ratios 0.70 to 0.93, fitness 0.015 to 0.05 m^2
   /// (0.2 m voxels).
   double min_inlier_ratio = 0.6;
-  double max_fitness = 0.06;      ///< [m^2]
-  double max_translation = 2.0;   ///< Largest correction of the estimated relative pose [m].
+  double max_fitness = 0.06;     ///< [m^2]
+  double max_translation = 2.0;  ///< Largest correction of the estimated relative pose [m].
   double max_rotation = 20.0 * M_PI / 180.0;  ///< [rad]
 };
 

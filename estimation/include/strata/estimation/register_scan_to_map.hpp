@@ -34,7 +34,8 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
 /// @throws std::invalid_argument as above, or when the layer's wall_search_cells differs from
 /// params.refine.wall_search_cells.
 RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& source,
-                                        const mapping::MlsMap& map, const RegistrationMapLayer& surfaces,
+                                        const mapping::MlsMap& map,
+                                        const RegistrationMapLayer& surfaces,
                                         const Eigen::Isometry3d& T_map_source_init,
                                         const RegistrationParams& params = {});
 

@@ -23,7 +23,8 @@ struct WallLine {
   bool seen_side_known = false;  ///< Otherwise points on either side are measured against it.
 
   bool operator==(const WallLine& o) const {
-    return bottom == o.bottom && top == o.top && q == o.q && n == o.n && seen_side_known == o.seen_side_known;
+    return bottom == o.bottom && top == o.top && q == o.q && n == o.n &&
+           seen_side_known == o.seen_side_known;
   }
 };
 
@@ -71,7 +72,7 @@ class RegistrationMapLayer final : public mapping::MapLayer {
 /// Points on the map's surfaces in the cells whose centres lie within `radius` [m] of `centre`
 /// (x, y): the top of each horizontal patch, vertical patches every cell size from top to
 /// bottom. The target cloud of the coarse stage of scan-to-map registration.
-std::vector<Eigen::Vector3f> surface_samples(const mapping::MlsMap& map, const Eigen::Vector2d& centre,
-                                             double radius);
+std::vector<Eigen::Vector3f> surface_samples(const mapping::MlsMap& map,
+                                             const Eigen::Vector2d& centre, double radius);
 
 }  // namespace strata::estimation

@@ -1,11 +1,10 @@
 #pragma once
 /// @file The pose of a ground robot standing on the MLS surface.
 
-#include <strata/mapping/mls_map.hpp>
-#include <strata/mapping/neighbours.hpp>
-
 #include <Eigen/Geometry>
 #include <optional>
+#include <strata/mapping/mls_map.hpp>
+#include <strata/mapping/neighbours.hpp>
 
 namespace strata::estimation {
 

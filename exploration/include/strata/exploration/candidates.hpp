@@ -2,17 +2,16 @@
 /// @file Candidate viewpoints from virtual beams cast from the frontier patches (DESIGN.md
 /// section 5, paper section 3.1).
 
+#include <Eigen/Core>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <strata/exploration/exploration_layer.hpp>
 #include <strata/exploration/frontier_clusters.hpp>
 #include <strata/exploration/travel_costs.hpp>
 #include <strata/mapping/neighbours.hpp>
 #include <strata/mapping/raycast_grid.hpp>
 #include <strata/mapping/traversability.hpp>
-
-#include <Eigen/Core>
-#include <cmath>
-#include <cstddef>
-#include <cstdint>
 #include <string>
 #include <utility>
 #include <vector>
@@ -82,13 +81,13 @@ struct Candidate {
 };
 
 struct CandidateStats {
-  std::size_t sources = 0;          ///< Frontier patches that emitted beams.
-  std::size_t beams = 0;            ///< Virtual beams cast.
-  std::size_t merged = 0;           ///< Distinct patches the beams found.
-  std::size_t no_line_of_sight = 0; ///< Dropped: no frontier visible from the sensor position.
-  std::size_t too_little_unseen = 0;///< Dropped: below min_unseen_area.
-  std::size_t excluded = 0;         ///< Dropped by the caller (ViewpointSelector::exclude_near).
-  std::size_t inadmissible = 0;     ///< Dropped by the caller (ViewpointSelector::set_admissible).
+  std::size_t sources = 0;            ///< Frontier patches that emitted beams.
+  std::size_t beams = 0;              ///< Virtual beams cast.
+  std::size_t merged = 0;             ///< Distinct patches the beams found.
+  std::size_t no_line_of_sight = 0;   ///< Dropped: no frontier visible from the sensor position.
+  std::size_t too_little_unseen = 0;  ///< Dropped: below min_unseen_area.
+  std::size_t excluded = 0;           ///< Dropped by the caller (ViewpointSelector::exclude_near).
+  std::size_t inadmissible = 0;  ///< Dropped by the caller (ViewpointSelector::set_admissible).
 };
 
 struct CandidateSet {
@@ -106,14 +105,14 @@ enum class CandidateCheck { kept, no_line_of_sight, too_little_unseen };
 /// The candidate viewpoints of the frontier `clusters` on `grid`'s map.
 ///
 /// From every frontier patch (every frontier_stride-th of each cluster) virtual beams leave the
-/// patch's view height (frontier_view_height) at beam_azimuths x beam_elevations and are cast through the map up to
-/// max_beam_distance or their first hit; along the free part (sampled every cell side), a patch
-/// in the cell below whose top plus `sensor_height` [m] matches the beam's height (within
-/// sensor_height_tolerance) and that is traversable and reachable (finite travel cost) is a
-/// candidate. Runs on all hardware threads; the result does not depend on them. Candidates are merged
-/// per cell and level; each keeps a frontier patch to which a ray from its own sensor position
-/// (the cell centre, not the beam's point) is free, or is dropped; then those seeing less than
-/// min_unseen_area of unseen area are dropped. A map with no frontier gives none.
+/// patch's view height (frontier_view_height) at beam_azimuths x beam_elevations and are cast
+/// through the map up to max_beam_distance or their first hit; along the free part (sampled every
+/// cell side), a patch in the cell below whose top plus `sensor_height` [m] matches the beam's
+/// height (within sensor_height_tolerance) and that is traversable and reachable (finite travel
+/// cost) is a candidate. Runs on all hardware threads; the result does not depend on them.
+/// Candidates are merged per cell and level; each keeps a frontier patch to which a ray from its
+/// own sensor position (the cell centre, not the beam's point) is free, or is dropped; then those
+/// seeing less than min_unseen_area of unseen area are dropped. A map with no frontier gives none.
 /// `grid` must count unknown cells (the default) and reflect the map `traversability` and
 /// `costs` were computed on.
 /// @throws std::invalid_argument when validate(params) reports a problem.

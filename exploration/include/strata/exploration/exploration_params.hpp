@@ -31,11 +31,11 @@ struct Region {
 };
 
 struct ExplorationParams {
-  FrontierParams frontier;      ///< Explored / frontier state and cluster size.
-  TravelParams travel;          ///< Travel costs (paper eq. 1) and where they start.
-  CandidateParams candidates;   ///< Virtual beams, unseen area, sampling.
-  GainParams gain;              ///< Information gain (paper eq. 3).
-  UtilityParams utility;        ///< alpha (paper eq. 4) and the strategy.
+  FrontierParams frontier;     ///< Explored / frontier state and cluster size.
+  TravelParams travel;         ///< Travel costs (paper eq. 1) and where they start.
+  CandidateParams candidates;  ///< Virtual beams, unseen area, sampling.
+  GainParams gain;             ///< Information gain (paper eq. 3).
+  UtilityParams utility;       ///< alpha (paper eq. 4) and the strategy.
   /// Only frontier patches and candidates inside it count: a site of a larger world explored to
   /// its end (the robot may still drive outside on the way). Default: all the world.
   Region region;

@@ -2,13 +2,12 @@
 /// @file Frontier patches grouped by the neighbour relation (DESIGN.md section 5): small groups
 /// are dropped so that exploration ends reliably (paper section 3.1).
 
+#include <Eigen/Core>
+#include <cstddef>
 #include <strata/exploration/exploration_layer.hpp>
 #include <strata/exploration/frontier_params.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/neighbours.hpp>
-
-#include <Eigen/Core>
-#include <cstddef>
 #include <vector>
 
 namespace strata::exploration {

@@ -3,7 +3,6 @@
 /// (DESIGN.md section 5, paper section 3.1).
 
 #include <strata/mapping/patch_math.hpp>
-
 #include <string>
 
 namespace strata::exploration {

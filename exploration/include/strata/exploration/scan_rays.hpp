@@ -1,15 +1,14 @@
 #pragma once
 /// @file The rays of the robot's full 3D scan, and the pose of the robot standing at a viewpoint.
 
-#include <strata/data/tilt_scan_pattern.hpp>
-#include <strata/mapping/mls_map.hpp>
-#include <strata/mapping/neighbours.hpp>
-#include <strata/robot/robot_model.hpp>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstddef>
 #include <optional>
+#include <strata/data/tilt_scan_pattern.hpp>
+#include <strata/mapping/mls_map.hpp>
+#include <strata/mapping/neighbours.hpp>
+#include <strata/robot/robot_model.hpp>
 #include <vector>
 
 namespace strata::exploration {
@@ -39,7 +38,8 @@ double sensor_height(const robot::RobotModel& model);
 /// on the patch top at the cell centre, roll and pitch those of the plane through the patch and
 /// its neighbours (estimation::pose_on_terrain), the base origin -ground_z() above the contact
 /// along the plane's normal. nullopt when the map has no such patch.
-std::optional<Eigen::Isometry3d> standing_pose(const mapping::MlsMap& map, const mapping::PatchRef& ref,
-                                               double yaw, const robot::RobotModel& model);
+std::optional<Eigen::Isometry3d> standing_pose(const mapping::MlsMap& map,
+                                               const mapping::PatchRef& ref, double yaw,
+                                               const robot::RobotModel& model);
 
 }  // namespace strata::exploration

@@ -2,15 +2,14 @@
 /// @file Travel costs T(v) from the robot to every patch: one Dijkstra over the patch graph per
 /// decision (DESIGN.md section 4, paper eq. 1).
 
+#include <Eigen/Core>
+#include <optional>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/neighbours.hpp>
 #include <strata/mapping/traversability.hpp>
 #include <strata/planning/patch_graph.hpp>
 #include <strata/planning/step_cost.hpp>
 #include <strata/planning/travel_costs.hpp>
-
-#include <Eigen/Core>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,7 +38,9 @@ class TravelCosts {
   std::optional<double> cost(const mapping::PatchRef& ref) const;
   bool reachable(const mapping::PatchRef& ref) const { return cost(ref).has_value(); }
   /// Patches from the start to `ref`, both included; empty when `ref` is unreachable.
-  std::vector<mapping::PatchRef> path(const mapping::PatchRef& ref) const { return costs_.path(ref); }
+  std::vector<mapping::PatchRef> path(const mapping::PatchRef& ref) const {
+    return costs_.path(ref);
+  }
   /// Patches that can be reached (the start included).
   std::size_t reachable_count() const { return costs_.reachable_count(); }
 

@@ -3,22 +3,21 @@
 /// utility, ending in the next viewpoint (DESIGN.md section 5) — what the loop calls after each
 /// scan that leaves the robot without a valid goal.
 
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <functional>
+#include <optional>
 #include <strata/exploration/candidates.hpp>
 #include <strata/exploration/exploration_layer.hpp>
 #include <strata/exploration/exploration_params.hpp>
 #include <strata/exploration/frontier_clusters.hpp>
 #include <strata/exploration/information_gain.hpp>
 #include <strata/exploration/utility.hpp>
-#include <strata/planning/patch_graph.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/raycast_grid.hpp>
 #include <strata/mapping/traversability.hpp>
+#include <strata/planning/patch_graph.hpp>
 #include <strata/robot/robot_model.hpp>
-
-#include <Eigen/Geometry>
-#include <cstdint>
-#include <functional>
-#include <optional>
 #include <vector>
 
 namespace strata::exploration {
@@ -43,7 +42,7 @@ struct Decision {
     double candidates = 0.0;  ///< Virtual beams, line of sight, unseen area.
     /// Drawing the sample: each draw's line of sight and unseen area, and the footprint test.
     double confirm = 0.0;
-    double gain = 0.0;        ///< Information gain of the evaluated candidates.
+    double gain = 0.0;  ///< Information gain of the evaluated candidates.
     double total = 0.0;
   } seconds;
 
@@ -73,8 +72,8 @@ class ViewpointSelector {
 
   /// I(v) of the robot standing on `patch` heading `yaw` [rad] (standing_pose), on `grid`'s
   /// map; nullopt when the map has no such patch.
-  std::optional<GainResult> gain_at(const mapping::RaycastGrid& grid, const mapping::PatchRef& patch,
-                                    double yaw);
+  std::optional<GainResult> gain_at(const mapping::RaycastGrid& grid,
+                                    const mapping::PatchRef& patch, double yaw);
 
   /// A disc around a point (map frame [m]) where no candidate may stand.
   struct Exclusion {

@@ -2,7 +2,6 @@
 /// @file The cells near a set of cells: the region a derived layer recomputes after a change.
 
 #include <strata/mapping/cell_index.hpp>
-
 #include <vector>
 
 namespace strata::mapping {

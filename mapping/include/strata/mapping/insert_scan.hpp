@@ -1,12 +1,11 @@
 #pragma once
 /// @file Inserting a whole 3D scan into the MLS map.
 
+#include <cstddef>
 #include <strata/data/scan.hpp>
 #include <strata/mapping/cell_index.hpp>
 #include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/mls_map.hpp>
-
-#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -23,21 +22,21 @@ struct SensorNoise {
 };
 
 struct InsertParams {
-  double min_range = 0.0;                ///< Closer points are dropped [m].
-  double max_range = 1e9;                ///< Points this far or farther are dropped [m].
-  double max_abs_coordinate = 1e6;       ///< A point beyond this in the map frame is an error [m].
+  double min_range = 0.0;           ///< Closer points are dropped [m].
+  double max_range = 1e9;           ///< Points this far or farther are dropped [m].
+  double max_abs_coordinate = 1e6;  ///< A point beyond this in the map frame is an error [m].
   SensorNoise noise;
-  bool record_delta = true;              ///< Fill InsertStats::delta (off: its cells stay empty).
+  bool record_delta = true;  ///< Fill InsertStats::delta (off: its cells stay empty).
 };
 
 /// Empty when usable, otherwise a one-line description of the first bad value.
 std::string validate(const InsertParams& params);
 
 struct InsertStats {
-  std::size_t inserted = 0;          ///< Points that went into the map.
-  std::size_t dropped_nonfinite = 0; ///< NaN or Inf coordinates.
-  std::size_t dropped_range = 0;     ///< Outside [min_range, max_range).
-  std::size_t dropped_cell_full = 0; ///< Cell already held the maximum number of patches.
+  std::size_t inserted = 0;           ///< Points that went into the map.
+  std::size_t dropped_nonfinite = 0;  ///< NaN or Inf coordinates.
+  std::size_t dropped_range = 0;      ///< Outside [min_range, max_range).
+  std::size_t dropped_cell_full = 0;  ///< Cell already held the maximum number of patches.
   /// The change: each cell that received a point, once, with how its patches moved. The map's
   /// revision rises by one when any point went in (base_revision == revision otherwise).
   MapDelta delta;

@@ -3,11 +3,10 @@
 /// the layers derived from a map (traversability, the planner's graph and roadmap, registration's
 /// local surfaces, MCL, the explored/frontier state) stay current without recomputing everything.
 
-#include <strata/mapping/cell_index.hpp>
-#include <strata/mapping/patch.hpp>
-
 #include <cstddef>
 #include <cstdint>
+#include <strata/mapping/cell_index.hpp>
+#include <strata/mapping/patch.hpp>
 #include <vector>
 
 namespace strata::mapping {
@@ -40,9 +39,13 @@ struct MapDelta {
   /// Patches of cells[i] before the change.
   int old_count(std::size_t i) const { return static_cast<int>(old_begin[i + 1] - old_begin[i]); }
   /// Index after the change of old patch `k` of cells[i], or kVanished.
-  int new_index(std::size_t i, int k) const { return old_to_new[old_begin[i] + static_cast<std::size_t>(k)]; }
+  int new_index(std::size_t i, int k) const {
+    return old_to_new[old_begin[i] + static_cast<std::size_t>(k)];
+  }
   /// True when a layer reflecting `layer_revision` can apply this delta incrementally.
-  bool follows(std::uint64_t layer_revision) const { return !full && base_revision == layer_revision; }
+  bool follows(std::uint64_t layer_revision) const {
+    return !full && base_revision == layer_revision;
+  }
 
   /// Records that a cell went from `old_patches` to `new_patches` (both sorted by height): each
   /// old patch maps to the new patch whose span it overlaps most, else the nearest one within

@@ -7,9 +7,8 @@
 /// then its patches (f32 mean, f32 variance, f32 depth, i16 entropy, u8 count, u8 state); last,
 /// the CRC32 of everything before it.
 
-#include <strata/mapping/mls_map.hpp>
-
 #include <cstdint>
+#include <strata/mapping/mls_map.hpp>
 #include <string>
 
 namespace strata::mapping {

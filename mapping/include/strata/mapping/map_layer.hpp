@@ -1,10 +1,9 @@
 #pragma once
 /// @file A layer derived from the MLS map, kept current from its deltas (DESIGN.md section 2).
 
+#include <cstdint>
 #include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/mls_map.hpp>
-
-#include <cstdint>
 
 namespace strata::mapping {
 

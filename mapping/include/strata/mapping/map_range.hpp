@@ -2,12 +2,10 @@
 /// @file Checks of positions handed to the map's users (insertion, ray casting, planning): finite
 /// and inside the map's range (max_coordinate), with a one-line error otherwise.
 
-#include <strata/mapping/mls_map.hpp>
-
 #include <Eigen/Core>
-
 #include <cmath>
 #include <cstdint>
+#include <strata/mapping/mls_map.hpp>
 #include <string>
 
 namespace strata::mapping {

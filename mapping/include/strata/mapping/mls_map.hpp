@@ -1,16 +1,15 @@
 #pragma once
 /// @file The multi-level surface map: an unbounded grid of cells holding patches (DESIGN.md 2).
 
-#include <strata/mapping/cell_index.hpp>
-#include <strata/mapping/mls_params.hpp>
-#include <strata/mapping/tile.hpp>
-
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <strata/mapping/cell_index.hpp>
+#include <strata/mapping/mls_params.hpp>
+#include <strata/mapping/tile.hpp>
 #include <unordered_map>
 #include <vector>
 

@@ -2,12 +2,11 @@
 /// @file A flat numbering of the patches of a set of tiles, with each patch's 8 neighbours:
 /// the shared work of traversability, the planning graph and frontier search.
 
+#include <array>
+#include <cstdint>
 #include <strata/mapping/cell_index.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/neighbours.hpp>
-
-#include <array>
-#include <cstdint>
 #include <unordered_map>
 #include <vector>
 
@@ -26,7 +25,7 @@ struct PatchIndex {
   /// within the tile (cells + 1 entries, so cell c holds [first[c], first[c + 1])).
   std::vector<std::uint32_t> tile_start;
   std::vector<std::vector<std::uint32_t>> cell_first;
-  std::vector<PatchRef> refs;                    ///< Flat index -> (cell, index in cell).
+  std::vector<PatchRef> refs;  ///< Flat index -> (cell, index in cell).
   std::vector<std::array<std::int32_t, 8>> neighbours;
   std::unordered_map<std::uint64_t, std::uint32_t> tile_slot;  ///< tile_key -> position in tiles
 

@@ -18,8 +18,6 @@ inline Gaussian1 kalman_update(double mean, double variance, double z, double va
 }
 
 /// Entropy of a Gaussian patch, paper eq. (2): H(p) = 0.5 log(2 pi e sigma^2) [nat].
-inline double patch_entropy(double variance) {
-  return 0.5 * std::log(2.0 * M_PI * M_E * variance);
-}
+inline double patch_entropy(double variance) { return 0.5 * std::log(2.0 * M_PI * M_E * variance); }
 
 }  // namespace strata::mapping

@@ -1,20 +1,20 @@
 #pragma once
 /// @file Ray casting through the MLS map: first patch hit and unknown cells crossed.
 
-#include <strata/mapping/cell_index.hpp>
-#include <strata/mapping/mls_map.hpp>
-
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <strata/mapping/cell_index.hpp>
+#include <strata/mapping/mls_map.hpp>
 #include <string>
 #include <vector>
 
 namespace strata::mapping {
 
 struct RaycastParams {
-  double max_range = 30.0;             ///< [m]
-  double horizontal_thickness = 0.05;  ///< A horizontal patch is a slab this thick under its top [m].
+  double max_range = 30.0;  ///< [m]
+  double horizontal_thickness =
+      0.05;  ///< A horizontal patch is a slab this thick under its top [m].
   /// Walk to the hit or max range counting unknown cells. Off, the walk also ends as soon as no
   /// patch can be hit any more (above the highest top going up, past the map going away).
   bool count_unknown = true;

@@ -2,13 +2,12 @@
 /// @file Many ray casts through one revision of a map (information gain, candidate checks): the
 /// answers of raycast() at a fraction of the cost, and a dense numbering of the patches.
 
-#include <strata/mapping/mls_map.hpp>
-#include <strata/mapping/raycast.hpp>
-
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <strata/mapping/mls_map.hpp>
+#include <strata/mapping/raycast.hpp>
 #include <utility>
 #include <vector>
 
@@ -61,10 +60,10 @@ class RaycastGrid {
  private:
   static constexpr int kBlockLog2 = 3;  // blocks of 8 x 8 cells
   struct Block {
-    float max_top = -INFINITY;    // highest patch top [m]
-    float min_bottom = INFINITY;  // lowest solid bottom of its patches (ray_walk.hpp) [m]
-    std::uint16_t empty = 0;      // cells holding no patch
-    std::uint64_t empty_bits = 0; // bit (y % 8) * 8 + (x % 8): cell (x, y) holds no patch
+    float max_top = -INFINITY;     // highest patch top [m]
+    float min_bottom = INFINITY;   // lowest solid bottom of its patches (ray_walk.hpp) [m]
+    std::uint16_t empty = 0;       // cells holding no patch
+    std::uint64_t empty_bits = 0;  // bit (y % 8) * 8 + (x % 8): cell (x, y) holds no patch
   };
   // The height span of a cell's patches as the ray test sees them: a ray through the cell
   // entirely above `top` or below `bottom` hits none of them. An empty cell has top = -inf and

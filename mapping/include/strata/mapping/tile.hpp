@@ -1,9 +1,8 @@
 #pragma once
 /// @file A square block of cells, allocated when the first patch lands in it.
 
-#include <strata/mapping/patch.hpp>
-
 #include <cstdint>
+#include <strata/mapping/patch.hpp>
 #include <vector>
 
 namespace strata::mapping {

@@ -1,14 +1,13 @@
 #pragma once
 /// @file Traversability of every patch (DESIGN.md section 3, paper section 2.1).
 
+#include <cmath>
+#include <cstdint>
+#include <optional>
 #include <strata/mapping/cell_index.hpp>
 #include <strata/mapping/map_delta.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/neighbours.hpp>
-
-#include <cmath>
-#include <cstdint>
-#include <optional>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -30,9 +29,9 @@ struct TraversabilityParams {
 std::string validate(const TraversabilityParams& params);
 
 /// K. The fewer-than-8-neighbours rule already zeroes the cells next to an obstacle, whose centres
-/// lie half a cell from its face; each pass zeroes one more ring, so K = ceil((r - res/2) / res) - 1
-/// zeroes exactly the cells whose centres lie closer than the robot radius r to the obstacle.
-/// A door exactly one robot wide keeps its middle cell.
+/// lie half a cell from its face; each pass zeroes one more ring, so K = ceil((r - res/2) / res) -
+/// 1 zeroes exactly the cells whose centres lie closer than the robot radius r to the obstacle. A
+/// door exactly one robot wide keeps its middle cell.
 int propagation_iterations(const TraversabilityParams& params, double resolution);
 
 /// How far a change of one cell moves traversability [cells]: a base value reads two rings of
@@ -72,7 +71,8 @@ class TraversabilityMap {
 
 /// The traversability of every patch of `map`. Runs on all hardware threads.
 /// @throws std::invalid_argument on invalid params.
-TraversabilityMap compute_traversability(const MlsMap& map, const TraversabilityParams& params = {});
+TraversabilityMap compute_traversability(const MlsMap& map,
+                                         const TraversabilityParams& params = {});
 
 /// Brings `layer` (computed for the map before a scan) up to date after the scan changed the cells
 /// `touched`: recomputes the cells within change_reach of them, from the base values within

@@ -3,10 +3,9 @@
 /// Dijkstra's algorithm over the patch graph (DESIGN.md 4), and A* between two patches, the
 /// reference of the planning tests and the bench.
 
-#include <strata/planning/patch_graph.hpp>
-
 #include <cstdint>
 #include <limits>
+#include <strata/planning/patch_graph.hpp>
 #include <vector>
 
 namespace strata::planning {
@@ -14,9 +13,9 @@ namespace strata::planning {
 struct DijkstraResult {
   static constexpr double kUnreachable = std::numeric_limits<double>::infinity();
   std::uint32_t source = 0;
-  std::vector<double> cost;             ///< Cheapest cost from the source per node id; kUnreachable if none.
-  std::vector<std::int32_t> parent;     ///< Previous node on the cheapest path; -1 at the source.
-  std::size_t settled = 0;              ///< Nodes reached (the source included).
+  std::vector<double> cost;  ///< Cheapest cost from the source per node id; kUnreachable if none.
+  std::vector<std::int32_t> parent;  ///< Previous node on the cheapest path; -1 at the source.
+  std::size_t settled = 0;           ///< Nodes reached (the source included).
 
   bool reachable(std::uint32_t node) const { return cost[node] < kUnreachable; }
 };

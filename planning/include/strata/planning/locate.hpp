@@ -1,12 +1,11 @@
 #pragma once
 /// @file Finding the patch a user means by a position, and the nearest one that would do.
 
+#include <Eigen/Core>
+#include <optional>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/neighbours.hpp>
 #include <strata/mapping/traversability.hpp>
-
-#include <Eigen/Core>
-#include <optional>
 
 namespace strata::planning {
 

@@ -3,6 +3,11 @@
 /// (patch graph and roadmap, kept current from map deltas), paper eq. (1) as the objective,
 /// paths a robot that turns in place and drives straight can follow, and a status on every result.
 
+#include <Eigen/Core>
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <optional>
 #include <strata/mapping/map_layer.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <strata/mapping/traversability.hpp>
@@ -10,12 +15,6 @@
 #include <strata/planning/step_cost.hpp>
 #include <strata/planning/surface_walk.hpp>
 #include <strata/planning/travel_costs.hpp>
-
-#include <Eigen/Core>
-#include <cstdint>
-#include <limits>
-#include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -46,12 +45,12 @@ struct PlannerParams {
   /// rule); 0 uses PRM*'s e (1 + 1/d) log n, about 30 on a 60 x 60 m map, for paths no cheaper in
   /// the bench and queries about twice as slow (each searches three times as many edges).
   unsigned roadmap_neighbours = 10;
-  bool simplify = true;          ///< Drop waypoints where the straight motion is valid and no dearer.
+  bool simplify = true;  ///< Drop waypoints where the straight motion is valid and no dearer.
   /// Simplification (shortcuts, moved waypoints) keeps this much more clearance than the plan
   /// needs [m]: without it the straight segments it makes shave every door jamb and corner at
   /// exactly the clearance; where the margin does not fit, the planner's own waypoints stay.
   double simplify_margin = 0.0;
-  std::uint32_t seed = 1;        ///< For the planner's sampling, so runs repeat.
+  std::uint32_t seed = 1;  ///< For the planner's sampling, so runs repeat.
   CostParams cost;
   Footprint footprint;
   /// The parameters the traversability layer is computed with: how far a map change moves
@@ -70,7 +69,7 @@ struct PlanResult {
   /// between the ends has room to turn.
   std::vector<Eigen::Vector3d> waypoints;
   double cost = std::numeric_limits<double>::infinity();  ///< Paper eq. (1) along the path.
-  double length = 0.0;                                     ///< 3D length [m].
+  double length = 0.0;                                    ///< 3D length [m].
   double seconds = 0.0;
   std::string message;  ///< Why, for every status but exact.
 };
@@ -84,9 +83,9 @@ struct PathCheck {
 
 /// What revalidate did.
 struct Revalidation {
-  PathCheck check;      ///< Of the path handed in.
+  PathCheck check;  ///< Of the path handed in.
   bool replanned = false;
-  PlanResult plan;      ///< The path to follow: the one handed in when valid, else a new plan.
+  PlanResult plan;  ///< The path to follow: the one handed in when valid, else a new plan.
 };
 
 /// Plans on one map: a layer derived from it (DESIGN.md 2). Holds references to `map` and
@@ -148,7 +147,8 @@ class MlsPlanner final : public mapping::MapLayer {
   /// `preferred_yaw` (plan(): the heading from the start to the goal); with
   /// `require_turning_room` also with room to turn in place there (the disc of the footprint's
   /// half diagonal clear), so that it can leave in any direction.
-  bool can_stand(const Eigen::Vector3d& position, double preferred_yaw = 0.0, bool require_turning_room = false) const;
+  bool can_stand(const Eigen::Vector3d& position, double preferred_yaw = 0.0,
+                 bool require_turning_room = false) const;
   /// The patch a position stands on (closest top within the map's neighbour limit); none for a
   /// position that is not finite or beyond the map's range.
   std::optional<mapping::PatchRef> patch_at(const Eigen::Vector3d& position) const;

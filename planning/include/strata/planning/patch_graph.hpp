@@ -3,17 +3,16 @@
 /// tile so that a map delta updates only the region it touched (DESIGN.md 2, "Revisions and
 /// deltas").
 
-#include <strata/mapping/map_delta.hpp>
-#include <strata/mapping/mls_map.hpp>
-#include <strata/mapping/neighbours.hpp>
-#include <strata/mapping/traversability.hpp>
-#include <strata/planning/step_cost.hpp>
-
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <strata/mapping/map_delta.hpp>
+#include <strata/mapping/mls_map.hpp>
+#include <strata/mapping/neighbours.hpp>
+#include <strata/mapping/traversability.hpp>
+#include <strata/planning/step_cost.hpp>
 #include <unordered_map>
 #include <vector>
 
@@ -36,9 +35,9 @@ struct PatchGraph {
     /// Per cell of the tile (y * size + x) the offset of its first patch; cells + 1 entries.
     /// Shared, never modified: a renumbered tile gets a new vector.
     std::shared_ptr<const std::vector<std::uint32_t>> cell_first;
-    std::uint32_t components = 0;       ///< Local components of the tile's traversable nodes.
-    std::uint32_t component_base = 0;   ///< Their first slot in component_root.
-    std::uint32_t traversable = 0;      ///< Traversable nodes of the tile.
+    std::uint32_t components = 0;      ///< Local components of the tile's traversable nodes.
+    std::uint32_t component_base = 0;  ///< Their first slot in component_root.
+    std::uint32_t traversable = 0;     ///< Traversable nodes of the tile.
     /// (local component, other block, its local component) for each pair an edge across the
     /// tile's border joins; sorted, unique.
     std::vector<std::array<std::uint32_t, 3>> links;
@@ -49,12 +48,13 @@ struct PatchGraph {
   std::unordered_map<std::uint64_t, std::uint32_t> block_of;  ///< tile_key -> index in blocks
 
   // Per node id (all of size nodes()).
-  std::vector<float> traversability;     ///< t (0: not traversable or unused id).
-  std::vector<Eigen::Vector3f> centre;   ///< Cell centre at the patch top [m], map frame.
+  std::vector<float> traversability;       ///< t (0: not traversable or unused id).
+  std::vector<Eigen::Vector3f> centre;     ///< Cell centre at the patch top [m], map frame.
   std::vector<std::uint32_t> edge_target;  ///< 8 per node (k-th: direction k), kNoEdge if none.
   std::vector<float> edge_cost;            ///< 8 per node, paper eq. (1).
   std::vector<std::uint32_t> node_block;   ///< Block of each id.
-  std::vector<std::uint32_t> local_component;  ///< Within the block; kNoComponent if not traversable.
+  std::vector<std::uint32_t>
+      local_component;  ///< Within the block; kNoComponent if not traversable.
   /// Per (block, local component) slot: the label of its component in the whole graph.
   std::vector<std::uint32_t> component_root;
 
@@ -74,7 +74,8 @@ struct PatchGraph {
   /// nodes in different components can never reach each other.
   std::uint32_t component(std::uint32_t node) const {
     const std::uint32_t c = local_component[node];
-    return c == kNoComponent ? kNoComponent : component_root[blocks[node_block[node]].component_base + c];
+    return c == kNoComponent ? kNoComponent
+                             : component_root[blocks[node_block[node]].component_base + c];
   }
   bool traversable(std::uint32_t node) const { return traversability[node] > 0.0f; }
 
@@ -93,29 +94,31 @@ PatchGraph build_patch_graph(const mapping::MlsMap& map, const mapping::Traversa
 /// How much the nodes of one cell changed in an update.
 struct CellChange {
   mapping::CellIndex cell;
-  float traversability = 0.0f;  ///< Largest change of t of a patch (infinite: patches came or went).
-  float height = 0.0f;          ///< Largest change of a patch top [m] (infinite likewise).
+  float traversability =
+      0.0f;             ///< Largest change of t of a patch (infinite: patches came or went).
+  float height = 0.0f;  ///< Largest change of a patch top [m] (infinite likewise).
 };
 
 /// What update_patch_graph did.
 struct GraphUpdate {
-  bool full = false;              ///< Rebuilt from scratch (a full delta or a missed revision).
+  bool full = false;  ///< Rebuilt from scratch (a full delta or a missed revision).
   std::size_t nodes_recomputed = 0;
   std::size_t tiles_renumbered = 0;
-  bool compacted = false;         ///< Numbered afresh, the unused ids of moved blocks dropped.
+  bool compacted = false;           ///< Numbered afresh, the unused ids of moved blocks dropped.
   std::vector<CellChange> changes;  ///< Cells whose nodes changed at all (not when full).
 };
 
 /// Brings `graph` (reflecting an earlier revision of `map`) up to date after the change `delta`,
 /// with `layer` already updated for it (update_traversability). Recomputes the nodes within
 /// change_reach(trav) + 1 cells of the touched ones (traversability changes within
-/// change_reach, an edge reads its neighbour), renumbers the tiles whose patch counts changed (old patch indices map
-/// through the delta, so no id survives a merge) and relabels components. A delta that does not
-/// follow graph.revision, or a full one, rebuilds the graph. The result equals
+/// change_reach, an edge reads its neighbour), renumbers the tiles whose patch counts changed (old
+/// patch indices map through the delta, so no id survives a merge) and relabels components. A delta
+/// that does not follow graph.revision, or a full one, rebuilds the graph. The result equals
 /// build_patch_graph(map, layer, graph.cost).
 /// @throws std::logic_error when `layer` does not reflect map.revision().
 GraphUpdate update_patch_graph(PatchGraph& graph, const mapping::MlsMap& map,
-                               const mapping::TraversabilityMap& layer, const mapping::MapDelta& delta,
+                               const mapping::TraversabilityMap& layer,
+                               const mapping::MapDelta& delta,
                                const mapping::TraversabilityParams& trav = {});
 
 }  // namespace strata::planning

@@ -2,11 +2,10 @@
 /// @file Travel costs from the robot's patch to every patch at once (DESIGN.md 4): one Dijkstra
 /// per exploration decision, then the cost and the patch path to any number of goals.
 
-#include <strata/mapping/neighbours.hpp>
-#include <strata/planning/patch_graph.hpp>
-
 #include <cstdint>
 #include <limits>
+#include <strata/mapping/neighbours.hpp>
+#include <strata/planning/patch_graph.hpp>
 #include <unordered_map>
 #include <vector>
 
