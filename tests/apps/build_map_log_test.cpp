@@ -10,11 +10,9 @@
 #include <strata/data/scan_log.hpp>
 #include <strata/data/trajectory.hpp>
 #include <strata/mapping/map_file.hpp>
-#include <strata/robot/robot_model.hpp>
-#include <strata/sim/scan_drive.hpp>
-#include <strata/sim/world.hpp>
 
 #include "build_map/build_map_run.hpp"
+#include "robot/foyer_drive.hpp"
 #include "test_support.hpp"
 
 namespace strata::apps {
@@ -22,22 +20,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Six scans of a drive around the foyer of indoor.sdf, on half the paper's laser lines
-// (quicker, still full 3D scans).
+// The foyer drive (robot/foyer_drive.hpp) written as a scan log in `dir`.
 std::string simulated_log(const fs::path& dir) {
-  const sim::RayCaster world(
-      sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/indoor.sdf"));
-  sim::SimulatedRobot robot(
-      world,
-      robot::load_robot_model(std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"), 0.0,
-      0.0, 0.0);
-  sim::ScanDriveParams p;
-  p.scan_every = 1.2;
-  p.pattern.tilt_step = 2.0 * M_PI / 180.0;
-  const sim::ScanDriveResult r = sim::drive_and_scan(robot, {{-3.0, 0.0}, {-3.0, 2.5}}, p);
-  EXPECT_EQ(r.stop.reason, robot::StopReason::reached);
   const std::string log = (dir / "log").string();
-  data::write_scan_log(log, r.log);
+  data::write_scan_log(log, test::foyer_drive_log());
   return log;
 }
 

@@ -10,12 +10,10 @@
 #include <strata/data/parse_error.hpp>
 #include <strata/data/scan_log.hpp>
 #include <strata/data/trajectory.hpp>
-#include <strata/robot/robot_model.hpp>
 #include <strata/ros/bag_source.hpp>
-#include <strata/sim/scan_drive.hpp>
-#include <strata/sim/world.hpp>
 
 #include "build_map/build_map_run.hpp"
+#include "robot/foyer_drive.hpp"
 #include "ros/bag_writer.hpp"
 #include "test_support.hpp"
 
@@ -24,23 +22,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Six scans of a drive around the foyer of indoor.sdf on half the paper's laser lines, as
-// tests/apps/build_map_log_test.cpp drives.
-data::ScanLog simulated_log() {
-  const sim::RayCaster world(
-      sim::load_world(std::string(STRATA_SOURCE_DIR) + "/data/worlds/indoor.sdf"));
-  sim::SimulatedRobot robot(
-      world,
-      robot::load_robot_model(std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"), 0.0,
-      0.0, 0.0);
-  sim::ScanDriveParams p;
-  p.scan_every = 1.2;
-  p.pattern.tilt_step = 2.0 * M_PI / 180.0;
-  const sim::ScanDriveResult r = sim::drive_and_scan(robot, {{-3.0, 0.0}, {-3.0, 2.5}}, p);
-  EXPECT_EQ(r.stop.reason, robot::StopReason::reached);
-  return r.log;
-}
-
 class BagSource : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -48,7 +29,7 @@ class BagSource : public ::testing::Test {
                         ("strata_test_bag_source_" + std::to_string(::getpid())));
     fs::remove_all(*dir_);
     fs::create_directories(*dir_);
-    log_ = new data::ScanLog(simulated_log());
+    log_ = new data::ScanLog(test::foyer_drive_log());
     data::write_scan_log((*dir_ / "log").string(), *log_);
   }
   static void TearDownTestSuite() {
