@@ -10,6 +10,7 @@
 #include <strata/estimation/mcl.hpp>
 #include <strata/estimation/terrain_pose.hpp>
 #include <strata/mapping/insert_scan.hpp>
+#include <strata/mapping/traversability.hpp>
 
 #include "mapping/terrain.hpp"
 
@@ -232,6 +233,31 @@ TEST(TerrainPose, FollowsARampOfVerticalPatches) {
   ASSERT_TRUE(T);
   EXPECT_NEAR(T->translation().z(), mapping::test::ramp_height(20, -50, 14.0), 1e-5);
   EXPECT_NEAR(std::asin(T->linear()(2, 0)), 14.0 * kDeg, 1e-4);
+}
+
+TEST(MclCandidates, StandOnADeckOfVerticalPatchesWhereTraversabilityPassesIt) {
+  // Ground at 0 around a deck resting on its abutment: each deck cell one patch from 0 to its
+  // top at 1.2 m, so vertical. The traversability layer passes the deck's inner cells (their
+  // tops stand level), so global localization must be able to put the robot there; without
+  // the layer a vertical patch is taken for a wall.
+  const auto deck = [](int x, int y) { return x >= 10 && x < 30 && y >= 10 && y < 30; };
+  const mapping::MlsMap map = mapping::test::terrain(0, 40, 0, 40, [&](int x, int y) {
+    return std::vector<mapping::Patch>{deck(x, y) ? mapping::test::wall_patch(0.0f, 1.2f)
+                                                  : mapping::test::surface_patch(0.0f)};
+  });
+  const mapping::TraversabilityMap trav = mapping::compute_traversability(map);
+  ASSERT_GT(trav.value({{20, 20}, 0}).value_or(0.0f), 0.0f) << "the deck's middle is traversable";
+
+  const auto on_deck = [](const std::vector<Eigen::Vector3f>& candidates) {
+    std::size_t n = 0;
+    for (const Eigen::Vector3f& c : candidates) n += std::abs(c.z() - 1.2f) < 1e-4f;
+    return n;
+  };
+  const MonteCarloLocalization with_layer(map, &trav);
+  EXPECT_GT(on_deck(with_layer.candidates()), 100u);
+  const MonteCarloLocalization without_layer(map, nullptr);
+  EXPECT_EQ(on_deck(without_layer.candidates()), 0u);
+  EXPECT_GT(without_layer.candidates().size(), 1000u);  // the ground around it
 }
 
 }  // namespace

@@ -96,10 +96,14 @@ void MonteCarloLocalization::refresh_cell(mapping::CellIndex c) {
   const mapping::PatchRange patches = map_.patches(c);
   const Eigen::Vector2d xy = map_.cell_center(c);
   for (int i = 0; i < patches.size(); ++i) {
-    if (patches[i].is_vertical()) continue;
     if (layer_) {
+      // The layer judges a vertical patch by its top (DESIGN.md 3): a deck resting on an
+      // abutment, or the lower part of a ramp whose plank merged with the ground under it, is
+      // ground the robot can stand on, and global localization must be able to put it there.
       const auto t = layer_->value({c, i});
       if (!t || *t <= 0.0f) continue;
+    } else if (patches[i].is_vertical()) {
+      continue;  // without the layer a vertical patch is taken for a wall
     }
     found.emplace_back(static_cast<float>(xy.x()), static_cast<float>(xy.y()), patches[i].mean);
   }

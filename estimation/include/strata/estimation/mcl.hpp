@@ -117,8 +117,9 @@ struct PoseEstimate {
 /// patches. Particles hold heights, not patch indices, so merges never leave them dangling.
 class MonteCarloLocalization final : public mapping::MapLayer {
  public:
-  /// `layer` (may be null) restricts global initialisation and recovery to traversable patches;
-  /// without it, all horizontal patches are candidates.
+  /// `layer` (may be null) restricts global initialisation and recovery to traversable patches
+  /// (vertical ones included where the layer passes their top, as on a deck resting on an
+  /// abutment); without it, all horizontal patches are candidates.
   /// @throws std::invalid_argument on invalid params or an empty map.
   MonteCarloLocalization(const mapping::MlsMap& map, const mapping::TraversabilityMap* layer,
                          const MclParams& params = {});
