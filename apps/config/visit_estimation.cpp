@@ -110,6 +110,7 @@ void visit(Visitor& v, estimation::AcceptanceParams& p) {
   v.value("max_rotation", p.max_rotation);
   v.value("max_rotation_per_metre", p.max_rotation_per_metre);
   v.value("max_translation_after_localization", p.max_translation_after_localization);
+  v.value("min_localization_beams", p.min_localization_beams);
 }
 
 void visit(Visitor& v, estimation::LoopClosureParams& p) {

@@ -116,6 +116,40 @@ TEST(PipelineLocalize, SaysWhyItCannotLocalize) {
   EXPECT_THROW(empty.localize(bad), std::invalid_argument);
 }
 
+// A line whose beams mostly end where the map holds nothing is not enough to localize by: with
+// fewer than acceptance.min_localization_beams in mapped cells the particles' weights hardly
+// differ, and the estimate would move by chance. The same line as above, which gives some 50
+// such beams, localizes with the default of 30 and does not when 1000 are asked for; the
+// odometry's prediction then stands.
+TEST(PipelineLocalize, TooFewBeamsInMappedCellsLeaveTheOdometry) {
+  const Foyer f;
+  const Eigen::Isometry3d T0 = f.on_floor(0.0, 0.0, M_PI);
+  const Eigen::Isometry3d T_true = f.on_floor(-1.5, 1.0, 2.0);
+  const Eigen::Isometry3d T_odom = f.on_floor(-1.38, 0.9, 2.0 + 2.0 * kDeg);
+  for (const int min_beams : {30, 1000}) {
+    SCOPED_TRACE(min_beams);
+    MappingPipelineParams p = f.params();
+    p.acceptance.min_localization_beams = min_beams;
+    MappingPipeline pipeline(p);
+    pipeline.add_scan(f.scan(full_scan(), T0, T0, 1));
+    const LocalizeReport r = pipeline.localize(f.scan(laser_line(), T_true, T_odom, 2));
+    const Eigen::Isometry3d T_est = pipeline.T_map_odom() * T_odom;
+    if (min_beams == 30) {
+      ASSERT_TRUE(r.applied) << r.reason;
+      EXPECT_LT((T_est.translation() - T_true.translation()).head<2>().norm(), 0.04);
+    } else {
+      EXPECT_FALSE(r.applied);
+      EXPECT_NE(r.reason.find("min_localization_beams"), std::string::npos) << r.reason;
+      EXPECT_GT(r.beams, 0u);
+      EXPECT_TRUE(T_est.isApprox(T_odom, 1e-9));  // the map frame is the odometry's still
+      EXPECT_EQ(pipeline.counts().localizations_applied, 0u);
+    }
+  }
+  MappingPipelineParams bad = f.params();
+  bad.acceptance.min_localization_beams = -1;
+  EXPECT_NE(validate(bad).find("min_localization_beams"), std::string::npos);
+}
+
 // After a localization the prediction is close: a registration that would move the next scan
 // farther from it than acceptance.max_translation_after_localization (0.1 m, plus 0.1 m per
 // metre driven since) is not taken. Here the robot slid 0.25 m after the localization without

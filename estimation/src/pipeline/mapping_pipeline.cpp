@@ -369,8 +369,13 @@ LocalizeReport MappingPipeline::localize(const ScanInput& scan) {
   const FilteredCloud pre = preprocess(scan.points_sensor, params_.preprocess);
   const std::vector<Eigen::Vector3f> beams = in_mapped_cells(pre.points, T_prior * T_bs);
   r.beams = beams.size();
+  const auto min_beams = static_cast<std::size_t>(params_.acceptance.min_localization_beams);
   if (beams.empty()) {
     r.reason = "no beam ends in a mapped cell";
+  } else if (beams.size() < min_beams) {
+    r.reason = "only " + std::to_string(beams.size()) +
+               " beams end in mapped cells, fewer than acceptance.min_localization_beams (" +
+               std::to_string(min_beams) + ")";
   } else {
     mcl_->update(beams, T_ground_sensor, measured_tilt(params_.tilt_from_odometry, scan));
     const PoseEstimate e = mcl_->estimate();

@@ -72,6 +72,7 @@ std::string validate(const MappingPipelineParams& p) {
   if (!non_negative(a.max_translation_after_localization)) {
     return "acceptance.max_translation_after_localization must be >= 0 m (0: off)";
   }
+  if (a.min_localization_beams < 0) return "acceptance.min_localization_beams must be >= 0";
   const LoopClosureParams& l = p.loops;
   if (!positive(l.search_radius)) return "loops.search_radius must be > 0 m";
   if (l.min_separation < 1) return "loops.min_separation must be >= 1";

@@ -32,6 +32,12 @@ struct AcceptanceParams {
   /// per metre driven since (0: the gate above alone). A registration of little overlap can
   /// slide along a corridor; indoor.sdf showed 0.15 m, which then stayed in the map.
   double max_translation_after_localization = 0.1;
+  /// A localization between scans (MappingPipeline::localize) is applied only when at least
+  /// this many of its laser line's beams end in mapped cells. With fewer the particles' weights
+  /// hardly differ and the estimate moves by chance: heading from the campus's north site into
+  /// unmapped ground, lines with 19 and 14 such beams turned the estimate 5 and 10 degrees off
+  /// and the robot, lost by 1.5 m, drove off the bridge. Indoor lines have 35 to 150.
+  int min_localization_beams = 30;
 };
 
 /// Loop closures: scans near in space, far apart in the sequence, registered scan to scan.
