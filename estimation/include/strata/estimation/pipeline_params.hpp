@@ -36,7 +36,8 @@ struct AcceptanceParams {
   /// this many of its laser line's beams end in mapped cells. With fewer the particles' weights
   /// hardly differ and the estimate moves by chance: heading from the campus's north site into
   /// unmapped ground, lines with 19 and 14 such beams turned the estimate 5 and 10 degrees off
-  /// and the robot, lost by 1.5 m, drove off the bridge. Indoor lines have 35 to 150.
+  /// and the robot, lost by 1.5 m, drove off the ramp's side. Indoor lines have 35 to 150 (the
+  /// main job's), and none of indoor seeds 1-12 runs any differently for the rule.
   int min_localization_beams = 30;
 };
 
