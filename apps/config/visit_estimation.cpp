@@ -41,6 +41,7 @@ void visit(Visitor& v, estimation::RefineParams& p) {
   v.value("max_plane_variation", p.max_plane_variation);
   v.value("wall_search_cells", p.wall_search_cells);
   v.value("max_wall_distance", p.max_wall_distance);
+  v.value("max_height_distance", p.max_height_distance);
   v.value("inlier_distance", p.inlier_distance);
   v.value("min_correspondences", p.min_correspondences);
   v.value("min_inlier_ratio", p.min_inlier_ratio);

@@ -214,10 +214,11 @@ TEST(PipelineTilt, ScansGoInWithTheTiltOdometryMeasured) {
   }
 }
 
-// A base pitched by 6 degrees whose odometry says level (planar odometry): registration finds
+// A base pitched by 5 degrees whose odometry says level (planar odometry): registration finds
 // the pitch, the scan still goes in level as tilt_from_odometry says, and the first such scan
 // carries a warning naming the switch (the next ones register against the map that scan
-// tilted, and find less). With the pitch measured nothing is reported.
+// tilted, and find less). With the pitch measured nothing is reported. (The acceptance takes a
+// correction of up to 5 degrees plus 2 per metre driven: 5.6 for the first scan, 0.3 m on.)
 TEST(PipelineTilt, PlanarOdometryOnATiltedBaseIsReported) {
   const Foyer f;
   const auto pitched = [](Eigen::Isometry3d T, double pitch) {
@@ -233,7 +234,7 @@ TEST(PipelineTilt, PlanarOdometryOnATiltedBaseIsReported) {
     std::vector<std::string> warnings;
     for (int k = 1; k <= 4; ++k) {
       const Eigen::Isometry3d level = f.on_floor(-0.3 * k, 0.1 * k, M_PI - 0.05 * k);
-      const Eigen::Isometry3d T_true = pitched(level, 6.0 * kDeg);
+      const Eigen::Isometry3d T_true = pitched(level, 5.0 * kDeg);
       const ScanReport r = pipeline.add_scan(f.scan(full_scan(), T_true, measured ? T_true : level,
                                                     static_cast<std::uint64_t>(k + 1)));
       ASSERT_EQ(r.verdict, ScanVerdict::registered) << r.reason;
@@ -241,7 +242,7 @@ TEST(PipelineTilt, PlanarOdometryOnATiltedBaseIsReported) {
         EXPECT_LT(r.tilt_disagreement,
                   1.5 * kDeg);  // registration's own error; the warning needs 3
       } else if (k == 1) {
-        EXPECT_NEAR(r.tilt_disagreement, 6.0 * kDeg, 1.5 * kDeg);
+        EXPECT_NEAR(r.tilt_disagreement, 5.0 * kDeg, 1.5 * kDeg);
         EXPECT_FALSE(r.warning.empty());
       }
       if (!r.warning.empty()) warnings.push_back(r.warning);

@@ -167,6 +167,57 @@ TEST(RegistrationOnSlabs, AThickWallIsNoSlab) {
   EXPECT_FLOAT_EQ((*deck)[0], 1.5f);
 }
 
+// A room's floor and walls, 6 x 6 m, and at its east end (x = 5.9 m) a wall seen before only
+// from afar: its cells hold pieces of it at 1.2, 1.7 and 2.2 m as horizontal patches. A scan
+// from the west sees the floor and that wall's lower part (0.1-0.8 m), whose points have only
+// those pieces 0.4-1.1 m above them to be measured against. Registered from the truth, the pull of
+// the points within max_correspondence_distance (1 m) would lift the far end and tilt the scan; the
+// finishing rounds (refine.max_height_distance) leave them out, and floor and walls hold.
+TEST(RegistrationOnSurfaces, PointsFarFromTheirCellsTopDoNotTiltTheScan) {
+  using mapping::test::surface_patch;
+  using mapping::test::wall_patch;
+  const mapping::MlsMap map = mapping::test::terrain(0, 60, 0, 60, [](int x, int y) {
+    if (x == 59) {
+      return std::vector<mapping::Patch>{surface_patch(1.2f), surface_patch(1.7f),
+                                         surface_patch(2.2f)};
+    }
+    if (x == 0 || y == 0 || y == 59) return std::vector<mapping::Patch>{wall_patch(0.0f, 2.5f)};
+    return std::vector<mapping::Patch>{surface_patch(0.0f)};
+  });
+  const Eigen::Vector3d sensor(1.0, 3.0, 0.5);
+  std::vector<Eigen::Vector3f> world;
+  for (int i = 1; i < 59; ++i) {
+    for (int j = 1; j < 59; j += 2) world.emplace_back(0.1f * i + 0.05f, 0.1f * j + 0.05f, 0.0f);
+  }
+  for (float z = 0.3f; z < 2.4f; z += 0.1f) {
+    for (int i = 1; i < 59; i += 2) {
+      world.emplace_back(0.1f * i + 0.05f, 0.05f, z);  // the south wall...
+      world.emplace_back(0.1f * i + 0.05f, 5.95f, z);  // ...the north wall...
+      world.emplace_back(0.05f, 0.1f * i + 0.05f, z);  // ...and the west wall
+    }
+  }
+  for (float z = 0.1f; z < 0.85f; z += 0.05f) {
+    for (int j = 1; j < 59; ++j) world.emplace_back(5.92f, 0.1f * j + 0.05f, z);  // east, low
+  }
+  std::vector<Eigen::Vector3f> scan;
+  for (const Eigen::Vector3f& w : world) scan.push_back(w - sensor.cast<float>());
+  const Eigen::Isometry3d truth(Eigen::Translation3d{sensor});
+  RegistrationParams params;
+  params.coarse.method = CoarseMethod::none;  // as the mapping pipeline registers
+  const auto tilt_deg = [&](const RegistrationResult& r) {
+    return std::acos(std::min(1.0, r.T_target_source.linear()(2, 2))) * 180.0 / M_PI;
+  };
+  const RegistrationResult r = register_scan_to_map(scan, map, truth, params);
+  ASSERT_TRUE(r.ok()) << to_string(r.failure) << ": " << r.reason;
+  EXPECT_LT(tilt_deg(r), 0.05);
+  EXPECT_NEAR(r.T_target_source.translation().z(), sensor.z(), 0.005);
+  // Without the finishing rounds the same scan tilts (what this test guards against).
+  params.refine.max_height_distance = 0.0;
+  const RegistrationResult loose = register_scan_to_map(scan, map, truth, params);
+  ASSERT_TRUE(loose.ok()) << loose.reason;
+  EXPECT_GT(tilt_deg(loose), 0.2);
+}
+
 TEST(RegistrationVerdict, SinglePlaneIsDegenerate) {
   std::vector<Eigen::Vector3f> plane, moved;
   for (int i = 0; i < 40; ++i) {
@@ -214,6 +265,9 @@ TEST(RegistrationParamsTest, ValidateNamesTheBadValue) {
   RegistrationParams p;
   p.refine.loss_scale = -1.0;
   EXPECT_NE(validate(p).find("loss_scale"), std::string::npos);
+  RegistrationParams h;
+  h.refine.max_height_distance = -0.1;
+  EXPECT_NE(validate(h).find("max_height_distance"), std::string::npos);
   EXPECT_THROW(register_scans({{0, 0, 0}}, {{0, 0, 0}}, Eigen::Isometry3d::Identity(), p),
                std::invalid_argument);
 }

@@ -138,7 +138,7 @@ RegistrationResult failed_result(const Eigen::Isometry3d& T_init, RegistrationFa
 
 RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
                                const Eigen::Isometry3d& T_init, const Associate& associate,
-                               const RefineParams& params) {
+                               const RefineParams& params, const Associate* finish) {
   if (source.empty()) {
     return failed_result(T_init, RegistrationFailure::invalid_input, "empty source cloud");
   }
@@ -156,30 +156,38 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
   // Two phases: rounds on an evenly strided subset of about params.subsample_points points find
   // the basin at a fraction of the cost, then rounds on every point finish from there.
   std::vector<Eigen::Vector3f> subset;
-  std::vector<const std::vector<Eigen::Vector3f>*> phases = {&source};
+  // Then, with `finish`, rounds on every point with that association.
+  struct Phase {
+    const std::vector<Eigen::Vector3f>* points;
+    const Associate* associate;
+  };
+  std::vector<Phase> phases = {{&source, &associate}};
   const auto cap = static_cast<std::size_t>(params.subsample_points);
   if (cap > 0 && source.size() > 2 * cap) {
     const std::size_t stride = (source.size() + cap - 1) / cap;
     for (std::size_t i = 0; i < source.size(); i += stride) subset.push_back(source[i]);
-    phases = {&subset, &source};
+    phases = {{&subset, &associate}, {&source, &associate}};
   }
+  if (finish) phases.push_back({&source, finish});
   bool converged = false;
   int round = 0;
   // Association by nearest cell or point can cycle between a few states near the optimum; a
-  // pose coming back to within tolerance of one of the last few counts as converged.
-  constexpr std::size_t kCycle = 4;
+  // pose coming back to within tolerance of one of the last few counts as converged. (A scan in
+  // the door of a room, with few walls mapped around it, cycled through 11 poses a few
+  // millimetres apart until the round limit: MappingPipeline.RegistrationAgainstTheTrueMap...)
+  constexpr std::size_t kCycle = 16;
   auto near = [&](const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
     const Eigen::Isometry3d d = a.inverse() * b;
     return Eigen::AngleAxisd(d.linear()).angle() < params.rotation_tolerance &&
            d.translation().norm() < params.translation_tolerance;
   };
-  for (const std::vector<Eigen::Vector3f>* phase : phases) {
+  for (const Phase& phase : phases) {
     converged = false;
     std::vector<Eigen::Isometry3d> recent;
     for (; round < params.max_iterations && !converged; ++round) {
-      transform_points(*phase, T, points);
+      transform_points(*phase.points, T, points);
       corr.clear();
-      associate(points, corr);
+      (*phase.associate)(points, corr);
       double delta[6] = {0, 0, 0, 0, 0, 0};
       ceres::Problem problem(problem_options());
       const std::size_t m = add_batched_residuals(problem, points, corr, *loss, delta);

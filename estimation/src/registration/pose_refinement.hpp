@@ -27,10 +27,13 @@ struct Correspondence {
 using Associate = std::function<void(const std::vector<Eigen::Vector3d>& points_target,
                                      std::vector<Correspondence>& out)>;
 
-/// Refines `T_init` and fills every field of the result except coarse_iterations.
+/// Refines `T_init` and fills every field of the result except coarse_iterations. With
+/// `finish`, once the rounds have converged more rounds follow with that association until they
+/// converge again (a stricter one, which would not find the basin from afar); the verdict is
+/// taken with `associate` all the same.
 RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
                                const Eigen::Isometry3d& T_init, const Associate& associate,
-                               const RefineParams& params);
+                               const RefineParams& params, const Associate* finish = nullptr);
 
 /// A failed result with `failure`, `reason` and the initial guess.
 RegistrationResult failed_result(const Eigen::Isometry3d& T_init, RegistrationFailure failure,

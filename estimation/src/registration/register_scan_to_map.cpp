@@ -16,21 +16,22 @@ constexpr double kWallSpanMargin = 0.05;
 // the wall [m].
 constexpr double kWallFootClearance = 0.1;
 
-// The closest surface to p: the horizontal patch of its cell nearest in height, or a wall line
-// around it whose span holds p's height, within max_wall_distance of it and facing the sensor
-// at `origin` where its seen side is known. Sets c.n to zero when nothing is within
-// max_distance.
+// The closest surface to p: the horizontal patch of its cell nearest in height (within
+// max_height_distance of it), or a wall line around it whose span holds p's height, within
+// max_wall_distance of it and facing the sensor at `origin` where its seen side is known. Sets
+// c.n to zero when nothing is within max_distance.
 detail::Correspondence closest_surface(const Eigen::Vector3d& p, const Eigen::Vector2d& origin,
                                        const mapping::MlsMap& map,
                                        const RegistrationMapLayer& surfaces, int radius,
-                                       double max_distance, double max_wall_distance) {
+                                       double max_distance, double max_wall_distance,
+                                       double max_height_distance) {
   detail::Correspondence best;
   best.n.setZero();
   best.distance = max_distance;
   const mapping::CellIndex cell = map.cell_at(p.x(), p.y());
   const auto surface = [&](double top) {
     const double r = std::abs(p.z() - top);
-    if (r < best.distance) {
+    if (r < best.distance && r <= max_height_distance) {
       best.distance = r;
       best.q = Eigen::Vector3d(p.x(), p.y(), top);
       best.n = Eigen::Vector3d::UnitZ();
@@ -113,19 +114,31 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
   const double max_distance = params.refine.max_correspondence_distance;
   // Which face of a wall the sensor sees is judged from its initial position.
   const Eigen::Vector2d origin = T_map_source_init.translation().head<2>();
-  const detail::Associate associate = [&](const std::vector<Eigen::Vector3d>& points,
-                                          std::vector<detail::Correspondence>& out) {
-    out.reserve(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i) {
-      detail::Correspondence c = closest_surface(points[i], origin, map, surfaces, radius,
-                                                 max_distance, params.refine.max_wall_distance);
-      if (c.n.isZero()) continue;
-      c.source = static_cast<int>(i);
-      out.push_back(c);
-    }
+  const auto associate_within = [&](double max_height_distance) -> detail::Associate {
+    return [&, max_height_distance](const std::vector<Eigen::Vector3d>& points,
+                                    std::vector<detail::Correspondence>& out) {
+      out.reserve(points.size());
+      for (std::size_t i = 0; i < points.size(); ++i) {
+        detail::Correspondence c =
+            closest_surface(points[i], origin, map, surfaces, radius, max_distance,
+                            params.refine.max_wall_distance, max_height_distance);
+        if (c.n.isZero()) continue;
+        c.source = static_cast<int>(i);
+        out.push_back(c);
+      }
+    };
   };
+  const detail::Associate associate = associate_within(max_distance);
+  // Near the optimum a point far above or below its cell's horizontal surface is on something
+  // else (a wall beside the floor, pieces of a far wall seen at a grazing angle) and would pull
+  // the height and tilt with the robust loss's constant force; the last rounds leave such
+  // points out. (Where the rounds before stopped well off the truth they keep it there: on
+  // 3DTK's rough guesses scan-to-map lands 9.7 instead of 7.1 cm off; see the README.)
+  const double finish_height = params.refine.max_height_distance;
+  const detail::Associate finish = associate_within(finish_height);
   RegistrationResult result =
-      detail::refine_pose(source, coarse.T_target_source, associate, params.refine);
+      detail::refine_pose(source, coarse.T_target_source, associate, params.refine,
+                          finish_height > 0.0 && finish_height < max_distance ? &finish : nullptr);
   result.coarse_iterations = coarse.iterations;
   return result;
 }

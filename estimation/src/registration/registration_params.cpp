@@ -40,6 +40,8 @@ std::string validate(const RegistrationParams& params) {
   }
   if (!positive(r.inlier_distance)) return "refine.inlier_distance must be > 0";
   if (!positive(r.max_wall_distance)) return "refine.max_wall_distance must be > 0";
+  if (!(r.max_height_distance >= 0.0) || !std::isfinite(r.max_height_distance))
+    return "refine.max_height_distance must be finite and >= 0";
   if (r.min_correspondences < 6) return "refine.min_correspondences must be >= 6";
   if (!(r.min_inlier_ratio >= 0.0 && r.min_inlier_ratio <= 1.0)) {
     return "refine.min_inlier_ratio must be in [0, 1]";

@@ -53,6 +53,13 @@ struct RefineParams {
   /// of a thin wall (seen for the first time through a door), which would pull the scan onto the
   /// near face.
   double max_wall_distance = 0.12;
+  /// Scan to map: once the rounds have converged, more rounds follow in which a point farther
+  /// than this above or below its cell's horizontal surface is not measured against it [m]:
+  /// near the optimum such a point lies on something else (a wall beside the floor; pieces of
+  /// a far wall seen at a grazing angle through a door, kept as horizontal patches at random
+  /// heights), and its constant robust pull tilted scans by a degree. The verdict (fitness,
+  /// inliers) still counts every point within max_correspondence_distance. 0: no such rounds.
+  double max_height_distance = 0.3;
   double inlier_distance =
       0.2;  ///< A source point closer than this to the target is an inlier [m].
   int min_correspondences = 30;    ///< Fewer: failed.
