@@ -167,6 +167,64 @@ TEST(RegistrationOnSlabs, AThickWallIsNoSlab) {
   EXPECT_FLOAT_EQ((*deck)[0], 1.5f);
 }
 
+// A wall 0.2 m thick, x in [2.8, 3.0] m, mapped from the west only: its west face lies on a cell
+// boundary, so its points filled two cells (27 and 28), and the inner one has no floor beside
+// it. Room B east of it is mapped (floor, its south and north walls, 1 m of its east wall) but
+// not the wall's east face. A scan from room B sees that face for the first time, 0.2 m from
+// the mapped west face; registered from 0.1 m to the west, the face must not be measured
+// against the west face's line (it was seen from the other side), and the east wall holds x.
+// (Before the inner cell took the side of the wall around it, the scan settled 0.2 m west:
+// indoor.sdf's divider between the lower rooms, seen from the door of the east one.)
+TEST(RegistrationOnWalls, TheFarFaceOfAThinWallIsNotDrawnOntoTheNearOne) {
+  using mapping::test::surface_patch;
+  using mapping::test::wall_patch;
+  const mapping::MlsMap map = mapping::test::terrain(0, 60, 0, 60, [](int x, int y) {
+    if (x <= 26) return std::vector<mapping::Patch>{surface_patch(0.0f)};  // room A
+    if (x == 27 || x == 28) return std::vector<mapping::Patch>{wall_patch(0.0f, 2.5f)};
+    if (x == 29) return std::vector<mapping::Patch>{};  // the wall
+    if (y == 0 || y == 59 || (x == 59 && y >= 25 && y < 35))
+      return std::vector<mapping::Patch>{wall_patch(0.0f, 2.5f)};  // room B's
+    if (x == 59) return std::vector<mapping::Patch>{};
+    return std::vector<mapping::Patch>{surface_patch(0.0f)};
+  });
+  const RegistrationMapLayer layer(map);
+  for (const int x : {27, 28}) {
+    const std::vector<WallLine>* walls = layer.walls({x, 30});
+    ASSERT_NE(walls, nullptr) << "cell " << x;
+    ASSERT_EQ(walls->size(), 1u);
+    EXPECT_TRUE((*walls)[0].seen_side_known) << "cell " << x;
+    EXPECT_LT((*walls)[0].n.x(), -0.9) << "cell " << x;  // seen from the west
+  }
+
+  // The scan, in the map frame at the truth: wall lines lie on the cells' centres (2.8 m, the
+  // mean of cells 27 and 28; 0.05 and 5.95 m), the east face 0.2 m east of the west one.
+  const Eigen::Vector3d sensor(4.5, 3.0, 0.6);
+  std::vector<Eigen::Vector3f> world;
+  for (int i = 31; i < 59; i += 2) {
+    for (int j = 2; j < 58; j += 2) world.emplace_back(0.1f * i + 0.03f, 0.1f * j + 0.07f, 0.0f);
+  }
+  for (float z = 0.3f; z < 2.4f; z += 0.1f) {
+    for (int j = 2; j < 58; ++j) {
+      if (z > 1.05f) world.emplace_back(3.0f, 0.1f * j + 0.05f, z);  // the east face
+    }
+    for (int i = 31; i < 59; ++i) {
+      world.emplace_back(0.1f * i + 0.05f, 0.05f, z);  // room B's south wall...
+      world.emplace_back(0.1f * i + 0.05f, 5.95f, z);  // ...and north wall
+    }
+    for (int j = 25; j < 35; ++j) world.emplace_back(5.95f, 0.1f * j + 0.05f, z);  // east wall
+  }
+  std::vector<Eigen::Vector3f> scan;
+  for (const Eigen::Vector3f& w : world) scan.push_back(w - sensor.cast<float>());
+  const Eigen::Isometry3d truth(Eigen::Translation3d{sensor});
+  RegistrationParams params;
+  params.coarse.method = CoarseMethod::none;  // as the mapping pipeline registers
+  const RegistrationResult r =
+      register_scan_to_map(scan, map, layer, truth * make_pose(-0.1, 0.0, 0.0, 0, 0, 0), params);
+  ASSERT_TRUE(r.ok()) << to_string(r.failure) << ": " << r.reason;
+  EXPECT_NEAR(r.T_target_source.translation().x(), sensor.x(), 0.02);
+  EXPECT_LT(pose_error(truth, r.T_target_source).translation_m, 0.03);
+}
+
 // A room's floor and walls, 6 x 6 m, and at its east end (x = 5.9 m) a wall seen before only
 // from afar: its cells hold pieces of it at 1.2, 1.7 and 2.2 m as horizontal patches. A scan
 // from the west sees the floor and that wall's lower part (0.1-0.8 m), whose points have only

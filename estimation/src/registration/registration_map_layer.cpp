@@ -41,13 +41,38 @@ Eigen::Vector2d seen_side(const mapping::MlsMap& map, mapping::CellIndex c,
   return f.norm() < 0.5 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(f.normalized());
 }
 
+// The side the vertical patches around p (within `radius` cells, overlapping its height span)
+// were seen from, where those that know theirs agree; zero otherwise. A face lying on a cell
+// boundary fills two cells, and the inner one has no ground beside it (its neighbour on the
+// seen side is the face's other cell): without this its line matched points from both sides,
+// and the far face of a thin wall, seen for the first time from a door, drew the scan onto the
+// near one (indoor.sdf, the divider between the lower rooms: 0.2 m off, seeds 6 and 8).
+Eigen::Vector2d side_of_wall_around(const mapping::MlsMap& map, mapping::CellIndex c,
+                                    const mapping::Patch& p, int radius) {
+  Eigen::Vector2d f = Eigen::Vector2d::Zero();
+  for (int dy = -radius; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      if (dx == 0 && dy == 0) continue;
+      const mapping::CellIndex nc{c.x + dx, c.y + dy};
+      for (const mapping::Patch& o : map.patches(nc)) {
+        if (o.is_vertical() && o.bottom() <= p.mean && o.mean >= p.bottom()) {
+          f += seen_side(map, nc, o);
+          break;
+        }
+      }
+    }
+  }
+  return f.norm() < 0.5 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(f.normalized());
+}
+
 // The wall line of vertical patch p of cell c, fitted to the cell centres of the vertical
 // patches around it that overlap its height span and do not face the other way (so the two
 // faces of a thin wall stay two lines); false when they lie on no line. The normal points to
 // the side the wall was seen from where that is known.
 bool fit_wall(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p, int radius,
               WallLine& w) {
-  const Eigen::Vector2d side = seen_side(map, c, p);
+  Eigen::Vector2d side = seen_side(map, c, p);
+  if (side.isZero()) side = side_of_wall_around(map, c, p, radius);
   std::vector<Eigen::Vector2d> centres;
   for (int dy = -radius; dy <= radius; ++dy) {
     for (int dx = -radius; dx <= radius; ++dx) {
