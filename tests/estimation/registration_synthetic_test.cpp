@@ -270,10 +270,23 @@ TEST(RegistrationOnSurfaces, PointsFarFromTheirCellsTopDoNotTiltTheScan) {
   EXPECT_LT(tilt_deg(r), 0.05);
   EXPECT_NEAR(r.T_target_source.translation().z(), sensor.z(), 0.005);
   // Without the finishing rounds the same scan tilts (what this test guards against).
-  params.refine.max_height_distance = 0.0;
-  const RegistrationResult loose = register_scan_to_map(scan, map, truth, params);
+  RegistrationParams off = params;
+  off.refine.max_height_distance = 0.0;
+  const RegistrationResult loose = register_scan_to_map(scan, map, truth, off);
   ASSERT_TRUE(loose.ok()) << loose.reason;
   EXPECT_GT(tilt_deg(loose), 0.2);
+  // Where the finishing rounds would leave too few correspondences (here: fewer than the
+  // rounds before had, all but the wall's lower points), the converged pose stands.
+  ASSERT_GT(loose.correspondences, 4000u);
+  params.refine.subsample_points = off.refine.subsample_points = 0;  // all points throughout
+  params.refine.min_correspondences = off.refine.min_correspondences =
+      static_cast<int>(loose.correspondences) - 10;
+  const RegistrationResult kept = register_scan_to_map(scan, map, truth, params);
+  const RegistrationResult unfinished = register_scan_to_map(scan, map, truth, off);
+  ASSERT_TRUE(kept.ok()) << kept.reason;
+  ASSERT_TRUE(unfinished.ok()) << unfinished.reason;
+  EXPECT_GT(tilt_deg(kept), 0.2);
+  EXPECT_TRUE(kept.T_target_source.isApprox(unfinished.T_target_source, 1e-12));
 }
 
 TEST(RegistrationVerdict, SinglePlaneIsDegenerate) {

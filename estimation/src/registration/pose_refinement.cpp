@@ -181,7 +181,17 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
     return Eigen::AngleAxisd(d.linear()).angle() < params.rotation_tolerance &&
            d.translation().norm() < params.translation_tolerance;
   };
+  // Where the finishing rounds do not settle in the rounds left, or leave too few
+  // correspondences, the pose they started from stands.
+  const Eigen::Isometry3d* T_converged = nullptr;
+  Eigen::Isometry3d T_before_finish;
   for (const Phase& phase : phases) {
+    const bool finishing = phase.associate == finish;
+    if (finishing) {
+      if (!converged) break;
+      T_before_finish = T;
+      T_converged = &T_before_finish;
+    }
     converged = false;
     std::vector<Eigen::Isometry3d> recent;
     for (; round < params.max_iterations && !converged; ++round) {
@@ -191,6 +201,7 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
       double delta[6] = {0, 0, 0, 0, 0, 0};
       ceres::Problem problem(problem_options());
       const std::size_t m = add_batched_residuals(problem, points, corr, *loss, delta);
+      if (finishing && m < static_cast<std::size_t>(params.min_correspondences)) break;
       if (m < static_cast<std::size_t>(params.min_correspondences)) {
         RegistrationResult r = failed_result(T, RegistrationFailure::too_few_correspondences,
                                              std::to_string(m) + " correspondences (at least " +
@@ -216,6 +227,10 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
       recent.push_back(T);
       if (recent.size() > kCycle) recent.erase(recent.begin());
     }
+  }
+  if (T_converged && !converged) {
+    T = *T_converged;
+    converged = true;
   }
 
   // The verdict is taken on a fresh association at the final pose.
