@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "plane_residual.hpp"
@@ -183,14 +184,12 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
   };
   // Where the finishing rounds do not settle in the rounds left, or leave too few
   // correspondences, the pose they started from stands.
-  const Eigen::Isometry3d* T_converged = nullptr;
-  Eigen::Isometry3d T_before_finish;
+  std::optional<Eigen::Isometry3d> T_converged;
   for (const Phase& phase : phases) {
     const bool finishing = phase.associate == finish;
     if (finishing) {
       if (!converged) break;
-      T_before_finish = T;
-      T_converged = &T_before_finish;
+      T_converged = T;
     }
     converged = false;
     std::vector<Eigen::Isometry3d> recent;
