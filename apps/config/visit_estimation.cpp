@@ -112,6 +112,8 @@ void visit(Visitor& v, estimation::AcceptanceParams& p) {
   v.value("max_rotation_per_metre", p.max_rotation_per_metre);
   v.value("max_translation_after_localization", p.max_translation_after_localization);
   v.value("min_localization_beams", p.min_localization_beams);
+  v.value("retry_heading_step", p.retry_heading_step);
+  v.value("retry_heading_steps", p.retry_heading_steps);
 }
 
 void visit(Visitor& v, estimation::LoopClosureParams& p) {

@@ -101,6 +101,7 @@ std::string result_summary_json(const exploration::ExplorationResult& r, std::si
       {"replans", r.replans},
       {"stalled_goals", r.stalled_goals},
       {"tilt_disagreements", r.tilt_disagreements},
+      {"turned_registrations", r.turned_registrations},
       {"back_outs", r.back_outs},
       {"localizations", r.localizations},
       {"localizations_applied", r.localizations_applied},

@@ -377,6 +377,7 @@ ExplorationResult Explorer::run() {
     m.scan(true);
   }
   m.result.tilt_disagreements = static_cast<int>(m.pipeline.counts().tilt_disagreements);
+  m.result.turned_registrations = static_cast<int>(m.pipeline.counts().turned_registrations);
   return m.result;
 }
 

@@ -245,3 +245,85 @@ TEST(MappingPipeline, RegistrationAgainstTheTrueMapOfAnIndoorDrive) {
 
 }  // namespace
 }  // namespace strata::estimation
+namespace strata::estimation {
+namespace {
+
+// Odometry exact but for the last scan, whose heading is `yaw_error` off (turned about its
+// position, and 6 / -5 cm off), as odometry drifts where no laser line localizes. The pipeline
+// without MCL, so that registration starts from the odometry's guess, and with a rotation gate of
+// 20 degrees, so that the gate passes the correction. Returns the last scan's estimate against
+// the truth: translation [m], heading [rad].
+std::pair<double, double> last_scan_error(const SimulatedLog& s, double yaw_error, int retries,
+                                          PipelineCounts& counts) {
+  SimulatedLog bent = s;
+  const std::size_t n = s.log.scans.size();
+  std::vector<Eigen::Isometry3d> truth(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    truth[i] = s.T_world_odom.inverse() * s.log.ground_truth->poses[i].T_world_body();
+    Eigen::Isometry3d T = truth[i];
+    if (i + 1 == n) {
+      T.linear() =
+          Eigen::AngleAxisd(yaw_error, Eigen::Vector3d::UnitZ()).toRotationMatrix() * T.linear();
+      T.translation() += Eigen::Vector3d(0.06, -0.05, 0.0);
+    }
+    bent.log.odometry.poses[i] = data::StampedPose::from(bent.log.odometry.poses[i].stamp, T);
+  }
+  MappingPipelineParams p;
+  p.use_mcl = false;
+  p.loops.enabled = false;
+  p.acceptance.max_rotation = 20.0 * kDeg;
+  p.acceptance.retry_heading_step = 4.0 * kDeg;
+  p.acceptance.retry_heading_steps = retries;
+  const Run r = run(bent, p);
+  counts = r.counts;
+  const Eigen::Isometry3d d = truth.back().inverse() * r.estimated.back();
+  return {d.translation().norm(), std::abs(std::atan2(d.linear()(1, 0), d.linear()(0, 0)))};
+}
+
+// Registration's basin ends a few degrees of heading from the truth (indoor.sdf, persistent
+// odometry drift, seed 9: entering the upper left room 3.1 degrees off it converged 2.7 degrees
+// off, the gates rejected that and the scan went into the map at the odometry's guess). Here,
+// at the same door, the first registration from 10 degrees off is rejected likewise; from the
+// guess turned by 4 and 8 degrees the pipeline finds the pose.
+TEST(MappingPipeline, AHeadingBeyondRegistrationsBasinIsFoundFromTurnedGuesses) {
+  const sim::RayCaster world(sim::load_world(world_file("indoor.sdf")));
+  // Seed 9's first scans through the foyer, then into the door of the upper left room.
+  SimulatedLog s = simulate(world,
+                            {{0, 0},
+                             {0.35, -0.05},
+                             {0.34, -0.55},
+                             {1.98, -0.37},
+                             {3.52, 0.36},
+                             {3.46, -0.26},
+                             {4.5, 0.2},
+                             {4.5, 1.4},
+                             {5.06, 1.88}},
+                            9);
+  // The scans in the door (x > 4 m) are left out: the last one sees the room first.
+  for (std::size_t k = s.log.scans.size() - 1; k-- > 0;) {
+    if (s.log.ground_truth->poses[k].position.x() < 4.0) continue;
+    s.log.scans.erase(s.log.scans.begin() + static_cast<std::ptrdiff_t>(k));
+    s.log.odometry.poses.erase(s.log.odometry.poses.begin() + static_cast<std::ptrdiff_t>(k));
+    s.log.ground_truth->poses.erase(s.log.ground_truth->poses.begin() +
+                                    static_cast<std::ptrdiff_t>(k));
+  }
+  ASSERT_EQ(s.log.scans.size(), 8u);
+  ASSERT_EQ(s.log.sensor.T_base_sensor.size(), 1u);  // one mounting for all scans
+  PipelineCounts once, retried;
+  const auto [t_once, yaw_once] = last_scan_error(s, -10.0 * kDeg, 0, once);
+  const auto [t_retried, yaw_retried] = last_scan_error(s, -10.0 * kDeg, 2, retried);
+  std::printf(
+      "last scan without retries %.3f m, %.2f deg (%zu of %zu registered); with %.3f m, "
+      "%.2f deg (%zu turned)\n",
+      t_once, yaw_once / kDeg, once.registered, once.scans - 1, t_retried, yaw_retried / kDeg,
+      retried.turned_registrations);
+  EXPECT_EQ(once.registered, once.scans - 2);  // the last one rejected: in at the guess
+  EXPECT_GT(yaw_once, 5.0 * kDeg);
+  EXPECT_EQ(retried.registered, retried.scans - 1);
+  EXPECT_EQ(retried.turned_registrations, 1u);
+  EXPECT_LT(t_retried, 0.03);
+  EXPECT_LT(yaw_retried, 0.5 * kDeg);
+}
+
+}  // namespace
+}  // namespace strata::estimation

@@ -4,6 +4,11 @@
 
 namespace strata::estimation::detail {
 
+std::pair<double, double> difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
+  const Eigen::Isometry3d d = a.inverse() * b;
+  return {d.translation().norm(), Eigen::AngleAxisd(d.linear()).angle()};
+}
+
 std::string rejection_reason(const RegistrationResult& reg, double dt, double dr, double driven,
                              std::optional<double> since_fix, const AcceptanceParams& a) {
   const double max_t = a.max_translation + a.max_translation_per_metre * driven;
@@ -28,6 +33,36 @@ std::string rejection_reason(const RegistrationResult& reg, double dt, double dr
              std::to_string(*since_fix).substr(0, 4) + " m before can be off";
     }
   }
+  return {};
+}
+
+std::string judge_or_retry(RegistrationResult& reg, const Eigen::Isometry3d& guess,
+                           const RegisterFrom& register_from, const Eigen::Isometry3d& T_pred,
+                           const Eigen::Isometry3d& T_bs, double driven,
+                           std::optional<double> since_fix, const AcceptanceParams& a,
+                           bool& turned) {
+  const auto reason_for = [&](const RegistrationResult& g) {
+    const auto [dt, dr] = difference(T_pred, g.T_target_source * T_bs.inverse());
+    return rejection_reason(g, dt, dr, driven, since_fix, a);
+  };
+  turned = false;
+  std::string reason = reason_for(reg);
+  if (reason.empty()) return reason;
+  // Odometry's heading can be off by more than registration's basin (AcceptanceParams).
+  std::optional<RegistrationResult> best;
+  for (int k = 1; k <= a.retry_heading_steps; ++k) {
+    for (const int sign : {1, -1}) {
+      Eigen::Isometry3d T = guess;
+      T.linear() = Eigen::AngleAxisd(sign * k * a.retry_heading_step, Eigen::Vector3d::UnitZ())
+                       .toRotationMatrix() *
+                   guess.linear();
+      RegistrationResult g = register_from(T);
+      if (reason_for(g).empty() && (!best || g.fitness < best->fitness)) best = std::move(g);
+    }
+  }
+  if (!best) return reason;
+  reg = std::move(*best);
+  turned = true;
   return {};
 }
 

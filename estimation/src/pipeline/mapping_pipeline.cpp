@@ -32,11 +32,7 @@ double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-// Translation and rotation angle of the difference of two poses.
-std::pair<double, double> difference(const Eigen::Isometry3d& a, const Eigen::Isometry3d& b) {
-  const Eigen::Isometry3d d = a.inverse() * b;
-  return {d.translation().norm(), Eigen::AngleAxisd(d.linear()).angle()};
-}
+using detail::difference;
 
 // The roll and pitch MCL stands its particles with: the odometry's where it measures them.
 std::optional<Eigen::Matrix3d> measured_tilt(bool tilt_from_odometry, const ScanInput& scan) {
@@ -210,24 +206,29 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
                                                params_.registration);
       };
       RegistrationResult reg = register_from(init);
+      Eigen::Isometry3d guess = init;
       // MCL can converge along a corridor to a place its walls cannot tell apart, and the
       // registration then settles there too (the indoor world showed 0.2 m off in a door).
       // From the odometry's guess as well, the one that fits the map better wins.
       if (mcl_moved) {
         RegistrationResult from_odometry = register_from(T_pred);
-        if (from_odometry.ok() && (!reg.ok() || from_odometry.fitness < reg.fitness))
+        if (from_odometry.ok() && (!reg.ok() || from_odometry.fitness < reg.fitness)) {
           reg = std::move(from_odometry);
+          guess = T_pred;
+        }
       }
-      r.seconds.registration = since(t);
-      r.inlier_ratio = reg.inlier_ratio;
-      r.fitness = reg.fitness;
-      const Eigen::Isometry3d T_reg = reg.T_target_source * T_bs.inverse();
-      const auto [dt, dr] = difference(T_pred, T_reg);
       const double driven =
           m.driven_since_registration + difference(prev.T_odom_base, scan.T_odom_base).first;
       std::optional<double> since_fix;
       if (m.T_map_odom_fix) since_fix = difference(m.fix_odom, scan.T_odom_base).first;
-      r.reason = detail::rejection_reason(reg, dt, dr, driven, since_fix, params_.acceptance);
+      bool turned = false;
+      r.reason = detail::judge_or_retry(reg, guess, register_from, T_pred, T_bs, driven, since_fix,
+                                        params_.acceptance, turned);
+      counts_.turned_registrations += turned;
+      r.seconds.registration = since(t);
+      r.inlier_ratio = reg.inlier_ratio;
+      r.fitness = reg.fitness;
+      const Eigen::Isometry3d T_reg = reg.T_target_source * T_bs.inverse();
       if (r.reason.empty()) {
         T = T_reg;
         r.verdict = ScanVerdict::registered;

@@ -73,6 +73,11 @@ std::string validate(const MappingPipelineParams& p) {
     return "acceptance.max_translation_after_localization must be >= 0 m (0: off)";
   }
   if (a.min_localization_beams < 0) return "acceptance.min_localization_beams must be >= 0";
+  if (!positive(a.retry_heading_step) || a.retry_heading_step > M_PI / 4 ||
+      a.retry_heading_steps < 0 || a.retry_heading_steps > 8) {
+    return "acceptance.retry_heading_step must be in (0, pi/4] rad and retry_heading_steps in "
+           "0..8";
+  }
   const LoopClosureParams& l = p.loops;
   if (!positive(l.search_radius)) return "loops.search_radius must be > 0 m";
   if (l.min_separation < 1) return "loops.min_separation must be >= 1";

@@ -110,6 +110,9 @@ struct PipelineCounts {
   /// With tilt_from_odometry: registered scans whose tilt was compared with the odometry's
   /// (ScanReport::tilt_disagreement), and those more than 3 degrees apart.
   std::size_t tilt_checks = 0, tilt_disagreements = 0;
+  /// Registrations taken from a guess turned about the vertical after the gates rejected the
+  /// first (AcceptanceParams::retry_heading_steps); counted in `registered` as well.
+  std::size_t turned_registrations = 0;
   StageSeconds seconds;
 };
 

@@ -39,6 +39,16 @@ struct AcceptanceParams {
   /// and the robot, lost by 1.5 m, drove off the ramp's side. Indoor lines have 35 to 150 (the
   /// main job's), and none of indoor seeds 1-12 runs any differently for the rule.
   int min_localization_beams = 30;
+  /// A registration these gates reject is tried again from its guess turned about the vertical
+  /// by +-1, +-2, ... up to +-retry_heading_steps times retry_heading_step [rad]; of the
+  /// registrations the gates pass, the one of lowest fitness is taken (0 steps: no retries).
+  /// Odometry's heading can drift past registration's basin where no laser line localizes, as
+  /// on entering a room: indoor.sdf with persistent drift (seed 9) had it 3.1 degrees off after
+  /// 2.7 m; the scan registered 2.7 degrees off, the gates rejected that, and the scan went into
+  /// the map at the prediction (APE 0.32 m at the end). From 2 degrees closer it registers
+  /// within 0.3 degrees.
+  double retry_heading_step = 2.0 * M_PI / 180.0;
+  int retry_heading_steps = 2;
 };
 
 /// Loop closures: scans near in space, far apart in the sequence, registered scan to scan.

@@ -150,6 +150,9 @@ struct ExplorationResult {
   /// Scans whose tilt registration found more than 3 degrees off the odometry's
   /// (estimation::ScanReport::tilt_disagreement): odometry that does not measure roll and pitch.
   int tilt_disagreements = 0;
+  /// 3D scans registered from a guess turned about the vertical after the first registration
+  /// was rejected (estimation::AcceptanceParams::retry_heading_steps).
+  int turned_registrations = 0;
   /// Localizations from a laser line between 3D scans (LoopParams::localize_interval), and
   /// those whose estimate was taken.
   int localizations = 0, localizations_applied = 0;
