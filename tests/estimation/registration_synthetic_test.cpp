@@ -175,6 +175,19 @@ TEST(RegistrationOnSlabs, AThickWallIsNoSlab) {
 // against the west face's line (it was seen from the other side), and the east wall holds x.
 // (Before the inner cell took the side of the wall around it, the scan settled 0.2 m west:
 // indoor.sdf's divider between the lower rooms, seen from the door of the east one.)
+// Points given in the map frame, seen from `sensor` (unrotated), registered to the map as the
+// mapping pipeline registers (no coarse stage) from the truth moved `dx` [m] along x.
+RegistrationResult register_seen_from(const std::vector<Eigen::Vector3f>& world,
+                                      const Eigen::Vector3d& sensor, const mapping::MlsMap& map,
+                                      const RegistrationMapLayer& layer, double dx) {
+  std::vector<Eigen::Vector3f> scan;
+  for (const Eigen::Vector3f& w : world) scan.push_back(w - sensor.cast<float>());
+  RegistrationParams params;
+  params.coarse.method = CoarseMethod::none;
+  const Eigen::Isometry3d start(Eigen::Translation3d{sensor + Eigen::Vector3d(dx, 0.0, 0.0)});
+  return register_scan_to_map(scan, map, layer, start, params);
+}
+
 TEST(RegistrationOnWalls, TheFarFaceOfAThinWallIsNotDrawnOntoTheNearOne) {
   using mapping::test::surface_patch;
   using mapping::test::wall_patch;
@@ -213,16 +226,61 @@ TEST(RegistrationOnWalls, TheFarFaceOfAThinWallIsNotDrawnOntoTheNearOne) {
     }
     for (int j = 25; j < 35; ++j) world.emplace_back(5.95f, 0.1f * j + 0.05f, z);  // east wall
   }
-  std::vector<Eigen::Vector3f> scan;
-  for (const Eigen::Vector3f& w : world) scan.push_back(w - sensor.cast<float>());
   const Eigen::Isometry3d truth(Eigen::Translation3d{sensor});
-  RegistrationParams params;
-  params.coarse.method = CoarseMethod::none;  // as the mapping pipeline registers
-  const RegistrationResult r =
-      register_scan_to_map(scan, map, layer, truth * make_pose(-0.1, 0.0, 0.0, 0, 0, 0), params);
+  const RegistrationResult r = register_seen_from(world, sensor, map, layer, -0.1);
   ASSERT_TRUE(r.ok()) << to_string(r.failure) << ": " << r.reason;
   EXPECT_NEAR(r.T_target_source.translation().x(), sensor.x(), 0.02);
   EXPECT_LT(pose_error(truth, r.T_target_source).translation_m, 0.03);
+}
+
+// A wall 0.2 m thick along x (cells y = 30, 31) with a door 1 m wide (cells x = 25-34) and
+// floor everywhere else: nothing but the door's jambs says where along the wall a scan is. The
+// jamb cells get a line for their end face (on the cells' centres, as the wall's faces at y =
+// 3.05 and 3.15 m: the ends at 2.45 and 3.55 m), and a scan from in front of the door,
+// registered from 8 cm off along the wall, lands on the truth.
+TEST(RegistrationOnWalls, ADoorsJambsHoldTheScanAlongItsWall) {
+  using mapping::test::surface_patch;
+  using mapping::test::wall_patch;
+  const mapping::MlsMap map = mapping::test::terrain(0, 60, 0, 60, [](int x, int y) {
+    if ((y == 30 || y == 31) && (x < 25 || x > 34))
+      return std::vector<mapping::Patch>{wall_patch(0.0f, 2.5f)};
+    return std::vector<mapping::Patch>{surface_patch(0.0f)};
+  });
+  const RegistrationMapLayer layer(map);
+  for (const auto& [x, outward] : {std::pair{24, 1.0}, std::pair{35, -1.0}}) {
+    const std::vector<WallLine>* walls = layer.walls({x, 30});
+    ASSERT_NE(walls, nullptr) << "cell " << x;
+    const WallLine& end = walls->back();
+    EXPECT_NEAR(end.n.x(), outward, 1e-9) << "cell " << x;
+    EXPECT_TRUE(end.seen_side_known);
+    EXPECT_NEAR(end.q.x(), 0.1 * x + 0.05, 1e-9) << "cell " << x;
+  }
+  const std::vector<WallLine>* middle = layer.walls({10, 30});
+  ASSERT_NE(middle, nullptr);
+  EXPECT_EQ(middle->size(), 1u);  // no end there: only the face
+
+  const Eigen::Vector3d sensor(3.0, 1.5, 0.6);
+  std::vector<Eigen::Vector3f> world;
+  for (int i = 1; i < 59; i += 2) {
+    for (int j = 1; j < 59; j += 2) {
+      if (j < 30 || (i > 25 && i < 34))
+        world.emplace_back(0.1f * i + 0.03f, 0.1f * j + 0.07f, 0.0f);
+    }
+  }
+  for (float z = 0.3f; z < 2.4f; z += 0.1f) {
+    for (int i = 0; i < 60; ++i) {
+      if (i < 25 || i > 34) world.emplace_back(0.1f * i + 0.05f, 3.05f, z);  // the south face
+    }
+    for (const float y : {3.05f, 3.15f}) {
+      world.emplace_back(2.45f, y, z);  // the jambs
+      world.emplace_back(3.55f, y, z);
+    }
+  }
+  const Eigen::Isometry3d truth(Eigen::Translation3d{sensor});
+  const RegistrationResult r = register_seen_from(world, sensor, map, layer, 0.08);
+  ASSERT_TRUE(r.ok()) << to_string(r.failure) << ": " << r.reason;
+  EXPECT_NEAR(r.T_target_source.translation().x(), sensor.x(), 0.01);
+  EXPECT_LT(pose_error(truth, r.T_target_source).translation_m, 0.02);
 }
 
 // A room's floor and walls, 6 x 6 m, and at its east end (x = 5.9 m) a wall seen before only

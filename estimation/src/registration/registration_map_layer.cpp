@@ -65,6 +65,50 @@ Eigen::Vector2d side_of_wall_around(const mapping::MlsMap& map, mapping::CellInd
   return f.norm() < 0.5 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(f.normalized());
 }
 
+// Whether cell c holds a vertical patch overlapping [bottom, top].
+bool wall_at(const mapping::MlsMap& map, mapping::CellIndex c, float bottom, float top) {
+  for (const mapping::Patch& q : map.patches(c)) {
+    if (q.is_vertical() && q.bottom() <= top && q.mean >= bottom) return true;
+  }
+  return false;
+}
+
+// Ground beside vertical patch p in cell c and nothing of the wall: a horizontal patch at or a
+// little below p's bottom (as seen_side takes it) and no vertical patch overlapping p's span.
+bool open_ground(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p) {
+  constexpr float kAbove = 0.1f;  // as seen_side's
+  const float below = static_cast<float>(map.params().max_neighbour_dz);
+  if (wall_at(map, c, p.bottom(), p.mean)) return false;
+  for (const mapping::Patch& q : map.patches(c)) {
+    if (!q.is_vertical() && q.mean <= p.bottom() + kAbove && q.mean >= p.bottom() - below) {
+      return true;
+    }
+  }
+  return false;
+}
+
+// The end face of a wall in cell c (vertical patch p), where the wall runs on behind it for
+// kEndBehind cells along a grid axis and open ground follows ahead: a door jamb, a wall's end at
+// an opening (or a building's outer corner, where it is the other wall's face). Its normal
+// points out of the wall, seen from that side; it lies on the cell's centre, as the wall lines
+// do. Without it a door gave no constraint along its wall: a jamb cell's vertical patches form an
+// L that fits no line, and a scan in a door slid 0.1 m along the corridor (indoor.sdf, the
+// upper right room's door from the start 8,6,-1.57, seed 4).
+constexpr int kEndBehind = 3;
+bool fit_wall_end(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p,
+                  const Eigen::Vector2i& ahead, WallLine& end) {
+  if (!open_ground(map, {c.x + ahead.x(), c.y + ahead.y()}, p)) return false;
+  for (int k = 1; k <= kEndBehind; ++k) {
+    if (!wall_at(map, {c.x - k * ahead.x(), c.y - k * ahead.y()}, p.bottom(), p.mean)) return false;
+  }
+  end.bottom = p.bottom();
+  end.top = p.mean;
+  end.q = map.cell_center(c);
+  end.n = ahead.cast<double>();
+  end.seen_side_known = true;
+  return true;
+}
+
 // The wall line of vertical patch p of cell c, fitted to the cell centres of the vertical
 // patches around it that overlap its height span and do not face the other way (so the two
 // faces of a thin wall stay two lines); false when they lie on no line. The normal points to
@@ -141,6 +185,10 @@ void RegistrationMapLayer::refit(const mapping::MlsMap& map, mapping::CellIndex 
     if (!p.is_vertical()) continue;
     WallLine w;
     if (fit_wall(map, cell, p, radius_, w)) lines.push_back(w);
+    for (const Eigen::Vector2i& ahead : {Eigen::Vector2i(1, 0), Eigen::Vector2i(-1, 0),
+                                         Eigen::Vector2i(0, 1), Eigen::Vector2i(0, -1)}) {
+      if (fit_wall_end(map, cell, p, ahead, w)) lines.push_back(w);
+    }
     if (is_slab_top(map, {cell, i})) tops.push_back(p.mean);
   }
   if (lines.empty()) {
@@ -174,9 +222,10 @@ void RegistrationMapLayer::update(const mapping::MlsMap& map, const mapping::Map
     recompute(map);
     return;
   }
-  // A wall line depends on the vertical patches within radius_ of its cell.
-  // (and the sides of those on the ground next to them).
-  for (const mapping::CellIndex c : mapping::dilate_cells(delta.cells, radius_ + 1)) refit(map, c);
+  // A wall line depends on the vertical patches within radius_ of its cell (and the sides of
+  // those on the ground next to them), a wall's end on the kEndBehind cells behind it.
+  const int reach = std::max(radius_ + 1, kEndBehind);
+  for (const mapping::CellIndex c : mapping::dilate_cells(delta.cells, reach)) refit(map, c);
   revision_ = map.revision();
 }
 
