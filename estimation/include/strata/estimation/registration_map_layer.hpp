@@ -30,10 +30,11 @@ struct WallLine {
 
 /// The wall lines of a map: one for every vertical patch that has at least two overlapping
 /// vertical patches not facing the other way within `wall_search_cells` cells, lying on a line
-/// with it (a corner or a pillar gives no line and no wall residual); where such a line ends
-/// within a cell of the patch and the ground goes on beyond it (a door jamb), a second line for
-/// the end face, across the first. Walls are known to the map's resolution only; a layer's walls
-/// change when the ground beside them does.
+/// with it (a corner or a pillar gives no line and no wall residual); and where a wall ends at
+/// open ground along a grid axis (it runs on behind the cell for 3 cells and ground follows
+/// ahead: a door jamb), a line for its end face, across the wall, seen from the opening. Walls
+/// are known to the map's resolution only; a layer's walls change when the ground beside them
+/// does.
 ///
 /// And the slab tops: a vertical patch at most mapping::kThinPatchDepth deep whose 8 neighbours
 /// all have their tops level with its own (within mapping::kLevelTops) is a surface at its top, as
