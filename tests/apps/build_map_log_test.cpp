@@ -81,6 +81,8 @@ TEST_F(BuildMapLog, CorruptScanIsNamedSkippedAndCountedAndTheRunGoesOn) {
   const std::string reason = s["skipped"][0]["reason"];
   EXPECT_NE(reason.find((log / "scans" / "000003.pcd").string()), std::string::npos) << reason;
   EXPECT_EQ(s["interrupted"], false);
+  EXPECT_EQ(s["registered"], r.counts.registered);
+  EXPECT_EQ(s["turned_registrations"], r.counts.turned_registrations);
   EXPECT_EQ(s["options"]["mcl"], true);
   // A short drive in a room: the estimate stays within a few centimetres of the truth.
   EXPECT_LT(s["ground_truth"]["ape_rmse_m"].get<double>(), 0.05) << s["ground_truth"].dump();
