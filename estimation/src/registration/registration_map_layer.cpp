@@ -19,20 +19,29 @@ std::uint64_t cell_key(mapping::CellIndex c) {
          static_cast<std::uint32_t>(c.y);
 }
 
-// The side a vertical patch p of cell c was seen from: the mean direction of its 8 neighbours
-// holding the ground it stands on (a horizontal patch at or a little below its bottom, so that
-// a roof or a deck a wall rises from elsewhere does not count). Zero when there is none or no
-// clear side (a post in the open, a wall whose floor is not mapped).
-Eigen::Vector2d seen_side(const mapping::MlsMap& map, mapping::CellIndex c,
-                          const mapping::Patch& p) {
+// Ground vertical patch p stands on: a horizontal patch q at or a little below p's bottom (so
+// that a roof or a deck a wall rises from elsewhere does not count).
+bool ground_of(const mapping::MlsMap& map, const mapping::Patch& q, const mapping::Patch& p) {
   constexpr float kAbove = 0.1f;  // ground this far above the bottom still counts [m]
   const float below = static_cast<float>(map.params().max_neighbour_dz);
+  return !q.is_vertical() && q.mean <= p.bottom() + kAbove && q.mean >= p.bottom() - below;
+}
+
+// A vertical patch o overlapping p's height span: the same wall, where it stands near p.
+bool same_wall(const mapping::Patch& o, const mapping::Patch& p) {
+  return o.is_vertical() && o.bottom() <= p.mean && o.mean >= p.bottom();
+}
+
+// The side a vertical patch p of cell c was seen from: the mean direction of its 8 neighbours
+// holding the ground it stands on (ground_of). Zero when there is none or no clear side (a post
+// in the open, a wall whose floor is not mapped).
+Eigen::Vector2d seen_side(const mapping::MlsMap& map, mapping::CellIndex c,
+                          const mapping::Patch& p) {
   const float gap = static_cast<float>(map.params().gap);
   Eigen::Vector2d f = Eigen::Vector2d::Zero();
   for (const auto& o : mapping::kNeighbourOffsets) {
     for (const mapping::Patch& q : map.patches({c.x + o[0], c.y + o[1]})) {
-      if (!q.is_vertical() && q.mean <= p.bottom() + kAbove && q.mean >= p.bottom() - below &&
-          q.mean <= p.mean - gap) {
+      if (ground_of(map, q, p) && q.mean <= p.mean - gap) {
         f += Eigen::Vector2d(o[0], o[1]).normalized();
         break;
       }
@@ -55,7 +64,7 @@ Eigen::Vector2d side_of_wall_around(const mapping::MlsMap& map, mapping::CellInd
       if (dx == 0 && dy == 0) continue;
       const mapping::CellIndex nc{c.x + dx, c.y + dy};
       for (const mapping::Patch& o : map.patches(nc)) {
-        if (o.is_vertical() && o.bottom() <= p.mean && o.mean >= p.bottom()) {
+        if (same_wall(o, p)) {
           f += seen_side(map, nc, o);
           break;
         }
@@ -65,24 +74,19 @@ Eigen::Vector2d side_of_wall_around(const mapping::MlsMap& map, mapping::CellInd
   return f.norm() < 0.5 ? Eigen::Vector2d::Zero() : Eigen::Vector2d(f.normalized());
 }
 
-// Whether cell c holds a vertical patch overlapping [bottom, top].
-bool wall_at(const mapping::MlsMap& map, mapping::CellIndex c, float bottom, float top) {
+// Whether cell c holds a patch of the same wall as p.
+bool wall_at(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p) {
   for (const mapping::Patch& q : map.patches(c)) {
-    if (q.is_vertical() && q.bottom() <= top && q.mean >= bottom) return true;
+    if (same_wall(q, p)) return true;
   }
   return false;
 }
 
-// Ground beside vertical patch p in cell c and nothing of the wall: a horizontal patch at or a
-// little below p's bottom (as seen_side takes it) and no vertical patch overlapping p's span.
+// Ground of p in cell c and nothing of its wall there.
 bool open_ground(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p) {
-  constexpr float kAbove = 0.1f;  // as seen_side's
-  const float below = static_cast<float>(map.params().max_neighbour_dz);
-  if (wall_at(map, c, p.bottom(), p.mean)) return false;
+  if (wall_at(map, c, p)) return false;
   for (const mapping::Patch& q : map.patches(c)) {
-    if (!q.is_vertical() && q.mean <= p.bottom() + kAbove && q.mean >= p.bottom() - below) {
-      return true;
-    }
+    if (ground_of(map, q, p)) return true;
   }
   return false;
 }
@@ -99,7 +103,7 @@ bool fit_wall_end(const mapping::MlsMap& map, mapping::CellIndex c, const mappin
                   const Eigen::Vector2i& ahead, WallLine& end) {
   if (!open_ground(map, {c.x + ahead.x(), c.y + ahead.y()}, p)) return false;
   for (int k = 1; k <= kEndBehind; ++k) {
-    if (!wall_at(map, {c.x - k * ahead.x(), c.y - k * ahead.y()}, p.bottom(), p.mean)) return false;
+    if (!wall_at(map, {c.x - k * ahead.x(), c.y - k * ahead.y()}, p)) return false;
   }
   end.bottom = p.bottom();
   end.top = p.mean;
@@ -122,8 +126,7 @@ bool fit_wall(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::P
     for (int dx = -radius; dx <= radius; ++dx) {
       const mapping::CellIndex nc{c.x + dx, c.y + dy};
       for (const mapping::Patch& o : map.patches(nc)) {
-        if (o.is_vertical() && o.bottom() <= p.mean && o.mean >= p.bottom() &&
-            (side.isZero() || seen_side(map, nc, o).dot(side) > -0.5)) {
+        if (same_wall(o, p) && (side.isZero() || seen_side(map, nc, o).dot(side) > -0.5)) {
           centres.push_back(map.cell_center(nc));
           break;
         }
