@@ -36,6 +36,14 @@ GainEvaluator::GainEvaluator(ScanRays rays, const GainParams& params)
   if (rays_.size() == 0 || rays_.origin.size() != rays_.size()) {
     throw std::invalid_argument("GainEvaluator: the scan has no rays");
   }
+  for (std::size_t i = 0; i < rays_.size(); ++i) {
+    // Cast as they are (RaycastGrid::cast_unit), so checked here, not in the threads.
+    if (!(std::abs(rays_.direction[i].cast<double>().squaredNorm() - 1.0) <= 1e-6) ||
+        !rays_.origin[i].allFinite()) {
+      throw std::invalid_argument("GainEvaluator: ray " + std::to_string(i) +
+                                  " needs a finite origin and a direction of unit length");
+    }
+  }
   outcome_.resize(rays_.size());
 }
 
@@ -66,7 +74,7 @@ GainResult GainEvaluator::evaluate(const mapping::RaycastGrid& grid,
       unknown_range = std::min(max_range, std::max(0.0, (band_top - o.z()) / d.z()));
     if (d.z() < -1e-12)
       unknown_range = std::min(max_range, std::max(0.0, (band_bottom - o.z()) / d.z()));
-    const mapping::RaycastResult r = grid.cast(o, d, max_range, unknown_range);
+    const mapping::RaycastResult r = grid.cast_unit(o, d, max_range, unknown_range);
     RayOutcome& out = outcome_[i];
     out.patch = -1;
     out.unknown = r.unknown_cells;

@@ -144,17 +144,32 @@ std::int64_t crossings_before(double next, double inv_delta, double T, bool stri
 
 }  // namespace
 
-// The walk of raycast() (raycast.cpp), block by block: blocks where nothing can be hit and that
-// are wholly known or wholly unknown are jumped over (a monotone 4-connected walk from cell a to
-// cell b crosses |b.x - a.x| + |b.y - a.y| + 1 cells), the others are stepped through cell by
-// cell, testing patches only where the ray's heights reach them.
 RaycastResult RaycastGrid::cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                                 double range, double unknown_range) const {
   const double norm = direction.norm();
   if (!origin.allFinite() || !(norm > 0.0) || !std::isfinite(norm)) {
     throw std::invalid_argument("RaycastGrid::cast: origin must be finite and direction non-zero");
   }
-  const Eigen::Vector3d d = direction / norm;
+  return walk(origin, direction / norm, range, unknown_range);
+}
+
+RaycastResult RaycastGrid::cast_unit(const Eigen::Vector3d& origin,
+                                     const Eigen::Vector3d& direction, double range,
+                                     double unknown_range) const {
+  // No square root: nothing waits for this test but its branch.
+  if (!origin.allFinite() || !(std::abs(direction.squaredNorm() - 1.0) <= 2e-6)) {
+    throw std::invalid_argument(
+        "RaycastGrid::cast_unit: origin must be finite and direction of unit length");
+  }
+  return walk(origin, direction, range, unknown_range);
+}
+
+// The walk of raycast() (raycast.cpp), block by block: blocks where nothing can be hit and that
+// are wholly known or wholly unknown are jumped over (a monotone 4-connected walk from cell a to
+// cell b crosses |b.x - a.x| + |b.y - a.y| + 1 cells), the others are stepped through cell by
+// cell, testing patches only where the ray's heights reach them. `d` has unit length.
+RaycastResult RaycastGrid::walk(const Eigen::Vector3d& origin, const Eigen::Vector3d& d,
+                                double range, double unknown_range) const {
   // The walk converts both ends to cell indices: both must lie inside the map's range.
   const Eigen::Vector3d end = origin + d * range;
   if (!in_range(*map_, origin.x(), origin.y()) || !in_range(*map_, end.x(), end.y())) {

@@ -245,6 +245,9 @@ TEST(InformationGain, RejectsBadInput) {
   p.unknown_cell_gain = -1.0;
   EXPECT_THROW(GainEvaluator(scan_rays(test::pioneer()), p), std::invalid_argument);
   EXPECT_THROW(GainEvaluator(ScanRays{}), std::invalid_argument);
+  ScanRays long_ray = scan_rays(test::pioneer());
+  long_ray.direction[7] *= 2.0f;  // the rays are cast as unit directions
+  EXPECT_THROW(GainEvaluator{long_ray}, std::invalid_argument);
   const MlsMap map = corridor();
   mapping::RaycastParams no_unknown;
   no_unknown.count_unknown = false;

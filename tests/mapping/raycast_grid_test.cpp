@@ -94,6 +94,8 @@ TEST(RaycastGrid, CountsUnknownCellsOnlyUpToTheUnknownRange) {
     full.max_range = 20.0;
     prefix.max_range = U;
     const RaycastResult got = grid.cast(o, d, 20.0, U);
+    // A unit direction taken as it is: the same walk.
+    expect_same(grid.cast_unit(o, d.normalized(), 20.0, U), got, i);
     const RaycastResult want_hit = raycast(map, o, d, full);
     const RaycastResult want_unknown = raycast(map, o, d, prefix);
     ASSERT_EQ(got.hit.has_value(), want_hit.hit.has_value()) << i;
@@ -137,6 +139,11 @@ TEST(RaycastGrid, EmptyMapAndBadInput) {
   EXPECT_FALSE(r.hit);
   EXPECT_EQ(r.unknown_cells, raycast(map, {0, 0, 1}, {1, 0, 0}).unknown_cells);
   EXPECT_THROW(grid.cast({0, 0, 1}, {0, 0, 0}), std::invalid_argument);
+  EXPECT_THROW(grid.cast_unit({0, 0, 1}, {1, 1, 0}, 5.0, 5.0), std::invalid_argument);
+  EXPECT_THROW(grid.cast_unit({0, 0, 1}, {0.999, 0, 0}, 5.0, 5.0), std::invalid_argument);
+  EXPECT_THROW(grid.cast_unit({NAN, 0, 1}, {1, 0, 0}, 5.0, 5.0), std::invalid_argument);
+  EXPECT_EQ(grid.cast_unit({0, 0, 1}, {1, 0, 0}, 5.0, 5.0).unknown_cells,
+            grid.cast({0, 0, 1}, {1, 0, 0}, 5.0, 5.0).unknown_cells);
   RaycastParams bad;
   bad.max_range = -1;
   EXPECT_THROW(RaycastGrid(map, bad), std::invalid_argument);

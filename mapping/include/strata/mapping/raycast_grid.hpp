@@ -44,6 +44,12 @@ class RaycastGrid {
   /// bottom going down, past the map). unknown_range >= max_range: as above.
   RaycastResult cast(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
                      double max_range, double unknown_range) const;
+  /// The same for a direction of unit length (within 1e-6), taken as it is: for callers that
+  /// hold unit directions already (a scan pattern's rays, rotated). Normalising puts a square
+  /// root and a division before anything else the walk can do: 3-4 % of a viewpoint's gain.
+  /// @throws std::invalid_argument as cast() does, and on a direction not of unit length.
+  RaycastResult cast_unit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+                          double max_range, double unknown_range) const;
 
   /// Dense number in [0, patch_count()) of patch `index` of `cell`; -1 when there is no such patch.
   std::int64_t patch_id(CellIndex cell, int index) const;
@@ -80,6 +86,8 @@ class RaycastGrid {
     std::vector<std::uint64_t> empty;  // bit per cell: holds no patch
     std::vector<CellSpan> spans;       // per cell
   };
+  RaycastResult walk(const Eigen::Vector3d& origin, const Eigen::Vector3d& d, double range,
+                     double unknown_range) const;
   const TileInfo* info(std::int32_t tx, std::int32_t ty) const {
     if (tx < tile_x0_ || ty < tile_y0_ || tx >= tile_x0_ + tiles_x_ || ty >= tile_y0_ + tiles_y_) {
       return nullptr;
