@@ -94,7 +94,9 @@ void MappingPipeline::attach(mapping::MapLayer& layer) {
   if (std::find(attached_.begin(), attached_.end(), &layer) != attached_.end()) return;
   catch_up();  // attached layers may read the pipeline's own ones when they update
   attached_.push_back(&layer);
-  layer.update(map_, mapping::full_delta(layer.revision(), map_.revision()));
+  // A layer built from the map as it is now is current already.
+  if (layer.revision() != map_.revision())
+    layer.update(map_, mapping::full_delta(layer.revision(), map_.revision()));
 }
 
 void MappingPipeline::detach(mapping::MapLayer& layer) {

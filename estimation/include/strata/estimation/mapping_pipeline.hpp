@@ -153,8 +153,9 @@ class MappingPipeline {
   /// poses are the graph's nodes; its edges stay those measured scan by scan.
   ScanReport finish();
 
-  /// Registers a derived layer: it is brought to the current revision now and updated after
-  /// every change. It must outlive the pipeline or be detached first.
+  /// Registers a derived layer: it is brought to the current revision now (unless it reflects
+  /// it already: a layer just built from this map) and updated after every change. It must
+  /// outlive the pipeline or be detached first.
   void attach(mapping::MapLayer& layer);
   void detach(mapping::MapLayer& layer);
 
