@@ -98,12 +98,6 @@ void Explorer::Impl::scan(bool at_viewpoint) {
     planner = std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
     pipeline.attach(layer);
     pipeline.attach(*planner);
-    if (pp.footprint.clearance > 0.0) {
-      pp.footprint.clearance = 0.0;
-      close_planner =
-          std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
-      pipeline.attach(*close_planner);
-    }
     const double h = selector.sensor_height();
     // As plan() judges the goal (headings tried from the one the robot arrives with), and
     // with room to turn: a viewpoint where the robot fits only as it arrived leaves it stuck

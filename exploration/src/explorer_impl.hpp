@@ -42,6 +42,8 @@ struct Explorer::Impl {
   std::unique_ptr<planning::MlsPlanner> planner;
   // The same without the footprint's clearance (when it has one): the way through where the
   // clearance leaves none, a door the map shows narrower than it is, or a start close to a wall.
+  // Built when a plan needs it and kept while the goal it planned is followed: kept current
+  // after every scan it cost as much as the planner itself, for a few decisions in a run.
   std::unique_ptr<planning::MlsPlanner> close_planner;
   std::vector<Eigen::Vector3f> stand_points;  // the ground under the robot, sensor frame
   std::vector<Eigen::Vector3f> start_points;  // the same out to the laser's blind radius
@@ -84,6 +86,11 @@ struct Explorer::Impl {
     planning::MlsPlanner* planner = nullptr;  // the one that planned the waypoints
   };
   std::optional<Goal> decide(int& failures);
+  // Whether the planner's footprint has a clearance, so that a planner without it may find
+  // more; close_planner, built now if need be; and dropped (detached) once no goal uses it.
+  bool has_close_planner() const { return params.planner.footprint.clearance > 0.0; }
+  planning::MlsPlanner& close_planner_now();
+  void drop_close_planner();
   // The plan from the robot at T to the goal's viewpoint: plan_to with the clearance, and where
   // that finds none, without it; sets goal.planner to the one that planned it.
   planning::PlanResult plan_goal(Goal& goal, const Eigen::Isometry3d& T,

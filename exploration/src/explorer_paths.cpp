@@ -85,6 +85,24 @@ planning::PlanResult Explorer::Impl::plan_to(planning::MlsPlanner& pl, const Eig
   return first;
 }
 
+planning::MlsPlanner& Explorer::Impl::close_planner_now() {
+  if (!close_planner) {
+    planning::PlannerParams pp = params.planner;
+    pp.traversability = params.pipeline.traversability;
+    pp.footprint.clearance = 0.0;
+    close_planner =
+        std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
+    pipeline.attach(*close_planner);
+  }
+  return *close_planner;
+}
+
+void Explorer::Impl::drop_close_planner() {
+  if (!close_planner) return;
+  pipeline.detach(*close_planner);
+  close_planner.reset();
+}
+
 planning::PlanResult Explorer::Impl::plan_goal(Goal& goal, const Eigen::Isometry3d& T,
                                                const std::vector<Eigen::Vector3d>& along,
                                                int failures) {
@@ -93,12 +111,15 @@ planning::PlanResult Explorer::Impl::plan_goal(Goal& goal, const Eigen::Isometry
   // With the clearance first; an unchecked first turn only after the planner without it found
   // no checked plan either.
   planning::PlanResult r =
-      plan_to(*planner, start, yaw, goal.viewpoint, along, failures, !close_planner);
+      plan_to(*planner, start, yaw, goal.viewpoint, along, failures, !has_close_planner());
   goal.planner = planner.get();
-  if (r.status == planning::PlanStatus::exact || !close_planner) return r;
+  if (r.status == planning::PlanStatus::exact || !has_close_planner()) {
+    drop_close_planner();
+    return r;
+  }
   planning::PlanResult close =
-      plan_to(*close_planner, start, yaw, goal.viewpoint, along, failures, true);
-  if (close.status != planning::PlanStatus::exact) return r;
+      plan_to(close_planner_now(), start, yaw, goal.viewpoint, along, failures, true);
+  if (close.status != planning::PlanStatus::exact) return r;  // kept: the next goal may need it
   close.message =
       "without clearance (" + r.message + ")" + (close.message.empty() ? "" : "; " + close.message);
   goal.planner = close_planner.get();
