@@ -21,12 +21,14 @@ void visit(Visitor& v, exploration::TravelParams& p) {
 // The beam and fan elevations are lists and keep their defaults (the YAML subset has no lists).
 void visit(Visitor& v, exploration::CandidateParams& p) {
   v.value("beam_azimuths", p.beam_azimuths);
+  v.value("beam_elevations", p.beam_elevations);
   v.value("min_beam_distance", p.min_beam_distance);
   v.value("max_beam_distance", p.max_beam_distance);
   v.value("sensor_height_tolerance", p.sensor_height_tolerance);
   v.value("frontier_stride", p.frontier_stride);
   v.value("min_unseen_area", p.min_unseen_area);
   v.value("unseen_azimuths", p.unseen_azimuths);
+  v.value("unseen_elevations", p.unseen_elevations);
   v.value("unseen_range", p.unseen_range);
   v.value("unseen_depth", p.unseen_depth);
   v.value("samples", p.samples);

@@ -2,7 +2,8 @@
 /// @file The one list of a parameter struct's fields, walked alike by loading and printing.
 ///
 /// Each parameter struct of the stack has one function `void visit(Visitor& v, Struct& s)` that
-/// names its fields in order: `v.value("key", s.field)` for a number, flag or string,
+/// names its fields in order: `v.value("key", s.field)` for a number, flag, string or list of
+/// numbers,
 /// `v.enumeration("key", s.field, {{Enum::a, "a"}, ...})` for an enum (by its string names) and
 /// `v.section("key", s.nested)` for a nested struct (found through its own visit function).
 /// The defaults stay where they are, in the structs; visiting a default-constructed struct is
@@ -38,6 +39,8 @@ class Visitor {
   virtual void value(const char* key, std::uint64_t& v) = 0;
   virtual void value(const char* key, bool& v) = 0;
   virtual void value(const char* key, std::string& v) = 0;
+  /// A list of numbers, written on one line as [a, b, c].
+  virtual void value(const char* key, std::vector<double>& v) = 0;
 
   /// An enum field, written and read as one of its names.
   template <class E>

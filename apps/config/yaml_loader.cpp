@@ -51,6 +51,22 @@ class YamlLoader final : public Visitor {
     if (!n.IsScalar()) fail(n.Mark(), path(key) + ": expected a string, got " + describe(n));
     v = n.Scalar();
   }
+  void value(const char* key, std::vector<double>& v) override {
+    const YAML::Node n = child(key);
+    if (!n.IsDefined()) return;
+    std::vector<double> list;
+    bool ok = n.IsSequence();
+    for (std::size_t i = 0; ok && i < n.size(); ++i) {
+      ok = n[i].IsScalar();
+      try {
+        if (ok) list.push_back(n[i].as<double>());
+      } catch (const YAML::Exception&) {
+        ok = false;
+      }
+    }
+    if (!ok) fail(n.Mark(), path(key) + ": expected a list of numbers, got " + describe(n));
+    v = std::move(list);
+  }
 
  protected:
   void choice(const char* key, std::string& v, const std::vector<std::string>& names) override {

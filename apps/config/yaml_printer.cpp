@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <vector>
 
 #include "yaml_config.hpp"
 
@@ -62,6 +63,11 @@ class YamlPrinter final : public Visitor {
   void value(const char* key, std::uint64_t& v) override { line(key, std::to_string(v)); }
   void value(const char* key, bool& v) override { line(key, v ? "true" : "false"); }
   void value(const char* key, std::string& v) override { line(key, quoted(v)); }
+  void value(const char* key, std::vector<double>& v) override {
+    std::string list;
+    for (const double x : v) list += (list.empty() ? "" : ", ") + shortest(x);
+    line(key, "[" + list + "]");
+  }
 
  protected:
   void choice(const char* key, std::string& v, const std::vector<std::string>&) override {

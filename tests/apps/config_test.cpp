@@ -70,6 +70,10 @@ TEST(Config, OnlyTheKeysPresentOverride) {
   EXPECT_EQ(c.planner.footprint.length, d.planner.footprint.length);
   EXPECT_EQ(c.sim.ground_truth.variance, 2.5e-4f);
   EXPECT_EQ(c.sim.robot.speed, d.sim.robot.speed);
+  // A list replaces the default list whole.
+  apply("exploration:\n  candidates:\n    unseen_elevations: [-0.2, -0.5]\n", c);
+  EXPECT_EQ(c.exploration.candidates.unseen_elevations, (std::vector<double>{-0.2, -0.5}));
+  EXPECT_EQ(c.exploration.candidates.beam_elevations, d.exploration.candidates.beam_elevations);
 }
 
 TEST(Config, EmptyFileAndEmptySectionsChangeNothing) {
@@ -115,6 +119,12 @@ TEST(Config, WrongTypesNameTheKey) {
             "cfg.yaml:2: pipeline.loops: expected a map of keys, got '3'");
   EXPECT_EQ(error_of("pipeline:\n  map:\n    resolution: [1, 2]\n"),
             "cfg.yaml:3: pipeline.map.resolution: expected a number, got a list");
+  EXPECT_EQ(error_of("exploration:\n  candidates:\n    unseen_elevations: -0.1\n"),
+            "cfg.yaml:3: exploration.candidates.unseen_elevations: expected a list of numbers, "
+            "got '-0.1'");
+  EXPECT_EQ(error_of("exploration:\n  candidates:\n    beam_elevations: [0.1, low]\n"),
+            "cfg.yaml:3: exploration.candidates.beam_elevations: expected a list of numbers, got "
+            "a list");
   EXPECT_EQ(error_of("- 1\n- 2\n"), "cfg.yaml:1: a configuration is a map of keys, got a list");
   EXPECT_EQ(error_of("pipeline: [\n").rfind("cfg.yaml:", 0), 0u);
 }
@@ -131,6 +141,10 @@ TEST(Config, ValuesValidateRejectsNameKeyFileAndLine) {
             std::string::npos);
   EXPECT_NE(error_of("sim:\n  robot:\n    speed: 0\n").find("cfg.yaml:3: invalid sim.robot: "),
             std::string::npos);
+  const std::string c =
+      error_of("exploration:\n  candidates:\n    samples: 5\n    unseen_elevations: []\n");
+  EXPECT_EQ(c, "cfg.yaml:4: invalid exploration.candidates: unseen_elevations must not be empty")
+      << c;
 }
 
 TEST(Config, DefaultsPrintAndLoadBackUnchanged) {
@@ -160,6 +174,10 @@ class Perturb final : public Visitor {
   void value(const char*, std::uint64_t& v) override { v = ~v - 5; }
   void value(const char*, bool& v) override { v = !v; }
   void value(const char*, std::string& v) override { v += "a \"quoted\": yes\\no"; }
+  void value(const char*, std::vector<double>& v) override {
+    for (double& x : v) x = x * 1.37 + 0.1 / 3.0;
+    v.push_back(-0.1 / 7.0);
+  }
 
  protected:
   void choice(const char*, std::string& v, const std::vector<std::string>& names) override {
