@@ -18,7 +18,6 @@ void visit(Visitor& v, exploration::TravelParams& p) {
   v.value("start_search_radius", p.start_search_radius);
 }
 
-// The beam and fan elevations are lists and keep their defaults (the YAML subset has no lists).
 void visit(Visitor& v, exploration::CandidateParams& p) {
   v.value("beam_azimuths", p.beam_azimuths);
   v.value("beam_elevations", p.beam_elevations);
