@@ -185,6 +185,7 @@ void MlsPlanner::Impl::make_planner() {
     }
   }
   planner_ready = false;
+  roadmap_changes.clear();  // a new roadmap
 }
 
 ob::ProblemDefinitionPtr MlsPlanner::Impl::problem() const {
@@ -354,6 +355,7 @@ PlanResult MlsPlanner::plan(const Eigen::Vector3d& start, const Eigen::Vector3d&
   m.objective->setCostThreshold(ob::Cost(
       m.params.type == PlannerType::rrtstar ? 0.0 : std::numeric_limits<double>::infinity()));
   m.ensure_ready(pdef);
+  m.invalidate_roadmap();
   const auto deadline =
       std::chrono::steady_clock::now() + std::chrono::duration<double>(m.params.time_limit);
   std::size_t checks = 0;

@@ -45,10 +45,15 @@ struct MlsPlanner::Impl {
   ob::ProblemDefinitionPtr problem() const;
   /// Grows the roadmap to roadmap_density over the traversable ground (PRM*, LazyPRM*).
   void grow_to_density();
-  /// After a graph update: vertices and edges whose verdict a change can alter (the footprint
+  /// After a graph update: notes the cells whose change the roadmap must hear of (those above
+  /// its thresholds), told at the next query (planner_update.cpp). A query follows a few
+  /// updates; telling the roadmap after each walked all its edges each time.
+  void note_roadmap_changes(const std::vector<CellChange>& changes);
+  /// Before a query: vertices and edges whose verdict a noted change can alter (the footprint
   /// within its reach of a changed cell) become unchecked; edges whose walk crosses a changed
-  /// cell get new weights (planner_update.cpp).
-  void invalidate_roadmap(const std::vector<CellChange>& changes);
+  /// cell get new weights, on the map as it is now.
+  void invalidate_roadmap();
+  std::vector<mapping::CellIndex> roadmap_changes;  // noted, not yet told
   /// True when the map's tiles have outgrown the state space's bounds.
   bool outgrew_space() const;
 

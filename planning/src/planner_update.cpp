@@ -20,19 +20,31 @@ namespace {
 // query returns is validated and costed on the current map.
 constexpr float kRoadmapTraversabilityChange = 0.02f;
 constexpr float kRoadmapHeightChange = 0.02f;  // [m]
+// Noted changed cells (with repeats) beyond which the roadmap is told without waiting for a
+// query: a few scans' worth on the campus.
+constexpr std::size_t kMaxNotedChanges = std::size_t{1} << 20;
 
 }  // namespace
 
-void MlsPlanner::Impl::invalidate_roadmap(const std::vector<CellChange>& changes) {
-  Impl& m = *this;
-  const int reach =
-      1 + static_cast<int>(std::ceil(turning_radius(m.params.footprint) / map.resolution()));
-  std::vector<mapping::CellIndex> changed;
+void MlsPlanner::Impl::note_roadmap_changes(const std::vector<CellChange>& changes) {
   for (const CellChange& c : changes) {
     if (c.traversability > kRoadmapTraversabilityChange || c.height > kRoadmapHeightChange)
-      changed.push_back(c.cell);
+      roadmap_changes.push_back(c.cell);
   }
-  if (changed.empty()) return;
+  // Updates without queries (a planner kept current while nothing plans) are told now and then.
+  if (roadmap_changes.size() > kMaxNotedChanges) invalidate_roadmap();
+}
+
+void MlsPlanner::Impl::invalidate_roadmap() {
+  Impl& m = *this;
+  if (roadmap_changes.empty() || !m.lazy || !m.planner_ready) {
+    roadmap_changes.clear();
+    return;
+  }
+  const int reach =
+      1 + static_cast<int>(std::ceil(turning_radius(m.params.footprint) / map.resolution()));
+  const std::vector<mapping::CellIndex> changed = std::move(roadmap_changes);
+  roadmap_changes.clear();
   const detail::DenseCellMask near(changed, reach), crossed(changed, 1);
   auto on_segment = [&](const detail::DenseCellMask& mask, const ob::State* a, const ob::State* b) {
     const SurfaceState u = read_state(a), v = read_state(b);
@@ -81,7 +93,7 @@ void MlsPlanner::update(const mapping::MlsMap& map, const mapping::MapDelta& del
     m.grow_to_density();
     return;
   }
-  if (m.planner_ready) m.invalidate_roadmap(g.changes);
+  if (m.planner_ready) m.note_roadmap_changes(g.changes);
   m.grow_to_density();
 }
 
