@@ -106,7 +106,8 @@ class MlsPlanner final : public mapping::MapLayer {
   MlsPlanner& operator=(const MlsPlanner&) = delete;
 
   /// Follows the change `delta` of the map (see mapping::MapLayer): updates the patch graph in
-  /// the region it touched and invalidates the roadmap there, or recomputes both when the delta
+  /// the region it touched and notes the region for the roadmap, which is invalidated there
+  /// before the next query (once for all the updates since), or recomputes both when the delta
   /// does not follow revision(). Grows the roadmap where the traversable ground grew.
   /// @throws std::invalid_argument when `map` is not the planner's map; std::logic_error when the
   /// traversability layer does not reflect map.revision().
