@@ -93,9 +93,8 @@ void Explorer::Impl::scan(bool at_viewpoint) {
                                               "scan" + std::to_string(result.scans), ground);
   const estimation::ScanReport report = pipeline.add_scan(in);
   if (!planner) {  // the first scan: the map now has ground to plan on
-    planning::PlannerParams pp = params.planner;
-    pp.traversability = params.pipeline.traversability;
-    planner = std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
+    planner = std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(),
+                                                     planner_params());
     pipeline.attach(layer);
     pipeline.attach(*planner);
     const double h = selector.sensor_height();

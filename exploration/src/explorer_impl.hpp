@@ -86,6 +86,12 @@ struct Explorer::Impl {
     planning::MlsPlanner* planner = nullptr;  // the one that planned the waypoints
   };
   std::optional<Goal> decide(int& failures);
+  // The planner's parameters, with the pipeline's traversability margins (the layer both read).
+  planning::PlannerParams planner_params() const {
+    planning::PlannerParams pp = params.planner;
+    pp.traversability = params.pipeline.traversability;
+    return pp;
+  }
   // Whether the planner's footprint has a clearance, so that a planner without it may find
   // more; close_planner, built now if need be; and dropped (detached) once no goal uses it.
   bool has_close_planner() const { return params.planner.footprint.clearance > 0.0; }

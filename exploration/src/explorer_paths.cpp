@@ -87,8 +87,7 @@ planning::PlanResult Explorer::Impl::plan_to(planning::MlsPlanner& pl, const Eig
 
 planning::MlsPlanner& Explorer::Impl::close_planner_now() {
   if (!close_planner) {
-    planning::PlannerParams pp = params.planner;
-    pp.traversability = params.pipeline.traversability;
+    planning::PlannerParams pp = planner_params();
     pp.footprint.clearance = 0.0;
     close_planner =
         std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(), pp);
