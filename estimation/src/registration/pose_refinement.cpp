@@ -182,8 +182,8 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
     return Eigen::AngleAxisd(d.linear()).angle() < params.rotation_tolerance &&
            d.translation().norm() < params.translation_tolerance;
   };
-  // Where the finishing rounds do not settle in the rounds left, or leave too few
-  // correspondences, the pose they started from stands.
+  // Where the finishing rounds do not settle in the rounds left, leave too few correspondences
+  // or the solver fails in them, the pose they started from stands.
   std::optional<Eigen::Isometry3d> T_converged;
   for (const Phase& phase : phases) {
     const bool finishing = phase.associate == finish;
@@ -213,6 +213,8 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
       ceres::Solver::Summary summary;
       ceres::Solve(solver, &problem, &summary);
       if (summary.termination_type == ceres::FAILURE) {
+        // The finishing rounds only refine a pose that converged already: that pose stands.
+        if (finishing) break;
         return failed_result(T, RegistrationFailure::solver_failure, summary.message);
       }
       result.iterations = round + 1;
