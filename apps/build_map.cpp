@@ -8,6 +8,7 @@
 #include <string>
 
 #include "build_map/build_map_run.hpp"
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "config/stack_config.hpp"
 
@@ -151,7 +152,7 @@ void add_build_map(CLI::App& app) {
   cmd->add_option("--max-line-gap", b.max_line_gap,
                   "Bag, lines: a longer pause between lines starts a scan [s]")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber)
+      ->check(positive_number())
       ->needs(rosbag);
   auto* base_height = cmd->add_option("--base-height", f->base_height,
                                       "Bag: base origin above the ground [m], for MCL (default: tf "
@@ -160,7 +161,7 @@ void add_build_map(CLI::App& app) {
   cmd->add_option("--out", f->options.out, "Output folder");
   cmd->add_option("--resolution", f->resolution,
                   "Cell size [m] (default: the configuration's, 0.1)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--config", f->options.config,
                   "YAML file overriding parameters (see --print-config)")
       ->check(CLI::ExistingFile);

@@ -8,6 +8,7 @@
 #include <strata/robot/robot_model.hpp>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "config/stack_config.hpp"
 #include "explore/explore_run.hpp"
@@ -92,7 +93,7 @@ void add_explore(CLI::App& app) {
           ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", f->options.seed, "Seed of the robot's noise and of the sampling (1)");
   auto* max_scans = cmd->add_option("--max-scans", f->max_scans, "End after this many scans (200)")
-                        ->check(CLI::PositiveNumber);
+                        ->check(positive_number());
   cmd->add_flag("--no-noise", f->options.no_noise, "Exact odometry and laser");
   cmd->add_flag("--quiet", f->options.quiet, "No line per decision");
   cmd->add_option("--out", f->options.out, "Output folder (default out/explore)");

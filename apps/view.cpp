@@ -10,6 +10,7 @@
 #include <strata/viewer/view_page.hpp>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 
 namespace strata::apps {
@@ -31,7 +32,7 @@ void add_view(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--merge-tolerance", o->params.blocks.height_tolerance,
                   "Flat areas whose tops differ less than this [m] are drawn as one box")
-      ->check(CLI::NonNegativeNumber)
+      ->check(non_negative_number())
       ->capture_default_str();
   cmd->callback([o] {
     namespace fs = std::filesystem;

@@ -38,6 +38,9 @@ check "start inside a wall" 1 "$STRATA" explore --world "$work/rooms.sdf" --star
 check "bad start" 2 "$STRATA" explore --world "$work/rooms.sdf" --start 1,2 --out "$work/a"
 check "bad strategy" 2 "$STRATA" explore --strategy bogus --out "$work/a"
 check "bad alpha" 2 "$STRATA" explore --alpha 1.5 --out "$work/a"
+check "no scans" 2 "$STRATA" explore --max-scans 0 --out "$work/a"
+# The message names the value, not the range up to the largest double.
+expect "no scans says why" grep -qx "strata: error: --max-scans: must be a number > 0, got '0' (see --help)" "$work/err"
 printf 'loop:\n  scan_intervall: 3\n' >"$work/typo.yaml"
 check "unknown key" 1 "$STRATA" explore --world "$work/rooms.sdf" --config "$work/typo.yaml" --out "$work/a"
 grep -q scan_intervall "$work/err"; expect "the error names the key" test $? -eq 0
