@@ -1,5 +1,5 @@
 # Exploration (DESIGN.md section 5): the explored / frontier layer, frontier clusters, candidate
-# viewpoints, travel costs, information gain and utility; the loop builds on these.
+# viewpoints, travel costs, information gain and utility, and the loop (Explorer) built on them.
 strata_add_module(exploration
   SOURCES
     src/exploration_layer.cpp
