@@ -66,6 +66,10 @@ void run(ExploreFlags& f, bool strategy_given, bool alpha_given, bool max_scans_
     throw std::runtime_error("interrupted after " + std::to_string(e.scans) +
                              " scans; wrote the outputs to " + o.out);
   }
+  if (e.terminated_reason == "robot error") {
+    throw std::runtime_error("the run failed after " + std::to_string(e.scans) + " scans (" +
+                             e.detail + "); wrote the outputs to " + o.out);
+  }
   if (e.terminated_reason == "fall" || e.terminated_reason == "collision") {
     throw std::runtime_error("the robot stopped on a " + e.terminated_reason + ": " + e.detail);
   }

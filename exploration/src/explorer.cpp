@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <strata/exploration/explorer.hpp>
 #include <strata/exploration/scan_rays.hpp>
@@ -76,9 +77,9 @@ Explorer::Impl::Impl(robot::Robot& r, const ExplorerParams& p)
 }
 
 void Explorer::Impl::localize() {
+  const robot::RobotScan line = robot.take_scan(line_pattern);  // the robot's time, not the loop's
   const auto t0 = Clock::now();
-  const estimation::ScanInput in =
-      scan_input(robot.take_scan(line_pattern), "line" + std::to_string(result.localizations));
+  const estimation::ScanInput in = scan_input(line, "line" + std::to_string(result.localizations));
   const estimation::LocalizeReport r = pipeline.localize(in);
   ++result.localizations;
   if (r.applied) ++result.localizations_applied;
@@ -87,10 +88,10 @@ void Explorer::Impl::localize() {
 }
 
 void Explorer::Impl::scan(bool at_viewpoint) {
+  const robot::RobotScan taken = robot.take_scan(params.exploration.scan_pattern);  // as above
   const auto t0 = Clock::now();
   const std::vector<Eigen::Vector3f>& ground = result.scans == 0 ? start_points : stand_points;
-  const estimation::ScanInput in = scan_input(robot.take_scan(params.exploration.scan_pattern),
-                                              "scan" + std::to_string(result.scans), ground);
+  const estimation::ScanInput in = scan_input(taken, "scan" + std::to_string(result.scans), ground);
   const estimation::ScanReport report = pipeline.add_scan(in);
   if (!planner) {  // the first scan: the map now has ground to plan on
     planner = std::make_unique<planning::MlsPlanner>(pipeline.map(), pipeline.traversability(),
@@ -180,6 +181,13 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
     result.compute_seconds += e.seconds;
     result.decision_seconds.push_back(e.seconds);
     if (on_decision) on_decision(e);
+    if (!d.start) {  // no candidates either, but not because nothing is left to learn
+      char why[96];
+      std::snprintf(why, sizeof why, "no traversable ground within %g m of the robot's estimate",
+                    params.exploration.travel.start_search_radius);
+      end("stuck", why);
+      return std::nullopt;
+    }
     if (!d.chosen) {
       end("no candidates");
       return std::nullopt;
@@ -239,7 +247,12 @@ bool Explorer::Impl::drive(Goal& goal) {
     const Eigen::Vector3d target = goal.waypoints[next];
     const double left = (target - here).head<2>().norm();
     double step = left;
-    const double interval = params.loop.scan_interval;
+    // Steps end where a scan may fall due: at the shorter of the two intervals in use
+    // (scan_due() picks the one for the ground the robot stands on).
+    double interval = params.loop.scan_interval;
+    const double explored_interval = params.loop.explored_scan_interval;
+    if (explored_interval > 0.0 && (interval <= 0.0 || explored_interval < interval))
+      interval = explored_interval;
     if (interval > 0.0) step = std::min(left, std::max(interval - since_scan, piece));
     if (localize_every > 0.0) step = std::min(step, std::max(localize_every - since_localize, 0.1));
     Eigen::Vector3d to = target;
@@ -263,6 +276,10 @@ bool Explorer::Impl::drive(Goal& goal) {
     }
     if (f.reason == robot::StopReason::too_steep) {
       failed.push_back(goal.viewpoint);
+      if (result.scans >= params.loop.max_scans) {
+        end("max scans");
+        return false;
+      }
       scan(false);
       return false;
     }
@@ -346,28 +363,34 @@ ExplorationResult Explorer::run() {
         "Explorer: the robot does not stand on mapped ground after its first scan");
   }
   int failures = 0;
-  while (m.result.terminated_reason.empty()) {
-    if (m.result.scans >= params_.loop.max_scans) {
-      m.end("max scans");
-      break;
+  try {
+    while (m.result.terminated_reason.empty()) {
+      if (m.result.scans >= params_.loop.max_scans) {
+        m.end("max scans");
+        break;
+      }
+      std::optional<Impl::Goal> goal = m.decide(failures);
+      if (!goal) break;
+      const bool reached = m.drive(*goal);
+      if (!m.result.terminated_reason.empty()) break;
+      if (m.interrupted) {
+        m.end("interrupted");
+        break;
+      }
+      if (!reached) continue;  // a scan on the way made the goal useless or unreachable
+      failures = 0;
+      m.backouts = 0;
+      ++m.result.viewpoints;
+      if (m.result.scans >= params_.loop.max_scans) {
+        m.end("max scans");
+        break;
+      }
+      m.scan(true);
     }
-    std::optional<Impl::Goal> goal = m.decide(failures);
-    if (!goal) break;
-    const bool reached = m.drive(*goal);
-    if (!m.result.terminated_reason.empty()) break;
-    if (m.interrupted) {
-      m.end("interrupted");
-      break;
-    }
-    if (!reached) continue;  // a scan on the way made the goal useless or unreachable
-    failures = 0;
-    m.backouts = 0;
-    ++m.result.viewpoints;
-    if (m.result.scans >= params_.loop.max_scans) {
-      m.end("max scans");
-      break;
-    }
-    m.scan(true);
+  } catch (const std::runtime_error& e) {
+    // The robot stopped answering (a driver, a topic, the simulator) or a step of the loop
+    // failed: what was explored until then is still the caller's to write.
+    m.end("robot error", e.what());
   }
   m.result.tilt_disagreements = static_cast<int>(m.pipeline.counts().tilt_disagreements);
   m.result.turned_registrations = static_cast<int>(m.pipeline.counts().turned_registrations);

@@ -138,7 +138,10 @@ struct DecisionEvent {
 
 struct ExplorationResult {
   /// "no candidates" (finished by itself), "max scans", "max decisions", "stuck" (every chosen
-  /// viewpoint failed), "fall", "collision", "interrupted".
+  /// viewpoint failed, or no traversable ground under the robot's estimate), "fall",
+  /// "collision", "interrupted", "robot error" (a std::runtime_error after the first scan: the
+  /// robot stopped answering, or a step of the loop failed; `detail` holds its message, the
+  /// rest what was explored until then).
   std::string terminated_reason;
   std::string detail;     ///< One line on what ended it, where there is more to say.
   double distance = 0.0;  ///< By odometry [m].
@@ -157,7 +160,9 @@ struct ExplorationResult {
   /// those whose estimate was taken.
   int localizations = 0, localizations_applied = 0;
   std::vector<double> decision_seconds;  ///< Compute per decision (choice and plan) [s].
-  double compute_seconds = 0.0;  ///< Every computation of the loop (pipeline, decisions, plans).
+  /// Every computation of the loop (pipeline, decisions, plans) [s]; not the robot's own time
+  /// (driving, and taking a scan: the laser's sweep, or the simulator's ray casting).
+  double compute_seconds = 0.0;
   std::vector<Eigen::Vector3d> viewpoints_chosen;  ///< Map frame, in order.
   std::vector<Eigen::Vector3d> scan_positions;     ///< Map frame (the pipeline's estimate).
   std::vector<Eigen::Vector3d> odometry_path;      ///< Where the robot drove, map frame.
