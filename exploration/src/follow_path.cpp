@@ -87,7 +87,7 @@ planning::PlanResult straight_segments_along(const planning::MlsPlanner& planner
   out.status = planning::PlanStatus::exact;
   out.waypoints = w;
   out.length = polyline_length(w);
-  out.cost = out.length;
+  out.cost = out.length;  // not eq. (1) summed along the segments: the loop reads only the length
   return out;
 }
 

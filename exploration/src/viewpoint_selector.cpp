@@ -219,8 +219,8 @@ Decision ViewpointSelector::decide(const mapping::MlsMap& map, const Exploration
     return out;
   }
 
-  // Evaluation: every candidate's cost for nearest-frontier (Yamauchi: the cheapest of all),
-  // otherwise the gain and cost of a uniform sample.
+  // Evaluation: for nearest-frontier the cheapest candidate that passes the checks (Yamauchi:
+  // the cheapest of all), otherwise the gain and cost of a uniform sample.
   t0 = std::chrono::steady_clock::now();
   const bool nearest = params_.utility.strategy == Strategy::nearest_frontier;
   const std::uint64_t seed = params_.candidates.seed + 0x9E3779B97F4A7C15ull * decision;

@@ -29,7 +29,8 @@ struct Decision {
   FrontierClusters frontiers;
   CandidateSet candidates;
   /// paper and max-gain: the sampled candidates with gain, cost and utility; nearest-frontier:
-  /// every candidate with its cost (its gain is evaluated for the chosen one only, 0 elsewhere).
+  /// the cheapest candidate that passes the checks (Yamauchi: the cheapest of all), with its
+  /// cost and gain.
   std::vector<Evaluation> evaluated;
   std::optional<std::size_t> chosen;  ///< Index into `evaluated`; nullopt: nothing left to explore.
   /// The chosen candidate's pose T_world_base, heading from the robot towards it.
