@@ -1,9 +1,11 @@
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <strata/exploration/coverage.hpp>
 #include <strata/mapping/neighbours.hpp>
 #include <strata/planning/patch_graph.hpp>
 #include <strata/planning/travel_costs.hpp>
+#include <string>
 
 namespace strata::exploration {
 
@@ -21,6 +23,16 @@ CoverageReference::CoverageReference(mapping::MlsMap truth, const Eigen::Vector3
     throw std::invalid_argument("coverage: the start (" + std::to_string(start_world.x()) + ", " +
                                 std::to_string(start_world.y()) +
                                 ") stands on no ground-truth patch");
+  }
+  // From a start the robot cannot drive on, nothing but the start would count as reachable.
+  const std::optional<std::uint32_t> node = graph.node({c, *level});
+  if (!node || !graph.traversable(*node)) {
+    char where[64];
+    std::snprintf(where, sizeof where, "(%.2f, %.2f, %.2f)", start_world.x(), start_world.y(),
+                  start_world.z());
+    throw std::invalid_argument(std::string("coverage: the start ") + where +
+                                " is not on traversable ground (too steep, rough, or too close to "
+                                "an obstacle for the robot)");
   }
   const planning::TravelCosts costs = planning::travel_costs(graph, {c, *level});
   truth_.for_each_cell([&](mapping::CellIndex cell, mapping::PatchRange patches) {

@@ -310,6 +310,15 @@ TEST(Coverage, StartOffTheGroundTruthIsAnError) {
   const sim::RayCaster world(sim::load_world(path));
   EXPECT_THROW(CoverageReference(sim::ground_truth_map(world), Eigen::Vector3d(50.0, 50.0, 0.0)),
                std::invalid_argument);
+  // On the floor but 5 cm from the west wall, closer than the robot's radius: no drive starts
+  // there, and from it only the start itself would count as reachable.
+  try {
+    CoverageReference(sim::ground_truth_map(world), Eigen::Vector3d(-2.45, 0.0, 0.0));
+    FAIL() << "a start beside the wall was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("not on traversable ground"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -37,7 +37,8 @@ class CoverageReference {
  public:
   /// `truth`: the ground-truth map in the world frame; `start_world`: the robot's ground contact
   /// point at the start, world frame [m].
-  /// @throws std::invalid_argument when the start stands on no patch of the truth.
+  /// @throws std::invalid_argument when the start stands on no patch of the truth, or on one
+  /// the robot cannot drive on (not traversable in the truth).
   CoverageReference(mapping::MlsMap truth, const Eigen::Vector3d& start_world,
                     const CoverageParams& params = {});
 
