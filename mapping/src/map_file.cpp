@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <set>
 #include <strata/data/atomic_file.hpp>
 #include <strata/data/parse_error.hpp>
 #include <strata/mapping/map_file.hpp>
+#include <strata/mapping/map_range.hpp>
 #include <vector>
 
 namespace strata::mapping {
@@ -162,6 +164,14 @@ MlsMap decode_map(const std::string& bytes, const std::string& name) {
     const TileIndex t{r.get<std::int32_t>("a tile header"), r.get<std::int32_t>("a tile header")};
     const auto n = r.get<std::uint32_t>("a tile header");
     if (!seen.insert(tile_key(t)).second) r.fail("tile stored twice", tile_at);
+    // Cells beyond +-kMaxCell overflow the cell and tile arithmetic of every user of the map.
+    const std::int64_t lo = -std::int64_t{kMaxCell}, hi = std::int64_t{kMaxCell} - p.tile_size;
+    const std::int64_t x0 = std::int64_t{t.x} * p.tile_size, y0 = std::int64_t{t.y} * p.tile_size;
+    if (x0 < lo || x0 > hi || y0 < lo || y0 > hi) {
+      r.fail("tile (" + std::to_string(t.x) + ", " + std::to_string(t.y) +
+                 ") lies beyond the map's range of +-2^30 cells",
+             tile_at);
+    }
     r.need(static_cast<std::size_t>(cells), "a tile's cell counts");
     const auto* counts = reinterpret_cast<const std::uint8_t*>(r.here());
     std::uint64_t sum = 0;

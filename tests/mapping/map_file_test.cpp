@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cstdint>
 #include <cstring>
+#include <limits>
 #include <strata/data/analytic_scene.hpp>
 #include <strata/data/atomic_file.hpp>
 #include <strata/data/parse_error.hpp>
@@ -92,6 +94,39 @@ TEST_F(MapFile, WrongVersionAndMagicAreNamed) {
   std::string other = bytes;
   other[0] = 'X';
   EXPECT_NE(load_error(other).find("magic"), std::string::npos);
+}
+
+// A tile whose cells lie beyond +-2^30 (the cell arithmetic's range) is refused: loaded, it
+// crashed the planner and the viewer and hung the picture export.
+TEST_F(MapFile, ATileBeyondTheMapsRangeIsNamed) {
+  for (const TileIndex t : {TileIndex{0, 1 << 26}, TileIndex{-(1 << 25) - 1, 0},
+                            TileIndex{std::numeric_limits<std::int32_t>::max(), 0}}) {
+    MlsMap far;
+    Patch q;
+    q.mean = 0.0f;
+    q.variance = 0.01f;
+    far.tile(t).set_patches(0, &q, 1);
+    const std::string p = (dir_ / "far.mls").string();
+    save_map(p, far);
+    try {
+      load_map(p);
+      ADD_FAILURE() << "tile (" << t.x << ", " << t.y << ") loaded";
+    } catch (const data::ParseError& e) {
+      EXPECT_NE(std::string(e.what()).find("beyond the map's range"), std::string::npos)
+          << e.what();
+    }
+  }
+  // The last tiles inside load.
+  for (const TileIndex t : {TileIndex{(1 << 25) - 1, 0}, TileIndex{0, -(1 << 25)}}) {
+    MlsMap edge;
+    Patch q;
+    q.mean = 0.0f;
+    q.variance = 0.01f;
+    edge.tile(t).set_patches(0, &q, 1);
+    const std::string p = (dir_ / "edge.mls").string();
+    save_map(p, edge);
+    EXPECT_EQ(load_map(p).patch_count(), 1u);
+  }
 }
 
 TEST_F(MapFile, MissingFileIsAnError) {
