@@ -53,6 +53,11 @@ void add_view(CLI::App& app) {
     } else {
       throw std::invalid_argument(o->input + ": no such map file or run folder");
     }
+    std::error_code ec;
+    if (fs::exists(o->out) && fs::equivalent(o->out, o->input, ec)) {
+      throw std::invalid_argument("--out " + o->out +
+                                  " is the map it would show: give another file");
+    }
     viewer::write_view(o->out, content, o->params);
     std::printf("wrote %s (%zu patches, %.1f MB)\n", o->out.c_str(), content.map->patch_count(),
                 static_cast<double>(fs::file_size(o->out)) / 1e6);

@@ -31,6 +31,14 @@ void sync_file(const std::string& path) {
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write) {
   const std::filesystem::path target(path);
+  // The rename would replace whatever is there: a device (/dev/full, as root), a pipe, or a
+  // folder's entry the caller never meant to write.
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(target, ec);
+  if (!ec && std::filesystem::exists(st) && !std::filesystem::is_regular_file(st)) {
+    throw std::runtime_error("cannot write " + path +
+                             ": it exists and is not a regular file (a folder, device or pipe)");
+  }
   const std::string tmp = (target.parent_path() /
                            ("." + target.filename().string() + ".tmp" + std::to_string(::getpid())))
                               .string();

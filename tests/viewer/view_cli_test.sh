@@ -36,6 +36,10 @@ if grep -q "empty.*map.mls" "$work/err"; then passed=$((passed + 1)); else
 check "no such input" 1 "$STRATA" view "$work/nowhere.mls" --out "$work/x.html"
 check "a bad colouring" 2 "$STRATA" view "$work/room.mls" --out "$work/x.html" --colour rainbow
 check "no output" 2 "$STRATA" view "$work/room.mls"
+cp "$work/room.mls" "$work/keep.mls"
+check "--out onto the map it shows" 1 "$STRATA" view "$work/keep.mls" --out "$work/keep.mls"
+if cmp -s "$work/room.mls" "$work/keep.mls"; then passed=$((passed + 1)); else
+  failed=$((failed + 1)); echo "FAIL: the map was overwritten"; fi
 printf 'decision,scan\n0,zero\n' >"$work/run/decisions.csv"
 check "a malformed decisions.csv" 1 "$STRATA" view "$work/run" --out "$work/x.html"
 if grep -q "decisions.csv" "$work/err"; then passed=$((passed + 1)); else

@@ -11,7 +11,8 @@ namespace strata::data {
 /// Writes `path` atomically: the content goes to a temporary file in the same folder, is flushed
 /// to disk, and is then renamed over `path`. Either the old file or the complete new one exists.
 /// @param write fills the stream; an exception from it removes the temporary file and propagates.
-/// @throws std::runtime_error naming the path when the file cannot be written.
+/// @throws std::runtime_error naming the path when the file cannot be written, or when `path`
+/// exists and is not a regular file (a folder, a device, a pipe), which the rename would replace.
 void write_file_atomically(const std::string& path,
                            const std::function<void(std::ostream&)>& write);
 
