@@ -14,6 +14,7 @@
 #include <strata/mapping/map_stats.hpp>
 #include <string>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 
 namespace strata::apps {
@@ -122,9 +123,11 @@ void add_map_build(CLI::App& map) {
   cmd->add_option("--resolution", o->resolution, "Cell size [m]")->capture_default_str();
   cmd->add_option("--tile-size", o->tile_size, "Cells per tile side (power of two)")
       ->capture_default_str();
-  cmd->add_option("--min-range", o->min_range, "Drop closer points [m] (3DTK default 0.48)");
+  cmd->add_option("--min-range", o->min_range, "Drop closer points [m] (3DTK default 0.48)")
+      ->check(non_negative_number());
   cmd->add_option("--max-range", o->max_range,
-                  "Drop points this far or farther [m] (3DTK default 32.76)");
+                  "Drop points this far or farther [m] (3DTK default 32.76)")
+      ->check(positive_number());
   cmd->callback([o, src, syn] {
     if (src->count() == 0 && syn->count() == 0) {
       throw std::invalid_argument("map build: give --3dtk DIR or --synthetic");

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 
 namespace strata::apps {
@@ -105,10 +106,17 @@ void run_register(const RegisterOptions& o) {
   const auto t_read = std::chrono::steady_clock::now();
   const auto source = prepare(o.source, o);
   const auto target = prepare(o.target, o);
+  for (const auto& [cloud, path] : {std::pair{&source, &o.source}, std::pair{&target, &o.target}}) {
+    if (cloud->empty())
+      throw std::invalid_argument(*path + ": no finite point within the range limits");
+  }
   const auto t_reg = std::chrono::steady_clock::now();
   const estimation::RegistrationResult r =
       estimation::register_scans(source, target, T_init, params);
   const auto t_done = std::chrono::steady_clock::now();
+  // Bad input is not a negative answer (exit 3): one line, exit 1.
+  if (r.failure == estimation::RegistrationFailure::invalid_input)
+    throw std::invalid_argument("register: " + r.reason);
 
   const Eigen::Isometry3d& T = r.T_target_source;
   // roll, pitch, yaw of R = Rz(yaw) Ry(pitch) Rx(roll), the convention of --init.
@@ -154,9 +162,11 @@ void add_register(CLI::App& app) {
   cmd->add_option("--method", o->method, "Coarse stage: icp or gicp")->capture_default_str();
   cmd->add_option("--voxel", o->voxel, "Voxel downsampling of both clouds [m]")
       ->capture_default_str();
-  cmd->add_option("--min-range", o->min_range, "Drop closer points [m] (3DTK default 0.48)");
+  cmd->add_option("--min-range", o->min_range, "Drop closer points [m] (3DTK default 0.48)")
+      ->check(non_negative_number());
   cmd->add_option("--max-range", o->max_range,
-                  "Drop points this far or farther [m] (3DTK default 32.26)");
+                  "Drop points this far or farther [m] (3DTK default 32.26)")
+      ->check(positive_number());
   cmd->callback([o] { run_register(*o); });
 }
 

@@ -61,6 +61,15 @@ fi
 check "register help" 0 "$STRATA" register --help
 printf 'not a cloud' >"$work/junk.pcd"
 check "register junk" 1 "$STRATA" register --source "$work/junk.pcd" --target "$work/junk.pcd"
+# Bad input is one line and exit 1 (3 is for a registration that ran and failed), never a
+# library's abort: PCL asserted on the points a guess 1e300 m away moved to infinity.
+printf 'VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 1\nHEIGHT 1\nPOINTS 1\nDATA ascii\nnan nan nan\n' >"$work/nan.pcd"
+printf 'VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 0 0\n0 1 0\n' >"$work/two.pcd"
+check "register a cloud of NaN" 1 "$STRATA" register --source "$work/nan.pcd" --target "$work/two.pcd"
+if grep -q "nan.pcd: no finite point" "$work/err"; then passed=$((passed + 1)); else
+  failed=$((failed + 1)); echo "FAIL: the error names the cloud without points"; cat "$work/err"; fi
+check "register from a guess far away" 1 "$STRATA" register --source "$work/two.pcd" --target "$work/two.pcd" --init 1e300,0,0,0,0,0
+check "register with a NaN range" 2 "$STRATA" register --source "$work/two.pcd" --target "$work/two.pcd" --min-range nan
 if [ -n "$data" ] && [ -d "$data/fast_gicp_scan_pair" ]; then
   check "register fast_gicp" 0 "$STRATA" register --source "$data/fast_gicp_scan_pair/251371071.pcd" \
     --target "$data/fast_gicp_scan_pair/251370668.pcd"

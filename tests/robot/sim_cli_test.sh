@@ -35,6 +35,7 @@ check "sim scan" 0 "points: 54628" "$STRATA" sim scan --world "$indoor" --robot 
 [ -s "$work/s.pcd" ] && passed=$((passed + 1)) || { failed=$((failed + 1)); echo "FAIL: no s.pcd"; }
 check "sim scan off the world" 1 "off the world" "$STRATA" sim scan --world "$indoor" --robot "$urdf" --at 100,0,0 --out "$work/x.pcd"
 check "sim scan bad pose" 1 "--at" "$STRATA" sim scan --world "$indoor" --robot "$urdf" --at 0,zero,0 --out "$work/x.pcd"
+check "sim scan far away" 1 "beyond +-1e9 m" "$STRATA" sim scan --world "$indoor" --robot "$urdf" --at 1e20,0,0 --out "$work/x.pcd"
 check "sim truth" 0 "wrote" "$STRATA" sim truth --world "$campus" --resolution 0.2 --out "$work/t.mls"
 check "map info of the truth" 0 "vertical" "$STRATA" map info "$work/t.mls"
 check "sim drive" 0 "stop: reached" "$STRATA" sim drive --world "$campus" --robot "$urdf" --path "4,0;4,3" --scan-every 2.0 --log "$work/log"

@@ -97,6 +97,11 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
     return failed_result(T_map_source_init, RegistrationFailure::invalid_input,
                          "initial guess is not finite");
   }
+  // Points moved that far lose all precision in float, or overflow it (PCL then aborts).
+  if (!(T_map_source_init.translation().cwiseAbs().maxCoeff() <= detail::kMaxGuessTranslation)) {
+    return failed_result(T_map_source_init, RegistrationFailure::invalid_input,
+                         "initial guess is more than 1e6 m from the origin");
+  }
   if (source.empty()) {
     return failed_result(T_map_source_init, RegistrationFailure::invalid_input,
                          "empty source cloud");

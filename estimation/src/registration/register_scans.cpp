@@ -19,6 +19,11 @@ RegistrationResult register_scans(const std::vector<Eigen::Vector3f>& source,
     return failed_result(T_target_source_init, RegistrationFailure::invalid_input,
                          "initial guess is not finite");
   }
+  // Points moved that far lose all precision in float, or overflow it (PCL then aborts).
+  if (!(T_target_source_init.translation().cwiseAbs().maxCoeff() <= detail::kMaxGuessTranslation)) {
+    return failed_result(T_target_source_init, RegistrationFailure::invalid_input,
+                         "initial guess is more than 1e6 m from the origin");
+  }
   if (source.empty() || target.empty()) {
     return failed_result(T_target_source_init, RegistrationFailure::invalid_input,
                          source.empty() ? "empty source cloud" : "empty target cloud");

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <strata/sim/ray_caster.hpp>
+#include <string>
 
 namespace strata::sim {
 namespace {
@@ -115,10 +117,23 @@ RTCRayHit single_ray(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t
   return rh;
 }
 
+// Embree asserts (and aborts) on a ray whose origin or direction exceeds about 1.8e18; far
+// below that a float origin no longer resolves the world. A start of --at 1e20,0,0 aborted.
+constexpr float kMaxOrigin = 1e9f;
+void check_ray(const Eigen::Vector3f& o, const Eigen::Vector3f& d) {
+  if (!(o.cwiseAbs().maxCoeff() <= kMaxOrigin) || !d.allFinite() || d.isZero()) {
+    char from[96];
+    std::snprintf(from, sizeof from, "(%.6g, %.6g, %.6g)", o.x(), o.y(), o.z());
+    throw std::invalid_argument(std::string("RayCaster: a ray from ") + from +
+                                " is not finite or starts beyond +-1e9 m");
+  }
+}
+
 }  // namespace
 
 std::optional<RayHit> RayCaster::cast(const Eigen::Vector3f& o, const Eigen::Vector3f& d,
                                       float t_min, float t_max) const {
+  check_ray(o, d);
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   RTCRayHit rh = single_ray(o, d, t_min, t_max);
@@ -129,6 +144,7 @@ std::optional<RayHit> RayCaster::cast(const Eigen::Vector3f& o, const Eigen::Vec
 
 std::vector<RayHit> RayCaster::cast_all(const Eigen::Vector3f& o, const Eigen::Vector3f& d,
                                         float t_min, float t_max) const {
+  check_ray(o, d);
   std::vector<std::pair<float, std::pair<unsigned, unsigned>>> raw;
   CollectContext ctx;
   rtcInitIntersectContext(&ctx.base);
@@ -147,6 +163,7 @@ std::vector<RayHit> RayCaster::cast_all(const Eigen::Vector3f& o, const Eigen::V
 
 void RayCaster::cast_fan(const Eigen::Vector3f& o, const Eigen::Vector3f* dirs, std::size_t n,
                          float t_min, float t_max, float* distances) const {
+  if (n > 0) check_ray(o, dirs[0]);  // one origin; the directions are the caller's unit ones
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;  // one origin, neighbouring directions

@@ -32,7 +32,8 @@ class RayCaster {
   RayCaster& operator=(RayCaster&&) noexcept;
 
   /// First surface along the unit direction `dir` from `origin` with distance in
-  /// [t_min, t_max] [m], or nullopt.
+  /// [t_min, t_max] [m], or nullopt. Every cast throws std::invalid_argument for an origin
+  /// beyond +-1e9 m or not finite, or a zero or non-finite direction (Embree would abort).
   std::optional<RayHit> cast(const Eigen::Vector3f& origin, const Eigen::Vector3f& dir, float t_min,
                              float t_max) const;
 
