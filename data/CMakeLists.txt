@@ -1,6 +1,7 @@
 strata_add_module(data
   SOURCES
     src/atomic_file.cpp
+    src/xml_depth.cpp
     src/parse_error.cpp
     src/trajectory.cpp
     src/threedtk_reader.cpp

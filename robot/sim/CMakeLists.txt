@@ -10,5 +10,5 @@ strata_add_module(sim
     src/ground_truth.cpp
     src/scan_drive.cpp
   PUBLIC_DEPS strata::robot strata::mapping strata::data Eigen3::Eigen
-  PRIVATE_DEPS sdformat12::sdformat12 embree assimp::assimp TBB::tbb
+  PRIVATE_DEPS sdformat12::sdformat12 embree assimp::assimp TBB::tbb strata_urdfdom
 )

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <strata/data/atomic_file.hpp>
 #include <strata/data/parse_error.hpp>
+#include <strata/data/xml_depth.hpp>
 #include <strata/robot/robot_model.hpp>
 
 #include "gazebo_sensor.hpp"
@@ -135,6 +136,11 @@ struct QuietConsole {
 }  // namespace
 
 RobotModel parse_robot_model(const std::string& xml, const std::string& name) {
+  if (const std::size_t line = data::xml_too_deep_at(xml)) {
+    throw data::ParseError::at_line(
+        name, line,
+        "elements nested deeper than " + std::to_string(data::kMaxXmlDepth) + " levels");
+  }
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {

@@ -5,6 +5,7 @@ strata_add_test_suite(data
     pcd_io_test.cpp
     analytic_scene_test.cpp
     atomic_file_test.cpp
+    xml_depth_test.cpp
     scan_source_test.cpp
     scan_log_source_test.cpp
     threedtk_source_test.cpp

@@ -36,6 +36,14 @@ check "sim scan" 0 "points: 54628" "$STRATA" sim scan --world "$indoor" --robot 
 check "sim scan off the world" 1 "off the world" "$STRATA" sim scan --world "$indoor" --robot "$urdf" --at 100,0,0 --out "$work/x.pcd"
 check "sim scan bad pose" 1 "--at" "$STRATA" sim scan --world "$indoor" --robot "$urdf" --at 0,zero,0 --out "$work/x.pcd"
 check "sim scan far away" 1 "beyond +-1e9 m" "$STRATA" sim scan --world "$indoor" --robot "$urdf" --at 1e20,0,0 --out "$work/x.pcd"
+# One line, where libsdformat and urdfdom printed their own before ours; no stack overflow in
+# the XML parsers for a file nested 100,000 deep.
+printf '<?xml version="1.0"?>\n<sdf version="1.6"><world name="w"><model name="m"><static>true</static>\n<pose>nan 0 0 0 0 0</pose><link name="l"><collision name="c"><geometry><box><size>1 1 1</size></box></geometry></collision></link></model></world></sdf>\n' >"$work/nan_pose.sdf"
+check "a world with a NaN pose" 1 "nan_pose.sdf:3: Error reading element <pose>" "$STRATA" sim truth --world "$work/nan_pose.sdf" --out "$work/x.mls"
+python3 -c "print('<sdf version=\"1.6\">' + '<a>' * 100000 + '</a>' * 100000 + '</sdf>')" >"$work/deep.sdf"
+check "a world nested too deep" 1 "nested deeper than 256" "$STRATA" sim truth --world "$work/deep.sdf" --out "$work/x.mls"
+python3 -c "print('<robot name=\"r\">' + '<a>' * 100000 + '</a>' * 100000 + '</robot>')" >"$work/deep.urdf"
+check "a URDF nested too deep" 1 "nested deeper than 256" "$STRATA" robot info "$work/deep.urdf"
 check "sim truth" 0 "wrote" "$STRATA" sim truth --world "$campus" --resolution 0.2 --out "$work/t.mls"
 check "map info of the truth" 0 "vertical" "$STRATA" map info "$work/t.mls"
 check "sim drive" 0 "stop: reached" "$STRATA" sim drive --world "$campus" --robot "$urdf" --path "4,0;4,3" --scan-every 2.0 --log "$work/log"

@@ -1,8 +1,11 @@
 // SDFormat worlds through libsdformat: the collision elements of every model become meshes.
 
+#include <console_bridge/console.h>
+
 #include <filesystem>
 #include <sdf/Box.hh>
 #include <sdf/Collision.hh>
+#include <sdf/Console.hh>
 #include <sdf/Cylinder.hh>
 #include <sdf/Geometry.hh>
 #include <sdf/Link.hh>
@@ -12,7 +15,9 @@
 #include <sdf/Root.hh>
 #include <sdf/Sphere.hh>
 #include <sdf/World.hh>
+#include <strata/data/atomic_file.hpp>
 #include <strata/data/parse_error.hpp>
+#include <strata/data/xml_depth.hpp>
 #include <strata/sim/shapes.hpp>
 #include <strata/sim/world.hpp>
 #include <string>
@@ -134,14 +139,39 @@ void add_model(const sdf::Model& model, const Eigen::Isometry3d& T_world_parent,
   }
 }
 
+// libsdformat prints its errors (and a line of context for some) to stderr before it returns
+// them, and the URDF parser it tries on a file that fails as SDF logs through console_bridge;
+// the first error comes back in our one-line error instead.
+struct QuietSdf {
+  std::ostream* saved = sdf::Console::Instance()->GetMsgStream().GetStream();
+  console_bridge::LogLevel saved_level = console_bridge::getLogLevel();
+  QuietSdf() {
+    sdf::Console::Instance()->GetMsgStream().SetStream(nullptr);
+    console_bridge::setLogLevel(console_bridge::CONSOLE_BRIDGE_LOG_NONE);
+  }
+  ~QuietSdf() {
+    sdf::Console::Instance()->GetMsgStream().SetStream(saved);
+    console_bridge::setLogLevel(saved_level);
+  }
+};
+
 }  // namespace
 
 World load_world(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw data::ParseError::in_file(path, "world file not found");
   }
+  if (const std::size_t line = data::xml_too_deep_at(data::read_file(path))) {
+    throw data::ParseError::at_line(
+        path, line,
+        "elements nested deeper than " + std::to_string(data::kMaxXmlDepth) + " levels");
+  }
   sdf::Root root;
-  const sdf::Errors errors = root.Load(path);
+  sdf::Errors errors;
+  {
+    QuietSdf quiet;
+    errors = root.Load(path);
+  }
   if (!errors.empty()) {
     const sdf::Error& e = errors.front();
     std::string msg = e.Message();
