@@ -2,6 +2,7 @@
 
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "commands.hpp"
@@ -36,6 +37,10 @@ int main(int argc, char** argv) {
     // One line, as every other error; --help gives the usage.
     std::cerr << "strata: error: " << e.what() << " (see --help)\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "strata: error: out of memory (a parameter or an input asks for more than "
+                 "this machine has)\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "strata: error: " << e.what() << "\n";
     return 1;

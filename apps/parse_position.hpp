@@ -12,6 +12,10 @@ namespace strata::apps {
 
 /// "a,b,c" -> numbers; `flag` names the option in errors. Spaces after a number are allowed.
 inline std::vector<double> parse_numbers(const std::string& text, const std::string& flag) {
+  // getline drops an empty last item: "1,0," would read as "1,0".
+  if (!text.empty() && text.back() == ',') {
+    throw std::invalid_argument(flag + ": '" + text + "' ends with a comma");
+  }
   std::vector<double> v;
   std::stringstream in(text);
   for (std::string item; std::getline(in, item, ',');) {

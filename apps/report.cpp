@@ -90,11 +90,12 @@ void add_report(CLI::App& app) {
   cmd->add_option("--loop-loss", o->loop_loss,
                   "Robust loss on loop closures: none, huber or cauchy")
       ->capture_default_str();
-  cmd->add_option("--ground-truth", o->ground_truth,
-                  "TUM trajectory, pose i for node i (nodes by id)")
-      ->check(CLI::ExistingFile);
+  auto* truth = cmd->add_option("--ground-truth", o->ground_truth,
+                                "TUM trajectory, pose i for node i (nodes by id)")
+                    ->check(CLI::ExistingFile);
   cmd->add_flag("--align", o->align,
-                "Umeyama SE(3)-align the estimate to the ground truth before the APE");
+                "Umeyama SE(3)-align the estimate to the ground truth before the APE")
+      ->needs(truth);
   cmd->add_option("--out", o->out, "Output folder")->required();
   cmd->callback([o] { run_report(*o); });
 }

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_checks.hpp"
 #include "commands.hpp"
 #include "parse_position.hpp"
 
@@ -148,7 +149,9 @@ void add_sim(CLI::App& app) {
         ->check(CLI::ExistingFile);
     c->add_option("--at", o->at, "Start pose x,y,yaw in the world [m, m, rad]")
         ->capture_default_str();
-    c->add_option("--seed", o->seed, "Noise seed")->capture_default_str();
+    c->add_option("--seed", o->seed, "Noise seed")
+        ->capture_default_str()
+        ->check(non_negative_number());  // "-1" would wrap to 2^64 - 1
     c->add_flag("--no-noise", o->no_noise, "No laser or odometry noise");
   };
   CLI::App* scan = simc->add_subcommand("scan", "Take one 3D scan (the full pan-tilt pattern)");

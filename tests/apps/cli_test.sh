@@ -41,6 +41,10 @@ check "plan off the map" 1 "$STRATA" plan --map "$work/s.mls" --from 9,0 --to -1
 if grep -q "nearest traversable patch" "$work/err"; then passed=$((passed + 1)); else
   failed=$((failed + 1)); echo "FAIL: the off-map error names the nearest traversable patch"; fi
 check "plan bad position" 1 "$STRATA" plan --map "$work/s.mls" --from 1,x --to -1,-2 --out "$work/plan"
+check "plan position with a trailing comma" 1 "$STRATA" plan --map "$work/s.mls" --from 1,0, --to -1,-2 --out "$work/plan"
+check "plan for ever" 1 "$STRATA" plan --map "$work/s.mls" --from 1,0 --to -1,-2 --planner rrtstar --time 1e300 --out "$work/plan"
+if grep -q "got 1e+300" "$work/err"; then passed=$((passed + 1)); else
+  failed=$((failed + 1)); echo "FAIL: the time limit's error gives the value short"; cat "$work/err"; fi
 "$STRATA" plan --map "$work/s.mls" --from 1,0 --to 3,0 --out "$work/plan" >"$work/out" 2>&1
 rc=$?
 if [ $rc -eq 3 ] && grep -q '"status": "no path"' "$work/plan/path.json"; then passed=$((passed + 1)); else
@@ -52,6 +56,7 @@ check "report on a corrupt graph" 1 "$STRATA" report --graph "$work/bad.g2o" --o
 if grep -q "bad.g2o:4:" "$work/err"; then passed=$((passed + 1)); else
   failed=$((failed + 1)); echo "FAIL: the g2o error names file and line"; fi
 check "report bad cost" 1 "$STRATA" report --graph "$work/bad.g2o" --cost bogus --out "$work/r"
+check "report --align without a ground truth" 2 "$STRATA" report --graph "$work/bad.g2o" --align --out "$work/r"
 if [ -n "$data" ] && [ -f "$data/se_sync_pose_graphs/intel.g2o" ]; then
   check "report intel" 0 "$STRATA" report --graph "$data/se_sync_pose_graphs/intel.g2o" --optimize --cost chordal --out "$work/r"
   if [ -s "$work/r/report.json" ] && [ -s "$work/r/report.html" ] && grep -q '"se_sync_objective"' "$work/r/report.json"; then

@@ -41,6 +41,7 @@ check "bad alpha" 2 "$STRATA" explore --alpha 1.5 --out "$work/a"
 check "no scans" 2 "$STRATA" explore --max-scans 0 --out "$work/a"
 # The message names the value, not the range up to the largest double.
 expect "no scans says why" grep -qx "strata: error: --max-scans: must be a number > 0, got '0' (see --help)" "$work/err"
+check "negative seed" 2 "$STRATA" explore --seed -1 --out "$work/a"
 printf 'loop:\n  scan_intervall: 3\n' >"$work/typo.yaml"
 check "unknown key" 1 "$STRATA" explore --world "$work/rooms.sdf" --config "$work/typo.yaml" --out "$work/a"
 grep -q scan_intervall "$work/err"; expect "the error names the key" test $? -eq 0

@@ -72,7 +72,9 @@ std::vector<Interval> group(const std::vector<Interval>& solids, float gap) {
 std::string validate(const GroundTruthParams& p) {
   const std::string map_err = mapping::validate(p.map);
   if (!map_err.empty()) return map_err;
-  if (p.samples_per_side < 1) return "samples_per_side must be >= 1";
+  // n^2 vertical rays a cell: 64 of them already resolve a cell to 1/8 of its side.
+  if (p.samples_per_side < 1 || p.samples_per_side > 64)
+    return "samples_per_side must be in [1, 64], got " + std::to_string(p.samples_per_side);
   if (!(p.variance > 0.0f)) return "variance must be > 0 m^2";
   if (p.region && p.region->isEmpty()) return "region is empty";
   return {};

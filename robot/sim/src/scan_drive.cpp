@@ -1,9 +1,18 @@
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <strata/sim/scan_drive.hpp>
+#include <string>
 
 namespace strata::sim {
+
 namespace {
+// A value in an error message: "1e+300", not 301 digits.
+std::string shortest(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%g", v);
+  return b;
+}
 
 void scan_into(SimulatedRobot& robot, const data::TiltScanPattern& pattern, data::ScanLog& log) {
   robot::RobotScan s = robot.take_scan(pattern);
@@ -14,8 +23,9 @@ void scan_into(SimulatedRobot& robot, const data::TiltScanPattern& pattern, data
 }  // namespace
 
 std::string validate(const ScanDriveParams& p) {
-  if (!(p.scan_every > 0.0) || !std::isfinite(p.scan_every)) {
-    return "scan_every must be > 0 m, got " + std::to_string(p.scan_every);
+  // Closer than a centimetre a drive of metres becomes hundreds of thousands of scans.
+  if (!(p.scan_every >= 0.01) || !std::isfinite(p.scan_every)) {
+    return "scan_every must be >= 0.01 m, got " + shortest(p.scan_every);
   }
   return {};
 }

@@ -30,7 +30,8 @@ const char* to_string(PlanStatus status);
 struct PlannerParams {
   PlannerType type = PlannerType::lazyprmstar;
   /// Per query [s]. LazyPRM* and PRM* stop at their first solution on the kept roadmap (its
-  /// cheapest path that validates), or here; RRT* refines its tree for the whole time.
+  /// cheapest path that validates), or here; RRT* refines its tree for the whole time. At most
+  /// an hour.
   double time_limit = 1.0;
   /// Also ends a query after this many of OMPL's termination checks (0: by time alone): a
   /// budget that does not depend on the machine's speed or load, so that a seeded run repeats

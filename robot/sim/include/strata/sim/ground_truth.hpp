@@ -11,7 +11,7 @@ namespace strata::sim {
 
 struct GroundTruthParams {
   mapping::MlsParams map;    ///< Resolution, tile size, gap and vertical threshold.
-  int samples_per_side = 3;  ///< Vertical rays per cell side (>= 1); the centre is one.
+  int samples_per_side = 3;  ///< Vertical rays per cell side (1-64); the centre is one.
   float variance = 1e-4f;    ///< Variance given to every patch [m^2].
   /// Region to map (x, y) [m]; default: the world's bounding box.
   std::optional<Eigen::AlignedBox2d> region;

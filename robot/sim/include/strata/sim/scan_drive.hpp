@@ -11,7 +11,7 @@
 namespace strata::sim {
 
 struct ScanDriveParams {
-  double scan_every = 2.0;  ///< Distance driven between scans [m]; a scan also at start and end.
+  double scan_every = 2.0;  ///< Distance driven between scans (>= 0.01 m); also at start and end.
   data::TiltScanPattern pattern;  ///< Pan angles and tilt sweep of each scan.
 };
 
