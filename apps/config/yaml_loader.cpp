@@ -189,6 +189,28 @@ class YamlLoader final : public Visitor {
   std::map<std::string, int> lines_;  // full key path -> 0-based line, for keys the file has
 };
 
+// yaml-cpp keeps both of two equal keys in a map and every lookup finds the first: the second
+// value (a section given twice, a key edited further down) was dropped without a word.
+void check_duplicate_keys(const YAML::Node& n, const std::string& file) {
+  if (n.IsSequence()) {
+    for (const YAML::Node& item : n) check_duplicate_keys(item, file);
+    return;
+  }
+  if (!n.IsMap()) return;
+  std::map<std::string, int> first_line;
+  for (const auto& kv : n) {
+    if (kv.first.IsScalar()) {
+      const auto [it, fresh] = first_line.emplace(kv.first.Scalar(), kv.first.Mark().line);
+      if (!fresh) {
+        throw ConfigError(file + ":" + std::to_string(kv.first.Mark().line + 1) + ": key '" +
+                          it->first + "' given twice in its section (first on line " +
+                          std::to_string(it->second + 1) + ")");
+      }
+    }
+    check_duplicate_keys(kv.second, file);
+  }
+}
+
 }  // namespace
 
 void apply_yaml(const std::string& text, const std::string& file, const Walk& walk, bool check) {
@@ -199,6 +221,7 @@ void apply_yaml(const std::string& text, const std::string& file, const Walk& wa
     throw ConfigError(file + (e.mark.line >= 0 ? ":" + std::to_string(e.mark.line + 1) : "") +
                       ": not valid YAML: " + e.msg);
   }
+  check_duplicate_keys(root, file);
   YamlLoader loader(root, file, check);
   walk(loader);
   loader.finish();

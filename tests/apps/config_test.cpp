@@ -103,6 +103,19 @@ TEST(Config, UnknownKeyNamesPathFileAndLine) {
             std::string::npos);
 }
 
+// yaml-cpp finds the first of two equal keys: the second value was dropped without a word.
+TEST(Config, AKeyGivenTwiceIsAnError) {
+  EXPECT_EQ(error_of("planner:\n  time_limit: 1\n  time_limit: 2\n"),
+            "cfg.yaml:3: key 'time_limit' given twice in its section (first on line 2)");
+  EXPECT_EQ(
+      error_of("planner:\n  time_limit: 1\nloop:\n  max_scans: 3\nplanner:\n  type: rrtstar\n"),
+      "cfg.yaml:5: key 'planner' given twice in its section (first on line 1)");
+  // The same name in different sections is no repeat.
+  EXPECT_EQ(error_of("pipeline:\n  traversability:\n    max_step: 0.1\nplanner:\n"
+                     "  traversability:\n    max_step: 0.1\n"),
+            "");
+}
+
 TEST(Config, WrongTypesNameTheKey) {
   EXPECT_EQ(error_of("pipeline:\n  loops:\n    search_radius: far\n"),
             "cfg.yaml:3: pipeline.loops.search_radius: expected a number, got 'far'");
