@@ -4,6 +4,7 @@ strata_add_module(robot
     src/robot_model.cpp
     src/gazebo_sensor.cpp
     src/urdf_loader.cpp
+    src/urdf_values.cpp
     src/scan_pattern.cpp
     src/scan_assembler.cpp
     src/robot.cpp

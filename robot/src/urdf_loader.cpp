@@ -14,6 +14,7 @@
 #include <strata/robot/robot_model.hpp>
 
 #include "gazebo_sensor.hpp"
+#include "urdf_values.hpp"
 
 namespace strata::robot {
 namespace {
@@ -153,6 +154,7 @@ RobotModel parse_robot_model(const std::string& xml, const std::string& name) {
   }
   LaserSpec laser = detail::parse_gazebo_ray_sensor(*robot, name);
   check_no_joint_loop(*robot, name);
+  detail::check_urdf_values(*robot, name);
 
   urdf::ModelInterfaceSharedPtr urdf_model;
   {

@@ -145,5 +145,26 @@ TEST(RobotModel, BadUrdfsFailClearly) {
   EXPECT_THROW(load_robot_model("/nonexistent/robot.urdf"), std::runtime_error);
 }
 
+// urdfdom skips a collision whose size does not parse, so the footprint silently lost the
+// chassis; and it takes a joint 1e300 m long. Both are named with file and line.
+TEST(RobotModel, SizesAndOriginsMustBeFiniteAndOfARobot) {
+  const auto with = [](const std::string& from, const std::string& to) {
+    std::string u = test::mast_robot_urdf();
+    u.replace(u.find(from), from.size(), to);
+    return u;
+  };
+  expect_parse_error(with("<box size=\"0.8 0.6 0.2\"/>", "<box size=\"nan 0.6 0.2\"/>"),
+                     "<box> size 'nan 0.6 0.2' is not finite numbers");
+  expect_parse_error(with("<box size=\"0.8 0.6 0.2\"/>", "<box size=\"-0.8 0.6 0.2\"/>"),
+                     "link 'chassis': <box> size must be in (0, 1000] m");
+  expect_parse_error(with("radius=\"0.03\"", "radius=\"0\""),
+                     "link 'mast': <cylinder> radius must be in (0, 1000] m");
+  expect_parse_error(with("<origin xyz=\"0 0 1.0\"/>", "<origin xyz=\"0 0 1e300\"/>"),
+                     "the origin of joint 'head_yaw' lies more than 1 km from its parent");
+  expect_parse_error(with("<origin xyz=\"0.1 0 0\"/>", "<origin xyz=\"0.1 0 0\" rpy=\"0 inf 0\"/>"),
+                     "<origin> rpy '0 inf 0' is not finite numbers");
+  EXPECT_NO_THROW(parse_robot_model(test::mast_robot_urdf(), "good.urdf"));
+}
+
 }  // namespace
 }  // namespace strata::robot
