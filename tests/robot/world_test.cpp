@@ -91,6 +91,22 @@ TEST(World, BadWorldsFailClearly) {
   std::ofstream(dir / "broken.sdf") << "<sdf version=\"1.7\"><world name=\"w\"><model name=\"m\">";
   expect_world_error((dir / "broken.sdf").string(), "broken.sdf");
   expect_world_error((dir / "absent.sdf").string(), "not found");
+  // Geometry Embree would leave out without a word, or a ground truth of no patch.
+  expect_world_error(
+      test::write_world(dir, "inf.sdf",
+                        test::model_xml("ball", "", "<sphere><radius>inf</radius></sphere>")),
+      "ball::link::collision: a vertex is not finite or lies beyond +-1e6 m");
+  expect_world_error(
+      test::write_world(dir, "vast.sdf",
+                        test::model_xml("slab", "", "<box><size>1e30 1e30 1</size></box>")),
+      "slab::link::collision: a vertex is not finite");
+  std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  expect_world_error(
+      test::write_world(dir, "flat.sdf",
+                        test::model_xml("m", "",
+                                        "<mesh><uri>tri.obj</uri><scale>0 0 0</scale>"
+                                        "</mesh>")),
+      "m::link::collision: the geometry has no surface");
 }
 
 TEST(Shapes, MeshesAreClosedWithOutwardNormals) {

@@ -118,6 +118,26 @@ TriangleMesh geometry_mesh(const sdf::Geometry& g, const Eigen::Isometry3d& T,
   }
 }
 
+// A size of inf or nan, a scale of 0, a NaN in a mesh file or a box 1e30 m wide gave geometry
+// Embree silently leaves out (or a ground truth with no patch): named instead.
+constexpr double kMaxWorldCoordinate = 1e6;  // [m], as mapping::InsertParams::max_abs_coordinate
+void check_surface(const TriangleMesh& m, const std::string& file, const std::string& object) {
+  for (const Eigen::Vector3f& v : m.vertices) {
+    if (!(v.cwiseAbs().maxCoeff() <= kMaxWorldCoordinate)) {
+      throw data::ParseError::in_file(
+          file, object + ": a vertex is not finite or lies beyond +-1e6 m (check its sizes)");
+    }
+  }
+  for (const Eigen::Vector3i& t : m.triangles) {
+    const Eigen::Vector3f a = m.vertices[static_cast<std::size_t>(t.x())],
+                          b = m.vertices[static_cast<std::size_t>(t.y())],
+                          c = m.vertices[static_cast<std::size_t>(t.z())];
+    if ((b - a).cross(c - a).squaredNorm() > 0.0f) return;
+  }
+  throw data::ParseError::in_file(file,
+                                  object + ": the geometry has no surface (a size or scale of 0?)");
+}
+
 void add_model(const sdf::Model& model, const Eigen::Isometry3d& T_world_parent,
                const std::string& prefix, const std::string& file, World& world) {
   const Eigen::Isometry3d T_world_model = T_world_parent * pose_in_parent(model);
@@ -131,7 +151,8 @@ void add_model(const sdf::Model& model, const Eigen::Isometry3d& T_world_parent,
       if (!col.Geom()) continue;
       WorldObject o{object,
                     geometry_mesh(*col.Geom(), T_world_link * pose_in_parent(col), file, object)};
-      if (!o.mesh.triangles.empty()) world.objects.push_back(std::move(o));
+      check_surface(o.mesh, file, object);
+      world.objects.push_back(std::move(o));
     }
   }
   for (uint64_t m = 0; m < model.ModelCount(); ++m) {
