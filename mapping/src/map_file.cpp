@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <filesystem>
 #include <set>
 #include <strata/data/atomic_file.hpp>
 #include <strata/data/parse_error.hpp>
@@ -195,6 +196,8 @@ MlsMap decode_map(const std::string& bytes, const std::string& name) {
             !(q.depth >= 0.0f) || !std::isfinite(q.depth)) {
           r.fail("patch with non-finite or negative values", at);
         }
+        // Insertion keeps every point within 1e6 m (InsertParams::max_abs_coordinate).
+        if (std::abs(q.mean) > 1e6f || q.depth > 2e6f) r.fail("patch beyond +-1e6 m in height", at);
         if (!cell.empty() && !(cell.back().mean < q.bottom())) {
           r.fail("patches of a cell overlap or are not sorted by height", at);
         }
@@ -218,6 +221,13 @@ void save_map(const std::string& path, const MlsMap& map) {
   data::write_file_atomically(path, encode_map(map));
 }
 
-MlsMap load_map(const std::string& path) { return decode_map(data::read_file(path), path); }
+MlsMap load_map(const std::string& path) {
+  // /dev/zero, a pipe or a folder: read_file would read until memory ran out, or fail vaguely.
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec) && !std::filesystem::is_regular_file(path, ec)) {
+    throw data::ParseError::in_file(path, "not a regular file");
+  }
+  return decode_map(data::read_file(path), path);
+}
 
 }  // namespace strata::mapping

@@ -129,6 +129,29 @@ TEST_F(MapFile, ATileBeyondTheMapsRangeIsNamed) {
   }
 }
 
+TEST_F(MapFile, AHeightBeyondInsertionsRangeAndWhatIsNotAFileAreNamed) {
+  MlsMap high;
+  Patch q;
+  q.mean = 1e30f;
+  q.variance = 0.01f;
+  high.tile({0, 0}).set_patches(0, &q, 1);
+  const std::string p = (dir_ / "high.mls").string();
+  save_map(p, high);
+  try {
+    load_map(p);
+    ADD_FAILURE() << "a patch 1e30 m up loaded";
+  } catch (const data::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("beyond +-1e6 m in height"), std::string::npos)
+        << e.what();
+  }
+  try {
+    load_map("/dev/zero");  // read until memory ran out
+    ADD_FAILURE() << "/dev/zero loaded";
+  } catch (const data::ParseError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(MapFile, MissingFileIsAnError) {
   EXPECT_THROW(load_map((dir_ / "none.mls").string()), std::runtime_error);
   EXPECT_THROW(save_map("/nonexistent_folder_strata/m.mls", map_), std::runtime_error);
