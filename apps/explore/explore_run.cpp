@@ -31,8 +31,12 @@ std::string source_file(const char* relative) {
 }
 
 void require_file(const std::string& path, const char* what) {
-  if (!std::filesystem::is_regular_file(path)) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
     throw std::invalid_argument(std::string(what) + " '" + path + "' does not exist");
+  }
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw std::invalid_argument(std::string(what) + " '" + path + "' is not a file");
   }
 }
 
