@@ -130,7 +130,8 @@ void add_map_build(CLI::App& map) {
       ->check(positive_number());
   cmd->callback([o, src, syn] {
     if (src->count() == 0 && syn->count() == 0) {
-      throw std::invalid_argument("map build: give --3dtk DIR or --synthetic");
+      throw CLI::ParseError("map build: give --3dtk DIR or --synthetic",
+                            CLI::ExitCodes::RequiredError);
     }
     run_build(*o);
   });
