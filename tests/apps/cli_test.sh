@@ -12,10 +12,9 @@ source "$(dirname "$0")/cli_check.sh"
 
 check "help" 0 "$STRATA" --help
 check "map build help" 0 "$STRATA" map build --help
-check "map build without a source" 2 "$STRATA" map build --out "$work/none.mls"
 check "unknown subcommand" 2 "$STRATA" frobnicate
 check "unknown flag" 2 "$STRATA" map build --synthetic --out "$work/x.mls" --bogus
-check "missing source" 1 "$STRATA" map build --out "$work/x.mls"
+check "missing source" 2 "$STRATA" map build --out "$work/x.mls"
 check "missing folder" 2 "$STRATA" map build --3dtk "$work/nowhere" --out "$work/x.mls"
 check "missing map" 2 "$STRATA" map info "$work/nowhere.mls"
 check "bad resolution" 1 "$STRATA" map build --synthetic --resolution -1 --out "$work/x.mls"
