@@ -96,60 +96,48 @@ TEST_F(MapFile, WrongVersionAndMagicAreNamed) {
   EXPECT_NE(load_error(other).find("magic"), std::string::npos);
 }
 
+// A map of one patch, in tile `t`'s first cell at height `mean`, saved as `name`.
+std::string one_patch_map(const std::filesystem::path& dir, TileIndex t, float mean,
+                          const std::string& name) {
+  MlsMap m;
+  Patch q;
+  q.mean = mean;
+  q.variance = 0.01f;
+  m.tile(t).set_patches(0, &q, 1);
+  const std::string p = (dir / name).string();
+  save_map(p, m);
+  return p;
+}
+
+// What loading `path` reports, or "loaded".
+std::string load_failure(const std::string& path) {
+  try {
+    load_map(path);
+  } catch (const data::ParseError& e) {
+    return e.what();
+  }
+  return "loaded";
+}
+
 // A tile whose cells lie beyond +-2^30 (the cell arithmetic's range) is refused: loaded, it
 // crashed the planner and the viewer and hung the picture export.
 TEST_F(MapFile, ATileBeyondTheMapsRangeIsNamed) {
   for (const TileIndex t : {TileIndex{0, 1 << 26}, TileIndex{-(1 << 25) - 1, 0},
                             TileIndex{std::numeric_limits<std::int32_t>::max(), 0}}) {
-    MlsMap far;
-    Patch q;
-    q.mean = 0.0f;
-    q.variance = 0.01f;
-    far.tile(t).set_patches(0, &q, 1);
-    const std::string p = (dir_ / "far.mls").string();
-    save_map(p, far);
-    try {
-      load_map(p);
-      ADD_FAILURE() << "tile (" << t.x << ", " << t.y << ") loaded";
-    } catch (const data::ParseError& e) {
-      EXPECT_NE(std::string(e.what()).find("beyond the map's range"), std::string::npos)
-          << e.what();
-    }
+    const std::string e = load_failure(one_patch_map(dir_, t, 0.0f, "far.mls"));
+    EXPECT_NE(e.find("beyond the map's range"), std::string::npos) << e;
   }
   // The last tiles inside load.
   for (const TileIndex t : {TileIndex{(1 << 25) - 1, 0}, TileIndex{0, -(1 << 25)}}) {
-    MlsMap edge;
-    Patch q;
-    q.mean = 0.0f;
-    q.variance = 0.01f;
-    edge.tile(t).set_patches(0, &q, 1);
-    const std::string p = (dir_ / "edge.mls").string();
-    save_map(p, edge);
-    EXPECT_EQ(load_map(p).patch_count(), 1u);
+    EXPECT_EQ(load_map(one_patch_map(dir_, t, 0.0f, "edge.mls")).patch_count(), 1u);
   }
 }
 
 TEST_F(MapFile, AHeightBeyondInsertionsRangeAndWhatIsNotAFileAreNamed) {
-  MlsMap high;
-  Patch q;
-  q.mean = 1e30f;
-  q.variance = 0.01f;
-  high.tile({0, 0}).set_patches(0, &q, 1);
-  const std::string p = (dir_ / "high.mls").string();
-  save_map(p, high);
-  try {
-    load_map(p);
-    ADD_FAILURE() << "a patch 1e30 m up loaded";
-  } catch (const data::ParseError& e) {
-    EXPECT_NE(std::string(e.what()).find("beyond +-1e6 m in height"), std::string::npos)
-        << e.what();
-  }
-  try {
-    load_map("/dev/zero");  // read until memory ran out
-    ADD_FAILURE() << "/dev/zero loaded";
-  } catch (const data::ParseError& e) {
-    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
-  }
+  const std::string high = load_failure(one_patch_map(dir_, {0, 0}, 1e30f, "high.mls"));
+  EXPECT_NE(high.find("beyond +-1e6 m in height"), std::string::npos) << high;
+  const std::string zero = load_failure("/dev/zero");  // read until memory ran out
+  EXPECT_NE(zero.find("not a regular file"), std::string::npos) << zero;
 }
 
 TEST_F(MapFile, MissingFileIsAnError) {

@@ -74,39 +74,27 @@ void expect_world_error(const std::string& path, const std::string& needle) {
 
 TEST(World, BadWorldsFailClearly) {
   const auto dir = test::temp_dir("world");
-  expect_world_error(
-      test::write_world(
-          dir, "capsule.sdf",
-          test::model_xml("pill", "", "<capsule><radius>1</radius><length>1</length></capsule>")),
-      "pill::link::collision: geometry type 'capsule' is not supported");
-  expect_world_error(
-      test::write_world(dir, "nomesh.sdf",
-                        test::model_xml("m", "", "<mesh><uri>missing.obj</uri></mesh>")),
-      "missing.obj");
+  // A world of one model `name` with one collision of `geometry`.
+  const auto bad_geometry = [&](const std::string& file, const std::string& name,
+                                const std::string& geometry, const std::string& needle) {
+    expect_world_error(test::write_world(dir, file, test::model_xml(name, "", geometry)), needle);
+  };
+  bad_geometry("capsule.sdf", "pill", "<capsule><radius>1</radius><length>1</length></capsule>",
+               "pill::link::collision: geometry type 'capsule' is not supported");
+  bad_geometry("nomesh.sdf", "m", "<mesh><uri>missing.obj</uri></mesh>", "missing.obj");
   std::ofstream(dir / "garbage.stl") << "this is not a mesh";
-  expect_world_error(
-      test::write_world(dir, "badmesh.sdf",
-                        test::model_xml("m", "", "<mesh><uri>garbage.stl</uri></mesh>")),
-      "garbage.stl");
+  bad_geometry("badmesh.sdf", "m", "<mesh><uri>garbage.stl</uri></mesh>", "garbage.stl");
   std::ofstream(dir / "broken.sdf") << "<sdf version=\"1.7\"><world name=\"w\"><model name=\"m\">";
   expect_world_error((dir / "broken.sdf").string(), "broken.sdf");
   expect_world_error((dir / "absent.sdf").string(), "not found");
   // Geometry Embree would leave out without a word, or a ground truth of no patch.
-  expect_world_error(
-      test::write_world(dir, "inf.sdf",
-                        test::model_xml("ball", "", "<sphere><radius>inf</radius></sphere>")),
-      "ball::link::collision: a vertex is not finite or lies beyond +-1e6 m");
-  expect_world_error(
-      test::write_world(dir, "vast.sdf",
-                        test::model_xml("slab", "", "<box><size>1e30 1e30 1</size></box>")),
-      "slab::link::collision: a vertex is not finite");
+  bad_geometry("inf.sdf", "ball", "<sphere><radius>inf</radius></sphere>",
+               "ball::link::collision: a vertex is not finite or lies beyond +-1e6 m");
+  bad_geometry("vast.sdf", "slab", "<box><size>1e30 1e30 1</size></box>",
+               "slab::link::collision: a vertex is not finite");
   std::ofstream(dir / "tri.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
-  expect_world_error(
-      test::write_world(dir, "flat.sdf",
-                        test::model_xml("m", "",
-                                        "<mesh><uri>tri.obj</uri><scale>0 0 0</scale>"
-                                        "</mesh>")),
-      "m::link::collision: the geometry has no surface");
+  bad_geometry("flat.sdf", "m", "<mesh><uri>tri.obj</uri><scale>0 0 0</scale></mesh>",
+               "m::link::collision: the geometry has no surface");
 }
 
 TEST(Shapes, MeshesAreClosedWithOutwardNormals) {
