@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cstdint>
 #include <cstring>
 #include <iomanip>
@@ -65,7 +66,9 @@ Header parse_header(const std::string& text, const std::string& path) {
     if (end == std::string::npos) end = text.size();
     ++line_no;
     const std::string_view line(text.data() + start, end - start);
-    start = end + 1;
+    // Past the newline, or at the end when the last line has none (a DATA line ending the file
+    // put the data one byte past it: binary_compressed then read its sizes beyond the buffer).
+    start = std::min(end + 1, text.size());
     if (detail::is_blank_or_comment(line)) continue;
     const std::vector<std::string> w = split_words(line);
     if (w.empty()) continue;  // only whitespace that is_blank_or_comment does not know (\v, \f)

@@ -60,6 +60,24 @@ TEST(Pcd, HeaderLinesOfOtherWhitespaceAreBlank) {
   EXPECT_THROW(read_pcd(path), ParseError);
 }
 
+// Found by fuzz_pcd (ASan: heap-buffer-overflow): a DATA line that ends the file, without a
+// newline, put the data one byte past the end, so the bytes left wrapped round to 2^64 - 1 and
+// binary_compressed read its sizes beyond the buffer. With no data after it there is none.
+TEST(Pcd, ADataLineThatEndsTheFileHoldsNoData) {
+  const std::string path = (test::temp_dir("pcd") / "end.pcd").string();
+  const std::string header = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
+  for (const char* data : {"binary_compressed", "binary", "ascii"}) {
+    write_file_atomically(path, header + "WIDTH 1\nPOINTS 1\nDATA " + data);
+    EXPECT_THROW(read_pcd(path), ParseError) << data;
+    write_file_atomically(path, header + "WIDTH 0\nPOINTS 0\nDATA " + data);
+    if (std::string(data) == "binary_compressed") {
+      EXPECT_THROW(read_pcd(path), ParseError) << "the compressed header is missing";
+    } else {
+      EXPECT_TRUE(read_pcd(path).points.empty()) << data;
+    }
+  }
+}
+
 // Issue 11: counts far beyond the data are one-line errors, never allocations of their size.
 TEST(Pcd, ExtremeCountsAreErrorsBeforeAnyAllocation) {
   const std::string path = (test::temp_dir("pcd") / "huge.pcd").string();
