@@ -1,7 +1,7 @@
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <strata/exploration/coverage.hpp>
+#include <strata/mapping/map_range.hpp>
 #include <strata/mapping/neighbours.hpp>
 #include <strata/planning/patch_graph.hpp>
 #include <strata/planning/travel_costs.hpp>
@@ -27,10 +27,7 @@ CoverageReference::CoverageReference(mapping::MlsMap truth, const Eigen::Vector3
   // From a start the robot cannot drive on, nothing but the start would count as reachable.
   const std::optional<std::uint32_t> node = graph.node({c, *level});
   if (!node || !graph.traversable(*node)) {
-    char where[64];
-    std::snprintf(where, sizeof where, "(%.2f, %.2f, %.2f)", start_world.x(), start_world.y(),
-                  start_world.z());
-    throw std::invalid_argument(std::string("coverage: the start ") + where +
+    throw std::invalid_argument("coverage: the start " + mapping::position_text(start_world) +
                                 " is not on traversable ground (too steep, rough, or too close to "
                                 "an obstacle for the robot)");
   }

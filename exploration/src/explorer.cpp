@@ -1,10 +1,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
 #include <strata/exploration/explorer.hpp>
 #include <strata/exploration/scan_rays.hpp>
+#include <strata/mapping/map_range.hpp>
 #include <strata/mapping/raycast_grid.hpp>
 
 #include "explorer_impl.hpp"
@@ -182,10 +182,9 @@ std::optional<Explorer::Impl::Goal> Explorer::Impl::decide(int& failures) {
     result.decision_seconds.push_back(e.seconds);
     if (on_decision) on_decision(e);
     if (!d.start) {  // no candidates either, but not because nothing is left to learn
-      char why[96];
-      std::snprintf(why, sizeof why, "no traversable ground within %g m of the robot's estimate",
-                    params.exploration.travel.start_search_radius);
-      end("stuck", why);
+      end("stuck", "no traversable ground within " +
+                       mapping::value_text(params.exploration.travel.start_search_radius) +
+                       " m of the robot's estimate");
       return std::nullopt;
     }
     if (!d.chosen) {

@@ -13,6 +13,12 @@ std::string position_text(const Eigen::Vector3d& p) {
   return buf;
 }
 
+std::string value_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 std::string range_problem(const MlsMap& map, const Eigen::Vector3d& p, const std::string& what) {
   if (!p.allFinite()) return what + " " + position_text(p) + " is not finite";
   if (!in_range(map, p.x(), p.y())) {

@@ -6,7 +6,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <mutex>
 #include <stdexcept>
@@ -16,15 +15,6 @@
 #include "planner_impl.hpp"
 
 namespace strata::planning {
-
-namespace {
-// A value in an error message: "1e+300", not 301 digits.
-std::string shortest(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
-}  // namespace
 
 using detail::read_state;
 using detail::SurfaceState;
@@ -106,7 +96,7 @@ const char* to_string(PlanStatus status) {
 std::string validate(const PlannerParams& p) {
   // An hour is far beyond any query that finds a path at all; 1e300 s ran until killed.
   if (!(p.time_limit > 0.0) || !(p.time_limit <= 3600.0)) {
-    return "time_limit must be in (0, 3600] s, got " + shortest(p.time_limit);
+    return "time_limit must be in (0, 3600] s, got " + mapping::value_text(p.time_limit);
   }
   if (!(p.roadmap_density >= 0.0) || !std::isfinite(p.roadmap_density)) {
     return "roadmap_density must be >= 0 vertices/m^2, got " + std::to_string(p.roadmap_density);

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <strata/mapping/map_range.hpp>
 #include <strata/sim/ray_caster.hpp>
 #include <string>
 
@@ -122,9 +122,8 @@ RTCRayHit single_ray(const Eigen::Vector3f& o, const Eigen::Vector3f& d, float t
 constexpr float kMaxOrigin = 1e9f;
 void check_ray(const Eigen::Vector3f& o, const Eigen::Vector3f& d) {
   if (!(o.cwiseAbs().maxCoeff() <= kMaxOrigin) || !d.allFinite() || d.isZero()) {
-    char from[96];
-    std::snprintf(from, sizeof from, "(%.6g, %.6g, %.6g)", o.x(), o.y(), o.z());
-    throw std::invalid_argument(std::string("RayCaster: a ray from ") + from +
+    throw std::invalid_argument("RayCaster: a ray from " +
+                                mapping::position_text(o.cast<double>()) +
                                 " is not finite or starts beyond +-1e9 m");
   }
 }

@@ -1,18 +1,11 @@
 #include <cmath>
-#include <cstdio>
 #include <stdexcept>
+#include <strata/mapping/map_range.hpp>
 #include <strata/sim/scan_drive.hpp>
 #include <string>
 
 namespace strata::sim {
-
 namespace {
-// A value in an error message: "1e+300", not 301 digits.
-std::string shortest(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%g", v);
-  return b;
-}
 
 void scan_into(SimulatedRobot& robot, const data::TiltScanPattern& pattern, data::ScanLog& log) {
   robot::RobotScan s = robot.take_scan(pattern);
@@ -25,7 +18,7 @@ void scan_into(SimulatedRobot& robot, const data::TiltScanPattern& pattern, data
 std::string validate(const ScanDriveParams& p) {
   // Closer than a centimetre a drive of metres becomes hundreds of thousands of scans.
   if (!(p.scan_every >= 0.01) || !std::isfinite(p.scan_every)) {
-    return "scan_every must be >= 0.01 m, got " + shortest(p.scan_every);
+    return "scan_every must be >= 0.01 m, got " + mapping::value_text(p.scan_every);
   }
   return {};
 }

@@ -25,6 +25,9 @@ inline bool in_range(const MlsMap& map, double x, double y) {
 
 /// "(x, y, z)" with two decimals, or in exponent notation when large.
 std::string position_text(const Eigen::Vector3d& p);
+/// A value for an error message in the shortest of fixed and exponent notation ("0.001",
+/// "1e+300"; std::to_string gives 301 digits or "0.000000").
+std::string value_text(double v);
 
 /// Empty when `p` is finite and x, y are inside the map's range; otherwise "`what` (x, y, z) is
 /// not finite" or "`what` (x, y, z) lies beyond the map's range of +-R m".
