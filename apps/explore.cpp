@@ -59,9 +59,8 @@ void run(ExploreFlags& f, bool strategy_given, bool alpha_given, bool max_scans_
       "m\n",
       r.coverage, r.reference_patches, r.map_error.rmse, r.localization_ape);
   std::printf(
-      "falls %d, collisions %d; compute %.1f s (the robot's driving and scanning excluded), %.1f s "
-      "in "
-      "all\n",
+      "falls %d, collisions %d; compute %.1f s (the robot's driving and scanning excluded), "
+      "%.1f s in all\n",
       e.falls, e.collisions, e.compute_seconds, r.wall_seconds);
   std::printf("wrote %s\n", o.out.c_str());
   if (e.terminated_reason == "interrupted") {

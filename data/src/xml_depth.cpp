@@ -1,3 +1,4 @@
+#include <strata/data/parse_error.hpp>
 #include <strata/data/xml_depth.hpp>
 
 namespace strata::data {
@@ -55,6 +56,13 @@ std::size_t xml_too_deep_at(std::string_view xml, int max_depth) {
     }
   }
   return 0;
+}
+
+void check_xml_depth(std::string_view xml, const std::string& file) {
+  if (const std::size_t line = xml_too_deep_at(xml)) {
+    throw ParseError::at_line(
+        file, line, "elements nested deeper than " + std::to_string(kMaxXmlDepth) + " levels");
+  }
 }
 
 }  // namespace strata::data

@@ -196,8 +196,9 @@ MlsMap decode_map(const std::string& bytes, const std::string& name) {
             !(q.depth >= 0.0f) || !std::isfinite(q.depth)) {
           r.fail("patch with non-finite or negative values", at);
         }
-        // Insertion keeps every point within 1e6 m (InsertParams::max_abs_coordinate).
-        if (std::abs(q.mean) > 1e6f || q.depth > 2e6f) r.fail("patch beyond +-1e6 m in height", at);
+        // Insertion keeps every point within kMaxAbsCoordinate (its default bound).
+        if (!(std::abs(q.mean) <= kMaxAbsCoordinate) || !(q.depth <= 2.0 * kMaxAbsCoordinate))
+          r.fail("patch beyond +-1e6 m in height", at);
         if (!cell.empty() && !(cell.back().mean < q.bottom())) {
           r.fail("patches of a cell overlap or are not sorted by height", at);
         }

@@ -137,11 +137,7 @@ struct QuietConsole {
 }  // namespace
 
 RobotModel parse_robot_model(const std::string& xml, const std::string& name) {
-  if (const std::size_t line = data::xml_too_deep_at(xml)) {
-    throw data::ParseError::at_line(
-        name, line,
-        "elements nested deeper than " + std::to_string(data::kMaxXmlDepth) + " levels");
-  }
+  data::check_xml_depth(xml, name);
   TiXmlDocument doc;
   doc.Parse(xml.c_str());
   if (doc.Error()) {

@@ -35,9 +35,6 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
                                const Eigen::Isometry3d& T_init, const Associate& associate,
                                const RefineParams& params, const Associate* finish = nullptr);
 
-/// Largest |x|, |y| or |z| of an initial guess [m]: as mapping::InsertParams' max_abs_coordinate.
-inline constexpr double kMaxGuessTranslation = 1e6;
-
 /// A failed result with `failure`, `reason` and the initial guess.
 RegistrationResult failed_result(const Eigen::Isometry3d& T_init, RegistrationFailure failure,
                                  const std::string& reason);

@@ -1,6 +1,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <strata/estimation/register_scan_to_map.hpp>
+#include <strata/mapping/map_range.hpp>
 
 #include "coarse_alignment.hpp"
 #include "pose_refinement.hpp"
@@ -98,7 +99,7 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
                          "initial guess is not finite");
   }
   // Points moved that far lose all precision in float, or overflow it (PCL then aborts).
-  if (!(T_map_source_init.translation().cwiseAbs().maxCoeff() <= detail::kMaxGuessTranslation)) {
+  if (!(T_map_source_init.translation().cwiseAbs().maxCoeff() <= mapping::kMaxAbsCoordinate)) {
     return failed_result(T_map_source_init, RegistrationFailure::invalid_input,
                          "initial guess is more than 1e6 m from the origin");
   }

@@ -1,5 +1,6 @@
 #include <stdexcept>
 #include <strata/estimation/register_scans.hpp>
+#include <strata/mapping/map_range.hpp>
 
 #include "coarse_alignment.hpp"
 #include "local_planes.hpp"
@@ -20,7 +21,7 @@ RegistrationResult register_scans(const std::vector<Eigen::Vector3f>& source,
                          "initial guess is not finite");
   }
   // Points moved that far lose all precision in float, or overflow it (PCL then aborts).
-  if (!(T_target_source_init.translation().cwiseAbs().maxCoeff() <= detail::kMaxGuessTranslation)) {
+  if (!(T_target_source_init.translation().cwiseAbs().maxCoeff() <= mapping::kMaxAbsCoordinate)) {
     return failed_result(T_target_source_init, RegistrationFailure::invalid_input,
                          "initial guess is more than 1e6 m from the origin");
   }

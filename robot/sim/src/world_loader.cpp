@@ -18,6 +18,7 @@
 #include <strata/data/atomic_file.hpp>
 #include <strata/data/parse_error.hpp>
 #include <strata/data/xml_depth.hpp>
+#include <strata/mapping/map_range.hpp>
 #include <strata/sim/shapes.hpp>
 #include <strata/sim/world.hpp>
 #include <string>
@@ -120,10 +121,9 @@ TriangleMesh geometry_mesh(const sdf::Geometry& g, const Eigen::Isometry3d& T,
 
 // A size of inf or nan, a scale of 0, a NaN in a mesh file or a box 1e30 m wide gave geometry
 // Embree silently leaves out (or a ground truth with no patch): named instead.
-constexpr double kMaxWorldCoordinate = 1e6;  // [m], as mapping::InsertParams::max_abs_coordinate
 void check_surface(const TriangleMesh& m, const std::string& file, const std::string& object) {
   for (const Eigen::Vector3f& v : m.vertices) {
-    if (!(v.cwiseAbs().maxCoeff() <= kMaxWorldCoordinate)) {
+    if (!(v.cwiseAbs().maxCoeff() <= mapping::kMaxAbsCoordinate)) {
       throw data::ParseError::in_file(
           file, object + ": a vertex is not finite or lies beyond +-1e6 m (check its sizes)");
     }
@@ -182,11 +182,7 @@ World load_world(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {
     throw data::ParseError::in_file(path, "world file not found");
   }
-  if (const std::size_t line = data::xml_too_deep_at(data::read_file(path))) {
-    throw data::ParseError::at_line(
-        path, line,
-        "elements nested deeper than " + std::to_string(data::kMaxXmlDepth) + " levels");
-  }
+  data::check_xml_depth(data::read_file(path), path);
   sdf::Root root;
   sdf::Errors errors;
   {

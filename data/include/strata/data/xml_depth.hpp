@@ -3,6 +3,7 @@
 /// of nesting, and a file nested 100,000 deep overflowed the stack inside them (SIGSEGV).
 
 #include <cstddef>
+#include <string>
 #include <string_view>
 
 namespace strata::data {
@@ -14,5 +15,8 @@ inline constexpr int kMaxXmlDepth = 256;
 /// does. A quick scan, not a parser: it skips comments, CDATA, declarations, processing
 /// instructions and quoted attribute values, and leaves malformed XML to the parser.
 std::size_t xml_too_deep_at(std::string_view xml, int max_depth = kMaxXmlDepth);
+
+/// @throws ParseError naming `file` and the line where `xml` nests deeper than kMaxXmlDepth.
+void check_xml_depth(std::string_view xml, const std::string& file);
 
 }  // namespace strata::data

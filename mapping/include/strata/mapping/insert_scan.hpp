@@ -5,6 +5,7 @@
 #include <strata/data/scan.hpp>
 #include <strata/mapping/cell_index.hpp>
 #include <strata/mapping/map_delta.hpp>
+#include <strata/mapping/map_range.hpp>
 #include <strata/mapping/mls_map.hpp>
 #include <string>
 #include <vector>
@@ -22,9 +23,10 @@ struct SensorNoise {
 };
 
 struct InsertParams {
-  double min_range = 0.0;           ///< Closer points are dropped [m].
-  double max_range = 1e9;           ///< Points this far or farther are dropped [m].
-  double max_abs_coordinate = 1e6;  ///< A point beyond this in the map frame is an error [m].
+  double min_range = 0.0;  ///< Closer points are dropped [m].
+  double max_range = 1e9;  ///< Points this far or farther are dropped [m].
+  /// A point beyond this in the map frame is an error [m].
+  double max_abs_coordinate = kMaxAbsCoordinate;
   SensorNoise noise;
   bool record_delta = true;  ///< Fill InsertStats::delta (off: its cells stay empty).
 };

@@ -14,6 +14,11 @@ namespace strata::mapping {
 /// tile arithmetic and cell spans never overflow. MlsMap::cell_at is only defined inside.
 inline constexpr std::int32_t kMaxCell = std::int32_t{1} << 30;
 
+/// Largest |coordinate| [m] a point of the stack may have: insertion's default bound
+/// (InsertParams::max_abs_coordinate), and what map files, worlds and registration guesses are
+/// held to. Far below the map's range; a float still resolves 6 cm there.
+inline constexpr double kMaxAbsCoordinate = 1e6;
+
 /// The map's range [m]: |x| and |y| must stay below this (1.07e8 m at 0.1 m cells).
 inline double max_coordinate(const MlsMap& map) { return kMaxCell * map.resolution(); }
 
