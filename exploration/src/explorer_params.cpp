@@ -34,7 +34,31 @@ std::string validate(const LoopParams& p) {
   return {};
 }
 
+namespace {
+
+bool same(const mapping::TraversabilityParams& a, const mapping::TraversabilityParams& b) {
+  return a.max_slope == b.max_slope && a.max_roughness == b.max_roughness &&
+         a.max_step == b.max_step && a.robot_height == b.robot_height &&
+         a.robot_radius == b.robot_radius && a.kernel_sigma == b.kernel_sigma &&
+         a.iterations == b.iterations;
+}
+
+bool same(const planning::CostParams& a, const planning::CostParams& b) {
+  return a.penalty_weight == b.penalty_weight && a.max_step == b.max_step;
+}
+
+}  // namespace
+
 std::string validate(const ExplorerParams& p) {
+  // The loop keeps one traversability layer (the pipeline's, which the planner reads) and one
+  // patch graph (the planner's, which the travel costs' Dijkstra reads): a second copy set to
+  // other values would be ignored without a word.
+  if (!same(p.planner.traversability, p.pipeline.traversability))
+    return "planner.traversability differs from pipeline.traversability, but the loop keeps one "
+           "layer (the pipeline's); set both alike";
+  if (!same(p.exploration.travel.cost, p.planner.cost))
+    return "exploration.travel.cost differs from planner.cost, but the loop's Dijkstra uses the "
+           "planner's graph; set both alike";
   std::string problem = validate(p.exploration);
   if (!problem.empty()) return "exploration." + problem;
   problem = validate(p.loop);

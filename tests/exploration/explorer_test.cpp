@@ -278,6 +278,17 @@ TEST(Explorer, RejectsInvalidParameters) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("loop.max_scans"), std::string::npos) << e.what();
   }
+  // The loop holds one traversability (the pipeline's) and one step cost (the planner's): a
+  // second copy set apart would be ignored.
+  ExplorerParams apart = t.params();
+  EXPECT_EQ(validate(apart), "");
+  apart.planner.traversability.max_step = 0.2;
+  EXPECT_NE(validate(apart).find("planner.traversability differs from pipeline.traversability"),
+            std::string::npos);
+  apart = t.params();
+  apart.exploration.travel.cost.penalty_weight = 3.0;
+  EXPECT_NE(validate(apart).find("exploration.travel.cost differs from planner.cost"),
+            std::string::npos);
 }
 
 TEST(Coverage, TheTruthCoversItselfAndAnEmptyMapNothing) {

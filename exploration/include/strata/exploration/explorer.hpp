@@ -83,7 +83,9 @@ struct ExplorerParams {
   estimation::MappingPipelineParams pipeline;
 };
 
-/// Empty when usable, otherwise a one-line description of the first bad value.
+/// Empty when usable, otherwise a one-line description of the first bad value; also when
+/// planner.traversability and pipeline.traversability, or exploration.travel.cost and
+/// planner.cost, differ (the loop holds one of each).
 std::string validate(const ExplorerParams& params);
 
 /// The planner's footprint and robot height from the robot's collision geometry (its bounding
