@@ -18,8 +18,9 @@ void visit(Visitor& v, StackConfig& c) {
   v.section("sim", c.sim);
 }
 
-void load_config(const std::string& path, StackConfig& config) {
-  load_yaml_file(path, [&](Visitor& v) { visit(v, config); });
+void load_config(const std::string& path, StackConfig& config, KeySet* given) {
+  load_yaml_file(
+      path, [&](Visitor& v) { visit(v, config); }, given);
 }
 
 std::string print_config(const StackConfig& config) {

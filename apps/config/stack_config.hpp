@@ -23,6 +23,7 @@
 #include "visit_planning.hpp"
 #include "visit_sim.hpp"
 #include "visitor.hpp"
+#include "yaml_config.hpp"
 
 namespace strata::apps::config {
 
@@ -43,9 +44,10 @@ struct StackConfig {
 void visit(Visitor& v, SimConfig& c);
 void visit(Visitor& v, StackConfig& c);
 
-/// Overrides the fields of `config` that the YAML file `path` names.
+/// Overrides the fields of `config` that the YAML file `path` names; `given`, when not null,
+/// receives the paths of the keys it gave (apply_yaml).
 /// @throws ConfigError (yaml_config.hpp) naming file, line and key.
-void load_config(const std::string& path, StackConfig& config);
+void load_config(const std::string& path, StackConfig& config, KeySet* given = nullptr);
 
 /// `config` as YAML, every key; load_config() of it into a default StackConfig gives `config`.
 std::string print_config(const StackConfig& config);

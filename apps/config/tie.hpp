@@ -5,8 +5,9 @@
 /// alike, and one cost for its Dijkstra and for OMPL; the configuration still has a section for
 /// each holder (pipeline.traversability and planner.traversability, exploration.travel.cost and
 /// planner.cost), each complete in --print-config. tie() makes the two copies one again after a
-/// file changed either: field by field, the copy whose value the file changed gives it to the
-/// other; a field both changed to different values is an error naming both keys.
+/// source (a file, the ROS parameters) gave keys of either: field by field, the copy whose key
+/// the source gave passes its value to the other, whatever the value (its default too); a field
+/// both keys give with different values is an error naming both.
 
 #include <string>
 
@@ -15,25 +16,24 @@
 
 namespace strata::apps::config {
 
-/// Field-by-field merge of two printings (print_yaml) of the same struct: a field takes the
-/// value of the side whose printing differs from its `before`. Returns the merged printing.
+/// Field-by-field merge of two printings (print_yaml) of the same struct, held at `a_key` and
+/// `b_key`: a field takes the value of `b` where `given` holds b_key.<field>, else of `a`.
+/// Returns the merged printing.
 /// @throws ConfigError "<source>: <a_key>.<field> = x and <b_key>.<field> = y differ ..." when
-/// both sides changed a field to different values.
-std::string tied_yaml(const std::string& a, const std::string& a_before, const std::string& b,
-                      const std::string& b_before, const std::string& a_key,
-                      const std::string& b_key, const std::string& source);
+/// `given` holds both keys of a field with different values.
+std::string tied_yaml(const std::string& a, const std::string& b, const std::string& a_key,
+                      const std::string& b_key, const KeySet& given, const std::string& source);
 
-/// Makes `a` and `b` equal after a load changed them from `a_before` and `b_before` (tied_yaml).
-/// @throws ConfigError as tied_yaml.
+/// Makes `a` (at `a_key`) and `b` (at `b_key`) equal after a source gave the keys `given`
+/// (tied_yaml). @throws ConfigError as tied_yaml.
 template <class T>
-void tie(T& a, const T& a_before, T& b, const T& b_before, const std::string& a_key,
-         const std::string& b_key, const std::string& source) {
+void tie(T& a, T& b, const std::string& a_key, const std::string& b_key, const KeySet& given,
+         const std::string& source) {
   const auto text = [](const T& s) {
     T copy = s;
     return print_yaml([&](Visitor& v) { visit(v, copy); });
   };
-  const std::string merged =
-      tied_yaml(text(a), text(a_before), text(b), text(b_before), a_key, b_key, source);
+  const std::string merged = tied_yaml(text(a), text(b), a_key, b_key, given, source);
   apply_yaml(merged, source, [&](Visitor& v) { visit(v, a); });
   apply_yaml(merged, source, [&](Visitor& v) { visit(v, b); });
 }

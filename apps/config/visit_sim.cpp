@@ -4,14 +4,13 @@
 
 namespace strata::apps::config {
 
+// The sweep only: a robot scans with its laser's own beams, field of view and range
+// (robot::scan_pattern_for), so keys for those would be read and never used.
 void visit(Visitor& v, data::TiltScanPattern& p) {
   v.value("pan_count", p.pan_count);
   v.value("tilt_min", p.tilt_min);
   v.value("tilt_max", p.tilt_max);
   v.value("tilt_step", p.tilt_step);
-  v.value("beams", p.beams);
-  v.value("field_of_view", p.field_of_view);
-  v.value("max_range", p.max_range);
 }
 
 void visit(Visitor& v, sim::OdometryNoise& p) {

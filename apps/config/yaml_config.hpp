@@ -17,6 +17,7 @@
 /// (`pipeline.loops.search_radius`).
 
 #include <functional>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -33,14 +34,18 @@ class ConfigError : public std::runtime_error {
 /// Walks the root struct of a configuration: calls visit(v, root).
 using Walk = std::function<void(Visitor& v)>;
 
+/// The full paths of the keys a file gave (`pipeline.loops.search_radius`, sections too).
+using KeySet = std::set<std::string>;
+
 /// Overrides the fields named in the YAML `text` (`file` names it in messages). With `check`,
-/// every struct with a validate() is validated once loaded.
+/// every struct with a validate() is validated once loaded. `given`, when not null, receives
+/// the paths of the keys the text gave (whatever their values).
 /// @throws ConfigError.
 void apply_yaml(const std::string& text, const std::string& file, const Walk& walk,
-                bool check = true);
+                bool check = true, KeySet* given = nullptr);
 
 /// apply_yaml on the contents of `path`. @throws ConfigError, also when it cannot be read.
-void load_yaml_file(const std::string& path, const Walk& walk);
+void load_yaml_file(const std::string& path, const Walk& walk, KeySet* given = nullptr);
 
 /// Every field the walk visits, as YAML that apply_yaml() reads back to the same values (numbers
 /// with the fewest digits that round-trip, enums by name).

@@ -35,6 +35,11 @@ class YamlLoader final : public Visitor {
   /// The keys of the top level that no struct has.
   void finish() { check_unknown(frames_.back(), "the top level"); }
 
+  /// Adds the full paths of the keys the file gave to `keys`.
+  void given(KeySet& keys) const {
+    for (const auto& kv : lines_) keys.insert(kv.first);
+  }
+
   void value(const char* key, double& v) override { load(key, v, "a number"); }
   void value(const char* key, float& v) override { load(key, v, "a number"); }
   void value(const char* key, int& v) override { load(key, v, "an integer"); }
@@ -213,7 +218,8 @@ void check_duplicate_keys(const YAML::Node& n, const std::string& file) {
 
 }  // namespace
 
-void apply_yaml(const std::string& text, const std::string& file, const Walk& walk, bool check) {
+void apply_yaml(const std::string& text, const std::string& file, const Walk& walk, bool check,
+                KeySet* given) {
   YAML::Node root;
   try {
     root = YAML::Load(text);
@@ -225,9 +231,10 @@ void apply_yaml(const std::string& text, const std::string& file, const Walk& wa
   YamlLoader loader(root, file, check);
   walk(loader);
   loader.finish();
+  if (given) loader.given(*given);
 }
 
-void load_yaml_file(const std::string& path, const Walk& walk) {
+void load_yaml_file(const std::string& path, const Walk& walk, KeySet* given) {
   std::error_code ec;
   std::ifstream in(path, std::ios::binary);
   if (!std::filesystem::is_regular_file(path, ec) || !in) {
@@ -236,7 +243,7 @@ void load_yaml_file(const std::string& path, const Walk& walk) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw ConfigError(path + ": cannot read the configuration file");
-  apply_yaml(text.str(), path, walk);
+  apply_yaml(text.str(), path, walk, true, given);
 }
 
 }  // namespace strata::apps::config

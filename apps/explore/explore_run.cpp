@@ -60,9 +60,9 @@ config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotMo
   c.exploration.candidates.seed = o.seed;
   c.planner.seed = static_cast<std::uint32_t>(o.seed);
   if (!o.config.empty()) {
-    const config::StackConfig before = c;
-    config::load_config(o.config, c);
-    tie_explore_config(before, c, o.config);
+    config::KeySet given;
+    config::load_config(o.config, c, &given);
+    tie_explore_config(given, c, o.config);
   }
   if (o.strategy) {
     const auto s = exploration::parse_strategy(*o.strategy);
@@ -80,21 +80,24 @@ config::StackConfig explore_config(const ExploreOptions& o, const robot::RobotMo
   return c;
 }
 
-void tie_explore_config(const config::StackConfig& before, config::StackConfig& c,
+void tie_explore_config(const config::KeySet& given, config::StackConfig& c,
                         const std::string& source) {
-  config::tie(c.planner.traversability, before.planner.traversability, c.pipeline.traversability,
-              before.pipeline.traversability, "planner.traversability", "pipeline.traversability",
-              source);
-  config::tie(c.planner.cost, before.planner.cost, c.exploration.travel.cost,
-              before.exploration.travel.cost, "planner.cost", "exploration.travel.cost", source);
-  // The robot's size is one quantity in both: a footprint the source changed resizes the
+  config::tie(c.planner.traversability, c.pipeline.traversability, "planner.traversability",
+              "pipeline.traversability", given, source);
+  config::tie(c.planner.cost, c.exploration.travel.cost, "planner.cost", "exploration.travel.cost",
+              given, source);
+  // The robot's size is one quantity in both: a footprint the source gave resizes the
   // traversability it did not.
+  const auto gave_none = [&](const char* field) {
+    return !given.count(std::string("planner.traversability.") + field) &&
+           !given.count(std::string("pipeline.traversability.") + field);
+  };
   const planning::Footprint& f = c.planner.footprint;
-  const planning::Footprint& f0 = before.planner.footprint;
-  const mapping::TraversabilityParams& t0 = before.planner.traversability;
   for (mapping::TraversabilityParams* t : {&c.planner.traversability, &c.pipeline.traversability}) {
-    if (f.width != f0.width && t->robot_radius == t0.robot_radius) t->robot_radius = 0.5 * f.width;
-    if (f.robot_height != f0.robot_height && t->robot_height == t0.robot_height) {
+    if (given.count("planner.footprint.width") && gave_none("robot_radius")) {
+      t->robot_radius = 0.5 * f.width;
+    }
+    if (given.count("planner.footprint.robot_height") && gave_none("robot_height")) {
       t->robot_height = f.robot_height;
     }
   }

@@ -38,12 +38,13 @@ void resolve_defaults(ExploreOptions& options);
 config::StackConfig explore_config(const ExploreOptions& options, const robot::RobotModel& model);
 
 /// What the loop holds once, made one again after `source` (a --config file, ROS parameters)
-/// changed `config` from `before`: pipeline.traversability and planner.traversability,
+/// gave the keys `given`: pipeline.traversability and planner.traversability,
 /// exploration.travel.cost and planner.cost (config/tie.hpp); then a footprint width or height
-/// the source changed carries over to traversability's robot_radius (half the width) and
-/// robot_height where the source left those, and MCL's update margin follows traversability.
-/// @throws config::ConfigError naming both keys when the source set a tied pair to two values.
-void tie_explore_config(const config::StackConfig& before, config::StackConfig& config,
+/// the source gave carries over to traversability's robot_radius (half the width) and
+/// robot_height where it gave neither copy of those, and MCL's update margin follows
+/// traversability.
+/// @throws config::ConfigError naming both keys when the source gave a tied pair two values.
+void tie_explore_config(const config::KeySet& given, config::StackConfig& config,
                         const std::string& source);
 
 /// One row of metrics.csv.

@@ -138,9 +138,8 @@ int run_node(int argc, char** argv) {
   options.out = param<std::string>(pnh, "out", "out/ros_explore");
   options.force = param(pnh, "force", false);
   config::StackConfig config = explore_config(options, model);
-  const config::StackConfig before_ros = config;
-  apply_ros_params(pnh, kNodeKeys, config);
-  tie_explore_config(before_ros, config, "the ROS parameters");
+  const config::KeySet given = apply_ros_params(pnh, kNodeKeys, config);
+  tie_explore_config(given, config, "the ROS parameters");
   exploration::ExplorerParams params;
   params.exploration = config.exploration;
   params.loop = config.loop;

@@ -62,13 +62,14 @@ std::string xmlrpc_to_yaml(XmlRpc::XmlRpcValue& v) {
   }
 }
 
-void apply_ros_params(::ros::NodeHandle& pnh, const std::set<std::string>& node_keys,
-                      config::StackConfig& config) {
+config::KeySet apply_ros_params(::ros::NodeHandle& pnh, const std::set<std::string>& node_keys,
+                                config::StackConfig& config) {
   static const std::set<std::string> sections{"pipeline", "planner", "exploration", "loop", "sim"};
   std::vector<std::string> names;
   pnh.getParamNames(names);
   const std::string prefix = pnh.getNamespace() + "/";
   std::set<std::string> seen;
+  config::KeySet given;
   for (const std::string& full : names) {
     if (full.compare(0, prefix.size(), prefix) != 0) continue;
     const std::string key =
@@ -83,9 +84,11 @@ void apply_ros_params(::ros::NodeHandle& pnh, const std::set<std::string>& node_
     XmlRpc::XmlRpcValue value;
     pnh.getParam(key, value);
     const std::string yaml = "{" + key + ": " + xmlrpc_to_yaml(value) + "}";
-    config::apply_yaml(yaml, "ROS parameter " + prefix + key,
-                       [&](config::Visitor& visitor) { config::visit(visitor, config); });
+    config::apply_yaml(
+        yaml, "ROS parameter " + prefix + key,
+        [&](config::Visitor& visitor) { config::visit(visitor, config); }, true, &given);
   }
+  return given;
 }
 
 }  // namespace strata::apps

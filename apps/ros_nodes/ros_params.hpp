@@ -20,10 +20,12 @@ namespace strata::apps {
 /// A parameter value as YAML text (flow style), for config::apply_yaml.
 std::string xmlrpc_to_yaml(XmlRpc::XmlRpcValue& value);
 
-/// Overrides `config` with the stack sections among `private_nh`'s parameters. Any other
-/// private parameter must be one of `node_keys` (the node's own).
+/// Overrides `config` with the stack sections among `private_nh`'s parameters and returns the
+/// paths of the keys they gave (config::apply_yaml). Any other private parameter must be one of
+/// `node_keys` (the node's own).
 /// @throws config::ConfigError naming the parameter ("ROS parameter /node/loop: ...").
-void apply_ros_params(::ros::NodeHandle& private_nh, const std::set<std::string>& node_keys,
-                      config::StackConfig& config);
+config::KeySet apply_ros_params(::ros::NodeHandle& private_nh,
+                                const std::set<std::string>& node_keys,
+                                config::StackConfig& config);
 
 }  // namespace strata::apps

@@ -101,6 +101,24 @@ TEST(Config, UnknownKeyNamesPathFileAndLine) {
             0u);
   EXPECT_NE(error_of("planner:\n  footprint:\n    depth: 1\n").find("'planner.footprint.depth'"),
             std::string::npos);
+  // A robot scans with its laser's beams, field of view and range: the pattern has no keys
+  // for them that it would read and then not use.
+  EXPECT_NE(error_of("exploration:\n  scan_pattern:\n    beams: 91\n")
+                .find("unknown key 'exploration.scan_pattern.beams'"),
+            std::string::npos);
+  EXPECT_NE(error_of("sim:\n  drive:\n    pattern:\n      max_range: 10\n")
+                .find("unknown key 'sim.drive.pattern.max_range'"),
+            std::string::npos);
+}
+
+TEST(Config, ApplyReportsTheKeysGivenWhateverTheirValues) {
+  StackConfig c;
+  KeySet given;
+  apply_yaml(
+      "pipeline:\n  traversability:\n    max_step: 0.1\nloop: {max_scans: 200}\n", "cfg.yaml",
+      [&](Visitor& v) { visit(v, c); }, true, &given);
+  EXPECT_EQ(given, (KeySet{"pipeline", "pipeline.traversability",
+                           "pipeline.traversability.max_step", "loop", "loop.max_scans"}));
 }
 
 // yaml-cpp finds the first of two equal keys: the second value was dropped without a word.

@@ -103,6 +103,25 @@ TEST(ExploreConfig, TwoValuesForOneAreAnErrorNamingBothKeys) {
   test::expect_one_line_with(error_with("planner:\n  cost: {max_step: 0.2}\nexploration:\n  "
                                         "travel:\n    cost: {max_step: 0.3}\n"),
                              "exploration.travel.cost.max_step = 0.3");
+  // A key given at its default value is given all the same: which copy a file set is read
+  // from the file, not guessed from which one differs from its default.
+  const double default_step = mapping::TraversabilityParams{}.max_step;
+  const std::string at_default =
+      error_with("pipeline:\n  traversability: {max_step: " + std::to_string(default_step) +
+                 "}\nplanner:\n  traversability: {max_step: 0.2}\n");
+  test::expect_one_line_with(at_default, "planner.traversability.max_step = 0.2");
+  test::expect_one_line_with(at_default, "pipeline.traversability.max_step = 0.1");
+}
+
+TEST(ExploreConfig, AFootprintResizesTheTraversabilityUnlessEitherCopyIsGiven) {
+  // The radius given at the robot's own half width still holds against a wider footprint.
+  const double own =
+      explore_config(ExploreOptions{}, pioneer()).pipeline.traversability.robot_radius;
+  const config::StackConfig c = config_with(
+      "planner:\n  footprint: {width: 0.9}\npipeline:\n  traversability: {robot_radius: " +
+      std::to_string(own) + "}\n");
+  expect_one_traversability(c);
+  EXPECT_NEAR(c.planner.traversability.robot_radius, own, 1e-6);
 }
 
 }  // namespace

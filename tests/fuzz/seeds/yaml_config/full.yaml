@@ -49,11 +49,13 @@ pipeline:
       max_plane_variation: 0.1
       wall_search_cells: 2
       max_wall_distance: 0.12
+      max_height_distance: 0.3
       inlier_distance: 0.2
       min_correspondences: 30
       min_inlier_ratio: 0.05
       degeneracy_threshold: 0.0001
   register_scans: true
+  tilt_from_odometry: true
   registration_target: map
   metascan:
     scans: 3
@@ -74,6 +76,9 @@ pipeline:
     sigma_hit_global: 0.15
     outlier_probability: 0.1
     independent_beams: 40
+    global_min_ess: 0.1
+    roughen_xy: 0.05
+    roughen_yaw: 0.03
     horizontal_thickness: 0.05
     resample_ess_ratio: 0.5
     alpha_slow: 0.05
@@ -94,6 +99,10 @@ pipeline:
     max_translation_per_metre: 0.1
     max_rotation: 0.08726646259971647
     max_rotation_per_metre: 0.03490658503988659
+    max_translation_after_localization: 0.1
+    min_localization_beams: 30
+    retry_heading_step: 0.03490658503988659
+    retry_heading_steps: 2
   loops:
     enabled: false
     search_radius: 4
@@ -130,7 +139,8 @@ pipeline:
   scratch_dir: ""
 planner:
   type: lazyprmstar
-  time_limit: 0.25
+  time_limit: 2
+  max_checks: 10000
   roadmap_density: 2.5
   roadmap_min_vertices: 300
   roadmap_neighbours: 10
@@ -145,6 +155,7 @@ planner:
     width: 0.49
     robot_height: 0.5525
     max_slope: 0.4363323129985824
+    clearance: 0.03
   traversability:
     max_slope: 0.4363323129985824
     max_roughness: 0.0025
@@ -166,12 +177,14 @@ exploration:
     start_search_radius: 1
   candidates:
     beam_azimuths: 16
+    beam_elevations: [-0.17453292519943295, 0.08726646259971647, 0.17453292519943295, 0.3490658503988659, 0.6108652381980153]
     min_beam_distance: 0.5
     max_beam_distance: 6
     sensor_height_tolerance: 0.08
     frontier_stride: 2
     min_unseen_area: 0.5
     unseen_azimuths: 90
+    unseen_elevations: [-0.05235987755982988, -0.10471975511965977, -0.20943951023931953, -0.41887902047863906, -0.6981317007977318]
     unseen_range: 8
     unseen_depth: 0.25
     samples: 50
@@ -185,23 +198,30 @@ exploration:
   utility:
     alpha: 0.55
     strategy: paper
+  region:
+    x_min: -.inf
+    y_min: -.inf
+    x_max: .inf
+    y_max: .inf
   scan_pattern:
     pan_count: 4
     tilt_min: -0.6981317007977318
     tilt_max: 0.6981317007977318
     tilt_step: 0.017453292519943295
-    beams: 181
-    field_of_view: 3.141592653589793
-    max_range: 30
 loop:
   scan_interval: 2
   explored_scan_interval: 2
+  localize_interval: 0.5
   max_scans: 200
   max_decisions: 200
   useless_gain_ratio: 0.2
+  max_stalls: 2
+  min_progress: 0.5
   blocked_radius: 0.3
   failed_radius: 1
   max_failures_per_decision: 8
+  back_out_distance: 2
+  max_back_outs: 3
   stand_radius: 0
 sim:
   robot:
@@ -216,6 +236,7 @@ sim:
       translation: 0.02
       yaw_per_metre: 0.017453292519943295
       yaw_per_turn: 0
+      persistent: false
     lidar:
       noise: true
       seed: 1
@@ -228,9 +249,6 @@ sim:
       tilt_min: -0.6981317007977318
       tilt_max: 0.6981317007977318
       tilt_step: 0.017453292519943295
-      beams: 181
-      field_of_view: 3.141592653589793
-      max_range: 30
   ground_truth:
     map:
       resolution: 0.1
@@ -240,3 +258,7 @@ sim:
       max_neighbour_dz: 0.5
     samples_per_side: 3
     variance: 0.0001
+# explore keeps one traversability and one travel cost: pipeline.traversability
+# and planner.traversability, exploration.travel.cost and planner.cost are one
+# value each (set either); planner.footprint's width and robot_height size the
+# traversability's robot_radius and robot_height unless those are set too.
