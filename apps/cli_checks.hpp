@@ -3,6 +3,7 @@
 // and NonNegativeNumber name the range up to the largest double, all 309 digits of it.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <string>
@@ -38,6 +39,22 @@ inline CLI::Validator non_negative_number() {
         return "must be a number >= 0, got '" + text + "'";
       },
       "NONNEGATIVE", "non_negative_number");
+}
+
+/// A seed: a whole number from 0 to 2^64 - 1 ("-1" would wrap to 2^64 - 1, a 23-digit number
+/// saturate to it).
+inline CLI::Validator seed_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const std::string problem =
+            "must be a whole number from 0 to 18446744073709551615, got '" + text + "'";
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+          return problem;
+        errno = 0;
+        std::strtoull(text.c_str(), nullptr, 10);
+        return errno == ERANGE ? problem : std::string();
+      },
+      "SEED", "seed_number");
 }
 
 }  // namespace strata::apps

@@ -97,7 +97,7 @@ void add_explore(CLI::App& app) {
                       "Weight of information gain against travel cost, paper eq. 4 (0.55)")
           ->check(CLI::Range(0.0, 1.0));
   cmd->add_option("--seed", f->options.seed, "Seed of the robot's noise and of the sampling (1)")
-      ->check(non_negative_number());  // "-1" would wrap to 2^64 - 1
+      ->check(seed_number());
   auto* max_scans = cmd->add_option("--max-scans", f->max_scans, "End after this many scans (200)")
                         ->check(positive_number());
   cmd->add_flag("--no-noise", f->options.no_noise, "Exact odometry and laser");

@@ -151,7 +151,7 @@ void add_sim(CLI::App& app) {
         ->capture_default_str();
     c->add_option("--seed", o->seed, "Noise seed")
         ->capture_default_str()
-        ->check(non_negative_number());  // "-1" would wrap to 2^64 - 1
+        ->check(seed_number());
     c->add_flag("--no-noise", o->no_noise, "No laser or odometry noise");
   };
   CLI::App* scan = simc->add_subcommand("scan", "Take one 3D scan (the full pan-tilt pattern)");

@@ -42,6 +42,8 @@ check "no scans" 2 "$STRATA" explore --max-scans 0 --out "$work/a"
 # The message names the value, not the range up to the largest double.
 expect "no scans says why" grep -qx "strata: error: --max-scans: must be a number > 0, got '0' (see --help)" "$work/err"
 check "negative seed" 2 "$STRATA" explore --seed -1 --out "$work/a"
+check "seed beyond 64 bits" 2 "$STRATA" explore --seed 18446744073709551616 --out "$work/a"
+expect "the seed's range is named" grep -q "from 0 to 18446744073709551615, got '18446744073709551616'" "$work/err"
 printf 'loop:\n  scan_intervall: 3\n' >"$work/typo.yaml"
 check "unknown key" 1 "$STRATA" explore --world "$work/rooms.sdf" --config "$work/typo.yaml" --out "$work/a"
 grep -q scan_intervall "$work/err"; expect "the error names the key" test $? -eq 0
