@@ -137,6 +137,20 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
       }
     }
   };
+  // A skipped scan is a warning once a scan was used; while none was, the warnings wait, so that
+  // a log none of whose scans can be used ends with the one line of its error.
+  std::size_t warned = 0;
+  const auto flush_skips = [&] {
+    for (; o.progress && warned < r.skipped.size(); ++warned) {
+      const SkippedScan& k = r.skipped[warned];
+      progress.message("strata: warning: skipped scan " + std::to_string(k.index) + ": " +
+                       k.reason);
+    }
+  };
+  const auto skip = [&](std::size_t i, const std::exception& e) {
+    r.skipped.push_back({i, source->name(i), e.what()});
+    if (!r.scans.empty()) flush_skips();
+  };
   for (std::size_t i = 0; i < r.source_scans; ++i) {
     if (InterruptRequest::requested()) break;
     auto t = Clock::now();
@@ -145,9 +159,7 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
       s = source->read(i);
     } catch (const data::ParseError& e) {
       r.read_seconds += since(t);
-      r.skipped.push_back({i, source->name(i), e.what()});
-      if (o.progress)
-        progress.message("strata: warning: skipped scan " + std::to_string(i) + ": " + e.what());
+      skip(i, e);
       continue;
     }
     r.read_seconds += since(t);
@@ -162,11 +174,10 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
       localize_before(s.scan.stamp);
       rep = pipeline.add_scan(pipeline_input(std::move(s)));
     } catch (const std::invalid_argument& e) {  // points or poses no sensor gives: corrupt
-      r.skipped.push_back({i, source->name(i), e.what()});
-      if (o.progress)
-        progress.message("strata: warning: skipped scan " + std::to_string(i) + ": " + e.what());
+      skip(i, e);
       continue;
     }
+    flush_skips();
     if (o.progress && !rep.warning.empty())
       progress.message("strata: warning: scan " + std::to_string(i) + ": " + rep.warning);
     b.verdict = rep.verdict;
@@ -181,9 +192,11 @@ BuildMapResult run_build_map(const BuildMapOptions& o) {
   r.interrupted = InterruptRequest::requested();
   if (r.interrupted) r.signal = InterruptRequest::signal_name();
   if (r.scans.empty()) {
-    throw std::runtime_error(r.interrupted ? "interrupted by " + r.signal + " before the first scan"
-                                           : "no scan of " + o.source_dir + " could be read (" +
-                                                 std::to_string(r.skipped.size()) + " skipped)");
+    const std::string first = r.skipped.empty() ? "" : "; the first: " + r.skipped[0].reason;
+    throw std::runtime_error(r.interrupted
+                                 ? "interrupted by " + r.signal + " before the first scan"
+                                 : "no scan of " + o.source_dir + " could be read (" +
+                                       std::to_string(r.skipped.size()) + " skipped" + first + ")");
   }
   pipeline.finish();
   r.counts = pipeline.counts();

@@ -65,6 +65,10 @@ expect "corrupt scan" 0 "$STRATA" build-map --log "$work/corrupt" --out "$work/o
 err_has "corrupt scan" "skipped scan 3: $work/corrupt/scans/000003.pcd"
 grep -q '"scans_skipped": 1' "$work/oc/summary.json" && grep -q '"file": "000003.pcd"' "$work/oc/summary.json" &&
   pass || fail "summary.json counts and names the skipped scan"
+# None usable: one line, the error (the warnings of the skipped scans wait for a usable one).
+cp -r "$log" "$work/allbad" && for f in "$work"/allbad/scans/*.pcd; do printf 'not a pcd\n' >"$f"; done
+expect "no usable scan" 1 "$STRATA" build-map --log "$work/allbad" --out "$work/ob"
+err_has "no usable scan" "could be read ($scans skipped; the first: $work/allbad/scans/000000.pcd"
 
 # A whole run: every output, complete; the folder is then refused, and --force replaces it.
 start=$(date +%s.%N)
