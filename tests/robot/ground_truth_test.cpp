@@ -50,6 +50,21 @@ TEST(GroundTruth, BridgeHasGroundAndDeckUnderIt) {
   EXPECT_GE(m.patch_count(), 100u * 100u);
 }
 
+// `sim truth --resolution 0.001` on the campus (3.6e9 cells) ran for hours.
+TEST(GroundTruth, ARegionOfTooManyCellsIsAnError) {
+  const auto dir = test::temp_dir("truth_cells");
+  const RayCaster world(load_world(
+      test::write_world(dir, "floor.sdf", test::aabb_model("ground", -30, -30, -0.2, 30, 30, 0))));
+  GroundTruthParams p;
+  p.map.resolution = 0.001;
+  try {
+    ground_truth_map(world, p);
+    FAIL() << "3.6e9 cells were accepted";
+  } catch (const std::invalid_argument& e) {
+    test::expect_one_line_with(e.what(), "the region 60 x 60 m at 0.001 m is 3.6");
+  }
+}
+
 TEST(GroundTruth, CampusBridgeAbysmAndIndoorTable) {
   GroundTruthParams p;
   p.region = Eigen::AlignedBox2d(Eigen::Vector2d(-17, 9), Eigen::Vector2d(-13, 15));

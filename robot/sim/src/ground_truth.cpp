@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <strata/mapping/map_range.hpp>
 #include <strata/mapping/patch.hpp>
 #include <strata/sim/ground_truth.hpp>
 #include <vector>
@@ -162,6 +163,16 @@ mapping::MlsMap ground_truth_map(const RayCaster& world, const GroundTruthParams
   const mapping::CellIndex c1 = map.cell_at(region.max().x(), region.max().y());
   const CellContext ctx{world, p, static_cast<float>(b.max().z() + 1.0),
                         static_cast<float>(b.max().z() - b.min().z() + 2.0)};
+  const double cell_count =
+      (static_cast<double>(c1.y) - c0.y + 1) * (static_cast<double>(c1.x) - c0.x + 1);
+  if (cell_count > kMaxGroundTruthCells) {
+    throw std::invalid_argument(
+        "ground_truth_map: the region " + mapping::value_text(region.sizes().x()) + " x " +
+        mapping::value_text(region.sizes().y()) + " m at " + mapping::value_text(p.map.resolution) +
+        " m is " + mapping::value_text(cell_count) + " cells, more than " +
+        mapping::value_text(kMaxGroundTruthCells) +
+        "; take a coarser resolution or a smaller region");
+  }
   const int rows = c1.y - c0.y + 1, cols = c1.x - c0.x + 1;
   // Rows in parallel into per-cell lists; the map itself is filled serially (not thread-safe).
   std::vector<std::vector<std::vector<mapping::Patch>>> cells(static_cast<std::size_t>(rows));

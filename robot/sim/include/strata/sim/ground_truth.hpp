@@ -20,6 +20,10 @@ struct GroundTruthParams {
 /// Empty when usable, otherwise a one-line description of the first bad value.
 std::string validate(const GroundTruthParams& params);
 
+/// The most cells a ground truth maps (5e7: a 700 x 700 m region at 0.1 m, 70 x 70 m at 1 cm);
+/// more would take hours and tens of GB.
+constexpr double kMaxGroundTruthCells = 5e7;
+
 /// The MLS map a perfect sensor would build. Per cell, a vertical ray at the centre finds every
 /// solid along it (entry through an upward face, exit through a downward one; an open surface
 /// is a solid of zero thickness); solids closer than `gap` form one surface group, and each
@@ -29,7 +33,8 @@ std::string validate(const GroundTruthParams& params);
 /// the cell holds a vertical structure there and the patch is vertical (mean = highest top,
 /// depth = spread, e.g. a wall from its top down to the floor); otherwise it is horizontal at
 /// the centre ray's top. Undersides are not patches. Runs on all cores.
-/// @throws std::invalid_argument when validate(params) reports a problem.
+/// @throws std::invalid_argument when validate(params) reports a problem, or the region holds
+/// more than kMaxGroundTruthCells cells.
 mapping::MlsMap ground_truth_map(const RayCaster& world, const GroundTruthParams& params = {});
 
 }  // namespace strata::sim
