@@ -350,6 +350,10 @@ Eigen::Isometry3d Explorer::T_map_base() const { return impl_->T_map_base(); }
 
 ExplorationResult Explorer::run() {
   Impl& m = *impl_;
+  // A second run would start from the first one's map and layers with the counts reset, and
+  // ground the new first scan on the old pose.
+  if (m.ran) throw std::logic_error("Explorer::run: this Explorer has explored; make a new one");
+  m.ran = true;
   m.on_scan = on_scan;
   m.on_decision = on_decision;
   m.on_localize = on_localize;

@@ -48,6 +48,7 @@ struct Explorer::Impl {
   std::vector<Eigen::Vector3f> stand_points;  // the ground under the robot, sensor frame
   std::vector<Eigen::Vector3f> start_points;  // the same out to the laser's blind radius
   ExplorationResult result;                   // its scan_positions are the places scanned from
+  bool ran = false;                           // run() was called (an Explorer explores once)
   std::vector<Eigen::Vector3d> failed;        // viewpoints no path reached
   bool interrupted = false;
 

@@ -184,6 +184,8 @@ TEST(Explorer, EndsAtOnceWhereNothingIsLeftToSee) {
   EXPECT_LE(r.scans, 2);
   EXPECT_LE(r.decisions, 2);
   EXPECT_LT(r.distance, 1.5);
+  // An Explorer explores once (a second run would begin from this one's map and pose).
+  EXPECT_THROW(explorer.run(), std::logic_error);
 }
 
 TEST(Explorer, ARobotOfAnotherShapeExploresToTheEnd) {

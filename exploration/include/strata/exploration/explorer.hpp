@@ -188,9 +188,9 @@ class Explorer {
   std::function<bool()> stop_requested;
 
   /// Explores until no candidate is left or a limit, a fall, a collision or stop_requested
-  /// ends it.
+  /// ends it. An Explorer explores once: its map, layers and pose are that run's.
   /// @throws std::runtime_error when the robot does not stand on traversable ground after the
-  /// first scan (nothing can be planned from there).
+  /// first scan (nothing can be planned from there); std::logic_error when called again.
   ExplorationResult run();
 
   const estimation::MappingPipeline& pipeline() const;
