@@ -91,6 +91,11 @@ void ViewpointSelector::keep_inside_region(const mapping::MlsMap& map,
                                      return !region.contains(map.cell_center(p.cell));
                                    }),
                     c.patches.end());
+    // What is left of a cluster the border cuts is a cluster of its own: below the minimum
+    // size it goes as any small cluster does (DESIGN.md 5).
+    if (static_cast<int>(c.patches.size()) < params_.frontier.min_frontier_cluster) {
+      c.patches.clear();
+    }
     clusters.dropped_patches += before - c.patches.size();
     if (c.patches.empty()) {
       ++clusters.dropped_clusters;

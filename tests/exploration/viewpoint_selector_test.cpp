@@ -126,6 +126,20 @@ TEST(ViewpointSelector, ARegionKeepsOnlyTheFrontiersAndCandidatesInside) {
   half.region.x_max = x_mid;
   const Decision west = decide(w, half, test::on_floor(0.5, 0.2));
   for (const Candidate& c : west.candidates.candidates) EXPECT_LE(c.sensor.x(), x_mid + 1e-9);
+  // What the border leaves of a cluster is held to the minimum size like any cluster: a box
+  // round the westmost patch of the largest cluster, 3 cells high, leaves at most 3 of it.
+  ASSERT_FALSE(all.frontiers.clusters.empty());
+  Eigen::Vector2d corner(INFINITY, 0.0);
+  for (const mapping::PatchRef& p : all.frontiers.clusters[0].patches) {
+    const Eigen::Vector2d c = w.map.cell_center(p.cell);
+    if (c.x() < corner.x()) corner = c;
+  }
+  ExplorationParams cut = quick();
+  cut.region = {-100.0, corner.y() - 0.15, corner.x() + 0.05, corner.y() + 0.15};
+  const Decision cut_off = decide(w, cut, test::on_floor(0.5, 0.2));
+  EXPECT_GT(cut_off.frontiers.dropped_patches, 0u);
+  for (const FrontierCluster& c : cut_off.frontiers.clusters)
+    EXPECT_GE(static_cast<int>(c.patches.size()), cut.frontier.min_frontier_cluster);
   ExplorationParams bad = quick();
   bad.region = {1.0, 0.0, 1.0, 5.0};
   EXPECT_NE(validate(bad).find("region"), std::string::npos);
