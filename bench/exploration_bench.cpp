@@ -4,10 +4,12 @@
 // explored / frontier layer's update from a scan's delta against its full recomputation.
 // Prints a table and writes JSON.
 // Usage: exploration_bench [--world FILE] [--robot FILE] [--repeat N] [--json FILE] [--map
-// FILE.mls]
+// FILE.mls [--at "x,y,yaw;x,y,yaw..."]]
 // --map: the viewpoints' gain on that map instead (the map.mls of a `strata explore` run of
 // indoor.sdf from the origin: the final indoor map); candidates, the decision and the layer
-// need the scans' history and are left out then.
+// need the scans' history and are left out then. --at: the viewpoints timed on that map, in
+// its frame (another world's map: the campus's, say), standing on the horizontal patch nearest
+// z = 0 within 3 m.
 
 #include <cmath>
 #include <cstdio>
@@ -64,9 +66,10 @@ Eigen::Isometry3d on_floor(const robot::RobotModel& model, double x, double y) {
   return T;
 }
 
-mapping::PatchRef floor_patch(const mapping::MlsMap& map, double x, double y) {
+mapping::PatchRef floor_patch(const mapping::MlsMap& map, double x, double y,
+                              float tolerance = 0.5f) {
   const mapping::CellIndex c = map.cell_at(x, y);
-  const auto level = mapping::closest_level(map.patches(c), 0.0f, 0.5f);
+  const auto level = mapping::closest_level(map.patches(c), 0.0f, tolerance);
   if (!level)
     throw std::runtime_error("no floor patch at (" + std::to_string(x) + ", " + std::to_string(y) +
                              ")");
@@ -82,13 +85,31 @@ int main(int argc, char** argv) {
        {"--robot", std::string(STRATA_SOURCE_DIR) + "/data/robots/pioneer2at.urdf"},
        {"--repeat", "20"},
        {"--json", "exploration_bench.json"},
-       {"--map", ""}});
+       {"--map", ""},
+       {"--at", ""}});
   if (!flags.ok()) {
     std::cerr << flags.usage("exploration_bench") << "\n";
     return 2;
   }
   const std::string world_path = flags.text("--world"), robot_path = flags.text("--robot");
   const std::string json_path = flags.text("--json"), map_path = flags.text("--map");
+  // --at "x,y,yaw;...": the viewpoints named by their place; kept alive for the Site names.
+  std::vector<std::string> at_names;
+  std::vector<Site> sites_at;
+  for (std::size_t from = 0; !flags.text("--at").empty() && from != std::string::npos;) {
+    const std::string& at = flags.text("--at");
+    const std::size_t end = at.find(';', from);
+    const std::string one = at.substr(from, end == std::string::npos ? end : end - from);
+    Site s{nullptr, 0.0, 0.0, 0.0};
+    if (std::sscanf(one.c_str(), "%lf,%lf,%lf", &s.x, &s.y, &s.yaw) != 3 || map_path.empty()) {
+      std::cerr << "exploration_bench: --at needs --map and places x,y,yaw, got '" << one << "'\n";
+      return 2;
+    }
+    at_names.push_back("(" + one + ")");
+    sites_at.push_back(s);
+    from = end == std::string::npos ? end : end + 1;
+  }
+  for (std::size_t i = 0; i < sites_at.size(); ++i) sites_at[i].name = at_names[i].c_str();
   const int repeat = std::max(1, flags.integer("--repeat"));
   try {
     const sim::RayCaster caster(sim::load_world(world_path));
@@ -146,8 +167,13 @@ int main(int argc, char** argv) {
     std::printf("%-18s %10s %8s %10s %9s %9s %9s %12s\n", "", "[nat]", "", "[cells]", "[ms]",
                 "[ms]", "[ms]", "[ms]");
     double worst_best = 0.0;
-    for (const Site& s : kViewpoints) {
-      const auto T = exploration::standing_pose(map, floor_patch(map, s.x, s.y), s.yaw, model);
+    const std::vector<Site> viewpoints =
+        sites_at.empty() ? std::vector<Site>(std::begin(kViewpoints), std::end(kViewpoints))
+                         : sites_at;
+    for (const Site& s : viewpoints) {
+      const float tolerance = sites_at.empty() ? 0.5f : 3.0f;
+      const auto T =
+          exploration::standing_pose(map, floor_patch(map, s.x, s.y, tolerance), s.yaw, model);
       exploration::GainResult g;
       const std::clock_t c0 = std::clock();
       const Timing t = time_it(
