@@ -14,6 +14,7 @@ strata_add_module(exploration
     src/explorer.cpp
     src/explorer_paths.cpp
     src/explorer_params.cpp
+    src/stand_ground.cpp
     src/coverage.cpp
   PUBLIC_DEPS strata::estimation strata::planning strata::mapping strata::robot strata::data Eigen3::Eigen
   PRIVATE_DEPS Threads::Threads

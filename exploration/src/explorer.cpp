@@ -13,24 +13,6 @@
 namespace strata::exploration {
 namespace {
 
-// Points of the level ground under the base over a disc of `radius` [m], in the sensor frame
-// (the frame of a scan's points): a grid of half the cell side `res`, so that every cell the
-// disc covers gets points wherever the grid of the map lies under the robot.
-std::vector<Eigen::Vector3f> ground_disc(const robot::RobotModel& model, double radius,
-                                         double res) {
-  const Eigen::Isometry3d T_sensor_base = model.T_base_sensor().inverse();
-  std::vector<Eigen::Vector3f> out;
-  const double step = 0.5 * res;
-  const int n = static_cast<int>(std::ceil(radius / step));
-  for (int i = -n; i <= n; ++i) {
-    for (int j = -n; j <= n; ++j) {
-      const Eigen::Vector3d p_base((i + 0.25) * step, (j + 0.25) * step, model.ground_z());
-      if (p_base.head<2>().norm() <= radius) out.push_back((T_sensor_base * p_base).cast<float>());
-    }
-  }
-  return out;
-}
-
 // What the pipeline gets of a robot's scan: its points (and `extra` ones, sensor frame),
 // odometry, mount and stamp.
 estimation::ScanInput scan_input(const robot::RobotScan& rs, std::string name,
@@ -63,13 +45,16 @@ Explorer::Impl::Impl(robot::Robot& r, const ExplorerParams& p)
   const robot::RobotModel& model = r.model();
   const double res = p.pipeline.map.resolution;
   const planning::Footprint& f = p.planner.footprint;
-  const double radius =
-      p.loop.stand_radius > 0.0 ? p.loop.stand_radius : 0.5 * std::hypot(f.length, f.width) + res;
-  stand_points = ground_disc(model, radius, res);
+  // Only what the robot stands on, and around it what the map holds already (scan()).
+  stand_points = p.loop.stand_radius > 0.0 ? ground_disc(model, p.loop.stand_radius, res)
+                                           : ground_under_footprint(model, f, res);
+  if (p.loop.stand_radius <= 0.0) rim_points = ground_around_footprint(model, f, res);
   // Where the lowest laser line first meets level ground around the robot; before the first
   // scan nothing closer was ever seen.
   const double tilt = std::abs(std::min(p.exploration.scan_pattern.tilt_min, -1e-3));
   const double blind = std::min(sensor_height(model) / std::tan(tilt), 3.0) + 2.0 * res;
+  const double radius =
+      p.loop.stand_radius > 0.0 ? p.loop.stand_radius : 0.5 * std::hypot(f.length, f.width) + res;
   start_points = ground_disc(model, std::max(radius, blind), res);
   line_pattern = p.exploration.scan_pattern;
   line_pattern.pan_count = 1;
@@ -90,7 +75,13 @@ void Explorer::Impl::localize() {
 void Explorer::Impl::scan(bool at_viewpoint) {
   const robot::RobotScan taken = robot.take_scan(params.exploration.scan_pattern);  // as above
   const auto t0 = Clock::now();
-  const std::vector<Eigen::Vector3f>& ground = result.scans == 0 ? start_points : stand_points;
+  std::vector<Eigen::Vector3f> ground = result.scans == 0 ? start_points : stand_points;
+  if (result.scans > 0) {
+    const std::vector<Eigen::Vector3f> rim =
+        over_mapped_ground(pipeline.map(), T_map_base() * taken.T_base_sensor, rim_points,
+                           params.pipeline.traversability.max_step);
+    ground.insert(ground.end(), rim.begin(), rim.end());
+  }
   const estimation::ScanInput in = scan_input(taken, "scan" + std::to_string(result.scans), ground);
   const estimation::ScanReport report = pipeline.add_scan(in);
   if (!planner) {  // the first scan: the map now has ground to plan on

@@ -47,6 +47,7 @@ struct Explorer::Impl {
   std::unique_ptr<planning::MlsPlanner> close_planner;
   std::vector<Eigen::Vector3f> stand_points;  // the ground under the robot, sensor frame
   std::vector<Eigen::Vector3f> start_points;  // the same out to the laser's blind radius
+  std::vector<Eigen::Vector3f> rim_points;    // around the footprint, where the map has ground
   ExplorationResult result;                   // its scan_positions are the places scanned from
   bool ran = false;                           // run() was called (an Explorer explores once)
   std::vector<Eigen::Vector3d> failed;        // viewpoints no path reached

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <strata/estimation/trajectory_error.hpp>
@@ -291,6 +292,64 @@ TEST(Explorer, RejectsInvalidParameters) {
   apart.exploration.travel.cost.penalty_weight = 3.0;
   EXPECT_NE(validate(apart).find("exploration.travel.cost differs from planner.cost"),
             std::string::npos);
+}
+
+// The ground the loop enters under the robot is what it stands on: a disc of the half diagonal
+// entered up to 0.2 m of ground beside it, over a drop too, and on the campus each stop at the
+// world's edge moved the map's edge out until the robot fell off it after 670 scans.
+TEST(Explorer, TheGroundEnteredUnderTheRobotIsItsFootprint) {
+  const robot::RobotModel model = robot::load_robot_model(strata::test::pioneer_urdf());
+  const planning::Footprint f = footprint_of(model);
+  const double res = 0.1, hl = 0.5 * f.length, hw = 0.5 * f.width;
+  const std::vector<Eigen::Vector3f> points = ground_under_footprint(model, f, res);
+  ASSERT_FALSE(points.empty());
+  std::vector<Eigen::Vector3d> base;
+  for (const Eigen::Vector3f& p : points) {
+    base.push_back(model.T_base_sensor() * p.cast<double>());
+    EXPECT_LE(std::abs(base.back().x()), hl + 1e-6);
+    EXPECT_LE(std::abs(base.back().y()), hw + 1e-6);
+    EXPECT_NEAR(base.back().z(), model.ground_z(), 1e-5);
+  }
+  // Every cell wholly under the footprint gets a point, wherever the map's grid lies.
+  for (const double shift : {0.0, 0.031, 0.077}) {
+    for (double cx = -hl; cx + res <= hl; cx += 0.5 * res) {
+      for (double cy = -hw; cy + res <= hw; cy += 0.5 * res) {
+        const double x0 = std::floor((cx + shift) / res) * res - shift;  // the cell's corner
+        const double y0 = std::floor((cy + shift) / res) * res - shift;
+        if (x0 < -hl || y0 < -hw || x0 + res > hl || y0 + res > hw) continue;
+        const bool hit = std::any_of(base.begin(), base.end(), [&](const Eigen::Vector3d& b) {
+          return b.x() >= x0 && b.x() < x0 + res && b.y() >= y0 && b.y() < y0 + res;
+        });
+        EXPECT_TRUE(hit) << "cell at " << x0 << ", " << y0 << " (grid shifted " << shift << ")";
+      }
+    }
+  }
+  // Around the footprint, out to the half diagonal plus a cell, only over ground the map has:
+  // here a floor at the base's ground height over x < 0 and nothing beyond.
+  const std::vector<Eigen::Vector3f> rim = ground_around_footprint(model, f, res);
+  ASSERT_FALSE(rim.empty());
+  for (const Eigen::Vector3f& p : rim) {
+    const Eigen::Vector3d b = model.T_base_sensor() * p.cast<double>();
+    EXPECT_TRUE(std::abs(b.x()) > hl || std::abs(b.y()) > hw);
+    EXPECT_LE(b.head<2>().norm(), std::hypot(hl, hw) + res + 1e-6);
+  }
+  mapping::MlsMap map;
+  for (int ix = -10; ix < 0; ++ix) {
+    for (int iy = -10; iy < 10; ++iy) {
+      mapping::Patch floor;
+      floor.mean = static_cast<float>(model.ground_z());
+      floor.variance = 1e-4f;
+      map.set_patches({ix, iy}, &floor, 1);
+    }
+  }
+  const Eigen::Isometry3d T_map_sensor = model.T_base_sensor();  // the base at the map's origin
+  const std::vector<Eigen::Vector3f> kept = over_mapped_ground(map, T_map_sensor, rim, 0.1);
+  EXPECT_GT(kept.size(), 0u);
+  EXPECT_LT(kept.size(), rim.size());
+  for (const Eigen::Vector3f& p : kept) EXPECT_LT((T_map_sensor * p.cast<double>()).x(), 0.0);
+  // Ground 0.3 m lower is another surface, not this ground.
+  EXPECT_TRUE(
+      over_mapped_ground(map, Eigen::Translation3d(0, 0, 0.3) * T_map_sensor, rim, 0.1).empty());
 }
 
 TEST(Coverage, TheTruthCoversItselfAndAnEmptyMapNothing) {

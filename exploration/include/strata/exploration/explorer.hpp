@@ -59,11 +59,14 @@ struct LoopParams {
   double back_out_distance = 2.0;
   /// Back-outs allowed between two viewpoints reached.
   int max_back_outs = 3;
-  /// The ground under the robot is entered into every scan as measured points over a disc of
-  /// this radius around the base [m]; the laser cannot see it, and the robot stands there.
-  /// 0: the footprint's half diagonal plus one cell. With the first scan the disc reaches out to
-  /// where the lowest laser line meets level ground (the robot is assumed to start on level
-  /// ground that far; nothing closer could be seen).
+  /// The ground under the robot is entered into every scan as measured points; the laser
+  /// cannot see it, and the robot stands there. > 0: over a disc of this radius around the
+  /// base [m]; 0: over the footprint (planner.footprint's length x width), and around it out to
+  /// the half diagonal plus one cell only where the map holds that ground already
+  /// (over_mapped_ground), so that a stop beside a drop enters no ground over it. With the
+  /// first scan a disc reaches out to where the lowest laser line meets level ground (the robot
+  /// is assumed to start on level ground that far; nothing closer could be seen): this radius,
+  /// or 0: the footprint's half diagonal plus one cell, at least.
   double stand_radius = 0.0;
 };
 
@@ -107,6 +110,31 @@ ExplorerParams explore_defaults(const robot::RobotModel& model);
 /// change moves the pipeline's traversability: MCL then refreshes its candidate patches there.
 /// params_for() calls it; so must whoever changes the traversability after it.
 void widen_mcl_margin(estimation::MappingPipelineParams& pipeline);
+
+/// Points of level ground under the robot over its footprint (length x width, centred on the
+/// base), in the sensor frame: what the loop enters into each scan of the ground the laser
+/// cannot see (LoopParams::stand_radius 0). A grid of half the cell side `res` [m], so that
+/// every cell under the footprint gets points wherever the map's grid lies; none beyond it.
+std::vector<Eigen::Vector3f> ground_under_footprint(const robot::RobotModel& model,
+                                                    const planning::Footprint& footprint,
+                                                    double res);
+/// The same over a disc of `radius` [m] around the base.
+std::vector<Eigen::Vector3f> ground_disc(const robot::RobotModel& model, double radius, double res);
+/// The same around the footprint, out to its half diagonal plus one cell: the ground the
+/// robot sweeps turning in place, which the laser cannot see either.
+std::vector<Eigen::Vector3f> ground_around_footprint(const robot::RobotModel& model,
+                                                     const planning::Footprint& footprint,
+                                                     double res);
+/// Those of `points` (sensor frame) that land, at `T_map_sensor`, in a cell of `map` holding a
+/// patch within `max_dz` [m] of them in height: ground the map has already. Entered around the
+/// footprint, they firm up what was seen but add no cell beside the robot, which may stand at
+/// a drop (a disc entered whole moved the map's edge out by up to 0.2 m at each stop beside
+/// the campus's edge, so that the next stop could come closer; after 670 scans the robot
+/// fell off it).
+std::vector<Eigen::Vector3f> over_mapped_ground(const mapping::MlsMap& map,
+                                                const Eigen::Isometry3d& T_map_sensor,
+                                                const std::vector<Eigen::Vector3f>& points,
+                                                double max_dz);
 
 /// One scan of the run, as reported to the caller.
 struct ScanEvent {
