@@ -149,9 +149,7 @@ void add_sim(CLI::App& app) {
         ->check(CLI::ExistingFile);
     c->add_option("--at", o->at, "Start pose x,y,yaw in the world [m, m, rad]")
         ->capture_default_str();
-    c->add_option("--seed", o->seed, "Noise seed")
-        ->capture_default_str()
-        ->check(seed_number());
+    c->add_option("--seed", o->seed, "Noise seed")->capture_default_str()->check(seed_number());
     c->add_flag("--no-noise", o->no_noise, "No laser or odometry noise");
   };
   CLI::App* scan = simc->add_subcommand("scan", "Take one 3D scan (the full pan-tilt pattern)");
