@@ -46,15 +46,18 @@ Explorer::Impl::Impl(robot::Robot& r, const ExplorerParams& p)
   const double res = p.pipeline.map.resolution;
   const planning::Footprint& f = p.planner.footprint;
   // Only what the robot stands on, and around it what the map holds already (scan()).
-  stand_points = p.loop.stand_radius > 0.0 ? ground_disc(model, p.loop.stand_radius, res)
-                                           : ground_under_footprint(model, f, res);
-  if (p.loop.stand_radius <= 0.0) rim_points = ground_around_footprint(model, f, res);
+  double radius = p.loop.stand_radius;
+  if (radius > 0.0) {
+    stand_points = ground_disc(model, radius, res);
+  } else {
+    stand_points = ground_under_footprint(model, f, res);
+    rim_points = ground_around_footprint(model, f, res);
+    radius = turning_reach(f, res);
+  }
   // Where the lowest laser line first meets level ground around the robot; before the first
   // scan nothing closer was ever seen.
   const double tilt = std::abs(std::min(p.exploration.scan_pattern.tilt_min, -1e-3));
   const double blind = std::min(sensor_height(model) / std::tan(tilt), 3.0) + 2.0 * res;
-  const double radius =
-      p.loop.stand_radius > 0.0 ? p.loop.stand_radius : 0.5 * std::hypot(f.length, f.width) + res;
   start_points = ground_disc(model, std::max(radius, blind), res);
   line_pattern = p.exploration.scan_pattern;
   line_pattern.pan_count = 1;

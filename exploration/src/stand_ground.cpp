@@ -42,11 +42,15 @@ std::vector<Eigen::Vector3f> ground_under_footprint(const robot::RobotModel& mod
                        [&](double x, double y) { return std::abs(x) <= hl && std::abs(y) <= hw; });
 }
 
+double turning_reach(const planning::Footprint& footprint, double res) {
+  return 0.5 * std::hypot(footprint.length, footprint.width) + res;
+}
+
 std::vector<Eigen::Vector3f> ground_around_footprint(const robot::RobotModel& model,
                                                      const planning::Footprint& footprint,
                                                      double res) {
   const double hl = 0.5 * footprint.length, hw = 0.5 * footprint.width;
-  const double radius = std::hypot(hl, hw) + res;
+  const double radius = turning_reach(footprint, res);
   return ground_points(model, radius, res, [&](double x, double y) {
     return std::hypot(x, y) <= radius && (std::abs(x) > hl || std::abs(y) > hw);
   });

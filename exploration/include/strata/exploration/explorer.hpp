@@ -120,8 +120,11 @@ std::vector<Eigen::Vector3f> ground_under_footprint(const robot::RobotModel& mod
                                                     double res);
 /// The same over a disc of `radius` [m] around the base.
 std::vector<Eigen::Vector3f> ground_disc(const robot::RobotModel& model, double radius, double res);
-/// The same around the footprint, out to its half diagonal plus one cell: the ground the
-/// robot sweeps turning in place, which the laser cannot see either.
+/// The footprint's half diagonal plus one cell `res` [m]: how far the robot sweeps turning in
+/// place, with the cell a point of its edge may touch.
+double turning_reach(const planning::Footprint& footprint, double res);
+/// Ground points as ground_under_footprint's, around the footprint out to turning_reach: the
+/// ground the robot sweeps turning in place, which the laser cannot see either.
 std::vector<Eigen::Vector3f> ground_around_footprint(const robot::RobotModel& model,
                                                      const planning::Footprint& footprint,
                                                      double res);
