@@ -179,15 +179,24 @@ TEST_F(SimNodeTest, DrivesByCmdVelAsOdometryAndGroundTruthSay) {
   const double t_stop = stamp(odom.last());
   ASSERT_TRUE(spin_until([&] { return stamp(odom.last()) >= t_stop + 0.2; }, 10));
 
-  // Every tick arrived; those that moved moved at the commanded speed.
+  // Every tick arrived; those that moved moved at the commanded speed, in one run of ticks.
   int moving = 0;
+  double first_moving = -1.0, last_moving = -1.0;
   for (std::size_t i = first + 1; i < odom.msgs.size(); ++i) {
     EXPECT_NEAR(stamp(*odom.msgs[i]) - stamp(*odom.msgs[i - 1]), kDt, 1e-6);
     const double v = odom.msgs[i]->twist.twist.linear.x;
-    if (v != 0.0) ++moving;
     EXPECT_TRUE(v == 0.0 || v == 0.3) << v;
+    if (v == 0.0) continue;
+    ++moving;
+    if (first_moving < 0.0) first_moving = stamp(*odom.msgs[i]);
+    last_moving = stamp(*odom.msgs[i]);
   }
-  EXPECT_GE(moving * kDt, 2.9);  // commanded throughout
+  ASSERT_GT(moving, 0);
+  EXPECT_NEAR(last_moving - first_moving, (moving - 1) * kDt, 1e-6);  // no gap
+  // The first command takes a few ticks to arrive (0.5 s simulated are 25 ms of wall time);
+  // the stop was sent only once odometry had reached t0 + 3 s, so the base moved until then.
+  EXPECT_LE(first_moving - t0, 0.5);
+  EXPECT_GE(last_moving, t0 + 3.0 - 1e-6);
   EXPECT_LE(moving * kDt, 3.6);
   const geometry_msgs::Point& p = odom.last().pose.pose.position;
   const geometry_msgs::Point& q = truth.last().pose.pose.position;
