@@ -4,7 +4,10 @@
 #include <Eigen/Geometry>
 #include <fstream>
 #include <stdexcept>
+#include <strata/estimation/register_scan_to_map.hpp>
+#include <strata/estimation/registration_map_layer.hpp>
 #include <string>
+#include <vector>
 
 namespace strata::test {
 
@@ -43,6 +46,19 @@ inline Eigen::Isometry3d make_pose(double x, double y, double z, double roll, do
                    .toRotationMatrix();
   T.translation() = Eigen::Vector3d(x, y, z);
   return T;
+}
+
+/// Points given in the map frame, seen from `sensor` (unrotated), registered to the map as the
+/// mapping pipeline registers (no coarse stage) from the truth moved by `offset` [m].
+inline estimation::RegistrationResult register_seen_from(
+    const std::vector<Eigen::Vector3f>& world, const Eigen::Vector3d& sensor,
+    const mapping::MlsMap& map, const estimation::RegistrationMapLayer& layer,
+    const Eigen::Vector3d& offset, estimation::RegistrationParams params = {}) {
+  std::vector<Eigen::Vector3f> scan;
+  for (const Eigen::Vector3f& w : world) scan.push_back(w - sensor.cast<float>());
+  params.coarse.method = estimation::CoarseMethod::none;
+  const Eigen::Isometry3d start(Eigen::Translation3d{sensor + offset});
+  return estimation::register_scan_to_map(scan, map, layer, start, params);
 }
 
 }  // namespace strata::test

@@ -175,19 +175,6 @@ TEST(RegistrationOnSlabs, AThickWallIsNoSlab) {
 // against the west face's line (it was seen from the other side), and the east wall holds x.
 // (Before the inner cell took the side of the wall around it, the scan settled 0.2 m west:
 // indoor.sdf's divider between the lower rooms, seen from the door of the east one.)
-// Points given in the map frame, seen from `sensor` (unrotated), registered to the map as the
-// mapping pipeline registers (no coarse stage) from the truth moved `dx` [m] along x.
-RegistrationResult register_seen_from(const std::vector<Eigen::Vector3f>& world,
-                                      const Eigen::Vector3d& sensor, const mapping::MlsMap& map,
-                                      const RegistrationMapLayer& layer, double dx) {
-  std::vector<Eigen::Vector3f> scan;
-  for (const Eigen::Vector3f& w : world) scan.push_back(w - sensor.cast<float>());
-  RegistrationParams params;
-  params.coarse.method = CoarseMethod::none;
-  const Eigen::Isometry3d start(Eigen::Translation3d{sensor + Eigen::Vector3d(dx, 0.0, 0.0)});
-  return register_scan_to_map(scan, map, layer, start, params);
-}
-
 TEST(RegistrationOnWalls, TheFarFaceOfAThinWallIsNotDrawnOntoTheNearOne) {
   using mapping::test::surface_patch;
   using mapping::test::wall_patch;
@@ -227,7 +214,8 @@ TEST(RegistrationOnWalls, TheFarFaceOfAThinWallIsNotDrawnOntoTheNearOne) {
     for (int j = 25; j < 35; ++j) world.emplace_back(5.95f, 0.1f * j + 0.05f, z);  // east wall
   }
   const Eigen::Isometry3d truth(Eigen::Translation3d{sensor});
-  const RegistrationResult r = register_seen_from(world, sensor, map, layer, -0.1);
+  const RegistrationResult r =
+      test::register_seen_from(world, sensor, map, layer, {-0.1, 0.0, 0.0});
   ASSERT_TRUE(r.ok()) << to_string(r.failure) << ": " << r.reason;
   EXPECT_NEAR(r.T_target_source.translation().x(), sensor.x(), 0.02);
   EXPECT_LT(pose_error(truth, r.T_target_source).translation_m, 0.03);
@@ -277,7 +265,8 @@ TEST(RegistrationOnWalls, ADoorsJambsHoldTheScanAlongItsWall) {
     }
   }
   const Eigen::Isometry3d truth(Eigen::Translation3d{sensor});
-  const RegistrationResult r = register_seen_from(world, sensor, map, layer, 0.08);
+  const RegistrationResult r =
+      test::register_seen_from(world, sensor, map, layer, {0.08, 0.0, 0.0});
   ASSERT_TRUE(r.ok()) << to_string(r.failure) << ": " << r.reason;
   EXPECT_NEAR(r.T_target_source.translation().x(), sensor.x(), 0.01);
   EXPECT_LT(pose_error(truth, r.T_target_source).translation_m, 0.02);
