@@ -9,6 +9,7 @@ strata_add_test_suite(estimation
     mcl_test.cpp
     registration_real_data_test.cpp
     registration_synthetic_test.cpp
+    registration_weak_directions_test.cpp
     preprocess_test.cpp
     cloud_readers_test.cpp
     derived_layers_test.cpp

@@ -101,7 +101,16 @@ bool open_ground(const mapping::MlsMap& map, mapping::CellIndex c, const mapping
 constexpr int kEndBehind = 3;
 bool fit_wall_end(const mapping::MlsMap& map, mapping::CellIndex c, const mapping::Patch& p,
                   const Eigen::Vector2i& ahead, WallLine& end) {
-  if (!open_ground(map, {c.x + ahead.x(), c.y + ahead.y()}, p)) return false;
+  const mapping::CellIndex a{c.x + ahead.x(), c.y + ahead.y()};
+  if (!open_ground(map, a, p)) return false;
+  // Open across the wall too: a face on a cell boundary leaves its points now in one column,
+  // now in the next, and a column's gap beside the wall's other cells is no end (campus.sdf, a
+  // building's 8 m west face: an end line 0.65 m short of its corner drew scan after scan 0.1-0.3
+  // m along the face, 1 m off in all).
+  if (wall_at(map, {a.x + ahead.y(), a.y + ahead.x()}, p) ||
+      wall_at(map, {a.x - ahead.y(), a.y - ahead.x()}, p)) {
+    return false;
+  }
   for (int k = 1; k <= kEndBehind; ++k) {
     if (!wall_at(map, {c.x - k * ahead.x(), c.y - k * ahead.y()}, p)) return false;
   }
