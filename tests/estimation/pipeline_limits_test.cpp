@@ -1,12 +1,21 @@
 // The mapping pipeline's limits: a non-finite pose, or a sensor position the map cannot hold, is
-// one line of std::invalid_argument and leaves the pipeline as it was.
+// one line of std::invalid_argument and leaves the pipeline as it was; a run killed before it
+// removed its scratch scans leaves them only until the next run starts.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <limits>
+#include <optional>
 #include <strata/estimation/mapping_pipeline.hpp>
 #include <string>
+#include <vector>
+
+#include "test_support.hpp"
 
 namespace strata::estimation {
 namespace {
@@ -50,6 +59,63 @@ TEST(PipelineLimits, NaNAndFarPosesAreErrorsThatLeaveThePipelineUnchanged) {
   EXPECT_EQ(r.index, 0u);
   EXPECT_EQ(pipeline.graph().nodes.size(), 1u);
   EXPECT_GT(pipeline.map().patch_count(), 0u);
+}
+
+// The scratch folders under `tmp`.
+std::vector<std::filesystem::path> scratch_folders(const std::filesystem::path& tmp) {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(tmp)) {
+    if (e.path().filename().string().rfind("strata_scans_", 0) == 0) out.push_back(e.path());
+  }
+  return out;
+}
+
+// TMPDIR set for one test, restored after.
+struct TempDirVariable {
+  std::optional<std::string> old;
+  explicit TempDirVariable(const std::filesystem::path& dir) {
+    if (const char* v = std::getenv("TMPDIR")) old = v;
+    ::setenv("TMPDIR", dir.c_str(), 1);
+  }
+  ~TempDirVariable() {
+    if (old) {
+      ::setenv("TMPDIR", old->c_str(), 1);
+    } else {
+      ::unsetenv("TMPDIR");
+    }
+  }
+};
+
+// A run that dies without its destructors (as SIGKILL does) leaves its scratch folder with its
+// scans; the next pipeline removes it, and never the folder of a pipeline that still runs.
+TEST(PipelineScratch, ARunThatDiedLeavesItsScansOnlyUntilTheNextStarts) {
+  const std::filesystem::path tmp = test::temp_dir("scratch");
+  const TempDirVariable variable(tmp);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    MappingPipeline dying;
+    dying.add_scan(floor_scan("dying"));
+    ::_exit(0);  // no destructor runs
+  }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+  const std::vector<std::filesystem::path> left = scratch_folders(tmp);
+  ASSERT_EQ(left.size(), 1u);
+  EXPECT_TRUE(std::filesystem::exists(left[0] / "000000.scan"));
+
+  std::optional<MappingPipeline> first(std::in_place);
+  const std::vector<std::filesystem::path> now = scratch_folders(tmp);
+  ASSERT_EQ(now.size(), 1u);
+  EXPECT_NE(now[0], left[0]);  // the dead run's is gone, the new one's is there
+  {
+    const MappingPipeline second;
+    EXPECT_EQ(scratch_folders(tmp).size(), 2u);  // the first one's lives on
+  }
+  EXPECT_EQ(scratch_folders(tmp), now);
+  first.reset();
+  EXPECT_TRUE(scratch_folders(tmp).empty());
 }
 
 }  // namespace

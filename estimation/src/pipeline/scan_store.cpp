@@ -1,8 +1,11 @@
 #include "scan_store.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -15,22 +18,67 @@ namespace {
 
 constexpr char kMagic[8] = {'S', 'T', 'R', 'S', 'C', 'A', 'N', '1'};
 
-std::string fresh_scratch_dir() {
+constexpr char kPrefix[] = "strata_scans_";
+constexpr char kLock[] = ".lock";
+
+std::string fresh_name() {
   static std::atomic<unsigned> counter{0};
   const auto now = std::chrono::steady_clock::now().time_since_epoch().count();
-  const std::filesystem::path p = std::filesystem::temp_directory_path() /
-                                  ("strata_scans_" + std::to_string(::getpid()) + "_" +
-                                   std::to_string(counter++) + "_" + std::to_string(now % 1000000));
-  return p.string();
+  return std::to_string(::getpid()) + "_" + std::to_string(counter++) + "_" +
+         std::to_string(now % 1000000);
+}
+
+// Removes the scratch folders under `tmp` whose lock nobody holds: their run died without
+// removing them (a killed run left 3-5 MB a scan; the test suite's SIGKILL trials left dozens).
+// The lock, not the process id, says whether a run lives: ids are reused, and a run in another
+// PID namespace sharing the folder has an id that means nothing here.
+void remove_dead_folders(const std::filesystem::path& tmp) {
+  std::error_code ec;
+  for (std::filesystem::directory_iterator it(tmp, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.rfind(kPrefix, 0) != 0 || !it->is_directory(ec)) continue;
+    const int fd = ::open((it->path() / kLock).c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) continue;  // not a locked store (or not readable): left alone
+    if (::flock(fd, LOCK_EX | LOCK_NB) == 0) {
+      std::error_code rm;
+      std::filesystem::remove_all(it->path(), rm);
+    }
+    ::close(fd);
+  }
 }
 
 }  // namespace
 
-ScanStore::ScanStore(const std::string& dir)
-    : dir_(dir.empty() ? fresh_scratch_dir() : dir), owned_(dir.empty()) {
+ScanStore::ScanStore(const std::string& dir) : dir_(dir), owned_(dir.empty()) {
   std::error_code ec;
-  std::filesystem::create_directories(dir_, ec);
-  if (ec || !std::filesystem::is_directory(dir_)) {
+  if (!owned_) {
+    std::filesystem::create_directories(dir_, ec);
+    if (ec || !std::filesystem::is_directory(dir_)) {
+      throw std::runtime_error("cannot make the scratch folder " + dir_ + ": " + ec.message());
+    }
+    return;
+  }
+  const std::filesystem::path tmp = std::filesystem::temp_directory_path(ec);
+  if (ec) throw std::runtime_error("no temporary directory for the scratch scans: " + ec.message());
+  remove_dead_folders(tmp);
+  // Made under a name the sweep does not match and locked before it gets its own, so that no
+  // other run's sweep sees it unlocked.
+  const std::string name = fresh_name();
+  const std::filesystem::path making = tmp / ("." + std::string(kPrefix) + name);
+  dir_ = (tmp / (kPrefix + name)).string();
+  std::filesystem::create_directories(making, ec);
+  if (!ec) {
+    lock_fd_ = ::open((making / kLock).c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (lock_fd_ < 0 || ::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+      ec = std::error_code(errno, std::generic_category());
+    } else {
+      std::filesystem::rename(making, dir_, ec);
+    }
+  }
+  if (ec) {
+    std::error_code ignored;
+    std::filesystem::remove_all(making, ignored);
+    if (lock_fd_ >= 0) ::close(lock_fd_);
     throw std::runtime_error("cannot make the scratch folder " + dir_ + ": " + ec.message());
   }
 }
@@ -38,7 +86,8 @@ ScanStore::ScanStore(const std::string& dir)
 ScanStore::~ScanStore() {
   if (!owned_) return;
   std::error_code ec;
-  std::filesystem::remove_all(dir_, ec);  // best effort: a leftover temp folder harms nobody
+  std::filesystem::remove_all(dir_, ec);  // best effort: the next run removes what is left
+  if (lock_fd_ >= 0) ::close(lock_fd_);
 }
 
 std::string ScanStore::path(std::size_t index) const {

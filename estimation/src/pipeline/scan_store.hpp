@@ -12,7 +12,9 @@ namespace strata::estimation::detail {
 /// synced, nothing depends on it surviving a crash.
 class ScanStore {
  public:
-  /// `dir` empty: a fresh folder under the temporary directory, removed by the destructor.
+  /// `dir` empty: a fresh folder under the temporary directory, removed by the destructor and
+  /// held by a lock on its `.lock` file while the store lives; the folders of runs that died
+  /// without removing theirs (SIGKILL, a crash) are removed first: those whose lock is free.
   /// @throws std::runtime_error when the folder cannot be made.
   explicit ScanStore(const std::string& dir);
   ~ScanStore();
@@ -29,6 +31,7 @@ class ScanStore {
   std::string path(std::size_t index) const;
   std::string dir_;
   bool owned_ = false;
+  int lock_fd_ = -1;  // holds the owned folder's lock until the destructor
 };
 
 }  // namespace strata::estimation::detail
