@@ -74,6 +74,7 @@ std::string build_map_summary_json(const BuildMapResult& r,
   j["registered"] = r.counts.registered;
   j["registration_failures"] = r.counts.registration_failures;
   j["turned_registrations"] = r.counts.turned_registrations;
+  j["held_registrations"] = r.counts.held_registrations;
   j["rejected"] = scan_list(r, true);
   j["loop_closures"] = r.counts.loop_closures;
   j["loop_candidates"] = r.counts.loop_candidates;

@@ -46,6 +46,7 @@ void visit(Visitor& v, estimation::RefineParams& p) {
   v.value("min_correspondences", p.min_correspondences);
   v.value("min_inlier_ratio", p.min_inlier_ratio);
   v.value("degeneracy_threshold", p.degeneracy_threshold);
+  v.value("min_direction_support", p.min_direction_support);
 }
 
 void visit(Visitor& v, estimation::RegistrationParams& p) {

@@ -102,6 +102,7 @@ std::string result_summary_json(const exploration::ExplorationResult& r, std::si
       {"stalled_goals", r.stalled_goals},
       {"tilt_disagreements", r.tilt_disagreements},
       {"turned_registrations", r.turned_registrations},
+      {"held_registrations", r.held_registrations},
       {"back_outs", r.back_outs},
       {"localizations", r.localizations},
       {"localizations_applied", r.localizations_applied},

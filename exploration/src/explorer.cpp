@@ -391,6 +391,7 @@ ExplorationResult Explorer::run() {
   }
   m.result.tilt_disagreements = static_cast<int>(m.pipeline.counts().tilt_disagreements);
   m.result.turned_registrations = static_cast<int>(m.pipeline.counts().turned_registrations);
+  m.result.held_registrations = static_cast<int>(m.pipeline.counts().held_registrations);
   return m.result;
 }
 

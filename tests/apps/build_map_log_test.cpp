@@ -83,6 +83,7 @@ TEST_F(BuildMapLog, CorruptScanIsNamedSkippedAndCountedAndTheRunGoesOn) {
   EXPECT_EQ(s["interrupted"], false);
   EXPECT_EQ(s["registered"], r.counts.registered);
   EXPECT_EQ(s["turned_registrations"], r.counts.turned_registrations);
+  EXPECT_EQ(s["held_registrations"], r.counts.held_registrations);
   EXPECT_EQ(s["options"]["mcl"], true);
   // A short drive in a room: the estimate stays within a few centimetres of the truth.
   EXPECT_LT(s["ground_truth"]["ape_rmse_m"].get<double>(), 0.05) << s["ground_truth"].dump();

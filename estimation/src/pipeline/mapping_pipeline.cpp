@@ -236,6 +236,7 @@ ScanReport MappingPipeline::add_scan(const ScanInput& scan) {
         r.verdict = ScanVerdict::registered;
         r.covariance = reg.covariance;
         ++counts_.registered;
+        if (reg.held_directions > 0) ++counts_.held_registrations;
         m.driven_since_registration = 0.0;
         if (mcl_) {
           mcl_->init_gaussian(T.translation().x(), T.translation().y(), yaw_of(T),

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "plane_residual.hpp"
 
@@ -83,26 +84,70 @@ Eigen::Isometry3d apply_delta(const double* delta, const Eigen::Isometry3d& T) {
   return out;
 }
 
-// Smallest / largest eigenvalue of the robustly weighted Gauss-Newton Hessian, with rotations
-// taken about the centroid of the points and scaled by their RMS distance L to it, so that both
-// blocks are in metres: a row is (((p - c) x n) / L, n). A plane leaves three directions with
-// zero eigenvalue, a corridor one; anything that fully constrains the pose stays well above 0.
-double conditioning(const std::vector<Eigen::Vector3d>& points,
-                    const std::vector<Correspondence>& corr, const ceres::LossFunction& loss) {
+// The robustly weighted Gauss-Newton Hessian of an association, with rotations taken about the
+// centroid c of the points and scaled by their RMS distance L to it, so that both blocks are in
+// metres: a row is (((p - c) x n) / L, n). Its eigenvalues count the points that support each
+// direction (a point whose plane's normal lies along it gives up to 1): a plane leaves three
+// directions with none, a corridor one.
+struct Spectrum {
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  double L = 1.0;
+  Eigen::Matrix<double, 6, 1> values = Eigen::Matrix<double, 6, 1>::Zero();  // ascending
+  Eigen::Matrix<double, 6, 6> vectors = Eigen::Matrix<double, 6, 6>::Identity();
+
+  // Smallest / largest eigenvalue.
+  double conditioning() const {
+    return values[5] > 0.0 ? std::max(values[0], 0.0) / values[5] : 0.0;
+  }
+  // The directions supported by less than `support` that move the robot over the ground:
+  // mostly along x, y or about the vertical (in these coordinates; rows 2, 3, 4 of a
+  // direction). A weak tilt is left alone: gravity gives roll and pitch (the odometry's, with
+  // tilt_from_odometry); indoors the only weak directions (2 registrations in 130) are tilts.
+  std::vector<int> weak(double support) const {
+    std::vector<int> out;
+    for (int k = 0; k < 6 && values[k] < support; ++k) {
+      if (vectors.col(k).segment<3>(2).squaredNorm() > 0.5) out.push_back(k);
+    }
+    return out;
+  }
+  // A perturbation (omega, tau) of apply_delta in these coordinates, and back.
+  Eigen::Matrix<double, 6, 1> scaled(const double* d) const {
+    const Eigen::Vector3d omega(d[0], d[1], d[2]), tau(d[3], d[4], d[5]);
+    Eigen::Matrix<double, 6, 1> x;
+    x << L * omega, tau + omega.cross(c);
+    return x;
+  }
+  void unscale(const Eigen::Matrix<double, 6, 1>& x, double* d) const {
+    const Eigen::Vector3d omega = x.head<3>() / L, tau = x.tail<3>() - omega.cross(c);
+    for (int i = 0; i < 3; ++i) {
+      d[i] = omega[i];
+      d[3 + i] = tau[i];
+    }
+  }
+  // Removes from `d` its components along the directions `ks`.
+  void project_off(const std::vector<int>& ks, double* d) const {
+    Eigen::Matrix<double, 6, 1> x = scaled(d);
+    for (const int k : ks) x -= vectors.col(k) * vectors.col(k).dot(x);
+    unscale(x, d);
+  }
+};
+
+Spectrum spectrum(const std::vector<Eigen::Vector3d>& points,
+                  const std::vector<Correspondence>& corr, const ceres::LossFunction& loss) {
+  Spectrum s;
   std::size_t m = 0;
   for (const Correspondence& k : corr) {
     if (k.n.isZero()) continue;
-    c += points[static_cast<std::size_t>(k.source)];
+    s.c += points[static_cast<std::size_t>(k.source)];
     ++m;
   }
-  if (m == 0) return 0.0;
-  c /= static_cast<double>(m);
+  if (m == 0) return s;
+  s.c /= static_cast<double>(m);
   double l2 = 0.0;
   for (const Correspondence& k : corr) {
-    if (!k.n.isZero()) l2 += (points[static_cast<std::size_t>(k.source)] - c).squaredNorm();
+    if (!k.n.isZero()) l2 += (points[static_cast<std::size_t>(k.source)] - s.c).squaredNorm();
   }
-  const double L = std::max(std::sqrt(l2 / static_cast<double>(m)), 1e-6);
+  s.L = std::max(std::sqrt(l2 / static_cast<double>(m)), 1e-6);
   Eigen::Matrix<double, 6, 6> H = Eigen::Matrix<double, 6, 6>::Zero();
   for (const Correspondence& k : corr) {
     if (k.n.isZero()) continue;
@@ -111,12 +156,24 @@ double conditioning(const std::vector<Eigen::Vector3d>& points,
     double rho[3];
     loss.Evaluate(r * r, rho);  // rho[1]: the weight iteratively reweighted least squares uses
     Eigen::Matrix<double, 6, 1> j;
-    j << (p - c).cross(k.n) / L, k.n;
+    j << (p - s.c).cross(k.n) / s.L, k.n;
     H += rho[1] * j * j.transpose();
   }
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> eig(H);
-  const double hi = eig.eigenvalues()[5];
-  return hi > 0.0 ? std::max(eig.eigenvalues()[0], 0.0) / hi : 0.0;
+  s.values = eig.eigenvalues();
+  s.vectors = eig.eigenvectors();
+  return s;
+}
+
+// The perturbation of apply_delta that takes `from` to `to`.
+void delta_between(const Eigen::Isometry3d& from, const Eigen::Isometry3d& to, double* d) {
+  const Eigen::AngleAxisd turn(to.linear() * from.linear().transpose());
+  const Eigen::Vector3d omega = turn.angle() * turn.axis();
+  const Eigen::Vector3d tau = to.translation() - turn.toRotationMatrix() * from.translation();
+  for (int i = 0; i < 3; ++i) {
+    d[i] = omega[i];
+    d[3 + i] = tau[i];
+  }
 }
 
 void transform_points(const std::vector<Eigen::Vector3f>& source, const Eigen::Isometry3d& T,
@@ -137,9 +194,15 @@ RegistrationResult failed_result(const Eigen::Isometry3d& T_init, RegistrationFa
   return r;
 }
 
-RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
-                               const Eigen::Isometry3d& T_init, const Associate& associate,
-                               const RefineParams& params, const Associate* finish) {
+namespace {
+
+// The rounds and the verdict from T_init. With `hold`, each round's step is projected off the
+// directions its association supports by less than params.min_direction_support, and the
+// covariance gets 1 m along those left at the end. `final` receives the verdict's spectrum.
+RegistrationResult refine_rounds(const std::vector<Eigen::Vector3f>& source,
+                                 const Eigen::Isometry3d& T_init, const Associate& associate,
+                                 const RefineParams& params, const Associate* finish, bool hold,
+                                 Spectrum& final) {
   if (source.empty()) {
     return failed_result(T_init, RegistrationFailure::invalid_input, "empty source cloud");
   }
@@ -219,6 +282,10 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
       }
       result.iterations = round + 1;
       result.solver_iterations += summary.num_successful_steps + summary.num_unsuccessful_steps;
+      if (hold) {
+        const Spectrum round_spectrum = spectrum(points, corr, *loss);
+        round_spectrum.project_off(round_spectrum.weak(params.min_direction_support), delta);
+      }
       T = apply_delta(delta, T);
       converged =
           Eigen::Vector3d(delta[0], delta[1], delta[2]).norm() < params.rotation_tolerance &&
@@ -254,7 +321,8 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
   }
   result.fitness = fit_n > 0 ? fit_sum / static_cast<double>(fit_n) : 0.0;
   result.inlier_ratio = static_cast<double>(inliers) / static_cast<double>(source.size());
-  result.conditioning = conditioning(points, corr, *loss);
+  final = spectrum(points, corr, *loss);
+  result.conditioning = final.conditioning();
 
   auto fail = [&](RegistrationFailure f, const std::string& why) {
     result.status = RegistrationStatus::failed;
@@ -299,10 +367,46 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
   // Ceres assumes unit-variance residuals; scale by the estimated residual variance.
   const double dof = std::max(1.0, static_cast<double>(result.correspondences) - 6.0);
   result.covariance = cov * (2.0 * result.final_cost / dof);
+  if (hold) {
+    // What the registration does not know, it does not claim to: 1 m along each held direction
+    // (in the scaled coordinates; 1 m / L rad where it is a turn).
+    const std::vector<int> held = final.weak(params.min_direction_support);
+    result.held_directions = static_cast<int>(held.size());
+    for (const int k : held) {
+      double u[6];
+      final.unscale(final.vectors.col(k), u);
+      const Eigen::Map<const Eigen::Matrix<double, 6, 1>> v(u);
+      result.covariance += v * v.transpose();
+    }
+  }
   result.status = RegistrationStatus::converged;
   result.failure = RegistrationFailure::none;
   result.reason.clear();
   return result;
+}
+
+}  // namespace
+
+RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
+                               const Eigen::Isometry3d& T_init, const Associate& associate,
+                               const RefineParams& params, const Associate* finish,
+                               const Eigen::Isometry3d* T_guess) {
+  Spectrum final;
+  RegistrationResult free = refine_rounds(source, T_init, associate, params, finish, false, final);
+  const std::vector<int> weak = final.weak(params.min_direction_support);
+  if (!T_guess || params.min_direction_support <= 0.0 || !free.ok() || weak.empty()) return free;
+  // Back to the guess along the weak directions (to first order), the rest where the rounds
+  // found it; then rounds that keep them there.
+  double d[6];
+  delta_between(*T_guess, free.T_target_source, d);
+  Eigen::Matrix<double, 6, 1> x = final.scaled(d), back = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const int k : weak) back -= final.vectors.col(k) * final.vectors.col(k).dot(x);
+  final.unscale(back, d);
+  RegistrationResult held = refine_rounds(source, apply_delta(d, free.T_target_source), associate,
+                                          params, finish, true, final);
+  held.iterations += free.iterations;
+  held.solver_iterations += free.solver_iterations;
+  return held;
 }
 
 }  // namespace strata::estimation::detail

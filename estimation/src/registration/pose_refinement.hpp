@@ -30,10 +30,13 @@ using Associate = std::function<void(const std::vector<Eigen::Vector3d>& points_
 /// Refines `T_init` and fills every field of the result except coarse_iterations. With
 /// `finish`, once the rounds have converged more rounds follow with that association until they
 /// converge again (a stricter one, which would not find the basin from afar); the verdict is
-/// taken with `associate` all the same.
+/// taken with `associate` all the same. With `T_guess` (the registration's own initial guess,
+/// before any coarse stage), directions the result's association supports by less than
+/// params.min_direction_support are held there (RefineParams::min_direction_support).
 RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
                                const Eigen::Isometry3d& T_init, const Associate& associate,
-                               const RefineParams& params, const Associate* finish = nullptr);
+                               const RefineParams& params, const Associate* finish = nullptr,
+                               const Eigen::Isometry3d* T_guess = nullptr);
 
 /// A failed result with `failure`, `reason` and the initial guess.
 RegistrationResult failed_result(const Eigen::Isometry3d& T_init, RegistrationFailure failure,

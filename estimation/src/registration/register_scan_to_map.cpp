@@ -142,9 +142,9 @@ RegistrationResult register_scan_to_map(const std::vector<Eigen::Vector3f>& sour
   // 3DTK's rough guesses scan-to-map lands 9.7 instead of 7.1 cm off; see the README.)
   const double finish_height = params.refine.max_height_distance;
   const detail::Associate finish = associate_within(finish_height);
-  RegistrationResult result =
-      detail::refine_pose(source, coarse.T_target_source, associate, params.refine,
-                          finish_height > 0.0 && finish_height < max_distance ? &finish : nullptr);
+  RegistrationResult result = detail::refine_pose(
+      source, coarse.T_target_source, associate, params.refine,
+      finish_height > 0.0 && finish_height < max_distance ? &finish : nullptr, &T_map_source_init);
   result.coarse_iterations = coarse.iterations;
   return result;
 }

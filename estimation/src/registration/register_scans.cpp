@@ -66,8 +66,8 @@ RegistrationResult register_scans(const std::vector<Eigen::Vector3f>& source,
     }
   };
 
-  RegistrationResult result =
-      detail::refine_pose(source, coarse.T_target_source, associate, params.refine);
+  RegistrationResult result = detail::refine_pose(source, coarse.T_target_source, associate,
+                                                  params.refine, nullptr, &T_target_source_init);
   result.coarse_iterations = coarse.iterations;
   return result;
 }

@@ -49,6 +49,9 @@ std::string validate(const RegistrationParams& params) {
   if (!(r.degeneracy_threshold >= 0.0 && r.degeneracy_threshold < 1.0)) {
     return "refine.degeneracy_threshold must be in [0, 1)";
   }
+  if (!(r.min_direction_support >= 0.0) || !std::isfinite(r.min_direction_support)) {
+    return "refine.min_direction_support must be >= 0 (points)";
+  }
   return {};
 }
 

@@ -113,6 +113,9 @@ struct PipelineCounts {
   /// Registrations taken from a guess turned about the vertical after the gates rejected the
   /// first (AcceptanceParams::retry_heading_steps); counted in `registered` as well.
   std::size_t turned_registrations = 0;
+  /// Registrations with a direction held at the guess for lack of support
+  /// (RefineParams::min_direction_support); counted in `registered` as well.
+  std::size_t held_registrations = 0;
   StageSeconds seconds;
 };
 

@@ -67,6 +67,16 @@ struct RefineParams {
   /// Smallest / largest eigenvalue of the scaled 6x6 Gauss-Newton Hessian below this: the
   /// geometry does not constrain all six degrees of freedom (a plane, a corridor): failed.
   double degeneracy_threshold = 1e-4;
+  /// Every direction of the pose needs at least this much support: an eigenvalue of the scaled,
+  /// robustly weighted Gauss-Newton Hessian (rotations about the points' centroid scaled to
+  /// metres; a point whose plane's normal lies along the direction gives up to 1). A weaker
+  /// direction, such as the length of a corridor two walls and a floor leave to a few points
+  /// of a far corner, is held at the initial guess: the refinement is run again from the
+  /// guess with its steps projected off those directions (solution remapping, Zhang, Kaess and
+  /// Singh, ICRA 2016), and the covariance says the registration does not know them (1 m).
+  /// Along the campus world's bare western edge, directions of 7-22 points let scan after scan
+  /// slide 0.1-0.3 m along it while the covariance claimed 1 cm. 0: nothing is held.
+  double min_direction_support = 30.0;
 };
 
 struct RegistrationParams {

@@ -43,6 +43,8 @@ struct RegistrationResult {
   double inlier_ratio = 0.0;  ///< Source points within inlier_distance of the target.
   std::size_t correspondences = 0;  ///< Residuals of the last round.
   double conditioning = 0.0;        ///< Smallest / largest eigenvalue of the scaled Hessian.
+  /// Directions held at the initial guess for lack of support (refine.min_direction_support).
+  int held_directions = 0;
 
   bool ok() const { return status == RegistrationStatus::converged; }
 };

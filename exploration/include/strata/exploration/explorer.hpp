@@ -189,6 +189,9 @@ struct ExplorationResult {
   /// 3D scans registered from a guess turned about the vertical after the first registration
   /// was rejected (estimation::AcceptanceParams::retry_heading_steps).
   int turned_registrations = 0;
+  /// 3D scans registered with a direction held at the guess for lack of support
+  /// (estimation::RefineParams::min_direction_support).
+  int held_registrations = 0;
   /// Localizations from a laser line between 3D scans (LoopParams::localize_interval), and
   /// those whose estimate was taken.
   int localizations = 0, localizations_applied = 0;

@@ -54,6 +54,7 @@ pipeline:
       min_correspondences: 30
       min_inlier_ratio: 0.05
       degeneracy_threshold: 0.0001
+      min_direction_support: 30
   register_scans: true
   tilt_from_odometry: true
   registration_target: map
