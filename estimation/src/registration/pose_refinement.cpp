@@ -198,11 +198,11 @@ namespace {
 
 // The rounds and the verdict from T_init. With `hold`, each round's step is projected off the
 // directions its association supports by less than params.min_direction_support, and the
-// covariance gets 1 m along those left at the end. `final` receives the verdict's spectrum.
+// covariance gets 1 m along those left at the end. `verdict` receives the verdict's spectrum.
 RegistrationResult refine_rounds(const std::vector<Eigen::Vector3f>& source,
                                  const Eigen::Isometry3d& T_init, const Associate& associate,
                                  const RefineParams& params, const Associate* finish, bool hold,
-                                 Spectrum& final) {
+                                 Spectrum& verdict) {
   if (source.empty()) {
     return failed_result(T_init, RegistrationFailure::invalid_input, "empty source cloud");
   }
@@ -321,8 +321,8 @@ RegistrationResult refine_rounds(const std::vector<Eigen::Vector3f>& source,
   }
   result.fitness = fit_n > 0 ? fit_sum / static_cast<double>(fit_n) : 0.0;
   result.inlier_ratio = static_cast<double>(inliers) / static_cast<double>(source.size());
-  final = spectrum(points, corr, *loss);
-  result.conditioning = final.conditioning();
+  verdict = spectrum(points, corr, *loss);
+  result.conditioning = verdict.conditioning();
 
   auto fail = [&](RegistrationFailure f, const std::string& why) {
     result.status = RegistrationStatus::failed;
@@ -370,11 +370,11 @@ RegistrationResult refine_rounds(const std::vector<Eigen::Vector3f>& source,
   if (hold) {
     // What the registration does not know, it does not claim to: 1 m along each held direction
     // (in the scaled coordinates; 1 m / L rad where it is a turn).
-    const std::vector<int> held = final.weak(params.min_direction_support);
+    const std::vector<int> held = verdict.weak(params.min_direction_support);
     result.held_directions = static_cast<int>(held.size());
     for (const int k : held) {
       double u[6];
-      final.unscale(final.vectors.col(k), u);
+      verdict.unscale(verdict.vectors.col(k), u);
       const Eigen::Map<const Eigen::Matrix<double, 6, 1>> v(u);
       result.covariance += v * v.transpose();
     }
@@ -391,19 +391,20 @@ RegistrationResult refine_pose(const std::vector<Eigen::Vector3f>& source,
                                const Eigen::Isometry3d& T_init, const Associate& associate,
                                const RefineParams& params, const Associate* finish,
                                const Eigen::Isometry3d* T_guess) {
-  Spectrum final;
-  RegistrationResult free = refine_rounds(source, T_init, associate, params, finish, false, final);
-  const std::vector<int> weak = final.weak(params.min_direction_support);
+  Spectrum verdict;
+  RegistrationResult free =
+      refine_rounds(source, T_init, associate, params, finish, false, verdict);
+  const std::vector<int> weak = verdict.weak(params.min_direction_support);
   if (!T_guess || params.min_direction_support <= 0.0 || !free.ok() || weak.empty()) return free;
   // Back to the guess along the weak directions (to first order), the rest where the rounds
   // found it; then rounds that keep them there.
   double d[6];
   delta_between(*T_guess, free.T_target_source, d);
-  Eigen::Matrix<double, 6, 1> x = final.scaled(d), back = Eigen::Matrix<double, 6, 1>::Zero();
-  for (const int k : weak) back -= final.vectors.col(k) * final.vectors.col(k).dot(x);
-  final.unscale(back, d);
+  Eigen::Matrix<double, 6, 1> x = verdict.scaled(d), back = Eigen::Matrix<double, 6, 1>::Zero();
+  for (const int k : weak) back -= verdict.vectors.col(k) * verdict.vectors.col(k).dot(x);
+  verdict.unscale(back, d);
   RegistrationResult held = refine_rounds(source, apply_delta(d, free.T_target_source), associate,
-                                          params, finish, true, final);
+                                          params, finish, true, verdict);
   held.iterations += free.iterations;
   held.solver_iterations += free.solver_iterations;
   return held;
